@@ -1,0 +1,46 @@
+// Points and affine matrices in PostScript's convention.
+#pragma once
+
+#include <cmath>
+#include <optional>
+
+namespace sinew::graphics {
+
+struct Point {
+  double x = 0, y = 0;
+  friend Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
+  friend Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
+  friend Point operator*(Point a, double s) { return {a.x * s, a.y * s}; }
+  friend Point operator*(double s, Point a) { return {a.x * s, a.y * s}; }
+  friend bool operator==(Point a, Point b) { return a.x == b.x && a.y == b.y; }
+};
+
+inline double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
+inline double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
+inline double length(Point a) { return std::hypot(a.x, a.y); }
+inline Point lerp(Point a, Point b, double t) { return a + (b - a) * t; }
+// The left normal: +y for a vector along +x.
+inline Point leftNormal(Point a) { return {-a.y, a.x}; }
+
+// The PostScript matrix [a b c d tx ty]: x' = a x + c y + tx, y' = b x + d y + ty.
+struct Matrix {
+  double a = 1, b = 0, c = 0, d = 1, tx = 0, ty = 0;
+
+  static Matrix translation(double x, double y) { return {1, 0, 0, 1, x, y}; }
+  static Matrix scaling(double sx, double sy) { return {sx, 0, 0, sy, 0, 0}; }
+  // Rotation by `degrees` counter-clockwise; exact for multiples of 90, as PostScript users expect.
+  static Matrix rotation(double degrees);
+
+  Point apply(Point p) const { return {a * p.x + c * p.y + tx, b * p.x + d * p.y + ty}; }
+  Point applyDelta(Point p) const { return {a * p.x + c * p.y, b * p.x + d * p.y}; }
+  double determinant() const { return a * d - b * c; }
+  std::optional<Matrix> inverted() const;
+  bool isIdentity() const { return a == 1 && b == 0 && c == 0 && d == 1 && tx == 0 && ty == 0; }
+
+  friend bool operator==(const Matrix&, const Matrix&) = default;
+};
+
+// PostScript's concatmatrix order: the result maps a point through `first`, then `second`.
+Matrix concat(const Matrix& first, const Matrix& second);
+
+}  // namespace sinew::graphics
