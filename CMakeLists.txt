@@ -25,3 +25,6 @@ find_package(Threads REQUIRED)
 # direction of dependency: graphics <- skeletal, raster, vector, fonts <- operators -> interp; cli on top.
 add_subdirectory(graphics)
 
+add_subdirectory(interp)
+add_subdirectory(operators)
+add_subdirectory(cli)

@@ -1,0 +1,2 @@
+add_executable(sinew main.cpp)
+target_link_libraries(sinew PRIVATE sinew_operators)

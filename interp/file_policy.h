@@ -1,0 +1,35 @@
+// Which files a document may open. By default (SAFER) a program reads only the files named on
+// the command line and sinew's own resource folders, writes nothing, and reaches no device
+// (%pipe%, %os%, ...), pipe (|cmd) or environment. No operator can loosen this from inside
+// PostScript: only the command line (-dNOSAFER) does.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sinew::interp {
+
+class FilePolicy {
+ public:
+  bool safer() const { return safer_; }
+  void setSafer(bool s) { safer_ = s; }
+  // A file named on the command line (or otherwise granted by the embedding program).
+  void allowRead(const std::string& path);
+  void allowReadDirectory(const std::string& dir);
+
+  // Resolved paths, or empty if refused. `refusedAsMissing` tells the caller whether to report
+  // undefinedfilename (the file does not exist) rather than invalidfileaccess.
+  std::string resolveForRead(const std::string& name, bool& refusedAsMissing) const;
+  std::string resolveForWrite(const std::string& name) const;
+  bool mayDelete(const std::string& name) const { return !safer_ && isPlainPath(name); }
+  bool mayEnumerate() const { return !safer_; }
+
+  static bool isPlainPath(const std::string& name);
+
+ private:
+  bool safer_ = true;
+  std::vector<std::string> files_;
+  std::vector<std::string> directories_;
+};
+
+}  // namespace sinew::interp

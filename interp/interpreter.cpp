@@ -1,0 +1,559 @@
+#include "interp/interpreter.h"
+
+#include <algorithm>
+
+#include "interp/format.h"
+#include "interp/scanner.h"
+
+namespace sinew::interp {
+
+namespace {
+
+// Executed when a procedure run by `stopped` ends normally: pushes false.
+void opStoppedPush(Interpreter& I) { I.push(Object::makeBool(false)); }
+// Marks a file run by `run` or the job: exit may not cross it.
+void opRunBarrier(Interpreter&) {}
+
+}  // namespace
+
+Interpreter::Interpreter() {
+  start_ = std::chrono::steady_clock::now();
+  auto n = [&](const char* s) { return vm.names.intern(s); };
+  names.newerror = n("newerror");
+  names.errorname = n("errorname");
+  names.command = n("command");
+  names.errorinfo = n("errorinfo");
+  names.ostack = n("ostack");
+  names.estack = n("estack");
+  names.dstack = n("dstack");
+  names.recordstacks = n("recordstacks");
+  names.binary = n("binary");
+  names.mark_open = n("[");
+  names.mark_close = n("]");
+  names.dict_open = n("<<");
+  names.dict_close = n(">>");
+  names.self = n("self");
+
+  vm.setGlobalMode(true);
+  systemdict = vm.newDict(1000);
+  globaldict = vm.newDict(100);
+  errordict = vm.newDict(40);
+  dollarError = vm.newDict(20);
+  statusdict = vm.newDict(50);
+  vm.setGlobalMode(false);
+  userdict = vm.newDict(200);
+  dstack_ = {systemdict, globaldict, userdict};
+
+  auto def = [&](const char* key, const Object& v) { dictPut(vm, systemdict.dict, vm.name(key), v); };
+  def("systemdict", systemdict);
+  def("globaldict", globaldict);
+  def("userdict", userdict);
+  def("errordict", errordict);
+  def("$error", dollarError);
+  def("statusdict", statusdict);
+
+  registerOperator("%stopped_push", opStoppedPush, MarkerKind::Stopped);
+  registerOperator("%run_barrier", opRunBarrier, MarkerKind::Barrier);
+
+  auto std = [&](FILE* f, const char* name, bool r, bool w) {
+    Object o = newFileObject(std::make_shared<StdioStream>(f, name, r, w, false));
+    o.gc->global = true;
+    return o;
+  };
+  stdinFile = std(stdin, "%stdin", true, false);
+  stdoutFile = std(stdout, "%stdout", false, true);
+  stderrFile = std(stderr, "%stderr", false, true);
+}
+
+Interpreter::~Interpreter() {
+  out().flush();
+}
+
+// ---- Operators ------------------------------------------------------------------------------
+
+OperatorId Interpreter::registerOperator(std::string_view name, OperatorFn fn, MarkerKind marker,
+                                         OperatorFn cleanup) {
+  OperatorId id = static_cast<OperatorId>(operators_.size());
+  NameId nameId = vm.names.intern(name);
+  operators_.push_back({std::string(name), nameId, fn, marker, cleanup});
+  if (!name.empty() && name[0] != '%')
+    dictPut(vm, systemdict.dict, Object::makeName(nameId, false), Object::makeOperator(id));
+  return id;
+}
+
+void Interpreter::registerOperators(const OperatorDef* defs, size_t count) {
+  for (size_t i = 0; i < count; ++i) registerOperator(defs[i].name, defs[i].fn);
+}
+
+Object Interpreter::operatorObject(std::string_view name) const {
+  for (OperatorId id = 0; id < operators_.size(); ++id)
+    if (operators_[id].name == name) return Object::makeOperator(id);
+  return Object();
+}
+
+// ---- Typed operands -------------------------------------------------------------------------
+
+int64_t Interpreter::integerOperand(size_t i) {
+  Object& o = operand(i);
+  if (o.type != Type::Integer) throwError(ErrorCode::typecheck);
+  return o.integer;
+}
+
+double Interpreter::numberOperand(size_t i) {
+  Object& o = operand(i);
+  if (!o.isNumber()) throwError(ErrorCode::typecheck);
+  return o.number();
+}
+
+bool Interpreter::booleanOperand(size_t i) {
+  Object& o = operand(i);
+  if (o.type != Type::Boolean) throwError(ErrorCode::typecheck);
+  return o.boolean;
+}
+
+Object& Interpreter::operandOfType(size_t i, Type t) {
+  Object& o = operand(i);
+  if (o.type != t) throwError(ErrorCode::typecheck);
+  return o;
+}
+
+Object& Interpreter::arrayOperand(size_t i) {
+  Object& o = operand(i);
+  if (!o.isArrayLike()) throwError(ErrorCode::typecheck);
+  return o;
+}
+
+Object& Interpreter::procOperand(size_t i) {
+  Object& o = operand(i);
+  if (!o.isProcedure()) throwError(ErrorCode::typecheck);
+  return o;
+}
+
+// ---- Dictionary stack -----------------------------------------------------------------------
+
+void Interpreter::beginDict(const Object& d) {
+  if (dstack_.size() >= budgets.maxDictStack) throwError(ErrorCode::dictstackoverflow);
+  dstack_.push_back(d);
+}
+
+void Interpreter::endDict() {
+  if (dstack_.size() <= permanentDicts_) throwError(ErrorCode::dictstackunderflow);
+  dstack_.pop_back();
+}
+
+const Object* Interpreter::lookupName(NameId name) const {
+  for (auto it = dstack_.rbegin(); it != dstack_.rend(); ++it)
+    if (const Object* v = dictFindName(it->dict, name)) return v;
+  return nullptr;
+}
+
+const Object* Interpreter::lookup(const Object& key) const {
+  if (key.type == Type::Name) return lookupName(key.name);
+  Object k = normalizeKey(const_cast<Vm&>(vm), key);
+  for (auto it = dstack_.rbegin(); it != dstack_.rend(); ++it)
+    if (const Object* v = dictFind(it->dict, k)) return v;
+  return nullptr;
+}
+
+DictStore* Interpreter::whereDefined(const Object& key) const {
+  Object k = normalizeKey(const_cast<Vm&>(vm), key);
+  for (auto it = dstack_.rbegin(); it != dstack_.rend(); ++it)
+    if (dictFind(it->dict, k)) return it->dict;
+  return nullptr;
+}
+
+void Interpreter::define(const Object& key, const Object& value) {
+  DictStore* d = dstack_.back().dict;
+  if (d->access != Access::Unlimited) throwError(ErrorCode::invalidaccess);
+  if (key.type == Type::Null) throwError(ErrorCode::typecheck);
+  if (d->global && isComposite(value.type) && value.gc && !value.gc->global)
+    throwError(ErrorCode::invalidaccess);
+  dictPut(vm, d, normalizeKey(vm, key), value);
+}
+
+// ---- Files ----------------------------------------------------------------------------------
+
+Object Interpreter::newFileObject(std::shared_ptr<Stream> stream, bool executable) {
+  auto* store = vm.newExternal<FileStore>(std::move(stream));
+  Object o;
+  o.type = Type::File;
+  o.external = store;
+  o.setExecutable(executable);
+  return o;
+}
+
+Object Interpreter::currentFile() const {
+  for (auto it = estack_.rbegin(); it != estack_.rend(); ++it)
+    if (it->type == Type::File) {
+      Object f = *it;
+      f.setExecutable(false);
+      return f;
+    }
+  return Object();
+}
+
+// ---- Extensions and collection ---------------------------------------------------------------
+
+void Interpreter::addExtension(std::type_index type, std::unique_ptr<Extension> ext) {
+  if (!extensions_.count(type)) extensionOrder_.push_back(type);
+  extensions_[type] = std::move(ext);
+}
+
+void Interpreter::forEachExtension(const std::function<void(Extension&)>& f) {
+  for (auto& t : extensionOrder_) f(*extensions_.at(t));
+}
+
+void Interpreter::collectGarbage() {
+  vm.collect([&](const std::function<void(const Object&)>& mark) {
+    for (auto& o : ostack_) mark(o);
+    for (auto& o : estack_) mark(o);
+    for (auto& o : dstack_) mark(o);
+    for (const Object* o : {&systemdict, &globaldict, &userdict, &errordict, &dollarError,
+                            &statusdict, &stdinFile, &stdoutFile, &stderrFile, &command_})
+      mark(*o);
+    for (auto& t : extensionOrder_) extensions_.at(t)->markRoots(mark);
+  });
+}
+
+// ---- Execution ------------------------------------------------------------------------------
+
+void Interpreter::execute(const Object& o) {
+  if (!o.isExecutable()) {
+    push(o);
+    return;
+  }
+  switch (o.type) {
+    case Type::Operator:
+      executeOperator(o);
+      return;
+    case Type::Array: case Type::PackedArray: case Type::Name: case Type::String: case Type::File:
+      if (o.access() >= Access::None && o.type != Type::Name) throwError(ErrorCode::invalidaccess);
+      pushExec(o);
+      return;
+    case Type::Null:
+      return;
+    default:
+      push(o);
+      return;
+  }
+}
+
+void Interpreter::executeOperator(const Object& op) {
+  command_ = op;
+  operators_[op.op].fn(*this);
+}
+
+// Executes the next element of the procedure on top of the execution stack.
+bool Interpreter::stepArray(Object& top) {
+  if (top.size == 0) {
+    estack_.pop_back();
+    return true;
+  }
+  Object element = top.array->elements[top.offset];
+  ++top.offset;
+  if (--top.size == 0) estack_.pop_back();  // tail position: the procedure's frame is gone
+  if (!element.isExecutable()) {
+    push(element);
+    return true;
+  }
+  switch (element.type) {
+    case Type::Name: {
+      const Object* value = lookupName(element.name);
+      if (!value) {
+        signalError(ErrorCode::undefined, element);
+        return true;
+      }
+      Object v = *value;
+      if (v.isProcedure()) pushExec(v);
+      else {
+        command_ = element;
+        execute(v);
+      }
+      return true;
+    }
+    case Type::Operator:
+      executeOperator(element);
+      return true;
+    case Type::Array: case Type::PackedArray:
+      push(element);  // a procedure met inside a procedure is data
+      return true;
+    default:
+      execute(element);
+      return true;
+  }
+}
+
+// Reads and executes the next token of the file or string on top of the execution stack.
+bool Interpreter::stepFileOrString(Object& top) {
+  Object token;
+  ScannerContext ctx{vm, [this](NameId id) -> std::optional<Object> {
+                       const Object* v = lookupName(id);
+                       return v ? std::optional<Object>(*v) : std::nullopt;
+                     }, budgets.maxProcedureNesting, packing};
+  Object source = top;
+  bool got;
+  if (source.type == Type::File) {
+    auto& stream = static_cast<FileStore*>(source.external)->stream;
+    StreamSource in(*stream);
+    command_ = source;
+    got = scanToken(ctx, in, token);
+    if (!got) {
+      estack_.pop_back();
+      return true;
+    }
+  } else {
+    StringSource in(source.string->bytes.data() + source.offset, source.size);
+    command_ = source;
+    got = scanToken(ctx, in, token);
+    size_t used = in.position();
+    Object& t = estack_.back();
+    t.offset += static_cast<uint32_t>(used);
+    t.size -= static_cast<uint32_t>(used);
+    if (!got || t.size == 0) estack_.pop_back();
+    if (!got) return true;
+  }
+  if (token.type == Type::Name && token.isExecutable()) {
+    const Object* value = lookupName(token.name);
+    if (!value) {
+      signalError(ErrorCode::undefined, token);
+      return true;
+    }
+    Object v = *value;
+    command_ = token;
+    execute(v);
+  } else if (token.isProcedure()) {
+    push(token);
+  } else {
+    execute(token);
+  }
+  return true;
+}
+
+void Interpreter::checkBudgets() {
+  if (budgets.maxOperations && operations_ > budgets.maxOperations) {
+    handleBudgetExhausted(ErrorCode::limitcheck);
+  } else if (budgets.timeoutSeconds > 0) {
+    double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (elapsed > budgets.timeoutSeconds) handleBudgetExhausted(ErrorCode::timeout);
+  }
+}
+
+void Interpreter::run(size_t depth) {
+  while (estack_.size() > depth && !quitRequested) {
+    if ((++operations_ & 0xFFF) == 0) {
+      checkBudgets();
+      if (budgetError_) return;
+      if (vm.collectionDue()) collectGarbage();
+    }
+    Object& top = estack_.back();
+    try {
+      if (!top.isExecutable()) {
+        Object o = top;
+        estack_.pop_back();
+        push(o);
+        continue;
+      }
+      switch (top.type) {
+        case Type::Array: case Type::PackedArray:
+          stepArray(top);
+          break;
+        case Type::File: case Type::String:
+          stepFileOrString(top);
+          break;
+        case Type::Operator: {
+          Object op = top;
+          estack_.pop_back();
+          executeOperator(op);
+          break;
+        }
+        case Type::Name: {
+          Object name = top;
+          estack_.pop_back();
+          const Object* value = lookupName(name.name);
+          if (!value) {
+            signalError(ErrorCode::undefined, name);
+            break;
+          }
+          command_ = name;
+          execute(*value);
+          break;
+        }
+        default: {
+          Object o = estack_.back();
+          estack_.pop_back();
+          if (o.type != Type::Null) push(o);
+          break;
+        }
+      }
+    } catch (const PsError& e) {
+      try {
+        signalError(e.code, command_);
+      } catch (const PsError&) {
+        // The error machinery itself failed (no room left at all): end the job.
+        handleBudgetExhausted(e.code);
+        return;
+      }
+    }
+  }
+}
+
+bool Interpreter::runJob(const Object& program) {
+  if (quitRequested) return false;
+  size_t depth = estack_.size();
+  pushExec(operatorObject("%stopped_push"));
+  pushExec(operatorObject("%run_barrier"));
+  pushExec(program);
+  run(depth);
+  if (budgetError_) {
+    reportError(out());
+    return false;
+  }
+  if (quitRequested) return false;
+  if (ostack_.empty() || ostack_.back().type != Type::Boolean) return true;
+  bool stopped = ostack_.back().boolean;
+  ostack_.pop_back();
+  if (!stopped) return true;
+  const Object* newerror = dictFindName(dollarError.dict, names.newerror);
+  if (newerror && newerror->type == Type::Boolean && newerror->boolean) {
+    // As Ghostscript's job server: run handleerror (which a program may have redefined).
+    const Object* handler = dictFindName(errordict.dict, vm.names.intern("handleerror"));
+    if (handler) {
+      estack_.push_back(*handler);
+      run(depth);
+    }
+    exitStatus = 1;
+    quitRequested = true;
+    return false;
+  }
+  return true;
+}
+
+bool Interpreter::unwindToStopped() {
+  for (size_t i = estack_.size(); i-- > 0;) {
+    const Object& e = estack_[i];
+    if (e.type == Type::Operator && operators_[e.op].marker == MarkerKind::Stopped) {
+      while (estack_.size() > i + 1) {
+        Object popped = estack_.back();
+        estack_.pop_back();
+        if (popped.type == Type::Operator && operators_[popped.op].cleanup)
+          operators_[popped.op].cleanup(*this);
+      }
+      estack_.pop_back();
+      return true;
+    }
+  }
+  return false;
+}
+
+void Interpreter::unwindToLoop() {
+  for (size_t i = estack_.size(); i-- > 0;) {
+    const Object& e = estack_[i];
+    if (e.type != Type::Operator) continue;
+    MarkerKind kind = operators_[e.op].marker;
+    if (kind == MarkerKind::Stopped || kind == MarkerKind::Barrier) throwError(ErrorCode::invalidexit);
+    if (kind == MarkerKind::Loop) {
+      while (estack_.size() > i) {
+        Object popped = estack_.back();
+        estack_.pop_back();
+        if (popped.type == Type::Operator && operators_[popped.op].cleanup)
+          operators_[popped.op].cleanup(*this);
+      }
+      return;
+    }
+  }
+  throwError(ErrorCode::invalidexit);
+}
+
+// ---- Errors ---------------------------------------------------------------------------------
+
+void Interpreter::signalError(ErrorCode code, const Object& command) {
+  if (code == ErrorCode::stackoverflow) {
+    // As Ghostscript: the operand stack is gathered into one array so the handler has room.
+    Object saved = vm.newArray(ostack_.size());
+    std::copy(ostack_.begin(), ostack_.end(), saved.array->elements.begin());
+    ostack_.clear();
+    ostack_.push_back(saved);
+  } else if (code == ErrorCode::execstackoverflow) {
+    // Give the handler room: drop the most recent half of the execution stack above the last
+    // stopped context, as the handler will unwind to it anyway.
+    size_t keep = estack_.size() / 2;
+    for (size_t i = estack_.size(); i-- > keep;) {
+      const Object& e = estack_[i];
+      if (e.type == Type::Operator && operators_[e.op].marker == MarkerKind::Stopped) { keep = i + 1; break; }
+    }
+    estack_.resize(keep);
+  } else if (code == ErrorCode::dictstackoverflow) {
+    // As Ghostscript: the dictionary stack goes back to its permanent entries.
+    dstack_.resize(permanentDicts_);
+  }
+  NameId errorNameId = vm.names.intern(errorName(code));
+  const Object* handler = dictFindName(errordict.dict, errorNameId);
+  if (ostack_.size() >= budgets.maxOperandStack) ostack_.resize(budgets.maxOperandStack - 1);
+  ostack_.push_back(command);
+  if (!handler) {
+    handleBudgetExhausted(code);
+    return;
+  }
+  Object h = *handler;
+  if (estack_.size() >= budgets.maxExecStack + 100) estack_.resize(budgets.maxExecStack);
+  if (h.isProcedure() || h.type == Type::Name) estack_.push_back(h);
+  else execute(h);
+}
+
+void Interpreter::handleBudgetExhausted(ErrorCode code) {
+  if (budgetError_) return;
+  budgetError_ = code;
+  // Record the error as the default handler would, then end the job: the stacks are cleared so
+  // nothing of the program runs any more.
+  Vm::GlobalScope g(vm, true);
+  auto put = [&](NameId k, const Object& v) { dictPut(vm, dollarError.dict, Object::makeName(k, false), v); };
+  put(names.newerror, Object::makeBool(true));
+  put(names.errorname, Object::makeName(vm.names.intern(errorName(code)), false));
+  put(names.command, command_);
+  Object saved = vm.newArray(std::min<size_t>(ostack_.size(), 10000));
+  std::copy(ostack_.end() - saved.size, ostack_.end(), saved.array->elements.begin());
+  put(names.ostack, saved);
+  estack_.clear();
+  quitRequested = true;
+  exitStatus = 1;
+}
+
+void Interpreter::reportError(Stream& out) {
+  DictStore* e = dollarError.dict;
+  auto get = [&](NameId k) -> Object {
+    const Object* v = dictFindName(e, k);
+    return v ? *v : Object();
+  };
+  std::string text = "Error: " + syntaxText(*this, get(names.errorname)) + " in " +
+                     syntaxForm(*this, get(names.command));
+  Object info = get(names.errorinfo);
+  if (info.type != Type::Null) text += "\nAdditional information: " + syntaxForm(*this, info);
+  text += "\nOperand stack:\n";
+  Object ostack = get(names.ostack);
+  if (ostack.isArrayLike()) {
+    for (uint32_t i = 0; i < ostack.size; ++i) {
+      const Object& o = ostack.array->elements[ostack.offset + i];
+      text += "   ";
+      if (o.type == Type::Dictionary) {
+        text += "--dict:" + std::to_string(o.dict->count) + "/" + std::to_string(o.dict->maxLength) +
+                (o.dict->access != Access::Unlimited ? "(ro)" : "") + (o.dict->global ? "(G)" : "(L)") + "--";
+      } else if (o.type == Type::String) {
+        text += syntaxForm(*this, o);
+      } else {
+        text += cvsText(*this, o);
+      }
+    }
+  }
+  text += "\nExecution stack:\n   %interp_exit   .runexec2   --nostringval--   --nostringval--\n";
+  text += "Dictionary stack:\n  ";
+  for (const Object& d : dstack_)
+    text += " --dict:" + std::to_string(d.dict->count) + "/" + std::to_string(d.dict->maxLength) +
+            (d.dict->access != Access::Unlimited ? "(ro)" : "") + (d.dict->global ? "(G)" : "(L)") + "--  ";
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  text += "\nCurrent allocation mode is ";
+  text += vm.globalMode() ? "global\n" : "local\n";
+  out.write(text);
+  out.flush();
+}
+
+}  // namespace sinew::interp

@@ -1,0 +1,211 @@
+// The PostScript machine: the three stacks, the operator table, the execution loop and the
+// error protocol.
+//
+// The execution loop is iterative. Procedures, strings and files being executed sit on the
+// execution stack; operators that need to run PostScript (for, forall, stopped, show with a Type 3
+// font, defstroke...) push their state and a continuation operator there instead of calling back
+// into C++, as Ghostscript does. So the depth of PostScript calls never becomes C++ recursion.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <typeindex>
+#include <unordered_map>
+#include <vector>
+
+#include "interp/dict.h"
+#include "interp/errors.h"
+#include "interp/file_policy.h"
+#include "interp/object.h"
+#include "interp/stream.h"
+#include "interp/vm.h"
+
+namespace sinew::interp {
+
+class Interpreter;
+using OperatorFn = void (*)(Interpreter&);
+
+// What an operator is to the execution stack when it sits there as a marker.
+enum class MarkerKind : uint8_t {
+  None,
+  Loop,     // exit stops here (popped with the loop)
+  Stopped,  // stop stops here; exit may not cross it
+  Barrier,  // exit may not cross it (a file being run)
+};
+
+struct OperatorEntry {
+  std::string name;
+  NameId nameId;
+  OperatorFn fn;
+  MarkerKind marker = MarkerKind::None;
+  // Called when stop or exit unwinds the execution stack past this entry (and the entries that
+  // were above it have already been removed).
+  OperatorFn cleanup = nullptr;
+};
+
+struct OperatorDef {
+  const char* name;
+  OperatorFn fn;
+};
+
+// Budgets a hostile document meets; exceeding one ends the job with its error.
+struct Budgets {
+  uint64_t maxOperations = 0;  // 0: unlimited
+  double timeoutSeconds = 0;   // 0: unlimited
+  size_t maxOperandStack = 300000;
+  size_t maxExecStack = 5000;
+  size_t maxDictStack = 510;
+  size_t maxSaveNesting = 1000;
+  size_t maxProcedureNesting = 1000;  // scanner braces
+};
+
+// State kept by the layers above (graphics, fonts, skeletal strokes) and looked after by the
+// machine: it is told about save and restore, and reports the objects it holds to the collector.
+class Extension {
+ public:
+  virtual ~Extension() = default;
+  virtual void markRoots(const std::function<void(const Object&)>& mark) {}
+  virtual void onSave(SaveStore* save) {}
+  virtual void onRestore(SaveStore* save) {}
+};
+
+class Interpreter {
+ public:
+  Interpreter();
+  ~Interpreter();
+  Interpreter(const Interpreter&) = delete;
+  Interpreter& operator=(const Interpreter&) = delete;
+
+  Vm vm;
+  Budgets budgets;
+
+  // ---- Operator table -------------------------------------------------------------------
+  // Registers every operator of a family; names starting with '%' are internal (not in systemdict).
+  void registerOperators(const OperatorDef* defs, size_t count);
+  template <size_t N>
+  void registerOperators(const OperatorDef (&defs)[N]) { registerOperators(defs, N); }
+  OperatorId registerOperator(std::string_view name, OperatorFn fn, MarkerKind marker = MarkerKind::None,
+                              OperatorFn cleanup = nullptr);
+  const OperatorEntry& operatorEntry(OperatorId id) const { return operators_[id]; }
+  Object operatorObject(std::string_view name) const;  // an already registered operator
+
+  // ---- Operand stack ----------------------------------------------------------------------
+  size_t count() const { return ostack_.size(); }
+  void need(size_t n) const { if (ostack_.size() < n) throwError(ErrorCode::stackunderflow); }
+  // The object i places below the top (0 = top); raises stackunderflow.
+  Object& operand(size_t i) {
+    if (i >= ostack_.size()) throwError(ErrorCode::stackunderflow);
+    return ostack_[ostack_.size() - 1 - i];
+  }
+  void push(const Object& o) {
+    if (ostack_.size() >= budgets.maxOperandStack) throwError(ErrorCode::stackoverflow);
+    ostack_.push_back(o);
+  }
+  void pop(size_t n = 1) { ostack_.resize(ostack_.size() - n); }
+  Object popObject() { Object o = operand(0); ostack_.pop_back(); return o; }
+  std::vector<Object>& operandStack() { return ostack_; }
+
+  // Typed operand access: raise typecheck (or stackunderflow) without popping.
+  int64_t integerOperand(size_t i);
+  double numberOperand(size_t i);
+  bool booleanOperand(size_t i);
+  Object& operandOfType(size_t i, Type t);
+  Object& dictOperand(size_t i) { return operandOfType(i, Type::Dictionary); }
+  Object& stringOperand(size_t i) { return operandOfType(i, Type::String); }
+  Object& arrayOperand(size_t i);  // array or packed array
+  Object& procOperand(size_t i);   // executable array or packed array
+
+  // ---- Execution stack ---------------------------------------------------------------------
+  std::vector<Object>& execStack() { return estack_; }
+  void pushExec(const Object& o) {
+    if (estack_.size() >= budgets.maxExecStack) throwError(ErrorCode::execstackoverflow);
+    estack_.push_back(o);
+  }
+  // Schedules `o` to be executed as the interpreter executes objects found by name lookup.
+  void execute(const Object& o);
+  // Runs until the execution stack is back to `depth` entries.
+  void run(size_t depth = 0);
+  // The operator being executed now (for error reports).
+  const Object& currentCommand() const { return command_; }
+
+  // Unwinds for `stop` / `exit`. Return false if no target was found (and nothing was unwound).
+  bool unwindToStopped();
+  void unwindToLoop();  // raises invalidexit
+
+  // ---- Dictionary stack --------------------------------------------------------------------
+  std::vector<Object>& dictStack() { return dstack_; }
+  void beginDict(const Object& d);
+  void endDict();
+  // Looks a key up through the dictionary stack, top first.
+  const Object* lookup(const Object& key) const;
+  const Object* lookupName(NameId name) const;
+  // The dictionary on the stack that holds key, or nullptr.
+  DictStore* whereDefined(const Object& key) const;
+  void define(const Object& key, const Object& value);  // def: in the current dictionary
+  Object systemdict, globaldict, userdict, errordict, dollarError, statusdict;
+  size_t permanentDicts() const { return permanentDicts_; }
+
+  // ---- Errors ------------------------------------------------------------------------------
+  // Starts the error protocol for `code` with `command` as the offending object.
+  void signalError(ErrorCode code, const Object& command);
+  // Writes Ghostscript's report of the error recorded in $error.
+  void reportError(Stream& out);
+
+  // ---- Files and output --------------------------------------------------------------------
+  Object stdinFile, stdoutFile, stderrFile;
+  FilePolicy filePolicy;
+  Stream& out() { return *static_cast<FileStore*>(stdoutFile.external)->stream; }
+  Object newFileObject(std::shared_ptr<Stream> stream, bool executable = false);
+  // The file being executed nearest the top of the execution stack, or a null object.
+  Object currentFile() const;
+
+  // ---- Save ---------------------------------------------------------------------------------
+  void addExtension(std::type_index type, std::unique_ptr<Extension> ext);
+  template <typename T> T& extension() { return static_cast<T&>(*extensions_.at(typeid(T))); }
+  template <typename T> bool hasExtension() const { return extensions_.count(typeid(T)) != 0; }
+  void forEachExtension(const std::function<void(Extension&)>& f);
+  void collectGarbage();
+
+  // ---- Job -------------------------------------------------------------------------------------
+  // Runs `program` (an executable file or string) inside a stopped context, as Ghostscript runs
+  // each file of its command line. An uncaught error is reported on standard output and ends the
+  // job with exit status 1; returns false once the job has ended.
+  bool runJob(const Object& program);
+  int64_t randomState = 1;  // rand, srand, rrand
+  bool packing = false;     // setpacking: procedures scanned become packed arrays
+  bool quitRequested = false;
+  int exitStatus = 0;
+  void requestQuit(int status) { quitRequested = true; exitStatus = status; }
+  uint64_t operationCount() const { return operations_; }
+  // Raised once when a budget runs out; the job then ends.
+  bool budgetExhausted() const { return budgetError_.has_value(); }
+
+  // Names used everywhere, interned once.
+  struct CommonNames {
+    NameId newerror, errorname, command, errorinfo, ostack, estack, dstack, recordstacks, binary;
+    NameId mark_open, mark_close, dict_open, dict_close, self;
+  } names{};
+
+ private:
+  void executeOperator(const Object& op);
+  bool stepArray(Object& top);
+  bool stepFileOrString(Object& top);
+  void checkBudgets();
+  void handleBudgetExhausted(ErrorCode code);
+
+  std::vector<Object> ostack_, estack_, dstack_;
+  std::vector<OperatorEntry> operators_;
+  std::unordered_map<std::type_index, std::unique_ptr<Extension>> extensions_;
+  std::vector<std::type_index> extensionOrder_;
+  Object command_;
+  size_t permanentDicts_ = 3;
+  uint64_t operations_ = 0;
+  std::chrono::steady_clock::time_point start_;
+  std::optional<ErrorCode> budgetError_;
+};
+
+}  // namespace sinew::interp

@@ -1,0 +1,73 @@
+// The error machinery visible to PostScript (PLRM 3.11): errordict's default handlers, $error,
+// handleerror.
+#include "interp/dict.h"
+#include "interp/interpreter.h"
+#include "operators/internal.h"
+#include "operators/operators.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+
+namespace {
+
+Object snapshot(Interpreter& I, const std::vector<Object>& stack) {
+  Object a = I.vm.newArray(stack.size());
+  std::copy(stack.begin(), stack.end(), a.array->elements.begin());
+  return a;
+}
+
+// command errorname %errorhandler -   (the default handler behind every errordict entry)
+void opErrorHandler(Interpreter& I) {
+  I.need(2);
+  Object name = I.operand(0), command = I.operand(1);
+  I.pop(2);
+  Vm::GlobalScope local(I.vm, false);
+  DictStore* e = I.dollarError.dict;
+  auto put = [&](NameId k, const Object& v) { dictPut(I.vm, e, Object::makeName(k, false), v); };
+  put(I.names.newerror, Object::makeBool(true));
+  put(I.names.errorname, name);
+  put(I.names.command, command);
+  const Object* record = dictFindName(e, I.names.recordstacks);
+  if (!record || record->type != Type::Boolean || record->boolean) {
+    put(I.names.ostack, snapshot(I, I.operandStack()));
+    put(I.names.estack, snapshot(I, I.execStack()));
+    put(I.names.dstack, snapshot(I, I.dictStack()));
+  }
+  if (I.unwindToStopped()) I.push(Object::makeBool(true));
+  else I.requestQuit(1);
+}
+
+// - handleerror -   prints the error recorded in $error as Ghostscript does
+void opHandleerror(Interpreter& I) {
+  DictStore* e = I.dollarError.dict;
+  const Object* newerror = dictFindName(e, I.names.newerror);
+  if (!newerror || newerror->type != Type::Boolean || !newerror->boolean) return;
+  I.reportError(I.out());
+  dictPut(I.vm, e, Object::makeName(I.names.newerror, false), Object::makeBool(false));
+  dictPut(I.vm, e, Object::makeName(I.names.errorinfo, false), Object());
+}
+
+}  // namespace
+
+void registerErrorOperators(Interpreter& I) {
+  Object handler = Object::makeOperator(I.registerOperator("%errorhandler", opErrorHandler));
+  Vm::GlobalScope global(I.vm, true);
+  for (std::string_view name : kErrorNames) {
+    Object proc = I.vm.newArray(2);
+    proc.array->elements[0] = I.vm.name(name);
+    proc.array->elements[1] = handler;
+    proc.setExecutable(true);
+    proc.setAccess(Access::ExecuteOnly);
+    dictPut(I.vm, I.errordict.dict, I.vm.name(name), proc);
+  }
+  Object handle = Object::makeOperator(I.registerOperator("handleerror", opHandleerror));
+  dictPut(I.vm, I.errordict.dict, I.vm.name("handleerror"), handle);
+  DictStore* e = I.dollarError.dict;
+  dictPut(I.vm, e, I.vm.name("newerror"), Object::makeBool(false));
+  dictPut(I.vm, e, I.vm.name("recordstacks"), Object::makeBool(true));
+  dictPut(I.vm, e, I.vm.name("binary"), Object::makeBool(false));
+  dictPut(I.vm, e, I.vm.name("errorinfo"), Object());
+}
+
+}  // namespace sinew::operators

@@ -1,0 +1,233 @@
+// Arithmetic and math (PLRM 8.1 "Arithmetic and Math Operators"). Reals are single precision,
+// computed in double and rounded once, as Ghostscript does; integer results that overflow 64 bits
+// become reals.
+#include <cmath>
+
+#include "interp/interpreter.h"
+#include "operators/internal.h"
+#include "operators/operators.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+
+Object realResult(double v) {
+  if (!std::isfinite(v)) throwError(ErrorCode::undefinedresult);
+  float f = static_cast<float>(v);
+  if (!std::isfinite(f)) throwError(ErrorCode::undefinedresult);
+  return Object::makeReal(f);
+}
+
+Object integerOrReal(long double exact) {
+  if (exact >= -9223372036854775808.0L && exact < 9223372036854775808.0L)
+    return Object::makeInt(static_cast<int64_t>(exact));
+  return realResult(static_cast<double>(exact));
+}
+
+namespace {
+
+// Checks both operands are numbers; returns true if both are integers.
+bool numberPair(Interpreter& I) {
+  Object& b = I.operand(0);
+  Object& a = I.operand(1);
+  if (!a.isNumber() || !b.isNumber()) throwError(ErrorCode::typecheck);
+  return a.type == Type::Integer && b.type == Type::Integer;
+}
+
+void replaceTwo(Interpreter& I, const Object& result) {
+  I.pop();
+  I.operand(0) = result;
+}
+
+// num1 num2 add sum
+void opAdd(Interpreter& I) {
+  if (numberPair(I)) {
+    int64_t r;
+    if (!__builtin_add_overflow(I.operand(1).integer, I.operand(0).integer, &r)) {
+      replaceTwo(I, Object::makeInt(r));
+      return;
+    }
+  }
+  replaceTwo(I, realResult(I.operand(1).number() + I.operand(0).number()));
+}
+
+// num1 num2 sub difference
+void opSub(Interpreter& I) {
+  if (numberPair(I)) {
+    int64_t r;
+    if (!__builtin_sub_overflow(I.operand(1).integer, I.operand(0).integer, &r)) {
+      replaceTwo(I, Object::makeInt(r));
+      return;
+    }
+  }
+  replaceTwo(I, realResult(I.operand(1).number() - I.operand(0).number()));
+}
+
+// num1 num2 mul product
+void opMul(Interpreter& I) {
+  if (numberPair(I)) {
+    int64_t r;
+    if (!__builtin_mul_overflow(I.operand(1).integer, I.operand(0).integer, &r)) {
+      replaceTwo(I, Object::makeInt(r));
+      return;
+    }
+  }
+  replaceTwo(I, realResult(I.operand(1).number() * I.operand(0).number()));
+}
+
+// num1 num2 div quotient
+void opDiv(Interpreter& I) {
+  numberPair(I);
+  double d = I.operand(0).number();
+  if (d == 0) throwError(ErrorCode::undefinedresult);
+  replaceTwo(I, realResult(I.operand(1).number() / d));
+}
+
+// int1 int2 idiv quotient
+void opIdiv(Interpreter& I) {
+  int64_t b = I.integerOperand(0), a = I.integerOperand(1);
+  if (b == 0 || (a == INT64_MIN && b == -1)) throwError(ErrorCode::undefinedresult);
+  replaceTwo(I, Object::makeInt(a / b));
+}
+
+// int1 int2 mod remainder
+void opMod(Interpreter& I) {
+  int64_t b = I.integerOperand(0), a = I.integerOperand(1);
+  if (b == 0) throwError(ErrorCode::undefinedresult);
+  replaceTwo(I, Object::makeInt(b == -1 ? 0 : a % b));
+}
+
+// num1 abs num2
+void opAbs(Interpreter& I) {
+  Object& a = I.operand(0);
+  if (a.type == Type::Integer) a = integerOrReal(std::fabs(static_cast<long double>(a.integer)));
+  else if (a.type == Type::Real) a.real = std::fabs(a.real);
+  else throwError(ErrorCode::typecheck);
+}
+
+// num1 neg num2
+void opNeg(Interpreter& I) {
+  Object& a = I.operand(0);
+  if (a.type == Type::Integer) a = integerOrReal(-static_cast<long double>(a.integer));
+  else if (a.type == Type::Real) a.real = -a.real;
+  else throwError(ErrorCode::typecheck);
+}
+
+template <double (*F)(double)>
+void roundingOp(Interpreter& I) {
+  Object& a = I.operand(0);
+  if (a.type == Type::Real) a.real = static_cast<float>(F(a.real));
+  else if (a.type != Type::Integer) throwError(ErrorCode::typecheck);
+}
+
+double roundHalfUp(double v) { return std::floor(v + 0.5); }
+double ceilingOf(double v) { return std::ceil(v); }
+double floorOf(double v) { return std::floor(v); }
+double truncateOf(double v) { return std::trunc(v); }
+
+// num sqrt real
+void opSqrt(Interpreter& I) {
+  double v = I.numberOperand(0);
+  if (v < 0) throwError(ErrorCode::rangecheck);
+  I.operand(0) = realResult(std::sqrt(v));
+}
+
+// num den atan angle
+void opAtan(Interpreter& I) {
+  numberPair(I);
+  double den = I.operand(0).number(), num = I.operand(1).number();
+  if (num == 0 && den == 0) throwError(ErrorCode::undefinedresult);
+  double deg = std::atan2(num, den) * 180.0 / M_PI;
+  if (deg < 0) deg += 360.0;
+  replaceTwo(I, realResult(deg));
+}
+
+// Sine and cosine of angles in degrees, exact at multiples of 90 as PostScript users expect.
+double degreesSin(double deg) {
+  double r = std::fmod(deg, 360.0);
+  if (r == 0 || r == 180 || r == -180) return 0;
+  if (r == 90 || r == -270) return 1;
+  if (r == 270 || r == -90) return -1;
+  return std::sin(deg * M_PI / 180.0);
+}
+double degreesCos(double deg) { return degreesSin(deg + 90.0); }
+
+// angle cos real
+void opCos(Interpreter& I) { I.operand(0) = realResult(degreesCos(I.numberOperand(0))); }
+// angle sin real
+void opSin(Interpreter& I) { I.operand(0) = realResult(degreesSin(I.numberOperand(0))); }
+
+// base exponent exp real
+void opExp(Interpreter& I) {
+  numberPair(I);
+  double e = I.operand(0).number(), b = I.operand(1).number();
+  if (b < 0 && e != std::floor(e)) throwError(ErrorCode::undefinedresult);
+  if (b == 0 && e < 0) throwError(ErrorCode::undefinedresult);
+  replaceTwo(I, realResult(std::pow(b, e)));
+}
+
+// num ln real
+void opLn(Interpreter& I) {
+  double v = I.numberOperand(0);
+  if (v <= 0) throwError(ErrorCode::rangecheck);
+  I.operand(0) = realResult(std::log(v));
+}
+
+// num log real
+void opLog(Interpreter& I) {
+  double v = I.numberOperand(0);
+  if (v <= 0) throwError(ErrorCode::rangecheck);
+  I.operand(0) = realResult(std::log10(v));
+}
+
+// The Park-Miller generator Ghostscript uses, so rand sequences match.
+
+
+// - rand int
+void opRand(Interpreter& I) {
+  int64_t s = I.randomState;
+  s = 16807 * (s % 127773) - 2836 * (s / 127773);
+  if (s <= 0) s += 0x7fffffff;
+  I.randomState = s;
+  I.push(Object::makeInt(s));
+}
+
+// int srand -
+void opSrand(Interpreter& I) {
+  int64_t s = I.integerOperand(0);
+  s = static_cast<int32_t>(s);  // Ghostscript takes the seed as a 32-bit integer
+  if (s < 1) s = -(s % 0x7ffffffe) + 1;
+  else if (s > 0x7ffffffe) s = 0x7ffffffe;
+  I.randomState = s;
+  I.pop();
+}
+
+// - rrand int
+void opRrand(Interpreter& I) { I.push(Object::makeInt(I.randomState)); }
+
+// num1 num2 .max num ; num1 num2 .min num   (Ghostscript extensions)
+void opMax(Interpreter& I) {
+  numberPair(I);
+  replaceTwo(I, I.operand(1).number() >= I.operand(0).number() ? I.operand(1) : I.operand(0));
+}
+void opMin(Interpreter& I) {
+  numberPair(I);
+  replaceTwo(I, I.operand(1).number() <= I.operand(0).number() ? I.operand(1) : I.operand(0));
+}
+
+const OperatorDef kMathOperators[] = {
+    {"add", opAdd},     {"sub", opSub},   {"mul", opMul},   {"div", opDiv},
+    {"idiv", opIdiv},   {"mod", opMod},   {"abs", opAbs},   {"neg", opNeg},
+    {"ceiling", roundingOp<ceilingOf>},   {"floor", roundingOp<floorOf>},
+    {"round", roundingOp<roundHalfUp>},   {"truncate", roundingOp<truncateOf>},
+    {"sqrt", opSqrt},   {"atan", opAtan}, {"cos", opCos},   {"sin", opSin},
+    {"exp", opExp},     {"ln", opLn},     {"log", opLog},
+    {"rand", opRand},   {"srand", opSrand}, {"rrand", opRrand},
+    {".max", opMax},    {".min", opMin},
+};
+
+}  // namespace
+
+void registerMathOperators(Interpreter& I) { I.registerOperators(kMathOperators); }
+
+}  // namespace sinew::operators

@@ -1,0 +1,90 @@
+// VM operators (PLRM 8.1 "Virtual Memory Operators"): save and restore, allocation mode.
+#include "interp/interpreter.h"
+#include "operators/internal.h"
+#include "operators/operators.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+
+namespace {
+
+// - save save
+void opSave(Interpreter& I) {
+  if (I.vm.saveLevel() >= I.budgets.maxSaveNesting) throwError(ErrorCode::limitcheck);
+  SaveStore* s = I.vm.save();
+  I.forEachExtension([&](Extension& e) { e.onSave(s); });
+  Object o;
+  o.type = Type::Save;
+  o.save = s;
+  I.push(o);
+}
+
+bool stackHoldsNewer(Interpreter& I, const std::vector<Object>& stack, const SaveStore* s) {
+  for (const Object& o : stack)
+    if (I.vm.createdAfter(o, s)) return true;
+  return false;
+}
+
+// save restore -
+void opRestore(Interpreter& I) {
+  Object& so = I.operandOfType(0, Type::Save);
+  SaveStore* s = so.save;
+  if (!s->valid) throwError(ErrorCode::invalidrestore);
+  auto& os = I.operandStack();
+  for (size_t i = 0; i + 1 < os.size(); ++i)
+    if (I.vm.createdAfter(os[i], s)) throwError(ErrorCode::invalidrestore);
+  if (stackHoldsNewer(I, I.dictStack(), s) || stackHoldsNewer(I, I.execStack(), s))
+    throwError(ErrorCode::invalidrestore);
+  I.pop();
+  I.vm.restore(s);
+  I.forEachExtension([&](Extension& e) { e.onRestore(s); });
+}
+
+// - vmstatus level used maximum
+void opVmstatus(Interpreter& I) {
+  I.push(Object::makeInt(I.vm.saveLevel()));
+  I.push(Object::makeInt(static_cast<int64_t>(I.vm.bytesInUse())));
+  I.push(Object::makeInt(static_cast<int64_t>(I.vm.memoryLimit())));
+}
+
+// bool setglobal -
+void opSetglobal(Interpreter& I) {
+  I.vm.setGlobalMode(I.booleanOperand(0));
+  I.pop();
+}
+
+// - currentglobal bool
+void opCurrentglobal(Interpreter& I) { I.push(Object::makeBool(I.vm.globalMode())); }
+
+// any gcheck bool
+void opGcheck(Interpreter& I) {
+  Object& o = I.operand(0);
+  bool global = !isComposite(o.type) || (o.gc && o.gc->global);
+  o = Object::makeBool(global);
+}
+
+// int vmreclaim -
+void opVmreclaim(Interpreter& I) {
+  I.integerOperand(0);
+  I.pop();
+  I.collectGarbage();
+}
+
+// int setvmthreshold -
+void opSetvmthreshold(Interpreter& I) {
+  I.integerOperand(0);
+  I.pop();
+}
+
+const OperatorDef kVmOperators[] = {
+    {"save", opSave},           {"restore", opRestore},   {"vmstatus", opVmstatus},
+    {"setglobal", opSetglobal}, {"currentglobal", opCurrentglobal}, {"gcheck", opGcheck},
+    {"vmreclaim", opVmreclaim}, {"setvmthreshold", opSetvmthreshold},
+};
+
+}  // namespace
+
+void registerVmOperators(Interpreter& I) { I.registerOperators(kVmOperators); }
+
+}  // namespace sinew::operators
