@@ -1,0 +1,661 @@
+// Graphics state operators (PLRM 8.1 "Graphics State Operators", device-independent and
+// device-dependent), and the GraphicsContext that holds the state and the page.
+#include "operators/graphics_state.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "interp/dict.h"
+#include "operators/internal.h"
+#include "operators/operators.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+
+// ---- GraphicsContext ---------------------------------------------------------------------------
+
+GraphicsContext::GraphicsContext(Interpreter& I) {
+  gs.colorSpace = I.vm.name("DeviceGray");
+  resetPage();
+  initGraphics();
+}
+
+GraphicsContext& graphicsOf(Interpreter& I) { return I.extension<GraphicsContext>(); }
+
+Matrix GraphicsContext::defaultMatrix() const {
+  double sx = device.xResolution / 72.0, sy = device.yResolution / 72.0;
+  Matrix m{sx, 0, 0, -sy, 0, static_cast<double>(page.heightPixels)};
+  return concat(Matrix::translation(device.originOffset.x, device.originOffset.y), m);
+}
+
+void GraphicsContext::resetPage() {
+  page = graphics::Page();
+  page.xResolution = device.xResolution;
+  page.yResolution = device.yResolution;
+  page.widthPixels = device.widthPixels > 0 ? device.widthPixels
+                     : static_cast<int>(std::lround(device.pageWidthPoints * device.xResolution / 72.0));
+  page.heightPixels = device.heightPixels > 0 ? device.heightPixels
+                      : static_cast<int>(std::lround(device.pageHeightPoints * device.yResolution / 72.0));
+  pageClips_.clear();
+  pageClipOwners_.clear();
+}
+
+void GraphicsContext::initGraphics() {
+  gs.ctm = defaultMatrix();
+  gs.path.clear();
+  gs.clip.reset();
+  gs.color = PaintColor();
+  setDeviceColorFromPaint();
+  gs.stroke = graphics::StrokeStyle();
+  gs.flatness = 1.0;
+}
+
+void GraphicsContext::setDeviceColorFromPaint() { gs.deviceColor = toDeviceRgb(gs.color); }
+
+double GraphicsContext::flatnessTolerance() const {
+  // setflat's value is in device pixels; sinew never flattens coarser than a quarter pixel so
+  // antialiased edges stay smooth (large flatness values only speed up a printer).
+  return std::clamp(gs.flatness, 0.05, 0.25);
+}
+
+graphics::ClipId GraphicsContext::clipIdForPage() {
+  const ClipChain* chain = gs.clip.get();
+  if (!chain) return 0;
+  auto it = pageClips_.find(chain);
+  if (it != pageClips_.end()) return it->second;
+  // Intern the chain root first, iteratively.
+  std::vector<std::shared_ptr<const ClipChain>> todo;
+  for (auto c = gs.clip; c && !pageClips_.count(c.get()); c = c->parent) todo.push_back(c);
+  for (auto rit = todo.rbegin(); rit != todo.rend(); ++rit) {
+    const auto& c = *rit;
+    graphics::ClipId parent = c->parent ? pageClips_.at(c->parent.get()) : 0;
+    graphics::ClipId id = page.addClip(parent, c->path, c->rule);
+    pageClips_[c.get()] = id;
+    pageClipOwners_.push_back(c);
+  }
+  return pageClips_.at(chain);
+}
+
+void GraphicsContext::fillPathWithColor(const Path& devicePath, graphics::FillRule rule, Color color) {
+  if (devicePath.empty()) return;
+  graphics::FillItem item;
+  item.path = devicePath;
+  item.rule = rule;
+  item.color = color;
+  item.clip = clipIdForPage();
+  page.items.emplace_back(std::move(item));
+}
+
+void GraphicsContext::fillPath(const Path& devicePath, graphics::FillRule rule) {
+  fillPathWithColor(devicePath, rule, gs.deviceColor);
+}
+
+void GraphicsContext::addImage(graphics::ImageItem item) {
+  item.clip = clipIdForPage();
+  page.items.emplace_back(std::move(item));
+}
+
+namespace {
+
+void markState(const GState& s, const std::function<void(const Object&)>& mark) {
+  for (const Object* o : {&s.colorSpace, &s.font, &s.skeletalStroke, &s.skeletalWidth, &s.transfer,
+                          &s.screenProc, &s.halftone, &s.blackGeneration, &s.undercolorRemoval})
+    mark(*o);
+}
+
+}  // namespace
+
+void GStateStore::forEachReference(const std::function<void(const Object&)>& visit) const {
+  markState(state, visit);
+}
+
+void GraphicsContext::markRoots(const std::function<void(const Object&)>& mark) {
+  markState(gs, mark);
+  for (const GState& s : stack) markState(s, mark);
+}
+
+void GraphicsContext::onSave(SaveStore* save) {
+  stack.push_back(gs);
+  stack.back().savedBy = save;
+}
+
+void GraphicsContext::onRestore(SaveStore* save) {
+  // restore does an implicit grestoreall back to the state save made (entries of inner saves,
+  // which restore also undoes, are popped on the way).
+  while (!stack.empty()) {
+    bool isTarget = stack.back().savedBy == save;
+    GState s = std::move(stack.back());
+    stack.pop_back();
+    if (isTarget) {
+      gs = std::move(s);
+      gs.savedBy = nullptr;
+      return;
+    }
+  }
+}
+
+// ---- Colour conversion ----------------------------------------------------------------------
+
+Color toDeviceRgb(const PaintColor& c) {
+  auto clamp01 = [](float v) { return std::clamp(v, 0.0f, 1.0f); };
+  switch (c.family) {
+    case ColorSpaceFamily::DeviceRGB:
+      return {clamp01(c.components[0]), clamp01(c.components[1]), clamp01(c.components[2])};
+    case ColorSpaceFamily::DeviceCMYK: {
+      float k = c.components[3];
+      return {1 - std::min(1.0f, clamp01(c.components[0]) + k), 1 - std::min(1.0f, clamp01(c.components[1]) + k),
+              1 - std::min(1.0f, clamp01(c.components[2]) + k)};
+    }
+    case ColorSpaceFamily::Separation: {
+      float g = 1 - clamp01(c.components[0]);
+      return {g, g, g};
+    }
+    default: {
+      float g = clamp01(c.components[0]);
+      return {g, g, g};
+    }
+  }
+}
+
+namespace {
+
+void hsbToRgb(double h, double s, double b, float out[3]) {
+  h = std::clamp(h, 0.0, 1.0);
+  s = std::clamp(s, 0.0, 1.0);
+  b = std::clamp(b, 0.0, 1.0);
+  double h6 = h * 6.0;
+  int i = static_cast<int>(std::floor(h6));
+  double f = h6 - i;
+  double p = b * (1 - s), q = b * (1 - s * f), t = b * (1 - s * (1 - f));
+  double r, g, bl;
+  switch (i % 6) {
+    case 0: r = b; g = t; bl = p; break;
+    case 1: r = q; g = b; bl = p; break;
+    case 2: r = p; g = b; bl = t; break;
+    case 3: r = p; g = q; bl = b; break;
+    case 4: r = t; g = p; bl = b; break;
+    default: r = b; g = p; bl = q; break;
+  }
+  out[0] = static_cast<float>(r);
+  out[1] = static_cast<float>(g);
+  out[2] = static_cast<float>(bl);
+}
+
+void rgbToHsb(float r, float g, float b, double out[3]) {
+  double mx = std::max({r, g, b}), mn = std::min({r, g, b});
+  double delta = mx - mn, h = 0;
+  if (delta > 0) {
+    if (mx == r) h = (g - b) / delta;
+    else if (mx == g) h = 2 + (b - r) / delta;
+    else h = 4 + (r - g) / delta;
+    h /= 6;
+    if (h < 0) h += 1;
+  }
+  out[0] = h;
+  out[1] = mx > 0 ? delta / mx : 0;
+  out[2] = mx;
+}
+
+GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
+
+void setPaint(Interpreter& I, ColorSpaceFamily family, const char* spaceName, int n) {
+  float v[4];
+  for (int i = 0; i < n; ++i) v[i] = static_cast<float>(I.numberOperand(n - 1 - i));
+  auto& g = G(I);
+  g.gs.color.family = family;
+  g.gs.color.count = n;
+  for (int i = 0; i < n; ++i) g.gs.color.components[i] = std::clamp(v[i], 0.0f, 1.0f);
+  g.gs.colorSpace = I.vm.name(spaceName);
+  g.setDeviceColorFromPaint();
+  I.pop(n);
+}
+
+Object realObject(double v) { return Object::makeReal(static_cast<float>(v)); }
+
+// ---- gsave family ----
+
+// - gsave -
+void opGsave(Interpreter& I) {
+  auto& g = G(I);
+  if (g.stack.size() >= 10000) throwError(ErrorCode::limitcheck);
+  g.stack.push_back(g.gs);
+  g.stack.back().savedBy = nullptr;
+}
+
+// - grestore -
+void opGrestore(Interpreter& I) {
+  auto& g = G(I);
+  if (g.stack.empty()) return;
+  if (g.stack.back().savedBy) {
+    g.gs = g.stack.back();  // a save's entry is copied, not popped
+    g.gs.savedBy = nullptr;
+    return;
+  }
+  g.gs = std::move(g.stack.back());
+  g.stack.pop_back();
+}
+
+// - grestoreall -
+void opGrestoreall(Interpreter& I) {
+  auto& g = G(I);
+  while (!g.stack.empty() && !g.stack.back().savedBy) {
+    g.gs = std::move(g.stack.back());
+    g.stack.pop_back();
+  }
+  if (!g.stack.empty()) {
+    g.gs = g.stack.back();
+    g.gs.savedBy = nullptr;
+  }
+}
+
+// - initgraphics -
+void opInitgraphics(Interpreter& I) { G(I).initGraphics(); }
+
+Object newGStateObject(Interpreter& I, const GState& s) {
+  auto* store = I.vm.newExternal<GStateStore>();
+  store->state = s;
+  store->state.savedBy = nullptr;
+  Object o;
+  o.type = Type::GState;
+  o.external = store;
+  return o;
+}
+
+// - gstate gstate
+void opGstate(Interpreter& I) { I.push(newGStateObject(I, G(I).gs)); }
+
+// gstate currentgstate gstate
+void opCurrentgstate(Interpreter& I) {
+  Object& o = I.operandOfType(0, Type::GState);
+  static_cast<GStateStore*>(o.external)->state = G(I).gs;
+}
+
+// gstate setgstate -
+void opSetgstate(Interpreter& I) {
+  Object& o = I.operandOfType(0, Type::GState);
+  G(I).gs = static_cast<GStateStore*>(o.external)->state;
+  I.pop();
+}
+
+// ---- line parameters ----
+
+// num setlinewidth -
+void opSetlinewidth(Interpreter& I) {
+  G(I).gs.stroke.lineWidth = std::fabs(I.numberOperand(0));
+  I.pop();
+}
+void opCurrentlinewidth(Interpreter& I) { I.push(realObject(G(I).gs.stroke.lineWidth)); }
+
+// int setlinecap -
+void opSetlinecap(Interpreter& I) {
+  int64_t v = I.integerOperand(0);
+  if (v < 0 || v > 2) throwError(ErrorCode::rangecheck);
+  G(I).gs.stroke.cap = static_cast<graphics::LineCap>(v);
+  I.pop();
+}
+void opCurrentlinecap(Interpreter& I) { I.push(Object::makeInt(static_cast<int>(G(I).gs.stroke.cap))); }
+
+// int setlinejoin -
+void opSetlinejoin(Interpreter& I) {
+  int64_t v = I.integerOperand(0);
+  if (v < 0 || v > 2) throwError(ErrorCode::rangecheck);
+  G(I).gs.stroke.join = static_cast<graphics::LineJoin>(v);
+  I.pop();
+}
+void opCurrentlinejoin(Interpreter& I) { I.push(Object::makeInt(static_cast<int>(G(I).gs.stroke.join))); }
+
+// num setmiterlimit -
+void opSetmiterlimit(Interpreter& I) {
+  double v = I.numberOperand(0);
+  if (v < 1) throwError(ErrorCode::rangecheck);
+  G(I).gs.stroke.miterLimit = v;
+  I.pop();
+}
+void opCurrentmiterlimit(Interpreter& I) { I.push(realObject(G(I).gs.stroke.miterLimit)); }
+
+// array offset setdash -
+void opSetdash(Interpreter& I) {
+  double offset = I.numberOperand(0);
+  Object a = I.arrayOperand(1);
+  checkReadable(a);
+  std::vector<double> lengths;
+  bool allZero = true;
+  for (uint32_t i = 0; i < a.size; ++i) {
+    const Object& e = arrayData(a)[i];
+    if (!e.isNumber()) throwError(ErrorCode::typecheck);
+    if (e.number() < 0) throwError(ErrorCode::rangecheck);
+    if (e.number() != 0) allZero = false;
+    lengths.push_back(e.number());
+  }
+  if (!lengths.empty() && allZero) throwError(ErrorCode::rangecheck);
+  auto& g = G(I);
+  g.gs.stroke.dashArray = std::move(lengths);
+  g.gs.stroke.dashOffset = offset;
+  I.pop(2);
+}
+
+// - currentdash array offset
+void opCurrentdash(Interpreter& I) {
+  auto& s = G(I).gs.stroke;
+  Object a = I.vm.newArray(s.dashArray.size());
+  for (size_t i = 0; i < s.dashArray.size(); ++i) a.array->elements[i] = realObject(s.dashArray[i]);
+  I.push(a);
+  I.push(realObject(s.dashOffset));
+}
+
+// num setflat -
+void opSetflat(Interpreter& I) {
+  G(I).gs.flatness = std::clamp(I.numberOperand(0), 0.2, 100.0);
+  I.pop();
+}
+void opCurrentflat(Interpreter& I) { I.push(realObject(G(I).gs.flatness)); }
+
+// bool setstrokeadjust -
+void opSetstrokeadjust(Interpreter& I) {
+  G(I).gs.stroke.strokeAdjust = I.booleanOperand(0);
+  I.pop();
+}
+void opCurrentstrokeadjust(Interpreter& I) { I.push(Object::makeBool(G(I).gs.stroke.strokeAdjust)); }
+
+// ---- colour ----
+
+void opSetgray(Interpreter& I) { setPaint(I, ColorSpaceFamily::DeviceGray, "DeviceGray", 1); }
+void opSetrgbcolor(Interpreter& I) { setPaint(I, ColorSpaceFamily::DeviceRGB, "DeviceRGB", 3); }
+void opSetcmykcolor(Interpreter& I) { setPaint(I, ColorSpaceFamily::DeviceCMYK, "DeviceCMYK", 4); }
+
+// hue saturation brightness sethsbcolor -
+void opSethsbcolor(Interpreter& I) {
+  double h = I.numberOperand(2), s = I.numberOperand(1), b = I.numberOperand(0);
+  auto& g = G(I);
+  g.gs.color.family = ColorSpaceFamily::DeviceRGB;
+  g.gs.color.count = 3;
+  hsbToRgb(h, s, b, g.gs.color.components);
+  g.gs.colorSpace = I.vm.name("DeviceRGB");
+  g.setDeviceColorFromPaint();
+  I.pop(3);
+}
+
+// Gray level of the current colour, by PostScript's NTSC weights.
+double currentGrayLevel(const GState& s) {
+  const PaintColor& c = s.color;
+  switch (c.family) {
+    case ColorSpaceFamily::DeviceRGB:
+      return 0.3 * c.components[0] + 0.59 * c.components[1] + 0.11 * c.components[2];
+    case ColorSpaceFamily::DeviceCMYK:
+      return 1.0 - std::min(1.0, 0.3 * c.components[0] + 0.59 * c.components[1] + 0.11 * c.components[2] +
+                                    c.components[3]);
+    default:
+      return s.deviceColor.r;
+  }
+}
+
+void opCurrentgray(Interpreter& I) { I.push(realObject(currentGrayLevel(G(I).gs))); }
+
+void opCurrentrgbcolor(Interpreter& I) {
+  auto& g = G(I);
+  if (g.gs.color.family == ColorSpaceFamily::DeviceRGB) {
+    for (int i = 0; i < 3; ++i) I.push(realObject(g.gs.color.components[i]));
+    return;
+  }
+  if (g.gs.color.family == ColorSpaceFamily::DeviceGray) {
+    for (int i = 0; i < 3; ++i) I.push(realObject(g.gs.color.components[0]));
+    return;
+  }
+  Color c = g.gs.deviceColor;
+  I.push(realObject(c.r));
+  I.push(realObject(c.g));
+  I.push(realObject(c.b));
+}
+
+void opCurrenthsbcolor(Interpreter& I) {
+  Color c = G(I).gs.deviceColor;
+  double hsb[3];
+  rgbToHsb(c.r, c.g, c.b, hsb);
+  for (double v : hsb) I.push(realObject(v));
+}
+
+void opCurrentcmykcolor(Interpreter& I) {
+  auto& g = G(I);
+  if (g.gs.color.family == ColorSpaceFamily::DeviceCMYK) {
+    for (int i = 0; i < 4; ++i) I.push(realObject(g.gs.color.components[i]));
+    return;
+  }
+  if (g.gs.color.family == ColorSpaceFamily::DeviceGray) {
+    for (int i = 0; i < 3; ++i) I.push(realObject(0));
+    I.push(realObject(1 - g.gs.color.components[0]));
+    return;
+  }
+  Color c = g.gs.deviceColor;
+  float cy = 1 - c.r, m = 1 - c.g, y = 1 - c.b, k = std::min({cy, m, y});
+  I.push(realObject(cy - k));
+  I.push(realObject(m - k));
+  I.push(realObject(y - k));
+  I.push(realObject(k));
+}
+
+// Number of components and family of a colour space operand (name or array).
+ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) {
+  Object name = space;
+  if (space.isArrayLike()) {
+    if (space.size == 0) throwError(ErrorCode::rangecheck);
+    name = arrayData(space)[0];
+  }
+  if (name.type != Type::Name) throwError(ErrorCode::typecheck);
+  std::string_view n = I.vm.names.text(name.name);
+  components = 1;
+  if (n == "DeviceGray" || n == "CalGray" || n == "G") return ColorSpaceFamily::DeviceGray;
+  if (n == "DeviceRGB" || n == "CalRGB" || n == "RGB") { components = 3; return ColorSpaceFamily::DeviceRGB; }
+  if (n == "DeviceCMYK" || n == "CMYK") { components = 4; return ColorSpaceFamily::DeviceCMYK; }
+  if (n == "Indexed" || n == "I") return ColorSpaceFamily::Indexed;
+  if (n == "Separation" || n == "DeviceN") return ColorSpaceFamily::Separation;
+  if (n == "Pattern") return ColorSpaceFamily::Pattern;
+  if (n == "CIEBasedABC" || n == "Lab") { components = 3; return ColorSpaceFamily::DeviceRGB; }
+  if (n == "CIEBasedA") return ColorSpaceFamily::DeviceGray;
+  if (n == "ICCBased" && space.isArrayLike() && space.size > 1) {
+    const Object& stream = arrayData(space)[1];
+    if (stream.type == Type::Dictionary) {
+      const Object* nv = dictFindName(stream.dict, I.vm.names.intern("N"));
+      if (nv && nv->type == Type::Integer) {
+        components = static_cast<int>(nv->integer);
+        return components == 4 ? ColorSpaceFamily::DeviceCMYK
+               : components == 3 ? ColorSpaceFamily::DeviceRGB : ColorSpaceFamily::DeviceGray;
+      }
+    }
+  }
+  throwError(ErrorCode::undefined);
+}
+
+// array|name setcolorspace -
+void opSetcolorspace(Interpreter& I) {
+  Object space = I.operand(0);
+  int n;
+  ColorSpaceFamily family = familyOf(I, space, n);
+  auto& g = G(I);
+  g.gs.colorSpace = space;
+  g.gs.color = PaintColor();
+  g.gs.color.family = family;
+  g.gs.color.count = n;
+  if (family == ColorSpaceFamily::DeviceCMYK) g.gs.color.components[3] = 1;  // initial: black
+  g.setDeviceColorFromPaint();
+  I.pop();
+}
+
+void opCurrentcolorspace(Interpreter& I) {
+  Object space = G(I).gs.colorSpace;
+  if (!space.isArrayLike()) {
+    Object a = I.vm.newArray(1);
+    a.array->elements[0] = space;
+    space = a;
+  }
+  I.push(space);
+}
+
+// Looks up an Indexed colour: base components from the lookup table.
+void indexedColor(Interpreter& I, const Object& space, double index, PaintColor& out) {
+  if (!space.isArrayLike() || space.size < 4) throwError(ErrorCode::rangecheck);
+  int baseN;
+  ColorSpaceFamily base = familyOf(I, arrayData(space)[1], baseN);
+  const Object& hival = arrayData(space)[2];
+  const Object& lookup = arrayData(space)[3];
+  if (hival.type != Type::Integer || lookup.type != Type::String) throwError(ErrorCode::typecheck);
+  int i = std::clamp(static_cast<int>(index), 0, static_cast<int>(hival.integer));
+  out.family = base;
+  out.count = baseN;
+  for (int k = 0; k < baseN; ++k) {
+    size_t pos = static_cast<size_t>(i) * baseN + k;
+    out.components[k] = pos < lookup.size ? stringData(lookup)[pos] / 255.0f : 0;
+  }
+}
+
+// comp1 ... compn setcolor -
+void opSetcolor(Interpreter& I) {
+  auto& g = G(I);
+  int n = g.gs.color.family == ColorSpaceFamily::Indexed || g.gs.color.family == ColorSpaceFamily::Separation
+              ? 1 : g.gs.color.count;
+  if (g.gs.color.family == ColorSpaceFamily::Pattern) {
+    // A pattern is painted as its average colour would be: here, mid gray (patterns are not tiled).
+    I.need(1);
+    I.pop();
+    g.gs.deviceColor = {0.5f, 0.5f, 0.5f};
+    return;
+  }
+  float v[4];
+  for (int i = 0; i < n; ++i) v[i] = static_cast<float>(I.numberOperand(n - 1 - i));
+  I.pop(n);
+  if (g.gs.color.family == ColorSpaceFamily::Indexed) {
+    PaintColor pc;
+    indexedColor(I, g.gs.colorSpace, v[0], pc);
+    g.gs.deviceColor = toDeviceRgb(pc);
+    g.gs.color.components[0] = v[0];
+    return;
+  }
+  for (int i = 0; i < n; ++i) g.gs.color.components[i] = v[i];
+  g.setDeviceColorFromPaint();
+}
+
+void opCurrentcolor(Interpreter& I) {
+  auto& g = G(I);
+  int n = g.gs.color.family == ColorSpaceFamily::Indexed || g.gs.color.family == ColorSpaceFamily::Separation
+              ? 1 : g.gs.color.count;
+  for (int i = 0; i < n; ++i) I.push(realObject(g.gs.color.components[i]));
+}
+
+// ---- device-dependent parameters: accepted, no effect on continuous-tone output ----
+
+// proc settransfer -
+void opSettransfer(Interpreter& I) {
+  I.procOperand(0);
+  G(I).gs.transfer = I.operand(0);
+  I.pop();
+}
+void opCurrenttransfer(Interpreter& I) {
+  Object t = G(I).gs.transfer;
+  if (t.type == Type::Null) { t = I.vm.newArray(0); t.setExecutable(true); }
+  I.push(t);
+}
+
+// redproc greenproc blueproc grayproc setcolortransfer -
+void opSetcolortransfer(Interpreter& I) {
+  for (int i = 0; i < 4; ++i) I.procOperand(i);
+  G(I).gs.transfer = I.operand(0);
+  I.pop(4);
+}
+void opCurrentcolortransfer(Interpreter& I) {
+  for (int i = 0; i < 4; ++i) opCurrenttransfer(I);
+}
+
+// frequency angle proc setscreen -
+void opSetscreen(Interpreter& I) {
+  double angle = I.numberOperand(1), freq = I.numberOperand(2);
+  auto& g = G(I);
+  g.gs.screenProc = I.operand(0);
+  g.gs.screenAngle = angle;
+  g.gs.screenFrequency = freq;
+  I.pop(3);
+}
+void opCurrentscreen(Interpreter& I) {
+  auto& g = G(I);
+  I.push(realObject(g.gs.screenFrequency));
+  I.push(realObject(g.gs.screenAngle));
+  Object p = g.gs.screenProc;
+  if (p.type == Type::Null) { p = I.vm.newArray(0); p.setExecutable(true); }
+  I.push(p);
+}
+
+// 12 numbers setcolorscreen -
+void opSetcolorscreen(Interpreter& I) {
+  I.need(12);
+  G(I).gs.screenProc = I.operand(0);
+  I.pop(12);
+}
+
+// dict sethalftone -
+void opSethalftone(Interpreter& I) {
+  I.dictOperand(0);
+  G(I).gs.halftone = I.operand(0);
+  I.pop();
+}
+void opCurrenthalftone(Interpreter& I) {
+  Object h = G(I).gs.halftone;
+  if (h.type == Type::Null) h = I.vm.newDict(4);
+  I.push(h);
+}
+
+// proc setblackgeneration - ; proc setundercolorremoval -
+void opSetblackgeneration(Interpreter& I) { I.procOperand(0); G(I).gs.blackGeneration = I.operand(0); I.pop(); }
+void opCurrentblackgeneration(Interpreter& I) {
+  Object p = G(I).gs.blackGeneration;
+  if (p.type == Type::Null) { p = I.vm.newArray(0); p.setExecutable(true); }
+  I.push(p);
+}
+void opSetundercolorremoval(Interpreter& I) { I.procOperand(0); G(I).gs.undercolorRemoval = I.operand(0); I.pop(); }
+void opCurrentundercolorremoval(Interpreter& I) {
+  Object p = G(I).gs.undercolorRemoval;
+  if (p.type == Type::Null) { p = I.vm.newArray(0); p.setExecutable(true); }
+  I.push(p);
+}
+
+// bool setoverprint -
+void opSetoverprint(Interpreter& I) { G(I).gs.overprint = I.booleanOperand(0); I.pop(); }
+void opCurrentoverprint(Interpreter& I) { I.push(Object::makeBool(G(I).gs.overprint)); }
+
+// num setsmoothness - (Level 3, accepted)
+void opSetsmoothness(Interpreter& I) { I.numberOperand(0); I.pop(); }
+
+const OperatorDef kGraphicsStateOperators[] = {
+    {"gsave", opGsave}, {"grestore", opGrestore}, {"grestoreall", opGrestoreall},
+    {"initgraphics", opInitgraphics}, {"gstate", opGstate}, {"currentgstate", opCurrentgstate},
+    {"setgstate", opSetgstate},
+    {"setlinewidth", opSetlinewidth}, {"currentlinewidth", opCurrentlinewidth},
+    {"setlinecap", opSetlinecap}, {"currentlinecap", opCurrentlinecap},
+    {"setlinejoin", opSetlinejoin}, {"currentlinejoin", opCurrentlinejoin},
+    {"setmiterlimit", opSetmiterlimit}, {"currentmiterlimit", opCurrentmiterlimit},
+    {"setdash", opSetdash}, {"currentdash", opCurrentdash},
+    {"setflat", opSetflat}, {"currentflat", opCurrentflat},
+    {"setstrokeadjust", opSetstrokeadjust}, {"currentstrokeadjust", opCurrentstrokeadjust},
+    {"setgray", opSetgray}, {"currentgray", opCurrentgray},
+    {"setrgbcolor", opSetrgbcolor}, {"currentrgbcolor", opCurrentrgbcolor},
+    {"sethsbcolor", opSethsbcolor}, {"currenthsbcolor", opCurrenthsbcolor},
+    {"setcmykcolor", opSetcmykcolor}, {"currentcmykcolor", opCurrentcmykcolor},
+    {"setcolorspace", opSetcolorspace}, {"currentcolorspace", opCurrentcolorspace},
+    {"setcolor", opSetcolor}, {"currentcolor", opCurrentcolor},
+    {"settransfer", opSettransfer}, {"currenttransfer", opCurrenttransfer},
+    {"setcolortransfer", opSetcolortransfer}, {"currentcolortransfer", opCurrentcolortransfer},
+    {"setscreen", opSetscreen}, {"currentscreen", opCurrentscreen},
+    {"setcolorscreen", opSetcolorscreen},
+    {"sethalftone", opSethalftone}, {"currenthalftone", opCurrenthalftone},
+    {"setblackgeneration", opSetblackgeneration}, {"currentblackgeneration", opCurrentblackgeneration},
+    {"setundercolorremoval", opSetundercolorremoval}, {"currentundercolorremoval", opCurrentundercolorremoval},
+    {"setoverprint", opSetoverprint}, {"currentoverprint", opCurrentoverprint},
+    {"setsmoothness", opSetsmoothness},
+};
+
+}  // namespace
+
+void registerGraphicsStateOperators(Interpreter& I) {
+  I.addExtension(typeid(GraphicsContext), std::make_unique<GraphicsContext>(I));
+  I.registerOperators(kGraphicsStateOperators);
+}
+
+}  // namespace sinew::operators

@@ -1,0 +1,123 @@
+// The graphics state and the page being built: what the graphics operator families share.
+// It lives in the interpreter as an Extension, so save/restore and the collector know about it.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include "graphics/display_list.h"
+#include "graphics/path.h"
+#include "graphics/stroke.h"
+#include "interp/interpreter.h"
+
+namespace sinew::operators {
+
+using graphics::Color;
+using graphics::Matrix;
+using graphics::Path;
+using graphics::Point;
+
+// A clip is the intersection of a chain of paths (device space); gstates share chains.
+struct ClipChain {
+  std::shared_ptr<const ClipChain> parent;
+  Path path;
+  graphics::FillRule rule = graphics::FillRule::NonZero;
+};
+
+enum class ColorSpaceFamily : uint8_t { DeviceGray, DeviceRGB, DeviceCMYK, Indexed, Separation, Pattern };
+
+struct PaintColor {
+  ColorSpaceFamily family = ColorSpaceFamily::DeviceGray;
+  float components[4] = {0, 0, 0, 0};
+  int count = 1;
+};
+
+struct GState {
+  Matrix ctm;
+  Path path;  // device space
+  std::shared_ptr<const ClipChain> clip;
+  PaintColor color;
+  interp::Object colorSpace;  // the operand of setcolorspace (a name or an array)
+  Color deviceColor;          // color converted to device RGB
+  graphics::StrokeStyle stroke;
+  double flatness = 1.0;
+  interp::Object font;        // current font dictionary (null if none)
+  // Skeletal strokes: selected stroke name (or null), width (number, array or null), shear.
+  interp::Object skeletalStroke;
+  interp::Object skeletalWidth;
+  double skeletalShear = 0;
+  // Accepted device-dependent parameters, returned by their current... operators.
+  interp::Object transfer, screenProc, halftone, blackGeneration, undercolorRemoval;
+  double screenFrequency = 60, screenAngle = 45;
+  bool overprint = false;
+  interp::SaveStore* savedBy = nullptr;  // non-null: this entry was pushed by save
+};
+
+struct DeviceSetup {
+  double xResolution = 72, yResolution = 72;
+  double pageWidthPoints = 595, pageHeightPoints = 842;  // A4, Ghostscript's Debian default
+  int widthPixels = 0, heightPixels = 0;                  // fixed size (-g), or 0 from the page size
+  Point originOffset;  // user-space translation of the default matrix (-dEPSCrop)
+};
+
+// A gstate object (the operand of setgstate).
+struct GStateStore final : interp::ExternalStore {
+  GState state;
+  size_t byteSize() const override { return sizeof(*this) + state.path.points().size() * sizeof(Point); }
+  void forEachReference(const std::function<void(const interp::Object&)>& visit) const override;
+};
+
+class GraphicsContext final : public interp::Extension {
+ public:
+  explicit GraphicsContext(interp::Interpreter& I);
+
+  GState gs;
+  std::vector<GState> stack;  // gsave / save entries
+  DeviceSetup device;
+  graphics::Page page;
+  // Receives every finished page (showpage, copypage); the command line renders or writes it.
+  std::function<void(const graphics::Page&)> pageSink;
+  int pagesShown = 0;
+
+  Matrix defaultMatrix() const;
+  void resetPage();        // a blank page of the device's size
+  void initGraphics();     // initgraphics
+  void setDeviceColorFromPaint();
+
+  // Paints into the display list, under the current clip.
+  void fillPath(const Path& devicePath, graphics::FillRule rule);
+  void fillPathWithColor(const Path& devicePath, graphics::FillRule rule, Color color);
+  void addImage(graphics::ImageItem item);
+  graphics::ClipId clipIdForPage();
+
+  // The tolerance to flatten at, in device pixels (from setflat).
+  double flatnessTolerance() const;
+
+  void markRoots(const std::function<void(const interp::Object&)>& mark) override;
+  void onSave(interp::SaveStore* save) override;
+  void onRestore(interp::SaveStore* save) override;
+
+ private:
+  std::unordered_map<const ClipChain*, graphics::ClipId> pageClips_;
+  std::vector<std::shared_ptr<const ClipChain>> pageClipOwners_;  // keep interned chains alive
+};
+
+GraphicsContext& graphicsOf(interp::Interpreter& I);
+
+// Converters shared by the graphics families.
+Color toDeviceRgb(const PaintColor& c);
+// Reads a 6-element numeric array operand into a Matrix (typecheck/rangecheck as PostScript).
+Matrix matrixFromArray(const interp::Object& array);
+void storeMatrix(interp::Interpreter& I, const interp::Object& array, const Matrix& m);
+// Reads the point operands (x y) at stack positions i+1, i.
+Point pointOperand(interp::Interpreter& I, size_t i);
+
+void registerGraphicsStateOperators(interp::Interpreter&);
+void registerMatrixOperators(interp::Interpreter&);
+void registerPathOperators(interp::Interpreter&);
+void registerPaintOperators(interp::Interpreter&);
+void registerDeviceOperators(interp::Interpreter&);
+
+}  // namespace sinew::operators

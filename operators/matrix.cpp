@@ -1,0 +1,190 @@
+// Coordinate system and matrix operators (PLRM 8.1 "Coordinate System and Matrix Operators").
+#include <cmath>
+
+#include "graphics/geometry.h"
+#include "operators/graphics_state.h"
+#include "operators/internal.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+
+Matrix matrixFromArray(const Object& a) {
+  if (!a.isArrayLike()) throwError(ErrorCode::typecheck);
+  checkReadable(a);
+  if (a.size != 6) throwError(ErrorCode::rangecheck);
+  double v[6];
+  for (int i = 0; i < 6; ++i) {
+    const Object& e = arrayData(a)[i];
+    if (!e.isNumber()) throwError(ErrorCode::typecheck);
+    v[i] = e.number();
+  }
+  return {v[0], v[1], v[2], v[3], v[4], v[5]};
+}
+
+void storeMatrix(Interpreter& I, const Object& a, const Matrix& m) {
+  double v[6] = {m.a, m.b, m.c, m.d, m.tx, m.ty};
+  I.vm.noteChange(a.array);
+  for (int i = 0; i < 6; ++i) arrayData(a)[i] = Object::makeReal(static_cast<float>(v[i]));
+}
+
+Point pointOperand(Interpreter& I, size_t i) {
+  double y = I.numberOperand(i), x = I.numberOperand(i + 1);
+  return {x, y};
+}
+
+namespace {
+
+GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
+
+// The matrix operand at i, checked writable with 6 elements (for operators that fill it in).
+Object& matrixOperand(Interpreter& I, size_t i) {
+  Object& a = I.operandOfType(i, Type::Array);
+  checkWritable(a);
+  if (a.size != 6) throwError(ErrorCode::rangecheck);
+  return a;
+}
+
+bool topIsMatrix(Interpreter& I) { return I.count() > 0 && I.operand(0).isArrayLike(); }
+
+Matrix invertOrError(const Matrix& m) {
+  auto inv = m.inverted();
+  if (!inv) throwError(ErrorCode::undefinedresult);
+  return *inv;
+}
+
+void checkFinite(const Matrix& m) {
+  for (double v : {m.a, m.b, m.c, m.d, m.tx, m.ty})
+    if (!std::isfinite(v)) throwError(ErrorCode::undefinedresult);
+}
+
+// - matrix matrix
+void opMatrix(Interpreter& I) {
+  Object a = I.vm.newArray(6);
+  storeMatrix(I, a, Matrix());
+  I.push(a);
+}
+
+// - initmatrix -
+void opInitmatrix(Interpreter& I) { G(I).gs.ctm = G(I).defaultMatrix(); }
+
+// matrix identmatrix matrix
+void opIdentmatrix(Interpreter& I) { storeMatrix(I, matrixOperand(I, 0), Matrix()); }
+
+// matrix defaultmatrix matrix
+void opDefaultmatrix(Interpreter& I) { storeMatrix(I, matrixOperand(I, 0), G(I).defaultMatrix()); }
+
+// matrix currentmatrix matrix
+void opCurrentmatrix(Interpreter& I) { storeMatrix(I, matrixOperand(I, 0), G(I).gs.ctm); }
+
+// matrix setmatrix -
+void opSetmatrix(Interpreter& I) {
+  Matrix m = matrixFromArray(I.operand(0));
+  checkFinite(m);
+  G(I).gs.ctm = m;
+  I.pop();
+}
+
+// Applies `m` before the CTM (tx ty translate, sx sy scale, angle rotate, matrix concat), or,
+// with a matrix operand on top, stores m there instead.
+void transformOrStore(Interpreter& I, const Matrix& m, size_t operands) {
+  if (topIsMatrix(I)) {
+    Object a = matrixOperand(I, 0);
+    storeMatrix(I, a, m);
+    I.pop(operands + 1);
+    I.push(a);
+    return;
+  }
+  Matrix ctm = concat(m, G(I).gs.ctm);
+  checkFinite(ctm);
+  G(I).gs.ctm = ctm;
+  I.pop(operands);
+}
+
+// tx ty translate - ; tx ty matrix translate matrix
+void opTranslate(Interpreter& I) {
+  size_t at = topIsMatrix(I) ? 1 : 0;
+  Point t = pointOperand(I, at);
+  transformOrStore(I, Matrix::translation(t.x, t.y), 2);
+}
+
+// sx sy scale - ; sx sy matrix scale matrix
+void opScale(Interpreter& I) {
+  size_t at = topIsMatrix(I) ? 1 : 0;
+  Point s = pointOperand(I, at);
+  transformOrStore(I, Matrix::scaling(s.x, s.y), 2);
+}
+
+// angle rotate - ; angle matrix rotate matrix
+void opRotate(Interpreter& I) {
+  size_t at = topIsMatrix(I) ? 1 : 0;
+  double angle = I.numberOperand(at);
+  transformOrStore(I, Matrix::rotation(angle), 1);
+}
+
+// matrix concat -
+void opConcat(Interpreter& I) {
+  Matrix m = matrixFromArray(I.operand(0));
+  Matrix ctm = concat(m, G(I).gs.ctm);
+  checkFinite(ctm);
+  G(I).gs.ctm = ctm;
+  I.pop();
+}
+
+// matrix1 matrix2 matrix3 concatmatrix matrix3
+void opConcatmatrix(Interpreter& I) {
+  Object dst = matrixOperand(I, 0);
+  Matrix m2 = matrixFromArray(I.operand(1)), m1 = matrixFromArray(I.operand(2));
+  storeMatrix(I, dst, concat(m1, m2));
+  I.pop(3);
+  I.push(dst);
+}
+
+// matrix1 matrix2 invertmatrix matrix2
+void opInvertmatrix(Interpreter& I) {
+  Object dst = matrixOperand(I, 0);
+  Matrix m = matrixFromArray(I.operand(1));
+  storeMatrix(I, dst, invertOrError(m));
+  I.pop(2);
+  I.push(dst);
+}
+
+enum class PointMap { Transform, DTransform, ITransform, IDTransform };
+
+template <PointMap Kind>
+void mapPoint(Interpreter& I) {
+  Matrix m;
+  size_t at = 0;
+  if (topIsMatrix(I)) {
+    m = matrixFromArray(I.operand(0));
+    at = 1;
+  } else {
+    m = G(I).gs.ctm;
+  }
+  Point p = pointOperand(I, at);
+  Point r;
+  switch (Kind) {
+    case PointMap::Transform: r = m.apply(p); break;
+    case PointMap::DTransform: r = m.applyDelta(p); break;
+    case PointMap::ITransform: r = invertOrError(m).apply(p); break;
+    case PointMap::IDTransform: r = invertOrError(m).applyDelta(p); break;
+  }
+  I.pop(at + 2);
+  I.push(realResult(r.x));
+  I.push(realResult(r.y));
+}
+
+const OperatorDef kMatrixOperators[] = {
+    {"matrix", opMatrix}, {"initmatrix", opInitmatrix}, {"identmatrix", opIdentmatrix},
+    {"defaultmatrix", opDefaultmatrix}, {"currentmatrix", opCurrentmatrix}, {"setmatrix", opSetmatrix},
+    {"translate", opTranslate}, {"scale", opScale}, {"rotate", opRotate}, {"concat", opConcat},
+    {"concatmatrix", opConcatmatrix}, {"invertmatrix", opInvertmatrix},
+    {"transform", mapPoint<PointMap::Transform>}, {"dtransform", mapPoint<PointMap::DTransform>},
+    {"itransform", mapPoint<PointMap::ITransform>}, {"idtransform", mapPoint<PointMap::IDTransform>},
+};
+
+}  // namespace
+
+void registerMatrixOperators(Interpreter& I) { I.registerOperators(kMatrixOperators); }
+
+}  // namespace sinew::operators
