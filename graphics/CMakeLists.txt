@@ -1,5 +1,23 @@
 add_library(sinew_graphics
+  arc.cpp
+  dash.cpp
+  flatten.cpp
   geometry.cpp
+  measure.cpp
   path.cpp
+  path_ops.cpp
+  polyline.cpp
+  stroke.cpp
 )
 target_include_directories(sinew_graphics PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_executable(sinew_graphics_tests
+  tests/arc_test.cpp
+  tests/dash_test.cpp
+  tests/flatten_test.cpp
+  tests/path_ops_test.cpp
+  tests/stroke_test.cpp
+)
+target_link_libraries(sinew_graphics_tests PRIVATE sinew_graphics GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(sinew_graphics_tests)

@@ -1,0 +1,19 @@
+// Whole-path transformations and builders that PostScript operators need.
+#pragma once
+
+#include "graphics/path.h"
+
+namespace sinew::graphics {
+
+// PostScript reversepath, as Ghostscript 10 does it: every subpath is traversed backwards (a
+// closed subpath stays closed: m A l B l C h becomes m C l B l A h), curves with their control
+// points swapped, and the subpaths come out in reverse order. Subpaths that are a lone moveto are
+// dropped (a closed one, m A h, is kept), unless nothing else is left, in which case the current
+// point is kept as a moveto.
+Path reversePath(const Path& path);
+
+// x y width height rectfill / rectstroke, PDF re: moveto x y, lineto x+w y, lineto x+w y+h,
+// lineto x y+h, closepath, each point mapped through `ctm`.
+void appendRect(Path& path, const Matrix& ctm, double x, double y, double width, double height);
+
+}  // namespace sinew::graphics

@@ -1,0 +1,132 @@
+#include "graphics/polyline.h"
+
+#include <cmath>
+
+#include "graphics/flatten.h"
+
+namespace sinew::graphics {
+
+namespace {
+
+class PolylineBuilder {
+ public:
+  explicit PolylineBuilder(std::vector<Polyline>& out) : out_(out) {}
+
+  void start(Point p) {
+    finish();
+    current_ = Polyline{};
+    active_ = false;
+    add(p, false);
+  }
+  // A segment (or closepath) makes the subpath strokeable even if it has no extent.
+  void markDrawn() { active_ = true; }
+  // Returns whether a new vertex was added (false for a repeat or a non-finite point).
+  bool add(Point p, bool inCurve) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+    auto& vertices = current_.vertices;
+    if (!vertices.empty() && vertices.back().point == p) {
+      vertices.back().inCurve = vertices.back().inCurve && inCurve;
+      return false;
+    }
+    vertices.push_back({p, inCurve});
+    return true;
+  }
+  bool empty() const { return current_.vertices.empty(); }
+  PolylineVertex& last() { return current_.vertices.back(); }
+  void close() {
+    current_.closed = true;
+    active_ = true;
+    auto& vertices = current_.vertices;
+    if (vertices.size() > 1 && vertices.back().point == vertices.front().point) {
+      vertices.front().tangentIn = vertices.back().tangentIn;
+      vertices.pop_back();
+    }
+    finish();
+  }
+  // A curve that ends up with extent gets its end tangents on its end vertices.
+  void addCurve(const std::vector<Point>& points, Point tangentOut, Point tangentIn) {
+    if (empty()) return;
+    size_t startIndex = current_.vertices.size() - 1;
+    bool added = false;
+    for (size_t i = 0; i < points.size(); ++i) added = add(points[i], i + 1 < points.size()) || added;
+    if (!added) return;
+    current_.vertices[startIndex].tangentOut = tangentOut;
+    last().inCurve = false;
+    last().tangentIn = tangentIn;
+  }
+  void finish() {
+    if (active_ && !current_.vertices.empty()) out_.push_back(std::move(current_));
+    current_ = Polyline{};
+    active_ = false;
+  }
+
+ private:
+  std::vector<Polyline>& out_;
+  Polyline current_;
+  bool active_ = false;
+};
+
+// The direction a cubic leaves p0 in: towards the first control point distinct from p0.
+Point startTangent(Point p0, Point p1, Point p2, Point p3) {
+  for (Point q : {p1, p2, p3}) {
+    Point d = q - p0;
+    if (d.x != 0 || d.y != 0) return std::isfinite(d.x) && std::isfinite(d.y) ? d : Point{};
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<Polyline> flattenToPolylines(const Path& path, double tolerance) {
+  std::vector<Polyline> lines;
+  PolylineBuilder builder(lines);
+  std::vector<Point> curvePoints;
+  Point current{}, start{};
+  bool open = false;  // whether the builder holds the subpath `current` belongs to
+  auto ensureOpen = [&] {
+    if (!open) builder.start(current);
+    open = true;
+  };
+  forEachSegment(path, [&](Verb verb, const Point* p) {
+    switch (verb) {
+      case Verb::Move:
+        builder.start(p[0]);
+        open = true;
+        current = start = p[0];
+        break;
+      case Verb::Line:
+        ensureOpen();
+        builder.markDrawn();
+        builder.add(p[0], false);
+        current = p[0];
+        break;
+      case Verb::Cubic:
+        ensureOpen();
+        builder.markDrawn();
+        curvePoints.clear();
+        flattenCubic(current, p[0], p[1], p[2], tolerance, curvePoints);
+        builder.addCurve(curvePoints, startTangent(current, p[0], p[1], p[2]),
+                         startTangent(p[2], p[1], p[0], current) * -1);
+        current = p[2];
+        break;
+      case Verb::Close:
+        if (!open) break;
+        builder.close();
+        open = false;
+        current = start;
+        break;
+    }
+  });
+  builder.finish();
+  return lines;
+}
+
+double polylineLength(const Polyline& line) {
+  const auto& v = line.vertices;
+  double total = 0;
+  for (size_t i = 1; i < v.size(); ++i) total += length(v[i].point - v[i - 1].point);
+  if (line.closed && v.size() > 1) total += length(v.front().point - v.back().point);
+  return total;
+}
+
+}  // namespace sinew::graphics

@@ -1,0 +1,263 @@
+// Bounding boxes marked "gs" come from Ghostscript 10.00.0 (gs -q -dNODISPLAY), from
+//   [1 0 0 1 0 0] setmatrix false setstrokeadjust <path and parameters> strokepath pathbbox
+// (under a CTM: gsave <ctm> concat <path> strokepath [1 0 0 1 0 0] setmatrix pathbbox).
+// Areas are worked out by hand from the geometry.
+#include "graphics/stroke.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "graphics/arc.h"
+#include "graphics/measure.h"
+
+namespace sinew::graphics {
+namespace {
+
+constexpr double kTolerance = 0.01;
+
+Path polyline(std::initializer_list<Point> points, bool closed = false) {
+  Path path;
+  bool first = true;
+  for (Point p : points) {
+    if (first) path.moveTo(p);
+    else path.lineTo(p);
+    first = false;
+  }
+  if (closed) path.close();
+  return path;
+}
+
+StrokeStyle style(double width, LineCap cap, LineJoin join = LineJoin::Miter) {
+  StrokeStyle s;
+  s.lineWidth = width;
+  s.cap = cap;
+  s.join = join;
+  return s;
+}
+
+double area(const Path& outline) { return filledArea(outline, FillRule::NonZero, kTolerance); }
+
+struct Box {
+  double x0, y0, x1, y1;
+};
+
+void expectBounds(const Path& outline, Box expected, double slack) {
+  Point min, max;
+  ASSERT_TRUE(outline.bounds(min, max));
+  EXPECT_NEAR(min.x, expected.x0, slack);
+  EXPECT_NEAR(min.y, expected.y0, slack);
+  EXPECT_NEAR(max.x, expected.x1, slack);
+  EXPECT_NEAR(max.y, expected.y1, slack);
+}
+
+// Every piece of an outline must be oriented the same way for the nonzero union to be right.
+void expectPositivePieces(const Path& outline) {
+  std::vector<Point> piece;
+  auto check = [&] {
+    double twice = 0;
+    for (size_t i = 0; i < piece.size(); ++i) twice += cross(piece[i], piece[(i + 1) % piece.size()]);
+    EXPECT_GT(twice, 0);
+    piece.clear();
+  };
+  forEachSegment(outline, [&](Verb v, const Point* p) {
+    if (v == Verb::Move || v == Verb::Line) piece.push_back(p[0]);
+    if (v == Verb::Close) check();
+    ASSERT_NE(v, Verb::Cubic);
+  });
+  EXPECT_TRUE(piece.empty());
+}
+
+TEST(Stroke, CapsOfAStraightLine) {
+  Path line = polyline({{0, 0}, {100, 0}});
+  Path butt = strokeOutline(line, style(10, LineCap::Butt), {}, kTolerance);
+  Path round = strokeOutline(line, style(10, LineCap::Round), {}, kTolerance);
+  Path square = strokeOutline(line, style(10, LineCap::Square), {}, kTolerance);
+  EXPECT_NEAR(area(butt), 1000, 0.01);
+  EXPECT_NEAR(area(round), 1000 + M_PI * 25, 0.3);
+  EXPECT_NEAR(area(square), 1100, 0.01);
+  expectBounds(butt, {0, -5, 100, 5}, 1e-9);      // gs [0.0 -5.0 100.0 5.0]
+  expectBounds(round, {-5, -5, 105, 5}, 0.01);    // gs [-5.0 -5.0 105.0 5.0]
+  expectBounds(square, {-5, -5, 105, 5}, 1e-9);   // gs [-5.0 -5.0 105.0 5.0]
+  expectPositivePieces(round);
+}
+
+TEST(Stroke, JoinsAtARightAngle) {
+  Path corner = polyline({{0, 0}, {100, 0}, {100, 100}});
+  Path miter = strokeOutline(corner, style(10, LineCap::Butt, LineJoin::Miter), {}, kTolerance);
+  Path bevel = strokeOutline(corner, style(10, LineCap::Butt, LineJoin::Bevel), {}, kTolerance);
+  Path round = strokeOutline(corner, style(10, LineCap::Butt, LineJoin::Round), {}, kTolerance);
+  // Two 100 x 10 bars overlapping in a 5 x 5 square, plus the outer corner piece.
+  EXPECT_NEAR(area(miter), 2000, 0.05);
+  EXPECT_NEAR(area(bevel), 1975 + 12.5, 0.05);
+  EXPECT_NEAR(area(round), 1975 + 25 * M_PI / 4, 0.1);
+  expectBounds(miter, {0, -5, 105, 100}, 1e-9);  // gs [0.0 -5.0 105.0 100.0]
+}
+
+TEST(Stroke, MiterLimitTurnsSharpMitersIntoBevels) {
+  Path sharp = polyline({{0, 0}, {100, 0}, {0, 20}});
+  StrokeStyle s = style(10, LineCap::Butt, LineJoin::Miter);
+  // gs, miter limit 10: [-0.98046875 -5.0 100.980469 24.9023438]
+  expectBounds(strokeOutline(sharp, s, {}, kTolerance), {-0.98046875, -5.0, 100.980469, 24.9023438}, 0.01);
+  s.miterLimit = 100;
+  // gs, miter limit 100: [-0.98046875 -5.0 150.492188 24.9023438]
+  expectBounds(strokeOutline(sharp, s, {}, kTolerance), {-0.98046875, -5.0, 150.492188, 24.9023438}, 0.01);
+}
+
+TEST(Stroke, ClosedSubpathsHaveJoinsAndNoCaps) {
+  Path square = polyline({{0, 0}, {50, 0}, {50, 50}, {0, 50}}, true);
+  Path closed = strokeOutline(square, style(10, LineCap::Square), {}, kTolerance);
+  EXPECT_NEAR(area(closed), 60 * 60 - 40 * 40, 0.05);
+  expectBounds(closed, {-5, -5, 55, 55}, 1e-9);  // gs [-5.0 -5.0 55.0 55.0]
+  // The same square drawn back to its start without closepath: butt ends leave out one corner.
+  Path open = polyline({{0, 0}, {50, 0}, {50, 50}, {0, 50}, {0, 0}});
+  Path opened = strokeOutline(open, style(10, LineCap::Butt), {}, kTolerance);
+  EXPECT_NEAR(area(opened), 2000 - 25, 0.05);
+  expectBounds(opened, {-5, -5, 55, 55}, 1e-9);  // gs [-5.0 -5.0 55.0 55.0]
+}
+
+TEST(Stroke, DegenerateSubpaths) {
+  Path point = polyline({{10, 10}, {10, 10}});
+  Path dot = strokeOutline(point, style(10, LineCap::Round), {}, kTolerance);
+  EXPECT_NEAR(area(dot), 25 * M_PI, 0.3);  // inscribed polygon, chords within 0.01
+  expectBounds(dot, {5, 5, 15, 15}, 0.01);  // gs [5.0 5.0 15.0 15.0]
+  // gs 10 paints nothing for square and butt caps here, as the PLRM says.
+  EXPECT_TRUE(strokeOutline(point, style(10, LineCap::Square), {}, kTolerance).empty());
+  EXPECT_TRUE(strokeOutline(point, style(10, LineCap::Butt), {}, kTolerance).empty());
+  // 10 10 moveto closepath: a dot too (gs [5.0 5.0 15.0 15.0]); a lone moveto: nothing.
+  Path closedPoint;
+  closedPoint.moveTo({10, 10});
+  closedPoint.close();
+  expectBounds(strokeOutline(closedPoint, style(10, LineCap::Round), {}, kTolerance), {5, 5, 15, 15}, 0.01);
+  Path lone;
+  lone.moveTo({10, 10});
+  EXPECT_TRUE(strokeOutline(lone, style(10, LineCap::Round), {}, kTolerance).empty());
+}
+
+TEST(Stroke, NonUniformScaleAndSkew) {
+  // [3 0 0 1 0 0] concat 0 0 moveto 10 10 lineto 4 setlinewidth 2 setlinecap
+  // gs [-8.484375 -2.828125 38.484375 12.828125]
+  Matrix stretch = Matrix::scaling(3, 1);
+  Path diagonal = polyline({{0, 0}, {30, 10}});  // device space
+  Path square = strokeOutline(diagonal, style(4, LineCap::Square), stretch, kTolerance);
+  expectBounds(square, {-8.484375, -2.828125, 38.484375, 12.828125}, 0.01);
+  // In user space the stroke is (sqrt(200) + 4) x 4; the CTM scales areas by 3.
+  EXPECT_NEAR(area(square), 3 * (std::sqrt(200.0) + 4) * 4, 0.05);
+  // [1 0 1 1 0 0] concat 0 0 moveto 0 10 lineto 4 setlinewidth: gs [-2.0 0.0 12.0 10.0]
+  Matrix skew{1, 0, 1, 1, 0, 0};
+  Path vertical = polyline({{0, 0}, {10, 10}});
+  Path skewed = strokeOutline(vertical, style(4, LineCap::Butt), skew, kTolerance);
+  expectBounds(skewed, {-2, 0, 12, 10}, 1e-9);
+  EXPECT_NEAR(area(skewed), 40, 0.01);
+  // A round dot becomes an ellipse of semi-axes 6 and 2.
+  Path point = polyline({{30, 30}, {30, 30}});
+  Path ellipse = strokeOutline(point, style(4, LineCap::Round), stretch, kTolerance);
+  EXPECT_NEAR(area(ellipse), M_PI * 6 * 2, 0.15);
+  expectBounds(ellipse, {24, 28, 36, 32}, kTolerance);
+}
+
+TEST(Stroke, MirroringCtmKeepsPiecesPositive) {
+  Matrix flip{1, 0, 0, -1, 0, 842};  // Ghostscript's default page matrix
+  Path corner = polyline({{0, 800}, {100, 800}, {100, 700}});
+  Path outline = strokeOutline(corner, style(10, LineCap::Round, LineJoin::Round), flip, kTolerance);
+  expectPositivePieces(outline);
+  EXPECT_NEAR(area(outline), 2000 - 25 + 25 * M_PI / 4 + 25 * M_PI, 0.3);
+}
+
+TEST(Stroke, CurvesAreStrokedWithinTolerance) {
+  // A full circle of radius 50 stroked 10 wide: an annulus.
+  Path circle;
+  appendArc(circle, {}, {0, 0}, 50, 0, 360, ArcDirection::CounterClockwise);
+  circle.close();
+  Path ring = strokeOutline(circle, style(10, LineCap::Butt), {}, kTolerance);
+  EXPECT_NEAR(area(ring), M_PI * (55 * 55 - 45 * 45), 3);
+  expectBounds(ring, {-55, -55, 55, 55}, 0.05);
+  // A curve much tighter than the line is wide still covers its swept area: a quarter circle of
+  // radius 5 stroked 40 wide: the normals sweep from radius -15 to radius 25 about the centre.
+  Path tight;
+  appendArc(tight, {}, {0, 0}, 5, 0, 90, ArcDirection::CounterClockwise);
+  Path swept = strokeOutline(tight, style(40, LineCap::Butt), {}, kTolerance);
+  expectBounds(swept, {-15, -15, 25, 25}, 0.05);
+  // The quarter annulus from radius 0 to 25, plus the quarter disc of radius 15 on the far side
+  // of the centre that the inner ends sweep.
+  EXPECT_NEAR(area(swept), M_PI / 4 * (25 * 25 + 15 * 15), 3);
+}
+
+TEST(Stroke, DashesInUserSpace) {
+  Path line = polyline({{0, 0}, {100, 0}});
+  StrokeStyle s = style(10, LineCap::Butt);
+  s.dashArray = {30, 20};
+  s.dashOffset = 45;
+  EXPECT_NEAR(area(strokeOutline(line, s, {}, kTolerance)), 600, 0.01);
+  // Under a 2x scale the pattern is measured in user units: 50 user units long, dashes at 5..35.
+  Path scaled = polyline({{0, 0}, {100, 0}});
+  EXPECT_NEAR(area(strokeOutline(scaled, s, Matrix::scaling(2, 2), kTolerance)), 30 * 10 * 4, 0.05);
+  // Zero-length dashes with round caps are dots (gs [-5.0 -5.0 105.0 5.0] for [0 20]).
+  s.cap = LineCap::Round;
+  s.dashArray = {0, 20};
+  s.dashOffset = 0;
+  Path dots = strokeOutline(line, s, {}, kTolerance);
+  EXPECT_NEAR(area(dots), 6 * 25 * M_PI, 1.5);
+  expectBounds(dots, {-5, -5, 105, 5}, 0.01);
+  // With square caps they are squares turned along the path; gs gives corners at +-7.07031.
+  s.cap = LineCap::Square;
+  Path diagonal = polyline({{0, 0}, {100, 100}});
+  s.dashArray = {0, 50};
+  Path squares = strokeOutline(diagonal, s, {}, kTolerance);
+  EXPECT_NEAR(area(squares), 3 * 100, 0.05);
+  expectBounds(squares, {-7.07031, -7.07031, 77.7734, 77.7734}, 0.01);
+}
+
+TEST(Stroke, ZeroWidthIsOneDevicePixel) {
+  Path line = polyline({{0, 0}, {100, 0}});
+  Path hairline = strokeOutline(line, style(0, LineCap::Butt), Matrix::scaling(10, 10), kTolerance);
+  EXPECT_NEAR(area(hairline), 100, 0.01);
+  expectBounds(hairline, {0, -0.5, 100, 0.5}, 1e-9);
+}
+
+TEST(Stroke, StrokeAdjustSnapsToPixels) {
+  StrokeStyle s = style(1, LineCap::Butt);
+  s.strokeAdjust = true;
+  expectBounds(strokeOutline(polyline({{10.2, 20.1}, {50.3, 20.1}}), s, {}, kTolerance), {10.5, 20, 50.5, 21}, 1e-9);
+  s.lineWidth = 1.7;  // rounds to 2 pixels, centred on a pixel edge
+  expectBounds(strokeOutline(polyline({{10.2, 20.4}, {50.3, 20.4}}), s, {}, kTolerance), {10, 19, 50, 21}, 1e-9);
+}
+
+TEST(Stroke, SingularCtmGivesNothing) {
+  Path line = polyline({{0, 0}, {100, 0}});
+  EXPECT_TRUE(strokeOutline(line, style(10, LineCap::Round), Matrix::scaling(0, 1), kTolerance).empty());
+}
+
+TEST(Stroke, BadInputNeitherCrashesNorHangs) {
+  double nan = std::numeric_limits<double>::quiet_NaN();
+  double inf = std::numeric_limits<double>::infinity();
+  Path bad = polyline({{0, 0}, {nan, 5}, {1e300, -1e300}, {inf, 0}, {10, 10}});
+  bad.cubicTo({1e300, 0}, {-1e300, 1e300}, {5, 5});
+  for (LineJoin join : {LineJoin::Miter, LineJoin::Round, LineJoin::Bevel}) {
+    Path outline = strokeOutline(bad, style(3, LineCap::Round, join), {}, kTolerance);
+    for (Point p : outline.points()) {
+      EXPECT_TRUE(std::isfinite(p.x));
+      EXPECT_TRUE(std::isfinite(p.y));
+    }
+  }
+  EXPECT_TRUE(strokeOutline(polyline({{0, 0}, {1, 1}}), style(nan, LineCap::Round), {}, kTolerance).empty());
+  // A tiny pattern on a huge path stops at the dash budget.
+  StrokeStyle dashed = style(1, LineCap::Butt);
+  dashed.dashArray = {1e-6};
+  Path huge = strokeOutline(polyline({{0, 0}, {1e9, 0}}), dashed, {}, kTolerance);
+  EXPECT_LE(huge.verbs().size(), 5 * kMaxDashesPerStroke);
+  EXPECT_FALSE(huge.empty());
+  // An all-zero pattern (an error for the operator layer) strokes solid.
+  dashed.dashArray = {0, 0};
+  EXPECT_NEAR(area(strokeOutline(polyline({{0, 0}, {100, 0}}), dashed, {}, kTolerance)), 100, 0.01);
+}
+
+TEST(Stroke, MaxScaleIsTheLargestSingularValue) {
+  EXPECT_DOUBLE_EQ(maxScale(Matrix::scaling(3, -2)), 3);
+  EXPECT_NEAR(maxScale(Matrix::rotation(30)), 1, 1e-12);
+  EXPECT_NEAR(maxScale({1, 0, 1, 1, 0, 0}), (1 + std::sqrt(5.0)) / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace sinew::graphics
