@@ -111,6 +111,7 @@ std::string syntaxText(const Interpreter& interp, const Object& o) {
     case Type::Save: return "-save-";
     case Type::GState: return "-gstate-";
     case Type::FontID: return "-fontID-";
+    case Type::Internal: return "-internal-";
   }
   return "--nostringval--";
 }

@@ -12,6 +12,7 @@ namespace sinew::interp {
 enum class Type : uint8_t {
   Null, Integer, Real, Boolean, Name, Operator, Mark,  // simple
   String, Array, PackedArray, Dictionary, File, Save, GState, FontID,  // composite
+  Internal,  // state of an operator in progress, kept on the execution stack; never an operand
 };
 
 inline bool isComposite(Type t) { return t >= Type::String; }

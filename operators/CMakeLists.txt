@@ -1,13 +1,19 @@
 add_library(sinew_operators
   array.cpp
   control.cpp
+  device.cpp
   dictionary.cpp
   errors.cpp
   file.cpp
   generic.cpp
+  graphics_state.cpp
+  image.cpp
   math.cpp
+  matrix.cpp
   misc.cpp
   operators.cpp
+  paint.cpp
+  path.cpp
   relational.cpp
   stack.cpp
   string.cpp
@@ -15,4 +21,4 @@ add_library(sinew_operators
   vm.cpp
 )
 target_include_directories(sinew_operators PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sinew_operators PUBLIC sinew_interp)
+target_link_libraries(sinew_operators PUBLIC sinew_interp sinew_graphics)

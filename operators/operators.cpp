@@ -1,5 +1,7 @@
 #include "operators/operators.h"
 
+#include "operators/graphics_state.h"
+
 namespace sinew::operators {
 
 void registerAllOperators(Interpreter& I) {
@@ -15,6 +17,11 @@ void registerAllOperators(Interpreter& I) {
   registerVmOperators(I);
   registerFileOperators(I);
   registerMiscOperators(I);
+  registerGraphicsStateOperators(I);  // first of the graphics families: installs the GraphicsContext
+  registerMatrixOperators(I);
+  registerPathOperators(I);
+  registerPaintOperators(I);
+  registerDeviceOperators(I);
   registerErrorOperators(I);  // last: errordict procedures refer to operators defined above
 }
 

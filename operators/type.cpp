@@ -31,6 +31,7 @@ const char* typeName(Type t) {
     case Type::Save: return "savetype";
     case Type::GState: return "gstatetype";
     case Type::FontID: return "fonttype";
+    case Type::Internal: return "nulltype";
   }
   return "nulltype";
 }

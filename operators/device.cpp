@@ -1,0 +1,109 @@
+// Device setup and output operators (PLRM 8.1 "Device Setup and Output Operators").
+#include <cmath>
+
+#include "interp/dict.h"
+#include "operators/graphics_state.h"
+#include "operators/internal.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+
+namespace {
+
+GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
+
+void emitPage(Interpreter& I) {
+  auto& g = G(I);
+  ++g.pagesShown;
+  if (g.pageSink) g.pageSink(g.page);
+}
+
+// - showpage -
+void opShowpage(Interpreter& I) {
+  auto& g = G(I);
+  emitPage(I);
+  g.page.items.clear();
+  g.resetPage();
+  g.initGraphics();
+}
+
+// - copypage -
+void opCopypage(Interpreter& I) { emitPage(I); }
+
+bool numberPair(const Object* v, double& a, double& b) {
+  if (!v || !v->isArrayLike() || v->size != 2) return false;
+  const Object* e = arrayData(*v);
+  if (!e[0].isNumber() || !e[1].isNumber()) return false;
+  a = e[0].number();
+  b = e[1].number();
+  return true;
+}
+
+// dict setpagedevice -
+void opSetpagedevice(Interpreter& I) {
+  Object d = I.dictOperand(0);
+  checkReadable(d);
+  auto& g = G(I);
+  double w, h;
+  const Object* size = dictFindName(d.dict, I.vm.names.intern("PageSize"));
+  if (size) {
+    if (!numberPair(size, w, h)) throwError(ErrorCode::typecheck);
+    if (!(w > 0 && h > 0 && w < 1e6 && h < 1e6)) throwError(ErrorCode::rangecheck);
+    g.device.pageWidthPoints = w;
+    g.device.pageHeightPoints = h;
+    g.device.widthPixels = g.device.heightPixels = 0;
+  }
+  const Object* res = dictFindName(d.dict, I.vm.names.intern("HWResolution"));
+  if (res) {
+    if (!numberPair(res, w, h)) throwError(ErrorCode::typecheck);
+    if (!(w > 0 && h > 0 && w <= 10000 && h <= 10000)) throwError(ErrorCode::rangecheck);
+    g.device.xResolution = w;
+    g.device.yResolution = h;
+  }
+  I.pop();
+  // As in PostScript: setpagedevice erases the page and initialises the graphics state.
+  g.resetPage();
+  g.initGraphics();
+}
+
+Object numberArray(Interpreter& I, double a, double b) {
+  Object arr = I.vm.newArray(2);
+  arr.array->elements[0] = Object::makeReal(static_cast<float>(a));
+  arr.array->elements[1] = Object::makeReal(static_cast<float>(b));
+  return arr;
+}
+
+// - currentpagedevice dict
+void opCurrentpagedevice(Interpreter& I) {
+  auto& g = G(I);
+  Object d = I.vm.newDict(8);
+  auto put = [&](const char* k, const Object& v) { dictPut(I.vm, d.dict, I.vm.name(k), v); };
+  put("PageSize", numberArray(I, g.page.widthPixels * 72.0 / g.device.xResolution,
+                              g.page.heightPixels * 72.0 / g.device.yResolution));
+  put("HWResolution", numberArray(I, g.device.xResolution, g.device.yResolution));
+  Object size = I.vm.newArray(2);
+  size.array->elements[0] = Object::makeInt(g.page.widthPixels);
+  size.array->elements[1] = Object::makeInt(g.page.heightPixels);
+  put("HWSize", size);
+  put("PageCount", Object::makeInt(g.pagesShown));
+  put("NumCopies", Object());
+  put("Install", [&] { Object p = I.vm.newArray(0); p.setExecutable(true); return p; }());
+  put("BeginPage", [&] { Object p = I.vm.newArray(0); p.setExecutable(true); return p; }());
+  put("EndPage", [&] { Object p = I.vm.newArray(0); p.setExecutable(true); return p; }());
+  I.push(d);
+}
+
+// - nulldevice -: painting continues into a page that is never output (as Ghostscript's)
+void opNulldevice(Interpreter& I) { G(I).initGraphics(); }
+
+const OperatorDef kDeviceOperators[] = {
+    {"showpage", opShowpage}, {"copypage", opCopypage}, {"setpagedevice", opSetpagedevice},
+    {"currentpagedevice", opCurrentpagedevice}, {"nulldevice", opNulldevice},
+};
+
+}  // namespace
+
+void registerDeviceOperators(Interpreter& I) { I.registerOperators(kDeviceOperators); }
+
+}  // namespace sinew::operators

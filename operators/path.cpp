@@ -1,0 +1,285 @@
+// Path construction operators (PLRM 8.1 "Path Construction Operators"). The current path is kept
+// in device space, as PostScript specifies: points are transformed by the CTM as they are added.
+#include <cmath>
+
+#include "graphics/arc.h"
+#include "graphics/flatten.h"
+#include "graphics/path_ops.h"
+#include "operators/graphics_state.h"
+#include "operators/internal.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+using graphics::Verb;
+
+namespace {
+
+GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
+
+// Device coordinates beyond this are refused (limitcheck), so paths stay far from overflow.
+constexpr double kMaxDeviceCoordinate = 1e15;
+constexpr size_t kMaxPathPoints = 20000000;
+
+Point toDevice(Interpreter& I, Point user) {
+  Point d = G(I).gs.ctm.apply(user);
+  if (!std::isfinite(d.x) || !std::isfinite(d.y)) throwError(ErrorCode::undefinedresult);
+  if (std::fabs(d.x) > kMaxDeviceCoordinate || std::fabs(d.y) > kMaxDeviceCoordinate)
+    throwError(ErrorCode::limitcheck);
+  return d;
+}
+
+void checkPathSize(Interpreter& I) {
+  if (G(I).gs.path.points().size() >= kMaxPathPoints) throwError(ErrorCode::limitcheck);
+}
+
+Point currentUserPoint(Interpreter& I) {
+  auto& g = G(I);
+  if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
+  auto inv = g.gs.ctm.inverted();
+  if (!inv) throwError(ErrorCode::undefinedresult);
+  return inv->apply(g.gs.path.currentPoint());
+}
+
+// - newpath -
+void opNewpath(Interpreter& I) { G(I).gs.path.clear(); }
+
+// - currentpoint x y
+void opCurrentpoint(Interpreter& I) {
+  Point p = currentUserPoint(I);
+  I.push(realResult(p.x));
+  I.push(realResult(p.y));
+}
+
+// x y moveto -
+void opMoveto(Interpreter& I) {
+  Point d = toDevice(I, pointOperand(I, 0));
+  checkPathSize(I);
+  G(I).gs.path.moveTo(d);
+  I.pop(2);
+}
+
+// dx dy rmoveto -
+void opRmoveto(Interpreter& I) {
+  Point delta = pointOperand(I, 0);
+  auto& g = G(I);
+  if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
+  Point d = g.gs.path.currentPoint() + g.gs.ctm.applyDelta(delta);
+  if (!std::isfinite(d.x) || !std::isfinite(d.y)) throwError(ErrorCode::undefinedresult);
+  g.gs.path.moveTo(d);
+  I.pop(2);
+}
+
+// x y lineto -
+void opLineto(Interpreter& I) {
+  Point d = toDevice(I, pointOperand(I, 0));
+  auto& g = G(I);
+  if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
+  checkPathSize(I);
+  g.gs.path.lineTo(d);
+  I.pop(2);
+}
+
+// dx dy rlineto -
+void opRlineto(Interpreter& I) {
+  Point delta = pointOperand(I, 0);
+  auto& g = G(I);
+  if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
+  Point d = g.gs.path.currentPoint() + g.gs.ctm.applyDelta(delta);
+  if (!std::isfinite(d.x) || !std::isfinite(d.y)) throwError(ErrorCode::undefinedresult);
+  checkPathSize(I);
+  g.gs.path.lineTo(d);
+  I.pop(2);
+}
+
+// x1 y1 x2 y2 x3 y3 curveto -
+void opCurveto(Interpreter& I) {
+  Point p3 = pointOperand(I, 0), p2 = pointOperand(I, 2), p1 = pointOperand(I, 4);
+  auto& g = G(I);
+  if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
+  Point d1 = toDevice(I, p1), d2 = toDevice(I, p2), d3 = toDevice(I, p3);
+  checkPathSize(I);
+  g.gs.path.cubicTo(d1, d2, d3);
+  I.pop(6);
+}
+
+// dx1 dy1 dx2 dy2 dx3 dy3 rcurveto -
+void opRcurveto(Interpreter& I) {
+  Point p3 = pointOperand(I, 0), p2 = pointOperand(I, 2), p1 = pointOperand(I, 4);
+  auto& g = G(I);
+  if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
+  Point c = g.gs.path.currentPoint();
+  const Matrix& m = g.gs.ctm;
+  Point d1 = c + m.applyDelta(p1), d2 = c + m.applyDelta(p2), d3 = c + m.applyDelta(p3);
+  for (Point p : {d1, d2, d3})
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throwError(ErrorCode::undefinedresult);
+  checkPathSize(I);
+  g.gs.path.cubicTo(d1, d2, d3);
+  I.pop(6);
+}
+
+template <graphics::ArcDirection Direction>
+void arcOp(Interpreter& I) {
+  double a2 = I.numberOperand(0), a1 = I.numberOperand(1), r = I.numberOperand(2);
+  Point center = pointOperand(I, 3);
+  auto& g = G(I);
+  checkPathSize(I);
+  if (!graphics::appendArc(g.gs.path, g.gs.ctm, center, r, a1, a2, Direction))
+    throwError(ErrorCode::undefinedresult);
+  I.pop(5);
+}
+
+// x1 y1 x2 y2 r arct -  /  arcto xt1 yt1 xt2 yt2
+void arcTo(Interpreter& I, bool pushTangents) {
+  double r = I.numberOperand(0);
+  Point p2 = pointOperand(I, 1), p1 = pointOperand(I, 3);
+  Point current = currentUserPoint(I);
+  auto& g = G(I);
+  auto t = graphics::appendArcTo(g.gs.path, g.gs.ctm, current, p1, p2, r);
+  if (!t) throwError(ErrorCode::undefinedresult);
+  I.pop(5);
+  if (pushTangents) {
+    I.push(realResult(t->t1.x));
+    I.push(realResult(t->t1.y));
+    I.push(realResult(t->t2.x));
+    I.push(realResult(t->t2.y));
+  }
+}
+void opArct(Interpreter& I) { arcTo(I, false); }
+void opArcto(Interpreter& I) { arcTo(I, true); }
+
+// - closepath -
+void opClosepath(Interpreter& I) { G(I).gs.path.close(); }
+
+// - flattenpath -
+void opFlattenpath(Interpreter& I) {
+  auto& g = G(I);
+  g.gs.path = graphics::flattenPath(g.gs.path, g.flatnessTolerance());
+}
+
+// - reversepath -
+void opReversepath(Interpreter& I) {
+  auto& g = G(I);
+  g.gs.path = graphics::reversePath(g.gs.path);
+}
+
+// - pathbbox llx lly urx ury
+void opPathbbox(Interpreter& I) {
+  auto& g = G(I);
+  Point mn, mx;
+  if (!g.gs.path.bounds(mn, mx)) throwError(ErrorCode::nocurrentpoint);
+  auto inv = g.gs.ctm.inverted();
+  if (!inv) throwError(ErrorCode::undefinedresult);
+  Point corners[4] = {inv->apply(mn), inv->apply({mx.x, mn.y}), inv->apply(mx), inv->apply({mn.x, mx.y})};
+  Point lo = corners[0], hi = corners[0];
+  for (Point c : corners) {
+    lo.x = std::min(lo.x, c.x); lo.y = std::min(lo.y, c.y);
+    hi.x = std::max(hi.x, c.x); hi.y = std::max(hi.y, c.y);
+  }
+  I.push(realResult(lo.x));
+  I.push(realResult(lo.y));
+  I.push(realResult(hi.x));
+  I.push(realResult(hi.y));
+}
+
+// The state of a pathforall in progress: the path's elements in user space and the procedures.
+struct PathForallStore final : ExternalStore {
+  std::vector<Verb> verbs;
+  std::vector<Point> points;
+  size_t nextVerb = 0, nextPoint = 0;
+  Object procs[4];  // move line curve close
+  size_t byteSize() const override { return sizeof(*this) + points.size() * sizeof(Point); }
+  void forEachReference(const std::function<void(const Object&)>& visit) const override {
+    for (const Object& p : procs) visit(p);
+  }
+};
+
+Object pathforallMark, pathforallContinue;
+
+void opPathforallMark(Interpreter&) {}
+
+// move line curve close pathforall -
+void opPathforall(Interpreter& I) {
+  for (int i = 0; i < 4; ++i) I.procOperand(i);
+  auto& g = G(I);
+  auto inv = g.gs.ctm.inverted();
+  if (!inv) throwError(ErrorCode::undefinedresult);
+  auto* state = I.vm.newExternal<PathForallStore>();
+  state->verbs = g.gs.path.verbs();
+  for (Point p : g.gs.path.points()) state->points.push_back(inv->apply(p));
+  for (int i = 0; i < 4; ++i) state->procs[i] = I.operand(3 - i);
+  I.pop(4);
+  Object s;
+  s.type = Type::Internal;
+  s.external = state;
+  I.pushExec(pathforallMark);
+  I.pushExec(s);
+  I.pushExec(pathforallContinue);
+}
+
+void opPathforallContinue(Interpreter& I) {
+  auto& es = I.execStack();
+  auto* state = static_cast<PathForallStore*>(es.back().external);
+  if (state->nextVerb >= state->verbs.size()) {
+    es.resize(es.size() - 2);
+    return;
+  }
+  Verb v = state->verbs[state->nextVerb++];
+  int count = v == Verb::Cubic ? 3 : v == Verb::Close ? 0 : 1;
+  for (int k = 0; k < count; ++k) {
+    Point p = state->points[state->nextPoint++];
+    I.push(realResult(p.x));
+    I.push(realResult(p.y));
+  }
+  int which = v == Verb::Move ? 0 : v == Verb::Line ? 1 : v == Verb::Cubic ? 2 : 3;
+  I.pushExec(pathforallContinue);
+  I.pushExec(state->procs[which]);
+}
+
+// - clippath -
+void opClippath(Interpreter& I) {
+  auto& g = G(I);
+  if (g.gs.clip) {
+    g.gs.path = g.gs.clip->path;
+  } else {
+    g.gs.path.clear();
+    Matrix identity;
+    graphics::appendRect(g.gs.path, identity, 0, 0, g.page.widthPixels, g.page.heightPixels);
+  }
+}
+
+// - initclip -
+void opInitclip(Interpreter& I) { G(I).gs.clip.reset(); }
+
+void clipWith(Interpreter& I, graphics::FillRule rule) {
+  auto& g = G(I);
+  auto chain = std::make_shared<ClipChain>();
+  chain->parent = g.gs.clip;
+  chain->path = g.gs.path;
+  chain->rule = rule;
+  g.gs.clip = std::move(chain);
+}
+
+// - clip -  /  - eoclip -
+void opClip(Interpreter& I) { clipWith(I, graphics::FillRule::NonZero); }
+void opEoclip(Interpreter& I) { clipWith(I, graphics::FillRule::EvenOdd); }
+
+const OperatorDef kPathOperators[] = {
+    {"newpath", opNewpath}, {"currentpoint", opCurrentpoint}, {"moveto", opMoveto},
+    {"rmoveto", opRmoveto}, {"lineto", opLineto}, {"rlineto", opRlineto}, {"curveto", opCurveto},
+    {"rcurveto", opRcurveto}, {"arc", arcOp<graphics::ArcDirection::CounterClockwise>},
+    {"arcn", arcOp<graphics::ArcDirection::Clockwise>}, {"arct", opArct}, {"arcto", opArcto},
+    {"closepath", opClosepath}, {"flattenpath", opFlattenpath}, {"reversepath", opReversepath},
+    {"pathbbox", opPathbbox}, {"pathforall", opPathforall}, {"clippath", opClippath},
+    {"initclip", opInitclip}, {"clip", opClip}, {"eoclip", opEoclip},
+};
+
+}  // namespace
+
+void registerPathOperators(Interpreter& I) {
+  I.registerOperators(kPathOperators);
+  pathforallMark = Object::makeOperator(I.registerOperator("%pathforall_mark", opPathforallMark, MarkerKind::Loop));
+  pathforallContinue = Object::makeOperator(I.registerOperator("%pathforall_continue", opPathforallContinue));
+}
+
+}  // namespace sinew::operators
