@@ -1,0 +1,20 @@
+find_package(OpenImageIO 2.4 CONFIG REQUIRED)
+# Debian's imported target names /usr/include/opencv4, which does not exist; CMake refuses
+# a missing include directory, so drop it (see /work/shared/debian-notes.md).
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _oiio_includes EXCLUDE REGEX "/usr/include/opencv4")
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_includes}")
+
+add_library(sinew_raster
+  rasterizer.cpp
+)
+target_include_directories(sinew_raster PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sinew_raster PUBLIC sinew_graphics PRIVATE OpenImageIO::OpenImageIO Threads::Threads)
+
+add_executable(sinew_raster_tests
+  tests/flatten_test.cpp
+  tests/rasterizer_test.cpp
+)
+target_link_libraries(sinew_raster_tests PRIVATE sinew_raster GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(sinew_raster_tests)
