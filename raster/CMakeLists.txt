@@ -7,6 +7,10 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRE
 
 add_library(sinew_raster
   rasterizer.cpp
+  transfer.cpp
+  canvas.cpp
+  clip_masks.cpp
+  render.cpp
 )
 target_include_directories(sinew_raster PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sinew_raster PUBLIC sinew_graphics PRIVATE OpenImageIO::OpenImageIO Threads::Threads)
@@ -14,6 +18,7 @@ target_link_libraries(sinew_raster PUBLIC sinew_graphics PRIVATE OpenImageIO::Op
 add_executable(sinew_raster_tests
   tests/flatten_test.cpp
   tests/rasterizer_test.cpp
+  tests/render_test.cpp
 )
 target_link_libraries(sinew_raster_tests PRIVATE sinew_raster GTest::gtest_main)
 include(GoogleTest)

@@ -1,0 +1,53 @@
+// Coverage masks for the clips of a page, computed per band on demand and cached by clip id.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "graphics/display_list.h"
+#include "raster/rasterizer.h"
+
+namespace sinew::raster {
+
+struct ClipMask {
+  IntRect bounds;                 // nothing outside is visible
+  std::vector<uint8_t> coverage;  // bounds.width() x bounds.height(), 0..255
+
+  const uint8_t* rowAt(int x, int y) const {
+    return coverage.data() + static_cast<size_t>(y - bounds.y0) * bounds.width() + (x - bounds.x0);
+  }
+};
+
+// The pixel bounds of every clip of the page: its own path's bounds within its parent's.
+// A parent id that is not smaller than the node's own id (which addClip never makes) is read
+// as 0, so chains always end.
+std::vector<IntRect> clipPixelBounds(const graphics::Page& page);
+
+inline graphics::ClipId parentOf(const graphics::Page& page, graphics::ClipId id) {
+  graphics::ClipId parent = page.clips[id].parent;
+  return parent < id ? parent : 0;
+}
+
+class ClipMaskCache {
+ public:
+  void reset(const graphics::Page& page, const std::vector<IntRect>& clipBounds, IntRect band,
+             bool antialias);
+  // The mask of clip `id` within the band; null for clip 0 (the whole page). The id must be valid.
+  // Uses `rasterizer`, so call it before starting a shape of one's own; the pointer stays valid
+  // until the next call.
+  const ClipMask* mask(graphics::ClipId id, Rasterizer& rasterizer);
+
+ private:
+  void build(graphics::ClipId id, const ClipMask* parent, Rasterizer& rasterizer);
+  void release(graphics::ClipId id);
+
+  const graphics::Page* page_ = nullptr;
+  const std::vector<IntRect>* clipBounds_ = nullptr;
+  IntRect band_;
+  bool antialias_ = true;
+  std::vector<std::unique_ptr<ClipMask>> masks_;
+  size_t cachedBytes_ = 0;
+  std::vector<graphics::ClipId> chain_;
+};
+
+}  // namespace sinew::raster

@@ -1,0 +1,288 @@
+#include "raster/render.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <system_error>
+#include <thread>
+#include <variant>
+
+#include "raster/canvas.h"
+#include "raster/clip_masks.h"
+#include "raster/rasterizer.h"
+#include "raster/transfer.h"
+
+namespace sinew::raster {
+
+using graphics::FillItem;
+using graphics::ImageItem;
+using graphics::Page;
+
+namespace {
+
+// Largest band canvas (8 bytes a pixel) the renderer picks by itself.
+constexpr size_t kAutoBandBytes = size_t{32} << 20;
+
+bool drawable(const ImageItem& image) {
+  if (image.width <= 0 || image.height <= 0) return false;
+  if (image.components != 1 && image.components != 3) return false;
+  uint64_t needed = static_cast<uint64_t>(image.width) * static_cast<uint64_t>(image.height) *
+                    static_cast<uint64_t>(image.components);
+  return image.samples.size() >= needed && image.imageToDevice.inverted().has_value();
+}
+
+IntRect imagePixelBounds(const ImageItem& image, int pageWidth, int pageHeight) {
+  if (!drawable(image)) return {};
+  const double w = image.width, h = image.height;
+  graphics::Path outline;
+  outline.moveTo(image.imageToDevice.apply({0, 0}));
+  for (graphics::Point corner : {graphics::Point{w, 0}, {w, h}, {0, h}}) {
+    outline.lineTo(image.imageToDevice.apply(corner));
+  }
+  for (graphics::Point p : outline.points()) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return {};
+  }
+  return pathPixelBounds(outline, pageWidth, pageHeight);
+}
+
+// What every band needs to know about the page, computed once.
+struct PreparedPage {
+  const Page& page;
+  RenderOptions options;
+  BlendSpace space;
+  std::vector<IntRect> clipBounds;
+  std::vector<IntRect> itemBounds;  // each item's pixels within its clip; empty: skip it
+};
+
+PreparedPage preparePage(const Page& page, const RenderOptions& options) {
+  PreparedPage prepared{page, options,
+                        options.blend == RenderOptions::Blend::Linear ? BlendSpace::Linear
+                                                                      : BlendSpace::Encoded,
+                        clipPixelBounds(page), {}};
+  prepared.itemBounds.reserve(page.items.size());
+  for (const graphics::DisplayItem& item : page.items) {
+    IntRect bounds = std::visit(
+        [&](const auto& it) -> IntRect {
+          if (it.clip >= prepared.clipBounds.size()) return {};
+          IntRect own;
+          if constexpr (std::is_same_v<std::decay_t<decltype(it)>, FillItem>) {
+            own = pathPixelBounds(it.path, page.widthPixels, page.heightPixels);
+          } else {
+            own = imagePixelBounds(it, page.widthPixels, page.heightPixels);
+          }
+          return own.intersect(prepared.clipBounds[it.clip]);
+        },
+        item);
+    prepared.itemBounds.push_back(bounds);
+  }
+  return prepared;
+}
+
+// One thread's tools, reused from band to band.
+struct BandWorker {
+  BandCanvas canvas;
+  Rasterizer rasterizer;
+  ClipMaskCache masks;
+};
+
+void paintFill(const PreparedPage& prepared, const FillItem& fill, IntRect area,
+               BandWorker& worker) {
+  const ClipMask* mask = worker.masks.mask(fill.clip, worker.rasterizer);
+  if (mask) area = area.intersect(mask->bounds);
+  if (area.empty()) return;
+  Pixel16 color = toBlendSpace(fill.color, prepared.space);
+  Rasterizer& rasterizer = worker.rasterizer;
+  rasterizer.reset(prepared.page.widthPixels, prepared.page.heightPixels, area);
+  rasterizer.addPath(fill.path);
+  rasterizer.sweep(fill.rule, prepared.options.antialias,
+                   [&](int y, int x, int count, const uint8_t* coverage) {
+                     worker.canvas.blendSpan(y, x, count, coverage,
+                                             mask ? mask->rowAt(x, y) : nullptr, color);
+                   });
+}
+
+// Reads an image's samples as colours in the blend space, or as alpha for a mask.
+class ImageSampler {
+ public:
+  ImageSampler(const ImageItem& image, BlendSpace space) : image_(image), space_(space) {}
+
+  uint16_t channel(int column, int row, int component) const {
+    size_t index = (static_cast<size_t>(row) * image_.width + column) * image_.components +
+                   (image_.components == 1 ? 0 : component);
+    uint8_t sample = image_.samples[index];
+    return space_ == BlendSpace::Linear ? transferTables().linear16FromEncoded8[sample]
+                                        : static_cast<uint16_t>(sample * 257);
+  }
+  uint8_t alpha(int column, int row) const {
+    return image_.samples[(static_cast<size_t>(row) * image_.width + column) * image_.components];
+  }
+
+  // The sample whose square holds (u, v), which the caller has checked lies in the image.
+  Pixel16 nearest(double u, double v) const {
+    auto [column, row] = cell(u, v);
+    return {channel(column, row, 0), channel(column, row, 1), channel(column, row, 2), 65535};
+  }
+  unsigned nearestAlpha(double u, double v) const {
+    auto [column, row] = cell(u, v);
+    return alpha(column, row);
+  }
+
+  // Bilinear interpolation between sample centres, clamped at the image's edges.
+  template <typename Fetch>
+  double bilinear(double u, double v, Fetch&& fetch) const {
+    double fu = u - 0.5, fv = v - 0.5;
+    double u0 = std::floor(fu), v0 = std::floor(fv);
+    double tu = fu - u0, tv = fv - v0;
+    int c0 = clampIndex(u0, image_.width), c1 = clampIndex(u0 + 1, image_.width);
+    int r0 = clampIndex(v0, image_.height), r1 = clampIndex(v0 + 1, image_.height);
+    double top = fetch(c0, r0) * (1 - tu) + fetch(c1, r0) * tu;
+    double bottom = fetch(c0, r1) * (1 - tu) + fetch(c1, r1) * tu;
+    return top * (1 - tv) + bottom * tv;
+  }
+  Pixel16 interpolated(double u, double v) const {
+    Pixel16 out{0, 0, 0, 65535};
+    for (int c = 0; c < 3; ++c) {
+      double value = bilinear(u, v, [&](int col, int row) { return channel(col, row, c); });
+      out[c] = static_cast<uint16_t>(std::lround(value));
+    }
+    return out;
+  }
+  unsigned interpolatedAlpha(double u, double v) const {
+    return static_cast<unsigned>(
+        std::lround(bilinear(u, v, [&](int col, int row) { return alpha(col, row); })));
+  }
+
+ private:
+  static int clampIndex(double i, int size) {
+    return static_cast<int>(std::clamp(i, 0.0, static_cast<double>(size - 1)));
+  }
+  std::pair<int, int> cell(double u, double v) const {
+    return {clampIndex(std::floor(u), image_.width), clampIndex(std::floor(v), image_.height)};
+  }
+
+  const ImageItem& image_;
+  BlendSpace space_;
+};
+
+// Every device pixel whose centre maps inside the image takes the sample there (as Ghostscript
+// does, images are not antialiased at their edges).
+void paintImage(const PreparedPage& prepared, const ImageItem& image, IntRect area,
+                BandWorker& worker) {
+  const ClipMask* mask = worker.masks.mask(image.clip, worker.rasterizer);
+  if (mask) area = area.intersect(mask->bounds);
+  if (area.empty()) return;
+  const graphics::Matrix inverse = *image.imageToDevice.inverted();
+  const ImageSampler sampler(image, prepared.space);
+  const Pixel16 maskColor = toBlendSpace(image.color, prepared.space);
+  const double width = image.width, height = image.height;
+  for (int y = area.y0; y < area.y1; ++y) {
+    const uint8_t* clip = mask ? mask->rowAt(area.x0, y) : nullptr;
+    for (int x = area.x0; x < area.x1; ++x) {
+      unsigned clipCoverage = clip ? clip[x - area.x0] : 255;
+      if (clipCoverage == 0) continue;
+      graphics::Point uv = inverse.apply({x + 0.5, y + 0.5});
+      if (!(uv.x >= 0 && uv.x < width && uv.y >= 0 && uv.y < height)) continue;
+      if (image.isMask) {
+        unsigned alpha = image.interpolate ? sampler.interpolatedAlpha(uv.x, uv.y)
+                                           : sampler.nearestAlpha(uv.x, uv.y);
+        worker.canvas.blendPixel(y, x, maskColor, (alpha * clipCoverage + 127) / 255);
+      } else {
+        Pixel16 color = image.interpolate ? sampler.interpolated(uv.x, uv.y)
+                                          : sampler.nearest(uv.x, uv.y);
+        worker.canvas.blendPixel(y, x, color, clipCoverage);
+      }
+    }
+  }
+}
+
+void renderBand(const PreparedPage& prepared, int top, int bottom, BandWorker& worker) {
+  const Page& page = prepared.page;
+  Pixel16 background = prepared.options.transparentBackground ? Pixel16{0, 0, 0, 0}
+                                                              : Pixel16{65535, 65535, 65535, 65535};
+  worker.canvas.reset(page.widthPixels, top, bottom - top, background);
+  IntRect band{0, top, page.widthPixels, bottom};
+  worker.masks.reset(page, prepared.clipBounds, band, prepared.options.antialias);
+  for (size_t i = 0; i < page.items.size(); ++i) {
+    IntRect area = prepared.itemBounds[i].intersect(band);
+    if (area.empty()) continue;
+    if (const auto* fill = std::get_if<FillItem>(&page.items[i])) {
+      paintFill(prepared, *fill, area, worker);
+    } else {
+      paintImage(prepared, std::get<ImageItem>(page.items[i]), area, worker);
+    }
+  }
+}
+
+int chooseBandHeight(int width, int height, int threads, int requested) {
+  if (requested > 0) return std::min(requested, height);
+  int memoryRows = static_cast<int>(
+      std::max<size_t>(1, kAutoBandBytes / (static_cast<size_t>(width) * 8)));
+  int rows = threads > 1 ? std::max(16, (height + threads * 4 - 1) / (threads * 4)) : height;
+  return std::clamp(std::min(rows, memoryRows), 1, height);
+}
+
+template <typename ImageType>
+ImageType renderPageAs(const Page& page, const RenderOptions& options) {
+  ImageType out;
+  const int width = page.widthPixels, height = page.heightPixels;
+  if (width <= 0 || height <= 0 || width > kMaxPageDimension || height > kMaxPageDimension ||
+      static_cast<long long>(width) * height > kMaxPagePixels || page.clips.empty()) {
+    return out;
+  }
+  try {
+    out.allocate(width, height);
+    out.xResolution = page.xResolution;
+    out.yResolution = page.yResolution;
+    const PreparedPage prepared = preparePage(page, options);
+    int threads = options.threads > 0 ? options.threads
+                                      : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, 256);
+    const int bandHeight = chooseBandHeight(width, height, threads, options.bandHeight);
+    const int bands = (height + bandHeight - 1) / bandHeight;
+    threads = std::min(threads, bands);
+
+    std::atomic<int> nextBand{0};
+    std::atomic<bool> failed{false};
+    auto work = [&] {
+      try {
+        BandWorker worker;
+        while (!failed) {
+          int band = nextBand.fetch_add(1);
+          if (band >= bands) break;
+          int top = band * bandHeight, bottom = std::min(height, top + bandHeight);
+          renderBand(prepared, top, bottom, worker);
+          worker.canvas.copyTo(out, prepared.space);
+        }
+      } catch (const std::exception&) {
+        failed = true;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) {
+      try {
+        pool.emplace_back(work);
+      } catch (const std::system_error&) {
+        break;  // fewer threads than asked for; the bands are shared among those there are
+      }
+    }
+    work();
+    for (std::thread& thread : pool) thread.join();
+    if (failed) return ImageType{};
+  } catch (const std::bad_alloc&) {
+    return ImageType{};
+  }
+  return out;
+}
+
+}  // namespace
+
+Image renderPage(const Page& page, const RenderOptions& options) {
+  return renderPageAs<Image>(page, options);
+}
+
+Image16 renderPage16(const Page& page, const RenderOptions& options) {
+  return renderPageAs<Image16>(page, options);
+}
+
+}  // namespace sinew::raster

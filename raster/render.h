@@ -1,0 +1,31 @@
+// Rendering a display-list page to pixels, in bands on a pool of threads.
+#pragma once
+
+#include "graphics/display_list.h"
+#include "raster/image.h"
+
+namespace sinew::raster {
+
+struct RenderOptions {
+  int threads = 0;     // 0 = all cores
+  // Rows per band. 0 lets the renderer choose: the whole page on one thread, otherwise a few
+  // bands per thread. The output is the same, byte for byte, whatever the choice.
+  int bandHeight = 0;
+  bool antialias = true;
+  // Where antialiased edges are blended: in sRGB-encoded values (as Ghostscript and browsers
+  // do) or in linear light (converted through lookup tables).
+  enum class Blend { Encoded, Linear } blend = Blend::Encoded;
+  bool transparentBackground = false;  // otherwise opaque white
+};
+
+// Pages are refused (an empty image is returned) when either side is not in 1..2^18 pixels or
+// the whole page would exceed this many pixels.
+inline constexpr long long kMaxPagePixels = 1LL << 28;
+
+// Paints every item of page.items in order, each under its clip. Returns an empty image for a
+// page that cannot be rendered (bad size, out of memory).
+Image renderPage(const graphics::Page& page, const RenderOptions& options = {});
+// The same at 16 bits per channel, for 16-bit PNG/TIFF and EXR output.
+Image16 renderPage16(const graphics::Page& page, const RenderOptions& options = {});
+
+}  // namespace sinew::raster
