@@ -11,6 +11,8 @@ add_library(sinew_raster
   canvas.cpp
   clip_masks.cpp
   render.cpp
+  image_output.cpp
+  compare.cpp
 )
 target_include_directories(sinew_raster PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sinew_raster PUBLIC sinew_graphics PRIVATE OpenImageIO::OpenImageIO Threads::Threads)
@@ -19,7 +21,8 @@ add_executable(sinew_raster_tests
   tests/flatten_test.cpp
   tests/rasterizer_test.cpp
   tests/render_test.cpp
+  tests/image_output_test.cpp
 )
-target_link_libraries(sinew_raster_tests PRIVATE sinew_raster GTest::gtest_main)
+target_link_libraries(sinew_raster_tests PRIVATE sinew_raster OpenImageIO::OpenImageIO GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(sinew_raster_tests)

@@ -1,0 +1,261 @@
+#include "raster/image_output.h"
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include "raster/transfer.h"
+
+namespace sinew::raster {
+
+namespace {
+
+constexpr const char* kFixedDateTime = "1980:01:01 00:00:00";
+// Rec. 709 / sRGB primaries and D65 white: red x y, green x y, blue x y, white x y.
+constexpr float kRec709Chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f,
+                                            0.15f, 0.06f, 0.3127f, 0.3290f};
+
+std::string lowercase(std::string_view text) {
+  std::string out(text);
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+int channelCount(ChannelLayout layout) {
+  switch (layout) {
+    case ChannelLayout::Gray: return 1;
+    case ChannelLayout::RGB: return 3;
+    case ChannelLayout::RGBA: return 4;
+  }
+  return 3;
+}
+
+const char* oiioFormatName(FileType type) {
+  switch (type) {
+    case FileType::PNG: return "png";
+    case FileType::TIFF: return "tiff";
+    case FileType::JPEG: return "jpeg";
+    case FileType::EXR: return "openexr";
+  }
+  return "png";
+}
+
+// IEEE half from a float, rounding to nearest even; for the finite values EXR output needs.
+uint16_t halfFromFloat(float value) {
+  uint32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  uint32_t sign = (bits >> 16) & 0x8000u;
+  uint32_t magnitude = bits & 0x7fffffffu;
+  if (magnitude >= 0x47800000u) return static_cast<uint16_t>(sign | 0x7c00u);  // too big: inf
+  if (magnitude < 0x38800000u) {
+    // Subnormal half (or zero): shift the significand, with its implicit bit, into place.
+    if (magnitude < 0x33000000u) return static_cast<uint16_t>(sign);
+    uint32_t exponent = magnitude >> 23;
+    uint32_t significand = (magnitude & 0x7fffffu) | 0x800000u;
+    uint32_t shift = 126 - exponent;  // 14..24
+    uint32_t half = significand >> shift;
+    uint32_t rest = significand & ((1u << shift) - 1), midpoint = 1u << (shift - 1);
+    if (rest > midpoint || (rest == midpoint && (half & 1))) ++half;
+    return static_cast<uint16_t>(sign | half);
+  }
+  uint32_t half = ((magnitude - 0x38000000u) >> 13);
+  uint32_t rest = magnitude & 0x1fffu;
+  if (rest > 0x1000u || (rest == 0x1000u && (half & 1))) ++half;
+  return static_cast<uint16_t>(sign | half);
+}
+
+// The samples of `image` as the file will hold them, in `Out` units (uint8_t or uint16_t).
+template <typename Out, typename In>
+std::vector<Out> integerSamples(const BasicImage<In>& image, ChannelLayout layout) {
+  const int channels = channelCount(layout);
+  const double scale = static_cast<double>(BasicImage<Out>::kMaxValue) / BasicImage<In>::kMaxValue;
+  const uint32_t maxIn = BasicImage<In>::kMaxValue;
+  std::vector<Out> out(static_cast<size_t>(image.width) * image.height * channels);
+  const double maxOut = BasicImage<Out>::kMaxValue;
+  auto convert = [&](double v) { return static_cast<Out>(std::lround(std::min(v * scale, maxOut))); };
+  Out* dst = out.data();
+  for (size_t i = 0; i < image.pixels.size(); i += 4, dst += channels) {
+    const In* p = image.pixels.data() + i;
+    if (layout == ChannelLayout::RGBA) {
+      for (int c = 0; c < 4; ++c) dst[c] = convert(p[c]);
+      continue;
+    }
+    // Premultiplied over white: colour plus the uncovered part of the white.
+    uint32_t white = maxIn - p[3];
+    double r = p[0] + white, g = p[1] + white, b = p[2] + white;
+    if (layout == ChannelLayout::RGB) {
+      dst[0] = convert(r);
+      dst[1] = convert(g);
+      dst[2] = convert(b);
+    } else {
+      dst[0] = convert(0.30 * r + 0.59 * g + 0.11 * b);  // Ghostscript's luminance weights
+    }
+  }
+  return out;
+}
+
+// Linear-light, premultiplied half floats for EXR.
+template <typename In>
+std::vector<uint16_t> linearHalfSamples(const BasicImage<In>& image, ChannelLayout layout) {
+  const int channels = channelCount(layout);
+  const float maxIn = BasicImage<In>::kMaxValue;
+  std::vector<uint16_t> out(static_cast<size_t>(image.width) * image.height * channels);
+  uint16_t* dst = out.data();
+  for (size_t i = 0; i < image.pixels.size(); i += 4, dst += channels) {
+    const In* p = image.pixels.data() + i;
+    float alpha = p[3] / maxIn;
+    float rgb[3];
+    for (int c = 0; c < 3; ++c) {
+      float straight = alpha > 0 ? std::min(1.0f, p[c] / maxIn / alpha) : 0.0f;
+      float linear = static_cast<float>(srgbToLinear(straight));
+      rgb[c] = layout == ChannelLayout::RGBA ? linear * alpha : linear * alpha + (1 - alpha);
+    }
+    if (layout == ChannelLayout::Gray) {
+      dst[0] = halfFromFloat(0.2126f * rgb[0] + 0.7152f * rgb[1] + 0.0722f * rgb[2]);
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) dst[c] = halfFromFloat(rgb[c]);
+    if (layout == ChannelLayout::RGBA) dst[3] = halfFromFloat(alpha);
+  }
+  return out;
+}
+
+std::string temporaryPathFor(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  std::filesystem::path target(path);
+  std::string name = "." + target.filename().string() + ".sinew-" + std::to_string(getpid()) +
+                     "-" + std::to_string(counter++) + ".tmp";
+  return (target.parent_path() / name).string();
+}
+
+std::string writeSamples(const std::string& path, const OutputFormat& format, int width,
+                         int height, double xResolution, double yResolution,
+                         OIIO::TypeDesc sampleType, const void* samples) {
+  const int channels = channelCount(format.channels);
+  OIIO::ImageSpec spec(width, height, channels, sampleType);
+  if (format.channels == ChannelLayout::RGBA) spec.alpha_channel = 3;
+  spec.attribute("XResolution", static_cast<float>(xResolution));
+  spec.attribute("YResolution", static_cast<float>(yResolution));
+  spec.attribute("ResolutionUnit", "inch");
+  spec.attribute("DateTime", kFixedDateTime);
+  spec.attribute("Software", "sinew");
+  switch (format.type) {
+    case FileType::PNG: spec.attribute("png:compressionLevel", 1); break;
+    case FileType::TIFF: spec.attribute("compression", "zip"); break;
+    case FileType::JPEG: spec.attribute("CompressionQuality", 92); break;
+    case FileType::EXR:
+      spec.attribute("compression", "zip");
+      spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8),
+                     kRec709Chromaticities);
+      break;
+  }
+
+  std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(oiioFormatName(format.type));
+  if (!output) return "cannot write " + std::string(oiioFormatName(format.type)) + " files: " + OIIO::geterror();
+  const std::string temporary = temporaryPathFor(path);
+  std::string error;
+  if (!output->open(temporary, spec)) {
+    error = output->geterror();
+  } else {
+    if (!output->write_image(sampleType, samples)) error = output->geterror();
+    if (!output->close() && error.empty()) error = output->geterror();
+  }
+  std::error_code ec;
+  if (error.empty()) {
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) error = ec.message();
+  }
+  if (!error.empty()) {
+    std::filesystem::remove(temporary, ec);
+    return path + ": " + error;
+  }
+  return {};
+}
+
+template <typename In>
+std::string writeAny(const BasicImage<In>& image, const std::string& path,
+                     const OutputFormat& requested) {
+  if (image.empty() || image.pixels.size() != static_cast<size_t>(image.width) * image.height * 4) {
+    return path + ": nothing to write (empty image)";
+  }
+  OutputFormat format = requested;
+  if (format.type == FileType::JPEG || format.bitsPerChannel != 16) format.bitsPerChannel = 8;
+  if (format.type == FileType::JPEG && format.channels == ChannelLayout::RGBA) {
+    format.channels = ChannelLayout::RGB;
+  }
+  if (format.type == FileType::EXR) {
+    std::vector<uint16_t> samples = linearHalfSamples(image, format.channels);
+    return writeSamples(path, format, image.width, image.height, image.xResolution,
+                        image.yResolution, OIIO::TypeDesc::HALF, samples.data());
+  }
+  if (format.bitsPerChannel == 16) {
+    std::vector<uint16_t> samples = integerSamples<uint16_t>(image, format.channels);
+    return writeSamples(path, format, image.width, image.height, image.xResolution,
+                        image.yResolution, OIIO::TypeDesc::UINT16, samples.data());
+  }
+  std::vector<uint8_t> samples = integerSamples<uint8_t>(image, format.channels);
+  return writeSamples(path, format, image.width, image.height, image.xResolution,
+                      image.yResolution, OIIO::TypeDesc::UINT8, samples.data());
+}
+
+}  // namespace
+
+std::optional<OutputFormat> formatForPath(std::string_view path) {
+  std::string extension = lowercase(std::filesystem::path(path).extension().string());
+  if (extension == ".png") return OutputFormat{FileType::PNG, ChannelLayout::RGB, 8};
+  if (extension == ".tif" || extension == ".tiff") {
+    return OutputFormat{FileType::TIFF, ChannelLayout::RGB, 8};
+  }
+  if (extension == ".jpg" || extension == ".jpeg") {
+    return OutputFormat{FileType::JPEG, ChannelLayout::RGB, 8};
+  }
+  if (extension == ".exr") return OutputFormat{FileType::EXR, ChannelLayout::RGBA, 16};
+  return std::nullopt;
+}
+
+std::optional<OutputFormat> formatForDevice(std::string_view device) {
+  struct Entry {
+    const char* name;
+    OutputFormat format;
+  };
+  static const Entry kDevices[] = {
+      {"png16m", {FileType::PNG, ChannelLayout::RGB, 8}},
+      {"pngalpha", {FileType::PNG, ChannelLayout::RGBA, 8}},
+      {"png16malpha", {FileType::PNG, ChannelLayout::RGBA, 8}},
+      {"png48", {FileType::PNG, ChannelLayout::RGB, 16}},
+      {"png16", {FileType::PNG, ChannelLayout::RGB, 8}},
+      {"png256", {FileType::PNG, ChannelLayout::RGB, 8}},
+      {"pnggray", {FileType::PNG, ChannelLayout::Gray, 8}},
+      {"pngmono", {FileType::PNG, ChannelLayout::Gray, 8}},
+      {"pngmonod", {FileType::PNG, ChannelLayout::Gray, 8}},
+      {"tiff24nc", {FileType::TIFF, ChannelLayout::RGB, 8}},
+      {"tiff12nc", {FileType::TIFF, ChannelLayout::RGB, 8}},
+      {"tiff48nc", {FileType::TIFF, ChannelLayout::RGB, 16}},
+      {"tiffgray", {FileType::TIFF, ChannelLayout::Gray, 8}},
+      {"jpeg", {FileType::JPEG, ChannelLayout::RGB, 8}},
+      {"jpeggray", {FileType::JPEG, ChannelLayout::Gray, 8}},
+      {"exr", {FileType::EXR, ChannelLayout::RGBA, 16}},
+  };
+  std::string name = lowercase(device);
+  for (const Entry& entry : kDevices) {
+    if (name == entry.name) return entry.format;
+  }
+  return std::nullopt;
+}
+
+std::string writeImage(const Image& image, const std::string& path, const OutputFormat& format) {
+  return writeAny(image, path, format);
+}
+
+std::string writeImage(const Image16& image, const std::string& path, const OutputFormat& format) {
+  return writeAny(image, path, format);
+}
+
+}  // namespace sinew::raster
