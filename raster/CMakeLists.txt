@@ -22,6 +22,7 @@ add_executable(sinew_raster_tests
   tests/rasterizer_test.cpp
   tests/render_test.cpp
   tests/image_output_test.cpp
+  tests/ghostscript_test.cpp
 )
 target_link_libraries(sinew_raster_tests PRIVATE sinew_raster OpenImageIO::OpenImageIO GTest::gtest_main)
 include(GoogleTest)
