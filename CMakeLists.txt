@@ -25,6 +25,7 @@ find_package(Threads REQUIRED)
 # direction of dependency: graphics <- skeletal, raster, vector, fonts <- operators -> interp; cli on top.
 add_subdirectory(graphics)
 
+add_subdirectory(raster)
 add_subdirectory(interp)
 add_subdirectory(operators)
 add_subdirectory(cli)
