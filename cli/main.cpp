@@ -1,54 +1,84 @@
-// The sinew command line: see ../shared/spec/command-line.md (docs/command-line.md).
+// The sinew program: runs PostScript files in one interpreter and writes the pages they show.
+// The command line is the contract in ../shared/spec/command-line.md (docs/command-line.md).
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <unistd.h>
-#include <vector>
 
+#include "cli/options.h"
+#include "cli/output.h"
 #include "interp/interpreter.h"
+#include "operators/graphics_state.h"
 #include "operators/operators.h"
 
 using namespace sinew;
 
 namespace {
 
-struct Options {
-  std::vector<std::string> files;
-  bool quiet = false;
-  bool safer = true;
-};
+// %%BoundingBox of an EPS file (the first one that is not "(atend)").
+bool readBoundingBox(const std::string& path, double box[4]) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int n = 0; n < 2000 && std::getline(in, line); ++n) {
+    if (line.rfind("%%BoundingBox:", 0) != 0) continue;
+    std::istringstream s(line.substr(14));
+    if (s >> box[0] >> box[1] >> box[2] >> box[3] && box[2] > box[0] && box[3] > box[1]) return true;
+  }
+  return false;
+}
 
-void usage(FILE* f) {
-  std::fputs("usage: sinew [options] [FILE ...]\n"
-             "  -q             quiet\n"
-             "  -dSAFER        restrict file access (default); -dNOSAFER opens the file system\n"
-             "  -h, --help     this text; --version\n", f);
+void configureDevice(operators::GraphicsContext& g, const cli::Options& o) {
+  g.device.xResolution = o.xResolution;
+  g.device.yResolution = o.yResolution;
+  g.device.pageWidthPoints = o.pageWidthPoints;
+  g.device.pageHeightPoints = o.pageHeightPoints;
+  g.device.widthPixels = o.widthPixels;
+  g.device.heightPixels = o.heightPixels;
+  double box[4];
+  if (o.epsCrop && !o.files.empty() && o.files[0] != "-" && readBoundingBox(o.files[0], box)) {
+    g.device.pageWidthPoints = box[2] - box[0];
+    g.device.pageHeightPoints = box[3] - box[1];
+    g.device.originOffset = {-box[0], -box[1]};
+    g.device.widthPixels = g.device.heightPixels = 0;
+  }
+  g.resetPage();
+  g.initGraphics();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options opt;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "-q" || a == "-dQUIET") opt.quiet = true;
-    else if (a == "-dSAFER") opt.safer = true;
-    else if (a == "-dNOSAFER") opt.safer = false;
-    else if (a == "-dBATCH" || a == "-dNOPAUSE") {}
-    else if (a == "-h" || a == "--help") { usage(stdout); return 0; }
-    else if (a == "--version") { std::puts("sinew 0.1.0"); return 0; }
-    else if (a == "-") opt.files.push_back(a);
-    else if (a.size() > 1 && a[0] == '-') {
-      std::fprintf(stderr, "sinew: unknown option %s\n", a.c_str());
-      return 2;
-    } else opt.files.push_back(a);
+  std::string error;
+  auto parsed = cli::parseOptions(argc, argv, error);
+  if (!parsed) {
+    std::fprintf(stderr, "sinew: %s (sinew --help lists the options)\n", error.c_str());
+    return 2;
+  }
+  cli::Options opt = *parsed;
+  if (opt.help) { cli::printUsage(); return 0; }
+  if (opt.version) { std::puts("sinew 0.1.0"); return 0; }
+
+  auto output = cli::PageOutput::create(opt, error);
+  if (!output) {
+    std::fprintf(stderr, "sinew: %s\n", error.c_str());
+    return 2;
   }
 
   interp::Interpreter I;
   operators::registerAllOperators(I);
   I.filePolicy.setSafer(opt.safer);
+  I.vm.setMemoryLimit(static_cast<size_t>(opt.maxMemoryMB * 1024 * 1024));
+  I.budgets.maxOperations = opt.maxOperations;
+  I.budgets.timeoutSeconds = opt.timeoutSeconds;
   for (const auto& f : opt.files)
     if (f != "-") I.filePolicy.allowRead(f);
+
+  auto& graphics = operators::graphicsOf(I);
+  configureDevice(graphics, opt);
+  graphics.pageSink = [&](const graphics::Page& page) { output->pageShown(page); };
 
   if (opt.files.empty()) opt.files.push_back("-");
   for (const auto& name : opt.files) {
@@ -67,6 +97,11 @@ int main(int argc, char** argv) {
     if (!I.runJob(program)) break;
   }
   I.out().flush();
+  std::string writeError = output->finish();
+  if (!writeError.empty()) {
+    std::fprintf(stderr, "sinew: %s\n", writeError.c_str());
+    return 2;
+  }
   if (I.exitStatus == 1) std::fprintf(stderr, "sinew: unrecoverable error, exit code 1\n");
   return I.exitStatus;
 }

@@ -1,0 +1,37 @@
+// The command line of ../shared/spec/command-line.md, parsed.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sinew::cli {
+
+struct Options {
+  std::vector<std::string> files;
+  std::string outputFile;
+  std::string device;
+  double xResolution = 72, yResolution = 72;
+  int widthPixels = 0, heightPixels = 0;
+  double pageWidthPoints = 595, pageHeightPoints = 842;
+  bool epsCrop = false;
+  int firstPage = 1, lastPage = 0;  // 0: to the end
+  bool quiet = false;
+  bool safer = true;
+  bool antialias = true;
+  bool linearBlend = false;
+  bool draft = false;
+  int fps = 12;
+  int threads = 0;
+  double maxMemoryMB = 2048;
+  unsigned long long maxOperations = 0;
+  double timeoutSeconds = 0;
+  bool help = false, version = false;
+};
+
+// Parses argv; on a bad command line returns nullopt and sets `error`.
+std::optional<Options> parseOptions(int argc, char** argv, std::string& error);
+
+void printUsage();
+
+}  // namespace sinew::cli

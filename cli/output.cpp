@@ -1,0 +1,120 @@
+#include "cli/output.h"
+
+#include <cctype>
+#include <cstdio>
+
+#include "raster/image_output.h"
+#include "raster/render.h"
+
+namespace sinew::cli {
+
+namespace {
+
+raster::RenderOptions renderOptions(const Options& o) {
+  raster::RenderOptions r;
+  r.threads = o.threads;
+  r.antialias = o.antialias;
+  r.blend = o.linearBlend ? raster::RenderOptions::Blend::Linear : raster::RenderOptions::Blend::Encoded;
+  return r;
+}
+
+// No output file: pages are rendered (so that timing and errors are as with output) and dropped.
+class DiscardOutput final : public PageOutput {
+ public:
+  explicit DiscardOutput(const Options& o) : PageOutput(o) {}
+
+ protected:
+  std::string writePage(const graphics::Page&, int) override { return {}; }
+};
+
+class RasterOutput final : public PageOutput {
+ public:
+  RasterOutput(const Options& o, raster::OutputFormat f) : PageOutput(o), format_(f) {}
+
+ protected:
+  std::string writePage(const graphics::Page& page, int pageNumber) override {
+    raster::RenderOptions r = renderOptions(options_);
+    r.transparentBackground = format_.channels == raster::ChannelLayout::RGBA;
+    std::string path = pathForPage(pageNumber);
+    if (format_.bitsPerChannel > 8 || format_.type == raster::FileType::EXR) {
+      raster::Image16 image = raster::renderPage16(page, r);
+      if (image.width == 0) return "cannot render page " + std::to_string(pageNumber);
+      return raster::writeImage(image, path, format_);
+    }
+    raster::Image image = raster::renderPage(page, r);
+    if (image.width == 0) return "cannot render page " + std::to_string(pageNumber);
+    return raster::writeImage(image, path, format_);
+  }
+
+ private:
+  raster::OutputFormat format_;
+};
+
+std::string extensionOf(const std::string& path) {
+  size_t dot = path.rfind('.');
+  if (dot == std::string::npos) return {};
+  std::string e = path.substr(dot + 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+}  // namespace
+
+std::unique_ptr<PageOutput> PageOutput::create(const Options& o, std::string& error) {
+  if (o.outputFile.empty()) return std::make_unique<DiscardOutput>(o);
+  std::optional<raster::OutputFormat> format;
+  if (!o.device.empty()) {
+    format = raster::formatForDevice(o.device);
+    if (!format) {
+      error = "unknown device " + o.device;
+      return nullptr;
+    }
+  } else {
+    format = raster::formatForPath(o.outputFile);
+    if (!format) {
+      error = "cannot tell the output format from the name " + o.outputFile + " (extension ." +
+              extensionOf(o.outputFile) + ")";
+      return nullptr;
+    }
+  }
+  return std::make_unique<RasterOutput>(o, *format);
+}
+
+void PageOutput::pageShown(const graphics::Page& page) {
+  ++pageNumber_;
+  if (pageNumber_ < options_.firstPage) return;
+  if (options_.lastPage && pageNumber_ > options_.lastPage) return;
+  if (!error_.empty()) return;
+  error_ = writePage(page, pageNumber_);
+  if (error_.empty() && !options_.quiet && !options_.outputFile.empty())
+    std::fprintf(stderr, "Page %d\n", pageNumber_);
+}
+
+std::string PageOutput::finish() {
+  if (!error_.empty()) return error_;
+  error_ = finishOutput();
+  return error_;
+}
+
+std::string PageOutput::pathForPage(int pageNumber) const {
+  const std::string& name = options_.outputFile;
+  for (size_t i = 0; i < name.size(); ++i) {
+    if (name[i] != '%') continue;
+    if (i + 1 < name.size() && name[i + 1] == '%') { ++i; continue; }
+    size_t j = i + 1;
+    bool zeroPad = j < name.size() && name[j] == '0';
+    if (zeroPad) ++j;
+    int width = 0;
+    while (j < name.size() && std::isdigit(static_cast<unsigned char>(name[j])) && width < 100)
+      width = width * 10 + (name[j++] - '0');
+    if (j < name.size() && name[j] == 'd') {
+      std::string number = std::to_string(pageNumber);
+      if (static_cast<int>(number.size()) < width)
+        number.insert(0, static_cast<size_t>(width) - number.size(), zeroPad ? '0' : ' ');
+      return name.substr(0, i) + number + name.substr(j + 1);
+    }
+  }
+  return name;
+}
+
+}  // namespace sinew::cli

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Sets up, builds, and renders every sample page program in samples/ to out/ (PNG and PDF).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/setup-debian.sh
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build --target sinew
+mkdir -p out
+status=0
+for f in samples/*.ps; do
+  name=$(basename "$f" .ps)
+  if build/cli/sinew -q -dNOSAFER -r144 -o "out/$name-%d.png" "$f" && \
+     build/cli/sinew -q -dNOSAFER -o "out/$name.pdf" "$f"; then
+    echo "rendered $f"
+  else
+    echo "FAILED: $f" >&2
+    status=1
+  fi
+done
+exit $status

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs what sinew needs to build, test and compare on Debian 12 (run as root).
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libopenimageio-dev openimageio-tools libpng-dev zlib1g-dev libfreetype-dev fonts-urw-base35
+  libedit-dev libgtest-dev libgmock-dev libbenchmark-dev
+)
+test_packages=(ghostscript poppler-utils librsvg2-bin clang-14 libfuzzer-14-dev libclang-rt-14-dev hyperfine)
+want=("${packages[@]}")
+if [ "${1:-}" = "--test" ]; then want+=("${test_packages[@]}"); fi
+missing=()
+for p in "${want[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq "${missing[@]}"
+fi
