@@ -1,0 +1,18 @@
+add_library(sinew_skeletal
+  apply_stroke.cpp
+  effective_picture.cpp
+  flatten.cpp
+  flesh_mapper.cpp
+  interpolation.cpp
+  skeleton.cpp
+  stroke_definition.cpp
+)
+target_include_directories(sinew_skeletal PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sinew_skeletal PUBLIC sinew_graphics)
+
+add_executable(sinew_skeletal_tests
+  tests/skeleton_test.cpp
+)
+target_link_libraries(sinew_skeletal_tests PRIVATE sinew_skeletal GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(sinew_skeletal_tests)

@@ -1,0 +1,329 @@
+// Skeletal strokes: how a picture is drawn along a path.
+//
+// A skeletal stroke (Hsu, Lee & Wiseman, UIST 93; Hsu & Lee, SIGGRAPH 94) is a picture, the
+// flesh, abstracted by a reference backbone B0 -> B1 and a reference thickness T. Every point of
+// the flesh gets stroke coordinates: u, the fraction of the way along the backbone, and v, the
+// signed distance from it in thicknesses. Applying the stroke along a path of length L with
+// width W puts the point (u, v) at arc length sigma = u L and lateral offset n = v W: the
+// picture is stretched along the path and scaled across it. lib2geom's path-along-path toy
+// does the same in four steps, and so does this code, each step testable alone:
+//
+//   1. Arc-length parametrisation (skeleton.cpp). Each subpath becomes a list of segments with
+//      their lengths; a cubic keeps a table of arc length at evenly spaced t, so sigma -> t is a
+//      binary search and a linear step, done once per application.
+//   2. A frame at every sigma (skeleton.cpp): the point, the unit tangent and the curvature.
+//      The lateral axis is the left normal N, tilted along the tangent: D = N + tilt T. At a
+//      corner the tilt of both segments' ends makes D lie on the corner's bisector, so the two
+//      segments' flesh meets along one line; along a segment the tilt is linear in sigma, so the
+//      lateral lines of a straight segment all pass through the point where its two end
+//      bisectors meet. On the inner side of a corner this is what stops the flesh from folding
+//      (/Overlap /Avoid); on the outer side it makes a mitre, used when the joint is a mitre
+//      within the limit. Otherwise the outer side keeps the plain normal and the wedge that opens
+//      between two segments is filled with the flesh's cross section at that corner swept round
+//      the corner (a round or bevel joint). A rectangle of flesh therefore paints exactly what
+//      PostScript's stroke paints with butt caps.
+//   3. The map (skeleton.cpp): point(sigma, n) = P(sigma) + n D(sigma). Its Jacobian is
+//      1 - n (curvature (1 + tilt^2) - dtilt/dsigma); where that would turn negative the flesh
+//      would fold over itself, so the offset stops at the centre of curvature instead: lateral
+//      lines converge there and never cross. Beyond the ends the path is extended along its end
+//      tangents. Shear slides the flesh along the path (sigma += n sin a, n *= cos a), which keeps
+//      corners continuous; /Ribbon replaces D by one fixed direction in user space.
+//   4. Refitting (flesh_mapper.cpp). Mapping only control points would be wrong: a straight
+//      flesh edge becomes a curve. Each flesh segment is mapped as a curve: it is first split
+//      where the map changes smooth piece (at the path's corners and the centre line), then fitted
+//      with a line or a cubic whose end tangents come from the mapped curve's derivatives, and
+//      halved until the fit is within the tolerance in device pixels at its sample points.
+//
+// Around the map sit the parts of the model that shape the flesh before it is mapped
+// (effective_picture.cpp): examples, pictures of the stroke at other aspect factors
+// k = (L/W) / (|B1-B0|/T), blended point by point at the application's k; and anchors, regions
+// whose points are squeezed back along the backbone by 1/k, so what they draw keeps its shape
+// however long the stroke is drawn. And the parts that make strokes of strokes (this file): a
+// sub-stroke inside a picture is either applied along its path mapped through the outer map
+// (/Deferred, its width scaled by the outer's local lateral scale), or applied once in
+// definition space with the result deformed like any flesh (/Flattened). A sub-stroke that names
+// the stroke itself makes an iterated function system: /Recurse expands it to /MaxDepth levels
+// (or until an application is smaller than /MinSize device pixels) and then draws /Terminal along
+// the applications of the last level; /Random plots the attractor by random iteration instead.
+// Work is bounded by a Budget; running out is limitcheck, and then nothing is output.
+#include "skeletal/apply_stroke.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "skeletal/effective_picture.h"
+#include "skeletal/flatten.h"
+
+namespace sinew::skeletal {
+
+namespace {
+
+constexpr uint32_t kRandomSeed = 0x5eed;
+constexpr int kRandomBurnIn = 32;
+
+double deviceScale(const graphics::Matrix& m) { return std::sqrt(std::fabs(m.determinant())); }
+
+bool hasSelfApplication(const Picture& picture, const std::string& name) {
+  return std::any_of(picture.begin(), picture.end(), [&](const PictureElement& e) {
+    const auto* sub = std::get_if<SubStrokeApplication>(&e);
+    return sub && sub->strokeName == name;
+  });
+}
+
+// The outer map's lateral scale sampled along the sub-stroke's path, as a width profile.
+WidthSpec deferredWidth(const SubStrokeApplication& sub, const Deformation& deformation,
+                        bool proportional) {
+  std::vector<Polyline> lines = flattenForFill(sub.path, deformation.frame().thickness * 1e-3);
+  if (lines.empty()) return sub.width.scaled(deformation.lateralScale(sub.path.currentPoint(), false));
+  const Polyline& line = lines.front();
+  std::vector<double> along{0};
+  for (size_t i = 1; i < line.size(); ++i) along.push_back(along.back() + graphics::length(line[i] - line[i - 1]));
+  size_t samples = std::max<size_t>(9, (sub.width.values.size() - 1) * 4 + 1);
+  WidthSpec out;
+  out.values.clear();
+  size_t segment = 1;
+  for (size_t j = 0; j < samples; ++j) {
+    double fraction = static_cast<double>(j) / static_cast<double>(samples - 1);
+    double target = fraction * along.back();
+    while (segment + 1 < line.size() && along[segment] < target) ++segment;
+    double span = along[segment] - along[segment - 1];
+    double t = span > 0 ? std::clamp((target - along[segment - 1]) / span, 0.0, 1.0) : 0.0;
+    Point p = graphics::lerp(line[segment - 1], line[segment], t);
+    out.values.push_back(sub.width.at(fraction) * deformation.lateralScale(p, proportional));
+  }
+  bool uniform = std::all_of(out.values.begin(), out.values.end(), [&](double v) {
+    return std::fabs(v - out.values.front()) <= 1e-12 * std::fabs(out.values.front());
+  });
+  if (uniform) out.values.resize(1);
+  return out;
+}
+
+class Applier {
+ public:
+  struct Request {
+    const std::string& name;
+    const Path& path;
+    const WidthSpec& width;
+    double shearDegrees;
+    int selfDepth;   // levels of `self` expansion above this application
+    int nesting;     // sub-stroke applications above this one, of any name
+    graphics::Matrix toDevice;
+  };
+
+  Applier(const StrokeLibrary& library, const Application& application, Budget& budget)
+      : library_(library), application_(application), budget_(budget) {
+    tolerance_ = application.tolerance > 0 && std::isfinite(application.tolerance)
+                     ? std::max(application.tolerance, 1e-6)
+                     : 0.1;
+  }
+
+  StrokeError apply(const Request& request, std::vector<FleshItem>& out);
+
+ private:
+  StrokeError applyAlong(const Request& request, const StrokeDefinition& definition,
+                         const Skeleton& skeleton, std::vector<FleshItem>& out);
+  StrokeError paintItem(const FleshItem& item, FleshFitter& fitter, bool colorize,
+                        std::vector<FleshItem>& out);
+  StrokeError applySubStroke(const Request& request, const StrokeDefinition& definition,
+                             const SubStrokeApplication& sub, const Deformation& deformation,
+                             FleshFitter& fitter, std::vector<FleshItem>& out);
+  StrokeError paintAttractor(const Request& request, const StrokeDefinition& definition,
+                             const Picture& picture, const Deformation& deformation,
+                             std::vector<FleshItem>& out);
+
+  const StrokeLibrary& library_;
+  const Application& application_;
+  Budget& budget_;
+  double tolerance_;
+};
+
+StrokeError Applier::apply(const Request& request, std::vector<FleshItem>& out) {
+  if (request.nesting > budget_.maxNesting) return StrokeError::LimitCheck;
+  std::shared_ptr<const StrokeDefinition> definition = library_.find(request.name);
+  if (!definition) return StrokeError::Undefined;
+  if (request.width.values.empty() || !std::isfinite(request.shearDegrees)) {
+    return StrokeError::RangeCheck;
+  }
+  for (double w : request.width.values) {
+    if (!std::isfinite(w)) return StrokeError::RangeCheck;
+  }
+  SkeletonOptions options{application_.join, application_.miterLimit, definition->overlap,
+                          definition->style, request.shearDegrees};
+  std::vector<Skeleton> skeletons = Skeleton::fromPath(request.path, options);
+  if (skeletons.empty()) return StrokeError::None;
+
+  if (definition->method == RecursionMethod::Recurse &&
+      hasSelfApplication(definition->picture, request.name)) {
+    double length = 0;
+    for (const Skeleton& s : skeletons) length += s.length();
+    double size = std::max(length, request.width.maxMagnitude()) * deviceScale(request.toDevice);
+    if (request.selfDepth >= definition->maxDepth || size < definition->minSize) {
+      if (definition->terminal.empty()) return StrokeError::None;
+      Request terminal{definition->terminal, request.path, request.width, request.shearDegrees,
+                       0, request.nesting + 1, request.toDevice};
+      return apply(terminal, out);
+    }
+  }
+  for (const Skeleton& skeleton : skeletons) {
+    StrokeError error = applyAlong(request, *definition, skeleton, out);
+    if (error != StrokeError::None) return error;
+  }
+  return StrokeError::None;
+}
+
+StrokeError Applier::applyAlong(const Request& request, const StrokeDefinition& definition,
+                                const Skeleton& skeleton, std::vector<FleshItem>& out) {
+  double meanWidth = request.width.meanMagnitude();
+  if (!(meanWidth > 0)) return StrokeError::None;  // all flesh on the centre line: nothing shows
+  Point backbone = definition.backbone1 - definition.backbone0;
+  double backboneLength = graphics::length(backbone);
+  double k = (skeleton.length() / meanWidth) / (backboneLength / definition.thickness);
+  k = std::isfinite(k) ? std::clamp(k, 1e-9, 1e9) : 1e9;
+
+  EffectivePictureResult effective = effectivePicture(definition, k);
+  const Picture& picture = effective.usesBase ? definition.picture : effective.effective.picture;
+  DefinitionFrame frame{definition.backbone0, backbone * (1 / backboneLength),
+                        backboneLength * effective.effective.backboneScale, definition.thickness};
+  Deformation deformation(frame, skeleton, request.width);
+  FleshFitter fitter(deformation, request.toDevice, tolerance_, budget_);
+  bool random = definition.method == RecursionMethod::Random &&
+                hasSelfApplication(picture, request.name);
+  for (const PictureElement& element : picture) {
+    StrokeError error = StrokeError::None;
+    if (const auto* item = std::get_if<FleshItem>(&element)) {
+      error = paintItem(*item, fitter, definition.colorize, out);
+    } else {
+      const auto& sub = std::get<SubStrokeApplication>(element);
+      if (random && sub.strokeName == request.name) continue;
+      error = applySubStroke(request, definition, sub, deformation, fitter, out);
+    }
+    if (error != StrokeError::None) return error;
+  }
+  return random ? paintAttractor(request, definition, picture, deformation, out)
+                : StrokeError::None;
+}
+
+StrokeError Applier::paintItem(const FleshItem& item, FleshFitter& fitter, bool colorize,
+                               std::vector<FleshItem>& out) {
+  FleshItem mapped{Path{}, item.rule,
+                   colorize ? colorizeTint(item.color, application_.currentColor) : item.color};
+  if (!fitter.mapPath(item.path, mapped.path) ||
+      !fitter.appendJointWedges(item.path, item.rule, mapped.path)) {
+    return StrokeError::LimitCheck;
+  }
+  if (!mapped.path.empty()) out.push_back(std::move(mapped));
+  return StrokeError::None;
+}
+
+StrokeError Applier::applySubStroke(const Request& request, const StrokeDefinition& definition,
+                                    const SubStrokeApplication& sub,
+                                    const Deformation& deformation, FleshFitter& fitter,
+                                    std::vector<FleshItem>& out) {
+  int selfDepth = sub.strokeName == request.name ? request.selfDepth + 1 : 0;
+  if (definition.subStrokes == SubStrokeMode::Deferred) {
+    Path mappedPath;
+    if (!fitter.mapPath(sub.path, mappedPath)) return StrokeError::LimitCheck;
+    WidthSpec width = deferredWidth(sub, deformation,
+                                    definition.subStrokeWidth == SubStrokeWidth::Proportional);
+    Request inner{sub.strokeName, mappedPath, width, sub.shearDegrees, selfDepth,
+                  request.nesting + 1, request.toDevice};
+    return apply(inner, out);
+  }
+  // Flattened: the sub-stroke is drawn in definition space, at the resolution the outer map
+  // will give it, and its result is deformed as plain flesh.
+  const DefinitionFrame& frame = deformation.frame();
+  double spread = std::max(request.width.maxMagnitude() / frame.thickness,
+                           deformation.skeleton().length() / frame.backboneLength);
+  graphics::Matrix definitionToDevice =
+      graphics::concat(graphics::Matrix::scaling(spread, spread), request.toDevice);
+  std::vector<FleshItem> flat;
+  Request inner{sub.strokeName, sub.path, sub.width, sub.shearDegrees, selfDepth,
+                request.nesting + 1, definitionToDevice};
+  StrokeError error = apply(inner, flat);
+  if (error != StrokeError::None) return error;
+  for (const FleshItem& item : flat) {
+    error = paintItem(item, fitter, false, out);
+    if (error != StrokeError::None) return error;
+  }
+  return StrokeError::None;
+}
+
+// /Random: the `self` applications are the maps of an iterated function system on definition
+// space; a point moved by randomly chosen maps visits the attractor, and each visit (after a
+// burn-in) is mapped by the outer application and painted as a dot of one device pixel.
+StrokeError Applier::paintAttractor(const Request& request, const StrokeDefinition& definition,
+                                    const Picture& picture, const Deformation& deformation,
+                                    std::vector<FleshItem>& out) {
+  double scale = deviceScale(request.toDevice);
+  if (!(scale > 0) || !std::isfinite(scale)) return StrokeError::None;
+  DefinitionFrame base = deformation.frame();
+  base.backboneLength = graphics::length(definition.backbone1 - definition.backbone0);
+  std::vector<Skeleton> skeletons;
+  std::vector<const WidthSpec*> widths;
+  for (const PictureElement& element : picture) {
+    const auto* sub = std::get_if<SubStrokeApplication>(&element);
+    if (!sub || sub->strokeName != request.name) continue;
+    SkeletonOptions options{application_.join, application_.miterLimit, definition.overlap,
+                            definition.style, sub->shearDegrees};
+    std::vector<Skeleton> found = Skeleton::fromPath(sub->path, options);
+    if (found.empty()) continue;
+    skeletons.push_back(std::move(found.front()));
+    widths.push_back(&sub->width);
+  }
+  if (skeletons.empty()) return StrokeError::None;
+  std::vector<Deformation> maps;
+  for (size_t i = 0; i < skeletons.size(); ++i) maps.emplace_back(base, skeletons[i], *widths[i]);
+
+  size_t count = budget_.maxRandomPoints;
+  if (!budget_.spend(count * 5)) return StrokeError::LimitCheck;
+  double half = 0.5 / scale;
+  FleshItem dots{Path{}, FillRule::NonZero, application_.currentColor};
+  std::mt19937 random(kRandomSeed);
+  Point p = base.fromUV({0.5, 0});
+  for (size_t i = 0; i < count + kRandomBurnIn; ++i) {
+    p = maps[random() % maps.size()].map(p);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) break;
+    if (i < kRandomBurnIn) continue;
+    Point q = deformation.map(p);
+    if (!std::isfinite(q.x) || !std::isfinite(q.y)) continue;
+    dots.path.moveTo({q.x - half, q.y - half});
+    dots.path.lineTo({q.x + half, q.y - half});
+    dots.path.lineTo({q.x + half, q.y + half});
+    dots.path.lineTo({q.x - half, q.y + half});
+    dots.path.close();
+  }
+  if (!dots.path.empty()) out.push_back(std::move(dots));
+  return StrokeError::None;
+}
+
+}  // namespace
+
+Color colorizeTint(Color tint, Color current) {
+  return {tint.r + (1 - tint.r) * current.r, tint.g + (1 - tint.g) * current.g,
+          tint.b + (1 - tint.b) * current.b};
+}
+
+StrokeError applyStroke(const StrokeLibrary& library, const std::string& name,
+                        const Application& application, Budget& budget,
+                        std::vector<FleshItem>& out) {
+  Applier applier(library, application, budget);
+  std::vector<FleshItem> items;
+  Applier::Request request{name, application.path, application.width, application.shearDegrees,
+                           0, 0, application.ctm};
+  StrokeError error = applier.apply(request, items);
+  if (error != StrokeError::None) return error;
+  out.insert(out.end(), std::make_move_iterator(items.begin()), std::make_move_iterator(items.end()));
+  return StrokeError::None;
+}
+
+StrokeError strokeOutline(const StrokeLibrary& library, const std::string& name,
+                          const Application& application, Budget& budget, Path& out) {
+  std::vector<FleshItem> items;
+  StrokeError error = applyStroke(library, name, application, budget, items);
+  if (error != StrokeError::None) return error;
+  for (const FleshItem& item : items) out.append(item.path);
+  return StrokeError::None;
+}
+
+}  // namespace sinew::skeletal

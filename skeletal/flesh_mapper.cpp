@@ -1,0 +1,273 @@
+#include "skeletal/flesh_mapper.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "skeletal/flatten.h"
+
+namespace sinew::skeletal {
+
+namespace {
+
+using graphics::cross;
+using graphics::dot;
+using graphics::leftNormal;
+
+constexpr int kMaxSubdivision = 24;        // halvings of one flesh segment
+constexpr double kLineSamples[3] = {0.25, 0.5, 0.75};
+
+bool finitePoint(Point p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+Point bezier(Point p0, Point c1, Point c2, Point p3, double t) {
+  double s = 1 - t;
+  return p0 * (s * s * s) + c1 * (3 * s * s * t) + c2 * (3 * s * t * t) + p3 * (t * t * t);
+}
+
+Point rotate(Point v, double radians) {
+  double c = std::cos(radians), s = std::sin(radians);
+  return {v.x * c - v.y * s, v.x * s + v.y * c};
+}
+
+}  // namespace
+
+Point DefinitionFrame::toUV(Point p) const {
+  Point d = p - origin;
+  return {dot(d, direction) / backboneLength, cross(direction, d) / thickness};
+}
+
+Point DefinitionFrame::fromUV(Point uv) const {
+  return origin + direction * (uv.x * backboneLength) + leftNormal(direction) * (uv.y * thickness);
+}
+
+Point Deformation::map(Point definitionPoint) const {
+  Point uv = frame_.toUV(definitionPoint);
+  return skeleton_.map(uv.x * skeleton_.length(), uv.y * width_.at(uv.x));
+}
+
+int Deformation::pieceAt(Point definitionPoint) const {
+  Point uv = frame_.toUV(definitionPoint);
+  return skeleton_.pieceAt(uv.x * skeleton_.length(), uv.y * width_.at(uv.x));
+}
+
+double Deformation::lateralScale(Point definitionPoint, bool withConvergence) const {
+  Point uv = frame_.toUV(definitionPoint);
+  double w = width_.at(uv.x);
+  double scale = w / frame_.thickness;
+  if (withConvergence) scale *= skeleton_.lateralConvergence(uv.x * skeleton_.length(), uv.y * w);
+  return scale;
+}
+
+Point FleshFitter::Curve::at(double t) const {
+  return cubic ? bezier(p[0], p[1], p[2], p[3], t) : graphics::lerp(p[0], p[3], t);
+}
+
+double FleshFitter::deviceDistance(Point a, Point b) const {
+  return graphics::length(toDevice_.applyDelta(a - b));
+}
+
+bool FleshFitter::mapPath(const Path& definitionPath, Path& out) {
+  Path mappedPath;
+  Point current{0, 0}, start{0, 0};
+  Point mappedCurrent = deformation_.map(current), mappedStart = mappedCurrent;
+  bool ok = true;
+  graphics::forEachSegment(definitionPath, [&](graphics::Verb verb, const Point* p) {
+    if (!ok) return;
+    Curve curve;
+    curve.p[0] = current;
+    switch (verb) {
+      case graphics::Verb::Move:
+        current = start = p[0];
+        mappedCurrent = mappedStart = deformation_.map(p[0]);
+        mappedPath.moveTo(mappedCurrent);
+        return;
+      case graphics::Verb::Line:
+        curve.p[3] = p[0];
+        break;
+      case graphics::Verb::Cubic:
+        curve = Curve{{current, p[0], p[1], p[2]}, true};
+        break;
+      case graphics::Verb::Close:
+        if (!(current == start)) {
+          curve.p[3] = start;
+          ok = fit(curve, 0, 1, mappedCurrent, mappedStart, 0, mappedPath);
+        }
+        mappedPath.close();
+        current = start;
+        mappedCurrent = mappedStart;
+        return;
+    }
+    Point end = deformation_.map(curve.p[3]);
+    ok = fit(curve, 0, 1, mappedCurrent, end, 0, mappedPath);
+    current = curve.p[3];
+    mappedCurrent = end;
+  });
+  if (!ok) return false;
+  // Coordinates that overflowed on the way (huge input) are dropped, not painted.
+  if (std::all_of(mappedPath.points().begin(), mappedPath.points().end(), finitePoint)) {
+    out.append(mappedPath);
+  }
+  return true;
+}
+
+// Splits the curve where the map changes smooth piece (a corner of the path, the centre line),
+// so each fitted piece has its kinks only at its ends.
+bool FleshFitter::fit(const Curve& curve, double t0, double t1, Point q0, Point q1, int depth,
+                      Path& out) {
+  while (true) {
+    double margin = (t1 - t0) * 1e-7;
+    int first = deformation_.pieceAt(curve.at(t0 + margin));
+    int last = deformation_.pieceAt(curve.at(t1 - margin));
+    if (first == last || !(t1 - t0 > 1e-12)) break;
+    double lo = t0 + margin, hi = t1 - margin;
+    for (int i = 0; i < 64 && hi - lo > (t1 - t0) * 1e-12; ++i) {
+      double mid = 0.5 * (lo + hi);
+      (deformation_.pieceAt(curve.at(mid)) == first ? lo : hi) = mid;
+    }
+    Point split = mapped(curve, lo);
+    if (!fitSmooth(curve, t0, lo, q0, split, depth, out)) return false;
+    t0 = lo;
+    q0 = split;
+  }
+  return fitSmooth(curve, t0, t1, q0, q1, depth, out);
+}
+
+bool FleshFitter::fitSmooth(const Curve& curve, double t0, double t1, Point q0, Point q1,
+                            int depth, Path& out) {
+  if (!budget_.spend(1)) return false;
+  double span = t1 - t0;
+  Point samples[3];
+  bool lineFits = true;
+  for (int i = 0; i < 3; ++i) {
+    samples[i] = mapped(curve, t0 + span * kLineSamples[i]);
+    lineFits = lineFits &&
+               deviceDistance(samples[i], graphics::lerp(q0, q1, kLineSamples[i])) <= tolerance_;
+  }
+  bool finite = finitePoint(q0) && finitePoint(q1);
+  if (lineFits || !finite) {
+    out.lineTo(q1);
+    return true;
+  }
+  // End derivatives by one-sided second-order differences, staying inside this smooth piece.
+  double h = span * 1e-4;
+  Point d0 = (q0 * -3 + mapped(curve, t0 + h) * 4 - mapped(curve, t0 + 2 * h)) * (1 / (2 * h));
+  Point d1 = (q1 * 3 - mapped(curve, t1 - h) * 4 + mapped(curve, t1 - 2 * h)) * (1 / (2 * h));
+  Point c1 = q0 + d0 * (span / 3), c2 = q1 - d1 * (span / 3);
+  bool cubicFits = true;
+  for (int i = 0; i < 3 && cubicFits; ++i) {
+    cubicFits = deviceDistance(bezier(q0, c1, c2, q1, kLineSamples[i]), samples[i]) <= tolerance_;
+  }
+  if (cubicFits || depth >= kMaxSubdivision) {
+    out.cubicTo(c1, c2, q1);
+    return true;
+  }
+  double middle = t0 + span * 0.5;
+  return fit(curve, t0, middle, q0, samples[1], depth + 1, out) &&
+         fit(curve, middle, t1, samples[1], q1, depth + 1, out);
+}
+
+namespace {
+
+struct Interval {
+  double from, to;
+};
+
+// Where the item covers the line u = uc, as v intervals, under its fill rule.
+std::vector<Interval> crossSection(const std::vector<Polyline>& uvLines, double uc,
+                                   graphics::FillRule rule) {
+  struct Crossing {
+    double v;
+    int direction;
+  };
+  std::vector<Crossing> crossings;
+  for (const Polyline& line : uvLines) {
+    for (size_t i = 0; i < line.size(); ++i) {
+      Point a = line[i], b = line[(i + 1) % line.size()];
+      if ((a.x <= uc) == (b.x <= uc)) continue;
+      double v = a.y + (uc - a.x) * (b.y - a.y) / (b.x - a.x);
+      crossings.push_back({v, b.x > a.x ? 1 : -1});
+    }
+  }
+  std::sort(crossings.begin(), crossings.end(),
+            [](const Crossing& a, const Crossing& b) { return a.v < b.v; });
+  auto inside = [rule](int w) { return rule == graphics::FillRule::NonZero ? w != 0 : (w & 1); };
+  std::vector<Interval> intervals;
+  int winding = 0;
+  for (const Crossing& c : crossings) {
+    bool was = inside(winding);
+    winding += c.direction;
+    bool is = inside(winding);
+    if (!was && is) intervals.push_back({c.v, c.v});
+    if (was && !is && !intervals.empty()) intervals.back().to = c.v;
+  }
+  return intervals;
+}
+
+// From the current point (radius r along `from`) round the joint to radius r along `to`.
+void appendJointEdge(Path& out, const JointWedge& wedge, Point from, Point to, double r) {
+  switch (wedge.shape) {
+    case Join::Bevel:
+      break;
+    case Join::Miter:
+      out.lineTo(wedge.at + (from + to) * (r / (1 + dot(from, to))));
+      break;
+    case Join::Round: {
+      double sweep = std::atan2(cross(from, to), dot(from, to));
+      int pieces = static_cast<int>(std::ceil(std::fabs(sweep) / (M_PI / 2) - 1e-9));
+      pieces = std::max(pieces, 1);
+      double angle = sweep / pieces;
+      double handle = 4.0 / 3.0 * std::tan(angle / 4);
+      Point a = from * r;
+      for (int i = 0; i < pieces; ++i) {
+        Point b = rotate(a, angle);
+        out.cubicTo(wedge.at + a + leftNormal(a) * handle, wedge.at + b - leftNormal(b) * handle,
+                    wedge.at + b);
+        a = b;
+      }
+      break;
+    }
+  }
+  out.lineTo(wedge.at + to * r);
+}
+
+void appendWedge(Path& out, const JointWedge& wedge, double r1, double r2) {
+  Point nIn = leftNormal(wedge.inTangent) * wedge.outerSide;
+  Point nOut = leftNormal(wedge.outTangent) * wedge.outerSide;
+  out.moveTo(wedge.at + nIn * r2);
+  appendJointEdge(out, wedge, nIn, nOut, r2);
+  if (r1 > 0) {
+    out.lineTo(wedge.at + nOut * r1);
+    appendJointEdge(out, wedge, nOut, nIn, r1);
+  } else {
+    out.lineTo(wedge.at);
+  }
+  out.close();
+}
+
+}  // namespace
+
+bool FleshFitter::appendJointWedges(const Path& definitionPath, graphics::FillRule rule,
+                                    Path& out) {
+  const auto& wedges = deformation_.skeleton().wedges();
+  if (wedges.empty()) return true;
+  const DefinitionFrame& frame = deformation_.frame();
+  std::vector<Polyline> lines = flattenForFill(definitionPath, frame.thickness * 1e-4);
+  for (Polyline& line : lines) {
+    for (Point& p : line) p = frame.toUV(p);
+  }
+  double length = deformation_.skeleton().length();
+  for (const JointWedge& wedge : wedges) {
+    double uc = std::clamp(wedge.sigma / length, 1e-9, 1 - 1e-9);
+    double lateral = deformation_.widthAt(uc) * deformation_.skeleton().lateralAxisFactor();
+    for (Interval interval : crossSection(lines, uc, rule)) {
+      double n1 = interval.from * lateral * wedge.outerSide;
+      double n2 = interval.to * lateral * wedge.outerSide;
+      double r1 = std::max(0.0, std::min(n1, n2)), r2 = std::max(n1, n2);
+      if (!(r2 > r1)) continue;
+      if (!budget_.spend(8)) return false;
+      appendWedge(out, wedge, r1, r2);
+    }
+  }
+  return true;
+}
+
+}  // namespace sinew::skeletal

@@ -1,0 +1,89 @@
+// Step 4 of the skeletal map: definition-space flesh -> user-space curves. Deformation composes
+// the definition frame (backbone, thickness) with a Skeleton; FleshFitter refits every mapped
+// flesh segment with lines and cubics by adaptive subdivision until it is within tolerance.
+#pragma once
+
+#include <cstddef>
+
+#include "graphics/geometry.h"
+#include "graphics/path.h"
+#include "skeletal/skeleton.h"
+#include "skeletal/stroke_definition.h"
+
+namespace sinew::skeletal {
+
+// Caps on the work of one application, shared by everything it expands into.
+struct Budget {
+  size_t maxSegments = 4'000'000;  // output path segments
+  int maxNesting = 64;             // sub-stroke applications inside one another
+  size_t maxRandomPoints = 50'000; // dots of one /Random attractor
+  size_t segments = 0;             // used so far
+
+  bool spend(size_t n) {
+    segments += n;
+    return segments <= maxSegments;
+  }
+};
+
+// The definition box: backbone start, unit direction, length, and thickness.
+struct DefinitionFrame {
+  Point origin;
+  Point direction{1, 0};
+  double backboneLength = 1;
+  double thickness = 1;
+
+  // u along the backbone (0..1), v across it in thicknesses (positive on the left).
+  Point toUV(Point p) const;
+  Point fromUV(Point uv) const;
+};
+
+class Deformation {
+ public:
+  Deformation(const DefinitionFrame& frame, const Skeleton& skeleton, const WidthSpec& width)
+      : frame_(frame), skeleton_(skeleton), width_(width) {}
+
+  Point map(Point definitionPoint) const;
+  int pieceAt(Point definitionPoint) const;
+  // Lateral scale of the map at the point, in user units per definition unit (signed by width).
+  double lateralScale(Point definitionPoint, bool withConvergence) const;
+  double widthAt(double u) const { return width_.at(u); }
+  const DefinitionFrame& frame() const { return frame_; }
+  const Skeleton& skeleton() const { return skeleton_; }
+
+ private:
+  DefinitionFrame frame_;
+  const Skeleton& skeleton_;
+  const WidthSpec& width_;
+};
+
+class FleshFitter {
+ public:
+  // `toDevice` (only its linear part is used) measures errors in device pixels.
+  FleshFitter(const Deformation& deformation, const graphics::Matrix& toDevice, double tolerance,
+              Budget& budget)
+      : deformation_(deformation), toDevice_(toDevice), tolerance_(tolerance), budget_(budget) {}
+
+  // Appends the mapped path to `out`; false when the budget ran out.
+  bool mapPath(const Path& definitionPath, Path& out);
+  // Appends the joint wedges the item needs at the skeleton's corners (its cross section at the
+  // corner, swept round the outer side); false when the budget ran out.
+  bool appendJointWedges(const Path& definitionPath, graphics::FillRule rule, Path& out);
+
+ private:
+  struct Curve {
+    Point p[4];
+    bool cubic = false;
+    Point at(double t) const;
+  };
+  bool fit(const Curve& curve, double t0, double t1, Point q0, Point q1, int depth, Path& out);
+  bool fitSmooth(const Curve& curve, double t0, double t1, Point q0, Point q1, int depth, Path& out);
+  double deviceDistance(Point a, Point b) const;
+  Point mapped(const Curve& curve, double t) const { return deformation_.map(curve.at(t)); }
+
+  const Deformation& deformation_;
+  graphics::Matrix toDevice_;
+  double tolerance_;
+  Budget& budget_;
+};
+
+}  // namespace sinew::skeletal

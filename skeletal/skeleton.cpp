@@ -1,0 +1,301 @@
+#include "skeletal/skeleton.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinew::skeletal {
+
+namespace {
+
+using graphics::cross;
+using graphics::dot;
+using graphics::leftNormal;
+
+constexpr int kArcSamples = 48;      // chords per cubic in its arc-length table
+constexpr double kMaxTilt = 1e8;     // tan of a half-turn that is all but a U-turn
+
+Point bezierPoint(Point p0, Point c1, Point c2, Point p3, double t) {
+  double s = 1 - t;
+  return p0 * (s * s * s) + c1 * (3 * s * s * t) + c2 * (3 * s * t * t) + p3 * (t * t * t);
+}
+
+Point bezierDerivative(Point p0, Point c1, Point c2, Point p3, double t) {
+  double s = 1 - t;
+  return (c1 - p0) * (3 * s * s) + (c2 - c1) * (6 * s * t) + (p3 - c2) * (3 * t * t);
+}
+
+Point bezierSecondDerivative(Point p0, Point c1, Point c2, Point p3, double t) {
+  return (c2 - c1 * 2 + p0) * (6 * (1 - t)) + (p3 - c2 * 2 + c1) * (6 * t);
+}
+
+bool finitePoint(Point p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+Point unit(Point v) {
+  double l = graphics::length(v);
+  return l > 0 ? v * (1 / l) : Point{1, 0};
+}
+
+// The first of the candidate directions that is not negligible against the coordinates.
+Point firstDirection(std::initializer_list<Point> candidates, double scale) {
+  for (Point v : candidates) {
+    if (graphics::length(v) > scale * 1e-12) return unit(v);
+  }
+  return {1, 0};
+}
+
+}  // namespace
+
+// Accumulates the segments of one subpath, then turns them into a Skeleton.
+class SkeletonBuilder {
+ public:
+  explicit SkeletonBuilder(const SkeletonOptions& options) : options_(options) {}
+
+  void begin(Point start) {
+    segments_.clear();
+    start_ = current_ = start;
+    finite_ = finitePoint(start);
+  }
+
+  void line(Point to) {
+    finite_ = finite_ && finitePoint(to);
+    Point from = current_;
+    current_ = to;
+    double length = graphics::length(to - from);
+    if (!finite_ || !(length > negligible(from, to)) || !std::isfinite(length)) return;
+    Skeleton::Segment s;
+    s.p0 = from;
+    s.p3 = to;
+    s.length = length;
+    segments_.push_back(std::move(s));
+  }
+
+  void cubic(Point c1, Point c2, Point to) {
+    finite_ = finite_ && finitePoint(c1) && finitePoint(c2) && finitePoint(to);
+    Skeleton::Segment s;
+    s.p0 = current_;
+    s.c1 = c1;
+    s.c2 = c2;
+    s.p3 = to;
+    s.cubic = true;
+    current_ = to;
+    if (!finite_) return;
+    s.arcLength.resize(kArcSamples + 1);
+    Point previous = s.p0;
+    for (int j = 1; j <= kArcSamples; ++j) {
+      Point p = bezierPoint(s.p0, c1, c2, to, static_cast<double>(j) / kArcSamples);
+      s.arcLength[j] = s.arcLength[j - 1] + graphics::length(p - previous);
+      previous = p;
+    }
+    s.length = s.arcLength.back();
+    if (!(s.length > negligible(s.p0, to)) || !std::isfinite(s.length)) return;
+    segments_.push_back(std::move(s));
+  }
+
+  void finish(bool closed, std::vector<Skeleton>& out) {
+    if (closed) line(start_);
+    if (segments_.empty() || !finite_) return;
+    Skeleton skeleton;
+    skeleton.closed_ = closed;
+    double total = 0;
+    for (auto& s : segments_) {
+      s.start = total;
+      total += s.length;
+    }
+    if (!std::isfinite(total)) return;
+    skeleton.length_ = total;
+    skeleton.segments_ = std::move(segments_);
+    auto& segs = skeleton.segments_;
+    for (size_t i = 0; i + 1 < segs.size(); ++i) skeleton.addJoint(segs[i], segs[i + 1], options_);
+    if (closed && segs.size() > 1) skeleton.addJoint(segs.back(), segs.front(), options_);
+    if (closed && !skeleton.wedges_.empty() && skeleton.wedges_.back().sigma == 0) {
+      skeleton.wedges_.back().sigma = total;  // the closing corner is reached at the end
+    }
+    skeleton.style_ = options_.style;
+    double radians = options_.shearDegrees * M_PI / 180.0;
+    skeleton.shearSin_ = std::sin(radians);
+    skeleton.shearCos_ = std::cos(radians);
+    skeleton.ribbonAxis_ = {skeleton.shearSin_, skeleton.shearCos_};
+    out.push_back(std::move(skeleton));
+    segments_.clear();
+  }
+
+  Point start() const { return start_; }
+
+ private:
+  static double negligible(Point a, Point b) {
+    return 1e-12 * (std::fabs(a.x) + std::fabs(a.y) + std::fabs(b.x) + std::fabs(b.y));
+  }
+
+  SkeletonOptions options_;
+  std::vector<Skeleton::Segment> segments_;
+  Point start_, current_;
+  bool finite_ = true;
+};
+
+std::vector<Skeleton> Skeleton::fromPath(const Path& path, const SkeletonOptions& options) {
+  std::vector<Skeleton> out;
+  SkeletonBuilder builder(options);
+  bool open = false;
+  graphics::forEachSegment(path, [&](graphics::Verb verb, const Point* p) {
+    switch (verb) {
+      case graphics::Verb::Move:
+        if (open) builder.finish(false, out);
+        builder.begin(p[0]);
+        open = true;
+        break;
+      case graphics::Verb::Line:
+        if (!open) builder.begin({0, 0});
+        open = true;
+        builder.line(p[0]);
+        break;
+      case graphics::Verb::Cubic:
+        if (!open) builder.begin({0, 0});
+        open = true;
+        builder.cubic(p[0], p[1], p[2]);
+        break;
+      case graphics::Verb::Close:
+        if (!open) break;
+        builder.finish(true, out);
+        builder.begin(builder.start());  // a segment after closepath starts at the same point
+        break;
+    }
+  });
+  if (open) builder.finish(false, out);
+  return out;
+}
+
+// A corner between `in` and `out`. The lateral lines of both segments meet on the bisector of
+// the corner; on the inner side (with /Avoid) always, on the outer side when the joint is a
+// mitre within the limit. Otherwise the outer side keeps the plain normals and the wedge
+// between them is filled by the joint.
+void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& options) {
+  if (options.style == StrokeStyle::Ribbon) return;  // one fixed lateral axis needs no joints
+  double scale = std::fabs(in.p3.x) + std::fabs(in.p3.y) + 1e-300;
+  Point dIn = in.cubic ? firstDirection({in.p3 - in.c2, in.p3 - in.c1, in.p3 - in.p0}, scale)
+                       : unit(in.p3 - in.p0);
+  Point dOut = out.cubic ? firstDirection({out.c1 - out.p0, out.c2 - out.p0, out.p3 - out.p0}, scale)
+                         : unit(out.p3 - out.p0);
+  double turn = std::atan2(cross(dIn, dOut), dot(dIn, dOut));
+  if (std::fabs(turn) < 1e-9) return;
+  double halfTan = std::clamp(std::tan(turn / 2), -kMaxTilt, kMaxTilt);
+  int inner = turn > 0 ? 0 : 1;
+  int outer = 1 - inner;
+  if (options.overlap == Overlap::Avoid) {
+    in.tiltEnd[inner] = -halfTan;
+    out.tiltStart[inner] = halfTan;
+  }
+  bool mitreWithinLimit =
+      options.join == Join::Miter && std::cos(turn / 2) * options.miterLimit >= 1;
+  if (options.overlap == Overlap::Avoid && mitreWithinLimit) {
+    in.tiltEnd[outer] = -halfTan;
+    out.tiltStart[outer] = halfTan;
+    return;
+  }
+  JointWedge wedge;
+  wedge.at = in.p3;
+  wedge.inTangent = dIn;
+  wedge.outTangent = dOut;
+  wedge.sigma = out.start;
+  wedge.outerSide = turn > 0 ? -1 : 1;
+  wedge.shape = options.join == Join::Miter ? (mitreWithinLimit ? Join::Miter : Join::Bevel)
+                                            : options.join;
+  wedges_.push_back(wedge);
+}
+
+Skeleton::Frame Skeleton::frameAt(const Segment& segment, double s) const {
+  Frame f;
+  if (!segment.cubic) {
+    f.tangent = unit(segment.p3 - segment.p0);
+    f.point = segment.p0 + f.tangent * s;
+    return f;
+  }
+  const auto& table = segment.arcLength;
+  s = std::clamp(s, 0.0, segment.length);
+  size_t j = std::upper_bound(table.begin(), table.end(), s) - table.begin();
+  j = std::clamp<size_t>(j, 1, kArcSamples);
+  double span = table[j] - table[j - 1];
+  double fraction = span > 0 ? (s - table[j - 1]) / span : 0;
+  double t = (static_cast<double>(j - 1) + fraction) / kArcSamples;
+  f.point = bezierPoint(segment.p0, segment.c1, segment.c2, segment.p3, t);
+  Point d1 = bezierDerivative(segment.p0, segment.c1, segment.c2, segment.p3, t);
+  double speed = graphics::length(d1);
+  if (!(speed > segment.length * 1e-9)) {  // a cusp: take the chord around it, no curvature
+    constexpr double kStep = 1e-4;
+    Point after = bezierPoint(segment.p0, segment.c1, segment.c2, segment.p3, std::min(1.0, t + kStep));
+    Point before = bezierPoint(segment.p0, segment.c1, segment.c2, segment.p3, std::max(0.0, t - kStep));
+    f.tangent = unit(after - before);
+    return f;
+  }
+  Point d2 = bezierSecondDerivative(segment.p0, segment.c1, segment.c2, segment.p3, t);
+  f.tangent = d1 * (1 / speed);
+  f.curvature = cross(d1, d2) / (speed * speed * speed);
+  return f;
+}
+
+size_t Skeleton::segmentAt(double sigma) const {
+  auto it = std::upper_bound(segments_.begin(), segments_.end(), sigma,
+                             [](double value, const Segment& s) { return value < s.start; });
+  size_t index = it == segments_.begin() ? 0 : static_cast<size_t>(it - segments_.begin()) - 1;
+  return std::min(index, segments_.size() - 1);
+}
+
+void Skeleton::shear(double& sigma, double& n) const {
+  if (style_ == StrokeStyle::Ribbon) return;
+  sigma += n * shearSin_;
+  n *= shearCos_;
+}
+
+Point Skeleton::map(double sigma, double n) const {
+  if (style_ == StrokeStyle::Ribbon) {
+    double clamped = std::clamp(sigma, 0.0, length_);
+    const Segment& s = segments_[segmentAt(clamped)];
+    Frame f = frameAt(s, clamped - s.start);
+    return f.point + f.tangent * (sigma - clamped) + ribbonAxis_ * n;
+  }
+  shear(sigma, n);
+  int side = n >= 0 ? 0 : 1;
+  if (sigma <= 0 || sigma >= length_) {
+    bool atStart = sigma <= 0;
+    const Segment& s = atStart ? segments_.front() : segments_.back();
+    Frame f = frameAt(s, atStart ? 0 : s.length);
+    double tilt = atStart ? s.tiltStart[side] : s.tiltEnd[side];
+    double beyond = atStart ? sigma : sigma - length_;
+    return f.point + f.tangent * beyond + (leftNormal(f.tangent) + f.tangent * tilt) * n;
+  }
+  const Segment& s = segments_[segmentAt(sigma)];
+  double local = sigma - s.start;
+  Frame f = frameAt(s, local);
+  double r = local / s.length;
+  double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * r;
+  double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
+  // The map's Jacobian is 1 - n (curvature (1 + tilt^2) - tiltRate): where it would turn
+  // negative the flesh would fold, so the offset stops at the centre of curvature.
+  double fold = f.curvature * (1 + tilt * tilt) - tiltRate;
+  if (n * fold > 1) n = 1 / fold;
+  return f.point + (leftNormal(f.tangent) + f.tangent * tilt) * n;
+}
+
+double Skeleton::lateralConvergence(double sigma, double n) const {
+  if (style_ == StrokeStyle::Ribbon) return 1;
+  shear(sigma, n);
+  if (sigma <= 0 || sigma >= length_) return 1;
+  int side = n >= 0 ? 0 : 1;
+  const Segment& s = segments_[segmentAt(sigma)];
+  double local = sigma - s.start;
+  double r = local / s.length;
+  double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * r;
+  double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
+  double fold = frameAt(s, local).curvature * (1 + tilt * tilt) - tiltRate;
+  return std::max(0.0, 1 - n * fold);
+}
+
+int Skeleton::pieceAt(double sigma, double n) const {
+  shear(sigma, n);
+  int segment = sigma < 0 ? -1
+                : sigma > length_ ? static_cast<int>(segments_.size())
+                                  : static_cast<int>(segmentAt(sigma));
+  if (style_ == StrokeStyle::Ribbon) return segment;
+  return 2 * (segment + 1) + (n < 0 ? 1 : 0);
+}
+
+}  // namespace sinew::skeletal

@@ -1,0 +1,84 @@
+// Steps 1-3 of the skeletal map: one subpath of the application path, parametrised by arc
+// length, with a frame (tangent, lateral axis) at every arc length, and the map
+// (arc length sigma, lateral offset n) -> user space. See apply_stroke.cpp for the method.
+#pragma once
+
+#include <vector>
+
+#include "graphics/path.h"
+#include "skeletal/stroke_definition.h"
+
+namespace sinew::skeletal {
+
+enum class Join { Miter, Round, Bevel };
+
+struct SkeletonOptions {
+  Join join = Join::Miter;
+  double miterLimit = 10;
+  Overlap overlap = Overlap::Avoid;
+  StrokeStyle style = StrokeStyle::Normal;
+  double shearDegrees = 0;
+};
+
+// A corner of the subpath where the flesh's outer side leaves a wedge to fill: the wedge runs
+// from outerSide * leftNormal(inTangent) to outerSide * leftNormal(outTangent) around `at`.
+struct JointWedge {
+  Point at;
+  Point inTangent, outTangent;  // unit
+  double sigma = 0;             // arc length of the corner
+  double outerSide = 1;         // +1: the outer side is the left (n > 0), -1: the right
+  Join shape = Join::Round;     // Miter only when the mitre is within the limit
+};
+
+class Skeleton {
+ public:
+  // One skeleton per subpath with positive length; degenerate and non-finite subpaths are skipped.
+  static std::vector<Skeleton> fromPath(const Path& path, const SkeletonOptions& options);
+
+  double length() const { return length_; }
+  bool closed() const { return closed_; }
+  // The point at arc length sigma (extrapolated along the end tangents), offset n laterally.
+  Point map(double sigma, double n) const;
+  // The lateral scale of the map at (sigma, n) relative to a straight application: 1 on the
+  // centre line, falling to 0 at the centre of curvature on the inner side.
+  double lateralConvergence(double sigma, double n) const;
+  // Which smooth piece of the map (sigma, n) is in: the map is smooth within one piece, so
+  // refitting splits flesh curves where the piece changes.
+  int pieceAt(double sigma, double n) const;
+  const std::vector<JointWedge>& wedges() const { return wedges_; }
+  // How much of a lateral offset stays lateral after the shear (cos of the shear angle).
+  double lateralAxisFactor() const { return style_ == StrokeStyle::Ribbon ? 1 : shearCos_; }
+
+ private:
+  friend class SkeletonBuilder;
+  struct Segment {
+    Point p0, c1, c2, p3;
+    bool cubic = false;
+    double start = 0, length = 0;
+    std::vector<double> arcLength;  // cubic: arc length at t = j / kArcSamples
+    // Tilt of the lateral axis along the tangent, D = N + tilt T, per side ([0] left, [1] right),
+    // at the segment's start and end; linear in between so lateral lines meet where the end
+    // bisectors meet.
+    double tiltStart[2] = {0, 0}, tiltEnd[2] = {0, 0};
+  };
+  struct Frame {
+    Point point, tangent;
+    double curvature = 0;
+  };
+
+  Frame frameAt(const Segment& segment, double s) const;
+  size_t segmentAt(double sigma) const;
+  void addJoint(Segment& in, Segment& out, const SkeletonOptions& options);
+  // sigma and n after shear: the shear slides the flesh along the path.
+  void shear(double& sigma, double& n) const;
+
+  std::vector<Segment> segments_;
+  std::vector<JointWedge> wedges_;
+  double length_ = 0;
+  bool closed_ = false;
+  StrokeStyle style_ = StrokeStyle::Normal;
+  double shearSin_ = 0, shearCos_ = 1;
+  Point ribbonAxis_{0, 1};
+};
+
+}  // namespace sinew::skeletal
