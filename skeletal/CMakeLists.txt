@@ -11,8 +11,10 @@ target_include_directories(sinew_skeletal PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sinew_skeletal PUBLIC sinew_graphics)
 
 add_executable(sinew_skeletal_tests
+  tests/ps_stroke_equivalence_test.cpp
   tests/skeleton_test.cpp
 )
 target_link_libraries(sinew_skeletal_tests PRIVATE sinew_skeletal GTest::gtest_main)
+target_include_directories(sinew_skeletal_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 include(GoogleTest)
 gtest_discover_tests(sinew_skeletal_tests)
