@@ -11,6 +11,9 @@ target_include_directories(sinew_skeletal PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sinew_skeletal PUBLIC sinew_graphics)
 
 add_executable(sinew_skeletal_tests
+  tests/apply_stroke_test.cpp
+  tests/definition_test.cpp
+  tests/interpolation_test.cpp
   tests/ps_stroke_equivalence_test.cpp
   tests/skeleton_test.cpp
 )

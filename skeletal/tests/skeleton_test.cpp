@@ -2,19 +2,152 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
+#include "tests/test_support.h"
+
 namespace sinew::skeletal {
 namespace {
 
+using testing::polyline;
+
+void expectNear(Point actual, Point expected, double tolerance = 1e-9) {
+  EXPECT_NEAR(actual.x, expected.x, tolerance);
+  EXPECT_NEAR(actual.y, expected.y, tolerance);
+}
+
 TEST(Skeleton, StraightLineMapsArcLengthAndOffset) {
-  Path path;
-  path.moveTo({10, 20});
-  path.lineTo({110, 20});
-  auto skeletons = Skeleton::fromPath(path, {});
+  auto skeletons = Skeleton::fromPath(polyline({{10, 20}, {110, 20}}), {});
   ASSERT_EQ(skeletons.size(), 1u);
   EXPECT_DOUBLE_EQ(skeletons[0].length(), 100);
-  Point p = skeletons[0].map(25, 3);
-  EXPECT_DOUBLE_EQ(p.x, 35);
-  EXPECT_DOUBLE_EQ(p.y, 23);
+  expectNear(skeletons[0].map(25, 3), {35, 23});
+  expectNear(skeletons[0].map(25, -3), {35, 17});
+}
+
+TEST(Skeleton, ExtrapolatesAlongTheEndTangents) {
+  auto s = Skeleton::fromPath(polyline({{0, 0}, {100, 0}, {100, 100}}), {});
+  ASSERT_EQ(s.size(), 1u);
+  expectNear(s[0].map(-10, 5), {-10, 5});
+  expectNear(s[0].map(210, 0), {100, 110});
+}
+
+TEST(Skeleton, CubicIsParametrisedByArcLength) {
+  // A quarter circle of radius 100 as one cubic.
+  constexpr double kHandle = 100 * 0.5522847498;
+  Path arc;
+  arc.moveTo({100, 0});
+  arc.cubicTo({100, kHandle}, {kHandle, 100}, {0, 100});
+  auto s = Skeleton::fromPath(arc, {});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_NEAR(s[0].length(), M_PI * 50, 0.05);
+  // Halfway along is the symmetric point; the normal points to the centre.
+  double r = 100 / std::sqrt(2.0);
+  expectNear(s[0].map(s[0].length() / 2, 0), {r, r}, 1e-6);
+  expectNear(s[0].map(s[0].length() / 2, 10), {r - 10 / std::sqrt(2.0), r - 10 / std::sqrt(2.0)}, 0.05);
+}
+
+TEST(Skeleton, CornerSidesMeetOnTheBisector) {
+  auto s = Skeleton::fromPath(polyline({{0, 0}, {100, 0}, {100, 100}}), {});
+  ASSERT_EQ(s.size(), 1u);
+  expectNear(s[0].map(100, 10), {90, 10});    // inner side: where the inner edges cross
+  expectNear(s[0].map(100, -10), {110, -10});  // outer side: the mitre point
+  EXPECT_TRUE(s[0].wedges().empty());
+}
+
+TEST(Skeleton, RoundJointKeepsNormalsOnTheOuterSideAndLeavesAWedge) {
+  SkeletonOptions options;
+  options.join = Join::Round;
+  auto s = Skeleton::fromPath(polyline({{0, 0}, {100, 0}, {100, 100}}), options);
+  ASSERT_EQ(s.size(), 1u);
+  expectNear(s[0].map(100 - 1e-9, -10), {100, -10}, 1e-6);
+  expectNear(s[0].map(100 + 1e-9, -10), {110, 0}, 1e-6);
+  ASSERT_EQ(s[0].wedges().size(), 1u);
+  EXPECT_EQ(s[0].wedges()[0].outerSide, -1);
+  EXPECT_EQ(s[0].wedges()[0].shape, Join::Round);
+  EXPECT_DOUBLE_EQ(s[0].wedges()[0].sigma, 100);
+}
+
+TEST(Skeleton, InnerSideOfAShortSegmentConvergesInsteadOfFolding) {
+  // Two left turns 20 apart: the middle segment's end bisectors meet 10 inside.
+  auto s = Skeleton::fromPath(polyline({{0, 0}, {100, 0}, {100, 20}, {0, 20}}), {});
+  ASSERT_EQ(s.size(), 1u);
+  expectNear(s[0].map(110, 50), {90, 10});
+  expectNear(s[0].map(103, 30), {90, 10});
+  EXPECT_NEAR(s[0].lateralConvergence(110, 5), 0.5, 1e-12);
+  EXPECT_NEAR(s[0].lateralConvergence(110, -5), 1.5, 1e-12);
+
+  SkeletonOptions allow;
+  allow.overlap = Overlap::Allow;
+  auto naive = Skeleton::fromPath(polyline({{0, 0}, {100, 0}, {100, 20}, {0, 20}}), allow);
+  expectNear(naive[0].map(110, 50), {50, 10});
+}
+
+TEST(Skeleton, ShearSlidesTheLateralAxisTowardTheDirectionOfTravel) {
+  SkeletonOptions options;
+  options.shearDegrees = 30;
+  auto s = Skeleton::fromPath(polyline({{0, 0}, {100, 0}}), options);
+  expectNear(s[0].map(50, 10), {55, 10 * std::cos(M_PI / 6)});
+}
+
+TEST(Skeleton, RibbonKeepsOneLateralDirection) {
+  SkeletonOptions options;
+  options.style = StrokeStyle::Ribbon;
+  auto s = Skeleton::fromPath(polyline({{0, 0}, {0, 100}, {100, 100}}), options);
+  expectNear(s[0].map(50, 10), {0, 60});
+  expectNear(s[0].map(150, 10), {50, 110});
+  EXPECT_TRUE(s[0].wedges().empty());
+}
+
+TEST(Skeleton, ClosedSubpathGetsAJointAtTheClosingPoint) {
+  Path square = polyline({{0, 0}, {100, 0}, {100, 100}, {0, 100}}, true);
+  auto s = Skeleton::fromPath(square, {});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_TRUE(s[0].closed());
+  EXPECT_DOUBLE_EQ(s[0].length(), 400);
+  expectNear(s[0].map(0, -10), {-10, -10});
+  expectNear(s[0].map(400, -10), {-10, -10});
+  SkeletonOptions round;
+  round.join = Join::Round;
+  EXPECT_EQ(Skeleton::fromPath(square, round)[0].wedges().size(), 4u);
+}
+
+TEST(Skeleton, DegenerateSubpathsAreSkipped) {
+  Path p;
+  EXPECT_TRUE(Skeleton::fromPath(p, {}).empty());
+  p.moveTo({1, 1});
+  EXPECT_TRUE(Skeleton::fromPath(p, {}).empty());
+  p.lineTo({1, 1});
+  p.cubicTo({1, 1}, {1, 1}, {1, 1});
+  EXPECT_TRUE(Skeleton::fromPath(p, {}).empty());
+  Path bad = polyline({{0, 0}, {std::numeric_limits<double>::quiet_NaN(), 0}, {5, 5}});
+  EXPECT_TRUE(Skeleton::fromPath(bad, {}).empty());
+  Path huge = polyline({{-1e308, 0}, {1e308, 0}});
+  EXPECT_TRUE(Skeleton::fromPath(huge, {}).empty());  // its length overflows
+}
+
+TEST(Skeleton, CoincidentPointsAndUTurnsStayFinite) {
+  auto s = Skeleton::fromPath(polyline({{0, 0}, {50, 0}, {50, 0}, {0, 0}, {0, 0}}), {});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].length(), 100);
+  for (double sigma = -10; sigma <= 110; sigma += 0.5) {
+    for (double n : {-10.0, -1.0, 0.0, 1.0, 10.0}) {
+      Point p = s[0].map(sigma, n);
+      EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << sigma << " " << n;
+    }
+  }
+}
+
+TEST(Skeleton, CuspInACubicStaysFinite) {
+  Path cusp;
+  cusp.moveTo({0, 0});
+  cusp.cubicTo({100, 100}, {0, 100}, {100, 0});
+  auto s = Skeleton::fromPath(cusp, {});
+  ASSERT_EQ(s.size(), 1u);
+  for (double f = 0; f <= 1; f += 0.01) {
+    Point p = s[0].map(f * s[0].length(), 7);
+    EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+  }
 }
 
 }  // namespace

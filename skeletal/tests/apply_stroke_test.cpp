@@ -1,0 +1,382 @@
+#include "skeletal/apply_stroke.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "tests/test_support.h"
+
+namespace sinew::skeletal {
+namespace {
+
+using testing::coveredArea;
+using testing::polyline;
+using testing::rectanglePath;
+using testing::rectangleStroke;
+
+FleshItem item(Path path, Color color = {}) { return FleshItem{std::move(path), FillRule::NonZero, color}; }
+
+Application along(Path path, double width) {
+  Application app;
+  app.path = std::move(path);
+  app.width = WidthSpec::constant(width);
+  return app;
+}
+
+std::vector<FleshItem> apply(const StrokeLibrary& library, const std::string& name,
+                             const Application& app, StrokeError expected = StrokeError::None) {
+  Budget budget;
+  std::vector<FleshItem> out;
+  EXPECT_EQ(applyStroke(library, name, app, budget, out), expected);
+  EXPECT_TRUE(testing::allFinite(out));
+  return out;
+}
+
+bool coversPoint(const std::vector<FleshItem>& items, Point p) {
+  for (const FleshItem& i : items) {
+    if (testing::covers(flattenForFill(i.path, 0.01), p, i.rule)) return true;
+  }
+  return false;
+}
+
+void bounds(const std::vector<FleshItem>& items, Point& min, Point& max) {
+  ASSERT_FALSE(items.empty());
+  Path all = testing::itemsAsPath(items);
+  ASSERT_TRUE(all.bounds(min, max));
+}
+
+StrokeLibrary libraryWith(const std::string& name, StrokeDefinition d) {
+  StrokeLibrary library;
+  EXPECT_EQ(library.define(name, std::move(d)), DefinitionError::None);
+  return library;
+}
+
+// Flesh only on the left half: [0,1] x [0,1/2].
+StrokeDefinition leftHalfStroke() {
+  StrokeDefinition d;
+  d.picture.push_back(item(rectanglePath({0, 0}, {1, 0.5})));
+  return d;
+}
+
+TEST(ApplyStroke, NegativeWidthFlipsAndASignChangeTwists) {
+  auto library = libraryWith("half", leftHalfStroke());
+  auto flipped = apply(library, "half", along(polyline({{0, 0}, {200, 0}}), -20));
+  EXPECT_TRUE(coversPoint(flipped, {50, -4}));
+  EXPECT_FALSE(coversPoint(flipped, {50, 4}));
+
+  Application twist = along(polyline({{0, 0}, {200, 0}}), 0);
+  twist.width = WidthSpec{{20, -20}};
+  auto out = apply(library, "half", twist);
+  EXPECT_TRUE(coversPoint(out, {50, 4}));
+  EXPECT_FALSE(coversPoint(out, {50, -4}));
+  EXPECT_TRUE(coversPoint(out, {150, -4}));
+  EXPECT_FALSE(coversPoint(out, {150, 4}));
+}
+
+TEST(ApplyStroke, WidthProfileIsLinearAlongThePath) {
+  auto library = libraryWith("rect", rectangleStroke());
+  Application app = along(polyline({{0, 0}, {200, 0}}), 0);
+  app.width = WidthSpec{{10, 30}};
+  auto out = apply(library, "rect", app);
+  EXPECT_NEAR(coveredArea(out, -50, 50, 0.05), 200 * 20, 2);
+  EXPECT_TRUE(coversPoint(out, {100, 9.9}));
+  EXPECT_FALSE(coversPoint(out, {100, 10.1}));
+}
+
+TEST(ApplyStroke, ShearTurnsTheLateralAxisTowardTheDirectionOfTravel) {
+  auto library = libraryWith("rect", rectangleStroke());
+  Application app = along(polyline({{0, 0}, {200, 0}}), 40);
+  app.shearDegrees = 45;
+  auto out = apply(library, "rect", app);
+  double s = std::sqrt(0.5);
+  EXPECT_NEAR(coveredArea(out, -50, 50, 0.05), 200 * 40 * s, 5);  // rows quantise the height
+  EXPECT_TRUE(coversPoint(out, {200 + 20 * s - 1, 20 * s - 0.5}));  // the leaning top end
+  EXPECT_FALSE(coversPoint(out, {1, 20 * s - 0.5}));
+}
+
+TEST(ApplyStroke, RibbonNarrowsWhereThePathRunsAlongTheNib) {
+  StrokeDefinition d = rectangleStroke();
+  d.style = StrokeStyle::Ribbon;
+  auto library = libraryWith("nib", d);
+  double l = 100 * std::sqrt(2.0);
+  auto diagonal = apply(library, "nib", along(polyline({{0, 0}, {100, 100}}), 20));
+  EXPECT_NEAR(coveredArea(diagonal, -50, 150, 0.05), l * 20 * std::sqrt(0.5), 2);
+  auto vertical = apply(library, "nib", along(polyline({{0, 0}, {0, 100}}), 20));
+  EXPECT_NEAR(coveredArea(vertical, -50, 150, 0.05), 0, 1e-9);
+}
+
+TEST(ApplyStroke, ColorizeReadsColoursAsTints) {
+  StrokeDefinition d;
+  d.picture.push_back(item(rectanglePath({0, -0.5}, {1, 0}), {0, 0, 0}));
+  d.picture.push_back(item(rectanglePath({0, 0}, {1, 0.5}), {0.5f, 0.5f, 0.5f}));
+  d.picture.push_back(item(rectanglePath({0, 0.5}, {1, 1}), {1, 1, 1}));
+  d.colorize = true;
+  auto library = libraryWith("tint", d);
+  Application app = along(polyline({{0, 0}, {100, 0}}), 10);
+  app.currentColor = {1, 0, 0};
+  auto out = apply(library, "tint", app);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].color, (Color{1, 0, 0}));
+  EXPECT_EQ(out[1].color, (Color{1, 0.5f, 0.5f}));
+  EXPECT_EQ(out[2].color, (Color{1, 1, 1}));
+  d.colorize = false;
+  auto plain = apply(libraryWith("tint", d), "tint", app);
+  EXPECT_EQ(plain[0].color, (Color{0, 0, 0}));
+}
+
+// An arrow: a shaft and a square head at the end, anchored at the tip.
+StrokeDefinition squareAtTheEnd(bool anchored) {
+  StrokeDefinition d;
+  d.picture.push_back(item(rectanglePath({0, -0.05}, {0.7, 0.05})));
+  d.picture.push_back(item(rectanglePath({0.8, -0.1}, {1, 0.1})));
+  d.thickness = 1;
+  if (anchored) d.anchors.push_back(Anchor::rectangle({0.75, -0.5}, {1.05, 0.5}, {1, 0}));
+  return d;
+}
+
+TEST(ApplyStroke, AnchoringKeepsASquareSquareAtAspectFactorThree) {
+  Application app = along(polyline({{0, 0}, {300, 0}}), 100);  // k = (300/100) / (1/1) = 3
+  Point min, max;
+  auto anchored = apply(libraryWith("arrow", squareAtTheEnd(true)), "arrow", app);
+  ASSERT_EQ(anchored.size(), 2u);
+  bounds({anchored[1]}, min, max);
+  EXPECT_NEAR(max.x - min.x, 20, 1e-9);
+  EXPECT_NEAR(max.y - min.y, 20, 1e-9);
+  EXPECT_NEAR(max.x, 300, 1e-9);
+  // The shaft is outside the region and stretches as usual.
+  bounds({anchored[0]}, min, max);
+  EXPECT_NEAR(max.x - min.x, 210, 1e-9);
+
+  auto stretched = apply(libraryWith("arrow", squareAtTheEnd(false)), "arrow", app);
+  bounds({stretched[1]}, min, max);
+  EXPECT_NEAR(max.x - min.x, 60, 1e-9);
+}
+
+TEST(ApplyStroke, ExamplesAreInterpolatedAtTheApplicationsAspectFactor) {
+  StrokeDefinition d = rectangleStroke();
+  // At k = 3 the rectangle is half as thick, in a box three times as long.
+  d.examples.push_back({3, {item(rectanglePath({0, -0.25}, {3, 0.25}))}});
+  auto library = libraryWith("thin", d);
+  Point min, max;
+  bounds(apply(library, "thin", along(polyline({{0, 0}, {200, 0}}), 100)), min, max);  // k = 2
+  EXPECT_NEAR(max.y, 37.5, 1e-9);
+  EXPECT_NEAR(max.x, 200, 1e-9);
+  bounds(apply(library, "thin", along(polyline({{0, 0}, {300, 0}}), 100)), min, max);  // k = 3
+  EXPECT_NEAR(max.y, 25, 1e-9);
+  bounds(apply(library, "thin", along(polyline({{0, 0}, {100, 0}}), 100)), min, max);  // k = 1
+  EXPECT_NEAR(max.y, 50, 1e-9);
+  bounds(apply(library, "thin", along(polyline({{0, 0}, {400, 0}}), 100)), min, max);  // k = 4
+  EXPECT_NEAR(max.y, 12.5, 1e-9);  // linear beyond the last example
+}
+
+// A binary tree of self applications: m = 2 halves of the backbone, each half as wide.
+StrokeDefinition binaryRecursion(int maxDepth, bool withTrunk) {
+  StrokeDefinition d;
+  if (withTrunk) d.picture.push_back(item(rectanglePath({0, -0.1}, {1, 0.1})));
+  d.picture.push_back(SubStrokeApplication{"tree", polyline({{0, 0.2}, {0.5, 0.2}}), WidthSpec::constant(0.5), 0});
+  d.picture.push_back(SubStrokeApplication{"tree", polyline({{0.5, -0.2}, {1, -0.2}}), WidthSpec::constant(0.5), 0});
+  d.maxDepth = maxDepth;
+  d.minSize = 0;
+  d.terminal = "leaf";
+  return d;
+}
+
+StrokeLibrary treeLibrary(int maxDepth, bool withTrunk) {
+  StrokeLibrary library;
+  EXPECT_EQ(library.define("leaf", rectangleStroke()), DefinitionError::None);
+  EXPECT_EQ(library.define("tree", binaryRecursion(maxDepth, withTrunk)), DefinitionError::None);
+  return library;
+}
+
+TEST(ApplyStroke, RecursionDrawsMToTheNTerminals) {
+  Application app = along(polyline({{0, 0}, {800, 0}}), 100);
+  for (int n = 0; n <= 5; ++n) {
+    EXPECT_EQ(apply(treeLibrary(n, false), "tree", app).size(), size_t{1} << n) << n;
+    // The trunk is drawn at levels 0 .. n-1: 2^n - 1 of them, plus 2^n leaves.
+    EXPECT_EQ(apply(treeLibrary(n, true), "tree", app).size(), (size_t{2} << n) - 1) << n;
+  }
+}
+
+TEST(ApplyStroke, RecursionStopsBelowMinSize) {
+  StrokeLibrary library = treeLibrary(10, false);
+  StrokeDefinition d = binaryRecursion(10, false);
+  d.minSize = 60;  // device pixels: 800, 400, 200, 100, 50 -> cut at the fifth level
+  ASSERT_EQ(library.define("tree", d), DefinitionError::None);
+  EXPECT_EQ(apply(library, "tree", along(polyline({{0, 0}, {800, 0}}), 100)).size(), 16u);
+}
+
+TEST(ApplyStroke, BudgetExceededIsLimitcheckAndOutputsNothing) {
+  StrokeLibrary library = treeLibrary(40, true);
+  Budget budget;
+  budget.maxSegments = 100000;
+  std::vector<FleshItem> out(1);
+  EXPECT_EQ(applyStroke(library, "tree", along(polyline({{0, 0}, {800, 0}}), 100), budget, out),
+            StrokeError::LimitCheck);
+  EXPECT_EQ(out.size(), 1u);
+
+  // Mutual recursion through other names runs into the nesting limit.
+  StrokeLibrary cycle;
+  StrokeDefinition a, b;
+  a.picture.push_back(SubStrokeApplication{"b", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
+  b.picture.push_back(SubStrokeApplication{"a", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
+  cycle.define("a", a);
+  cycle.define("b", b);
+  Budget fresh;
+  EXPECT_EQ(applyStroke(cycle, "a", along(polyline({{0, 0}, {100, 0}}), 10), fresh, out),
+            StrokeError::LimitCheck);
+}
+
+TEST(ApplyStroke, UndefinedNamesAndBadWidths) {
+  StrokeLibrary library = libraryWith("rect", rectangleStroke());
+  Application app = along(polyline({{0, 0}, {100, 0}}), 10);
+  apply(library, "nothing", app, StrokeError::Undefined);
+  StrokeDefinition outer;
+  outer.picture.push_back(item(rectanglePath({0, 0}, {1, 1})));
+  outer.picture.push_back(SubStrokeApplication{"gone", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
+  library.define("outer", outer);
+  EXPECT_TRUE(apply(library, "outer", app, StrokeError::Undefined).empty());
+  app.width = WidthSpec{{}};
+  apply(library, "rect", app, StrokeError::RangeCheck);
+  app.width = WidthSpec::constant(std::numeric_limits<double>::quiet_NaN());
+  apply(library, "rect", app, StrokeError::RangeCheck);
+}
+
+TEST(ApplyStroke, SubStrokesAreLookedUpAtApplicationTime) {
+  StrokeLibrary library = libraryWith("inner", rectangleStroke());
+  StrokeDefinition outer;
+  outer.picture.push_back(SubStrokeApplication{"inner", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(0.5), 0});
+  library.define("outer", outer);
+  Application app = along(polyline({{0, 0}, {100, 0}}), 40);
+  EXPECT_NEAR(coveredArea(apply(library, "outer", app), -50, 50, 0.05), 100 * 20, 1);
+  library.define("inner", leftHalfStroke());
+  EXPECT_NEAR(coveredArea(apply(library, "outer", app), -50, 50, 0.05), 100 * 10, 1);
+}
+
+StrokeLibrary nested(SubStrokeMode mode, SubStrokeWidth width) {
+  StrokeLibrary library = libraryWith("inner", rectangleStroke());
+  StrokeDefinition outer;
+  outer.picture.push_back(SubStrokeApplication{"inner", polyline({{0, 0.25}, {1, 0.25}}), WidthSpec::constant(0.5), 0});
+  outer.subStrokes = mode;
+  outer.subStrokeWidth = width;
+  library.define("outer", outer);
+  return library;
+}
+
+TEST(ApplyStroke, DeferredAndFlattenedAgreeAlongAStraightPath) {
+  Application app = along(polyline({{0, 0}, {100, 0}}), 40);
+  for (auto mode : {SubStrokeMode::Deferred, SubStrokeMode::Flattened}) {
+    auto out = apply(nested(mode, SubStrokeWidth::Proportional), "outer", app);
+    EXPECT_NEAR(coveredArea(out, -50, 50, 0.05), 100 * 20, 1);
+    EXPECT_TRUE(coversPoint(out, {50, 19}));
+    EXPECT_FALSE(coversPoint(out, {50, -1}));
+  }
+}
+
+TEST(ApplyStroke, ProportionalWidthFollowsTheConvergenceOnTheInnerSide) {
+  // A left turn: the sub-stroke lies on the inner side, where lateral lines converge.
+  Application app = along(polyline({{0, 0}, {100, 0}, {100, 100}}), 40);
+  double proportional =
+      coveredArea(apply(nested(SubStrokeMode::Deferred, SubStrokeWidth::Proportional), "outer", app), -50, 150, 0.05);
+  double invariant =
+      coveredArea(apply(nested(SubStrokeMode::Deferred, SubStrokeWidth::Invariant), "outer", app), -50, 150, 0.05);
+  EXPECT_LT(proportional, invariant - 50);
+}
+
+TEST(ApplyStroke, CurvedPathsGiveCubicsWithinTolerance) {
+  // Rectangle flesh along a quarter circle of radius 100: an annulus sector.
+  constexpr double kHandle = 100 * 0.5522847498;
+  Path arc;
+  arc.moveTo({100, 0});
+  arc.cubicTo({100, kHandle}, {kHandle, 100}, {0, 100});
+  auto out = apply(libraryWith("rect", rectangleStroke()), "rect", along(arc, 20));
+  ASSERT_EQ(out.size(), 1u);
+  size_t cubics = 0;
+  for (auto v : out[0].path.verbs()) cubics += v == graphics::Verb::Cubic;
+  EXPECT_GE(cubics, 2u);
+  EXPECT_LT(testing::segmentCount(out[0].path), 40u);
+  EXPECT_NEAR(coveredArea(out, -10, 120, 0.02), (110 * 110 - 90 * 90) * M_PI / 4, 5);
+}
+
+TEST(ApplyStroke, FleshCurvesAreSubdividedNotJustTheirControlPoints) {
+  // A flesh edge across the path, bent by a turn in the middle of it: mapping only its end
+  // points would give a straight chord.
+  StrokeDefinition d;
+  d.picture.push_back(item(polyline({{0, 0.4}, {1, 0.4}, {1, 0.5}, {0, 0.5}}, true)));
+  auto out = apply(libraryWith("band", d), "band",
+                   along(polyline({{0, 0}, {100, 0}, {100, 100}}), 100));
+  EXPECT_TRUE(coversPoint(out, {55, 45}));   // the band turns the inner corner near (60, 40)-(50, 50)
+  EXPECT_FALSE(coversPoint(out, {30, 70}));  // and does not cut across it
+}
+
+TEST(ApplyStroke, DegenerateApplicationsPaintNothingAndStayFinite) {
+  auto library = libraryWith("rect", rectangleStroke());
+  EXPECT_TRUE(apply(library, "rect", along(Path{}, 10)).empty());
+  EXPECT_TRUE(apply(library, "rect", along(polyline({{5, 5}, {5, 5}}), 10)).empty());
+  EXPECT_TRUE(apply(library, "rect", along(polyline({{0, 0}, {100, 0}}), 0)).empty());
+  Path cusp;
+  cusp.moveTo({0, 0});
+  cusp.cubicTo({100, 100}, {0, 100}, {100, 0});
+  apply(library, "rect", along(cusp, 10));
+  apply(library, "rect", along(polyline({{0, 0}, {50, 0}, {50, 0}, {0, 0}}), 10));
+  apply(library, "rect", along(polyline({{0, 0}, {1e150, 1e150}}), 1e-150));
+  apply(library, "rect", along(polyline({{0, 0}, {1e-150, 0}}), 1e150));
+  apply(library, "rect", along(polyline({{0, 0}, {std::numeric_limits<double>::infinity(), 0}}), 1));
+}
+
+TEST(ApplyStroke, RandomMethodPlotsTheAttractorDeterministically) {
+  StrokeDefinition d = binaryRecursion(6, false);
+  d.method = RecursionMethod::Random;
+  StrokeLibrary library = treeLibrary(6, false);
+  library.define("tree", d);
+  Application app = along(polyline({{0, 0}, {800, 0}}), 100);
+  auto first = apply(library, "tree", app);
+  auto second = apply(library, "tree", app);
+  ASSERT_EQ(first.size(), 1u);
+  Budget budget;
+  EXPECT_EQ(first[0].path.verbs().size(), budget.maxRandomPoints * 5);
+  EXPECT_EQ(first[0].path.points(), second[0].path.points());
+  // The attractor of two half-length maps lies on the path's span.
+  Point min, max;
+  bounds(first, min, max);
+  EXPECT_GE(min.x, -1);
+  EXPECT_LE(max.x, 801);
+}
+
+TEST(ApplyStroke, FiftyThousandVertexFleshAlongACubicTakesMilliseconds) {
+  StrokeDefinition d;
+  Path zigzag;
+  zigzag.moveTo({0, 0});
+  for (int i = 1; i < 50000; ++i) zigzag.lineTo({i / 50000.0, (i % 2) ? 0.4 : -0.4});
+  zigzag.close();
+  d.picture.push_back(item(zigzag));
+  auto library = libraryWith("dense", d);
+  Path s;
+  s.moveTo({0, 0});
+  s.cubicTo({300, 400}, {600, -400}, {900, 0});
+  auto start = std::chrono::steady_clock::now();
+  auto out = apply(library, "dense", along(s, 30));
+  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_GE(testing::segmentCount(out[0].path), 50000u);
+  RecordProperty("milliseconds", std::to_string(ms));
+  EXPECT_LT(ms, 2000);  // generous for sanitizer builds; about 50 ms optimised
+}
+
+TEST(StrokeOutline, CollectsAllItemsIntoOnePath) {
+  StrokeDefinition d;
+  d.picture.push_back(item(rectanglePath({0, -0.5}, {0.5, 0.5})));
+  d.picture.push_back(item(rectanglePath({0.5, -0.5}, {1, 0.5})));
+  auto library = libraryWith("two", d);
+  Budget budget;
+  Path outline;
+  ASSERT_EQ(strokeOutline(library, "two", along(polyline({{0, 0}, {100, 0}}), 10), budget, outline),
+            StrokeError::None);
+  size_t moves = 0;
+  for (auto v : outline.verbs()) moves += v == graphics::Verb::Move;
+  EXPECT_EQ(moves, 2u);
+}
+
+}  // namespace
+}  // namespace sinew::skeletal
