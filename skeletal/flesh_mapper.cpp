@@ -118,15 +118,25 @@ bool FleshFitter::fit(const Curve& curve, double t0, double t1, Point q0, Point 
     int first = deformation_.pieceAt(curve.at(t0 + margin));
     int last = deformation_.pieceAt(curve.at(t1 - margin));
     if (first == last || !(t1 - t0 > 1e-12)) break;
+    // Locate the change closely enough that the kink is misplaced by a small fraction of the
+    // tolerance: the mapped curve is about `size` device pixels long.
+    Point middle = mapped(curve, 0.5 * (t0 + t1));
+    double size = deviceDistance(q0, middle) + deviceDistance(middle, q1);
+    double precision = std::max((t1 - t0) * 1e-12, (t1 - t0) * 1e-3 * tolerance_ / std::max(size, 1e-300));
     double lo = t0 + margin, hi = t1 - margin;
-    for (int i = 0; i < 64 && hi - lo > (t1 - t0) * 1e-12; ++i) {
+    for (int i = 0; i < 64 && hi - lo > precision; ++i) {
       double mid = 0.5 * (lo + hi);
       (deformation_.pieceAt(curve.at(mid)) == first ? lo : hi) = mid;
     }
-    Point split = mapped(curve, lo);
-    if (!fitSmooth(curve, t0, lo, q0, split, depth, out)) return false;
-    t0 = lo;
-    q0 = split;
+    // The piece changes between lo and hi, a gap far below the tolerance: the left part ends
+    // at lo and the right one starts at hi.
+    // Across a round or bevel corner the map jumps over the joint's wedge: the flesh edge
+    // crosses it as a chord, and the joint adds what lies beyond the chord.
+    Point leftEnd = mapped(curve, lo);
+    if (!fitSmooth(curve, t0, lo, q0, leftEnd, depth, out)) return false;
+    t0 = hi;
+    q0 = mapped(curve, hi);
+    if (deviceDistance(leftEnd, q0) > tolerance_ * 1e-3) out.lineTo(q0);
   }
   return fitSmooth(curve, t0, t1, q0, q1, depth, out);
 }
@@ -169,6 +179,7 @@ namespace {
 
 struct Interval {
   double from, to;
+  int winding;  // sign of the winding number inside
 };
 
 // Where the item covers the line u = uc, as v intervals, under its fill rule.
@@ -196,49 +207,38 @@ std::vector<Interval> crossSection(const std::vector<Polyline>& uvLines, double 
     bool was = inside(winding);
     winding += c.direction;
     bool is = inside(winding);
-    if (!was && is) intervals.push_back({c.v, c.v});
+    if (!was && is) intervals.push_back({c.v, c.v, winding > 0 ? 1 : -1});
     if (was && !is && !intervals.empty()) intervals.back().to = c.v;
   }
   return intervals;
 }
 
-// From the current point (radius r along `from`) round the joint to radius r along `to`.
-void appendJointEdge(Path& out, const JointWedge& wedge, Point from, Point to, double r) {
-  switch (wedge.shape) {
-    case Join::Bevel:
-      break;
-    case Join::Miter:
-      out.lineTo(wedge.at + (from + to) * (r / (1 + dot(from, to))));
-      break;
-    case Join::Round: {
-      double sweep = std::atan2(cross(from, to), dot(from, to));
-      int pieces = static_cast<int>(std::ceil(std::fabs(sweep) / (M_PI / 2) - 1e-9));
-      pieces = std::max(pieces, 1);
-      double angle = sweep / pieces;
-      double handle = 4.0 / 3.0 * std::tan(angle / 4);
-      Point a = from * r;
-      for (int i = 0; i < pieces; ++i) {
-        Point b = rotate(a, angle);
-        out.cubicTo(wedge.at + a + leftNormal(a) * handle, wedge.at + b - leftNormal(b) * handle,
-                    wedge.at + b);
-        a = b;
-      }
-      break;
-    }
-  }
-  out.lineTo(wedge.at + to * r);
-}
-
-void appendWedge(Path& out, const JointWedge& wedge, double r1, double r2) {
+// The part of a joint at radius r beyond the chord between the two normals (the flesh itself
+// already spans the chord), with the given orientation (+1 counter-clockwise).
+void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientation) {
+  if (wedge.shape == Join::Bevel) return;
   Point nIn = leftNormal(wedge.inTangent) * wedge.outerSide;
   Point nOut = leftNormal(wedge.outTangent) * wedge.outerSide;
-  out.moveTo(wedge.at + nIn * r2);
-  appendJointEdge(out, wedge, nIn, nOut, r2);
-  if (r1 > 0) {
-    out.lineTo(wedge.at + nOut * r1);
-    appendJointEdge(out, wedge, nOut, nIn, r1);
+  double turn = std::atan2(cross(nIn, nOut), dot(nIn, nOut));
+  // Traversed from `from` to `to` in the turn's direction, the cap winds like sign(turn).
+  bool forward = (turn > 0) == (orientation > 0);
+  Point from = forward ? nIn : nOut, to = forward ? nOut : nIn;
+  double sweep = forward ? turn : -turn;
+  out.moveTo(wedge.at + from * r);
+  if (wedge.shape == Join::Miter) {
+    out.lineTo(wedge.at + (from + to) * (r / (1 + dot(from, to))));
+    out.lineTo(wedge.at + to * r);
   } else {
-    out.lineTo(wedge.at);
+    int pieces = std::max(1, static_cast<int>(std::ceil(std::fabs(sweep) / (M_PI / 2) - 1e-9)));
+    double angle = sweep / pieces;
+    double handle = 4.0 / 3.0 * std::tan(angle / 4);
+    Point a = from * r;
+    for (int i = 0; i < pieces; ++i) {
+      Point b = rotate(a, angle);
+      out.cubicTo(wedge.at + a + leftNormal(a) * handle, wedge.at + b - leftNormal(b) * handle,
+                  wedge.at + b);
+      a = b;
+    }
   }
   out.close();
 }
@@ -264,7 +264,11 @@ bool FleshFitter::appendJointWedges(const Path& definitionPath, graphics::FillRu
       double r1 = std::max(0.0, std::min(n1, n2)), r2 = std::max(n1, n2);
       if (!(r2 > r1)) continue;
       if (!budget_.spend(8)) return false;
-      appendWedge(out, wedge, r1, r2);
+      // The mapped flesh winds like the item times the sign of the width. The outer radius
+      // adds its cap, the inner one removes its own (which the chords had included).
+      int orientation = interval.winding * (lateral < 0 ? -1 : 1);
+      appendJointCap(out, wedge, r2, orientation);
+      if (r1 > 0) appendJointCap(out, wedge, r1, -orientation);
     }
   }
   return true;

@@ -75,3 +75,56 @@ TEST(RectangleFleshMatchesPostScriptStroke, SharpTurnDoesNotFoldOnTheInnerSide) 
 
 }  // namespace
 }  // namespace sinew::skeletal
+
+namespace sinew::skeletal {
+namespace {
+
+// A band (the rectangle with its middle half cut out) must paint the full stroke minus the
+// half-width stroke, whatever the joint, fill rule, orientation or width sign: the joint caps
+// at the inner radius are subtracted, not painted twice.
+double bandArea(FillRule rule, Join join, double width) {
+  StrokeDefinition d;
+  Path band = testing::rectanglePath({0, -0.5}, {1, 0.5});
+  band.append(rule == FillRule::EvenOdd
+                  ? testing::rectanglePath({0, -0.25}, {1, 0.25})
+                  : testing::polyline({{0, -0.25}, {0, 0.25}, {1, 0.25}, {1, -0.25}}, true));
+  d.picture.push_back(FleshItem{band, rule, {}});
+  StrokeLibrary library;
+  library.define("band", d);
+  Application app;
+  app.path = zigzag();
+  app.width = WidthSpec::constant(width);
+  app.join = join;
+  Budget budget;
+  std::vector<FleshItem> out;
+  EXPECT_EQ(applyStroke(library, "band", app, budget, out), StrokeError::None);
+  return testing::coveredArea(out, 0, 400, kStep);
+}
+
+double rectangleArea(Join join, double width) {
+  StrokeLibrary library;
+  library.define("rect", testing::rectangleStroke());
+  Application app;
+  app.path = zigzag();
+  app.width = WidthSpec::constant(width);
+  app.join = join;
+  Budget budget;
+  std::vector<FleshItem> out;
+  EXPECT_EQ(applyStroke(library, "rect", app, budget, out), StrokeError::None);
+  return testing::coveredArea(out, 0, 400, kStep);
+}
+
+TEST(RectangleFleshMatchesPostScriptStroke, BandsSubtractTheirInnerJointCaps) {
+  for (Join join : {Join::Round, Join::Miter, Join::Bevel}) {
+    double expected = rectangleArea(join, 30) - rectangleArea(join, 15);
+    for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
+      for (double width : {30.0, -30.0}) {
+        EXPECT_NEAR(bandArea(rule, join, width), expected, 3)
+            << static_cast<int>(join) << " " << static_cast<int>(rule) << " " << width;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sinew::skeletal
