@@ -62,7 +62,8 @@ Point FleshFitter::Curve::at(double t) const {
 }
 
 double FleshFitter::deviceDistance(Point a, Point b) const {
-  return graphics::length(toDevice_.applyDelta(a - b));
+  Point d = toDevice_.applyDelta(a - b);
+  return std::sqrt(d.x * d.x + d.y * d.y);  // hypot's care for overflow costs a third of the time
 }
 
 bool FleshFitter::mapPath(const Path& definitionPath, Path& out) {

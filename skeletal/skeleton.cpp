@@ -295,7 +295,13 @@ int Skeleton::pieceAt(double sigma, double n) const {
                 : sigma > length_ ? static_cast<int>(segments_.size())
                                   : static_cast<int>(segmentAt(sigma));
   if (style_ == StrokeStyle::Ribbon) return segment;
-  return 2 * (segment + 1) + (n < 0 ? 1 : 0);
+  // The two sides of the centre line are different pieces only where their tilts differ.
+  bool sidesDiffer = false;
+  if (segment >= 0 && segment < static_cast<int>(segments_.size())) {
+    const Segment& s = segments_[segment];
+    sidesDiffer = s.tiltStart[0] != s.tiltStart[1] || s.tiltEnd[0] != s.tiltEnd[1];
+  }
+  return 2 * (segment + 1) + (sidesDiffer && n < 0 ? 1 : 0);
 }
 
 }  // namespace sinew::skeletal
