@@ -5,6 +5,7 @@ add_library(sinew_skeletal
   flesh_mapper.cpp
   interpolation.cpp
   skeleton.cpp
+  speed_lines.cpp
   stroke_definition.cpp
 )
 target_include_directories(sinew_skeletal PUBLIC ${PROJECT_SOURCE_DIR})
@@ -16,6 +17,7 @@ add_executable(sinew_skeletal_tests
   tests/interpolation_test.cpp
   tests/ps_stroke_equivalence_test.cpp
   tests/skeleton_test.cpp
+  tests/speed_lines_test.cpp
 )
 target_link_libraries(sinew_skeletal_tests PRIVATE sinew_skeletal GTest::gtest_main)
 target_include_directories(sinew_skeletal_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,37 @@
+// Speed lines (§6): from the trailing edge of a moving object, lines run back along the path
+// that each edge point took through the configurations. Geometry only; painting the object and
+// the lines (triangles, or a skeletal stroke along each trail) is the caller's.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "graphics/geometry.h"
+#include "graphics/path.h"
+
+namespace sinew::skeletal {
+
+struct SpeedLineOptions {
+  double spacing = 4;   // between line bases, across the motion, user space
+  double length = 1;    // fraction of the way back to the oldest configuration
+  double width = 1;     // base width of a triangle
+  double jitter = 0;    // 0..1: randomness of spacing and length
+  uint32_t seed = 0;
+};
+
+struct SpeedLine {
+  graphics::Point base;    // on the trailing edge, at the newest configuration
+  graphics::Path trail;    // Catmull-Rom curve from the base back through the older positions
+  graphics::Path triangle; // base `width` across the motion, apex at the trail's end
+};
+
+// `outline` is the object in its own coordinates; `configurations` (at least two, oldest first)
+// place it over time. Fewer than two configurations, or no motion, give no lines.
+std::vector<SpeedLine> speedLines(const graphics::Path& outline,
+                                  const std::vector<graphics::Matrix>& configurations,
+                                  const SpeedLineOptions& options);
+
+// A uniform Catmull-Rom curve through the points (end points duplicated), as cubics.
+graphics::Path catmullRomPath(const std::vector<graphics::Point>& points);
+
+}  // namespace sinew::skeletal
