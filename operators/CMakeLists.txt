@@ -15,10 +15,11 @@ add_library(sinew_operators
   paint.cpp
   path.cpp
   relational.cpp
+  skeletal.cpp
   stack.cpp
   string.cpp
   type.cpp
   vm.cpp
 )
 target_include_directories(sinew_operators PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sinew_operators PUBLIC sinew_interp sinew_graphics)
+target_link_libraries(sinew_operators PUBLIC sinew_interp sinew_graphics sinew_skeletal)

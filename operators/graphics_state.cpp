@@ -79,6 +79,10 @@ graphics::ClipId GraphicsContext::clipIdForPage() {
 
 void GraphicsContext::fillPathWithColor(const Path& devicePath, graphics::FillRule rule, Color color) {
   if (devicePath.empty()) return;
+  if (capture) {
+    capture->fill(devicePath, rule, color);
+    return;
+  }
   graphics::FillItem item;
   item.path = devicePath;
   item.rule = rule;
@@ -92,6 +96,7 @@ void GraphicsContext::fillPath(const Path& devicePath, graphics::FillRule rule) 
 }
 
 void GraphicsContext::addImage(graphics::ImageItem item) {
+  if (capture) return;  // images are not part of skeletal stroke flesh (docs/skeletal.md)
   item.clip = clipIdForPage();
   page.items.emplace_back(std::move(item));
 }

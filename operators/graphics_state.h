@@ -69,6 +69,15 @@ struct GStateStore final : interp::ExternalStore {
   void forEachReference(const std::function<void(const interp::Object&)>& visit) const override;
 };
 
+// While a skeletal stroke's /Picture (or a speed-lines object) runs, painting is recorded here
+// instead of going to the page. Paths arrive in device space, which is the capture's own space
+// (its CTM starts as the identity).
+class PaintCapture {
+ public:
+  virtual ~PaintCapture() = default;
+  virtual void fill(const Path& devicePath, graphics::FillRule rule, Color color) = 0;
+};
+
 class GraphicsContext final : public interp::Extension {
  public:
   explicit GraphicsContext(interp::Interpreter& I);
@@ -79,6 +88,7 @@ class GraphicsContext final : public interp::Extension {
   graphics::Page page;
   // Receives every finished page (showpage, copypage); the command line renders or writes it.
   std::function<void(const graphics::Page&)> pageSink;
+  PaintCapture* capture = nullptr;  // non-null while painting is being recorded
   int pagesShown = 0;
 
   Matrix defaultMatrix() const;

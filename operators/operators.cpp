@@ -22,6 +22,7 @@ void registerAllOperators(Interpreter& I) {
   registerPathOperators(I);
   registerPaintOperators(I);
   registerDeviceOperators(I);
+  registerSkeletalOperators(I);
   registerErrorOperators(I);  // last: errordict procedures refer to operators defined above
 }
 

@@ -21,6 +21,9 @@ void registerVmOperators(Interpreter&);
 void registerFileOperators(Interpreter&);
 void registerMiscOperators(Interpreter&);
 void registerErrorOperators(Interpreter&);
+void registerSkeletalOperators(Interpreter&);
+// --draft: every skeletal stroke is drawn as its deformed reference rectangle.
+void setSkeletalDraft(Interpreter&, bool draft);
 
 void registerAllOperators(Interpreter&);
 
