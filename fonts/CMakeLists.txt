@@ -1,0 +1,25 @@
+find_package(Freetype REQUIRED)
+
+add_library(sinew_fonts
+  encodings.cpp
+  font_file.cpp
+  font_map.cpp
+  type1_charstring.cpp
+  type1_decrypt.cpp
+)
+target_include_directories(sinew_fonts PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sinew_fonts PUBLIC sinew_graphics PRIVATE Freetype::Freetype)
+
+add_executable(sinew_fonts_tests
+  tests/encodings_test.cpp
+  tests/font_file_test.cpp
+  tests/font_map_test.cpp
+  tests/metrics_test.cpp
+  tests/type1_charstring_test.cpp
+  tests/type1_decrypt_test.cpp
+  tests/type1_font_reader.cpp
+  tests/type1_freetype_compare_test.cpp
+)
+target_link_libraries(sinew_fonts_tests PRIVATE sinew_fonts GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(sinew_fonts_tests)

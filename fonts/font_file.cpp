@@ -1,0 +1,264 @@
+#include "fonts/font_file.h"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include FT_OUTLINE_H
+#include FT_TYPE1_TABLES_H
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "fonts/encodings.h"
+
+namespace sinew::fonts {
+
+// Each font owns its FreeType library so fonts share no mutable state.
+struct FontFile::FreeTypeHandles {
+  FT_Library library = nullptr;
+  FT_Face face = nullptr;
+  std::vector<uint8_t> bytes;  // the file, which FreeType reads from for the face's lifetime
+
+  ~FreeTypeHandles() {
+    if (face) FT_Done_Face(face);
+    if (library) FT_Done_FreeType(library);
+  }
+};
+
+namespace {
+
+std::atomic<uint64_t> nextFontId{1};
+
+double fixedToDouble(FT_Fixed value) { return static_cast<double>(value) / 65536.0; }
+
+template <typename T>
+bool psFontValue(FT_Face face, PS_Dict_Keys key, FT_UInt index, T& value) {
+  return FT_Get_PS_Font_Value(face, key, index, &value, sizeof(T)) == static_cast<FT_Long>(sizeof(T));
+}
+
+std::string psFontString(FT_Face face, PS_Dict_Keys key, FT_UInt index) {
+  FT_Long size = FT_Get_PS_Font_Value(face, key, index, nullptr, 0);
+  if (size <= 0) return {};
+  std::string text(static_cast<size_t>(size), '\0');
+  if (FT_Get_PS_Font_Value(face, key, index, text.data(), size) != size) return {};
+  text.resize(std::strlen(text.c_str()));
+  return text;
+}
+
+// FreeType keeps ItalicAngle as a whole number; the font's clear text has the exact value.
+std::optional<double> italicAngleFromClearText(const std::vector<uint8_t>& bytes) {
+  static constexpr std::string_view key = "/ItalicAngle";
+  std::string_view text(reinterpret_cast<const char*>(bytes.data()),
+                        std::min<size_t>(bytes.size(), 64 * 1024));
+  size_t eexec = text.find("eexec");
+  size_t at = text.substr(0, eexec).find(key);
+  if (at == std::string_view::npos) return std::nullopt;
+  std::string number(text.substr(at + key.size(), 32));
+  char* end = nullptr;
+  double value = std::strtod(number.c_str(), &end);
+  if (end == number.c_str() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+struct OutlineSink {
+  graphics::Path* path;
+  graphics::Point current;
+  bool contourOpen = false;
+};
+
+graphics::Point toPoint(const FT_Vector* v) {
+  return {static_cast<double>(v->x), static_cast<double>(v->y)};
+}
+
+int sinkMoveTo(const FT_Vector* to, void* user) {
+  auto* sink = static_cast<OutlineSink*>(user);
+  if (sink->contourOpen) sink->path->close();
+  sink->current = toPoint(to);
+  sink->path->moveTo(sink->current);
+  sink->contourOpen = true;
+  return 0;
+}
+
+int sinkLineTo(const FT_Vector* to, void* user) {
+  auto* sink = static_cast<OutlineSink*>(user);
+  sink->current = toPoint(to);
+  sink->path->lineTo(sink->current);
+  return 0;
+}
+
+// A quadratic becomes the cubic with controls 2/3 of the way to its control point.
+int sinkConicTo(const FT_Vector* control, const FT_Vector* to, void* user) {
+  auto* sink = static_cast<OutlineSink*>(user);
+  graphics::Point q = toPoint(control);
+  graphics::Point end = toPoint(to);
+  sink->path->cubicTo(lerp(sink->current, q, 2.0 / 3.0), lerp(end, q, 2.0 / 3.0), end);
+  sink->current = end;
+  return 0;
+}
+
+int sinkCubicTo(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void* user) {
+  auto* sink = static_cast<OutlineSink*>(user);
+  sink->current = toPoint(to);
+  sink->path->cubicTo(toPoint(c1), toPoint(c2), sink->current);
+  return 0;
+}
+
+graphics::Path outlineToPath(FT_Outline& outline) {
+  graphics::Path path;
+  OutlineSink sink{&path, {}, false};
+  FT_Outline_Funcs funcs{sinkMoveTo, sinkLineTo, sinkConicTo, sinkCubicTo, 0, 0};
+  if (FT_Outline_Decompose(&outline, &funcs, &sink) != 0) return {};
+  if (sink.contourOpen) path.close();
+  return path;
+}
+
+}  // namespace
+
+FontFile::FontFile(std::unique_ptr<FreeTypeHandles> handles)
+    : handles_(std::move(handles)), id_(nextFontId++) {}
+
+FontFile::~FontFile() = default;
+
+FontLoadResult FontFile::open(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return {nullptr, "cannot open " + path};
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(file)),
+                             std::istreambuf_iterator<char>());
+  FontLoadResult result = fromMemory(std::move(bytes));
+  if (!result.font) result.error += " (" + path + ")";
+  return result;
+}
+
+FontLoadResult FontFile::fromMemory(std::vector<uint8_t> bytes) {
+  auto handles = std::make_unique<FreeTypeHandles>();
+  handles->bytes = std::move(bytes);
+  if (FT_Init_FreeType(&handles->library) != 0) return {nullptr, "FreeType failed to start"};
+  int error = FT_New_Memory_Face(handles->library, handles->bytes.data(),
+                                 static_cast<FT_Long>(handles->bytes.size()), 0, &handles->face);
+  return finishLoading(std::move(handles), error);
+}
+
+FontLoadResult FontFile::finishLoading(std::unique_ptr<FreeTypeHandles> handles, int error) {
+  if (error != 0 || !handles->face) {
+    return {nullptr, "not a font FreeType can read (FreeType error " + std::to_string(error) + ")"};
+  }
+  PS_FontInfoRec fontInfo;
+  if (FT_Get_PS_Font_Info(handles->face, &fontInfo) != 0) {
+    return {nullptr, "not a Type 1 font"};
+  }
+  std::shared_ptr<FontFile> font(new FontFile(std::move(handles)));
+  font->readInfo();
+  font->readEncoding();
+  font->readGlyphNames();
+  return {std::move(font), {}};
+}
+
+void FontFile::readInfo() {
+  FT_Face face = handles_->face;
+  PS_FontInfoRec fontInfo;
+  FT_Get_PS_Font_Info(face, &fontInfo);
+  auto text = [](const FT_String* s) { return s ? std::string(s) : std::string(); };
+  const char* postScriptName = FT_Get_Postscript_Name(face);
+  info_.fontName = postScriptName ? postScriptName : "";
+  info_.familyName = text(fontInfo.family_name);
+  info_.fullName = text(fontInfo.full_name);
+  info_.weight = text(fontInfo.weight);
+  info_.italicAngle = italicAngleFromClearText(handles_->bytes)
+                          .value_or(static_cast<double>(fontInfo.italic_angle));
+  info_.isFixedPitch = fontInfo.is_fixed_pitch != 0;
+  info_.underlinePosition = fontInfo.underline_position;
+  info_.underlineThickness = fontInfo.underline_thickness;
+
+  FT_Fixed box[4];
+  bool haveBox = true;
+  for (FT_UInt i = 0; i < 4; ++i) haveBox = haveBox && psFontValue(face, PS_DICT_FONT_BBOX, i, box[i]);
+  if (haveBox) {
+    info_.bboxLeft = fixedToDouble(box[0]);
+    info_.bboxBottom = fixedToDouble(box[1]);
+    info_.bboxRight = fixedToDouble(box[2]);
+    info_.bboxTop = fixedToDouble(box[3]);
+  }
+  // FreeType normalises FontMatrix to a unit matrix and units_per_EM (1000 for [0.001 0 0 0.001]).
+  FT_Fixed matrix[6];
+  bool haveMatrix = face->units_per_EM > 0;
+  for (FT_UInt i = 0; i < 6; ++i) {
+    haveMatrix = haveMatrix && psFontValue(face, PS_DICT_FONT_MATRIX, i, matrix[i]);
+  }
+  if (haveMatrix) {
+    double unitsPerEm = face->units_per_EM;
+    info_.fontMatrix = {fixedToDouble(matrix[0]) / unitsPerEm, fixedToDouble(matrix[1]) / unitsPerEm,
+                        fixedToDouble(matrix[2]) / unitsPerEm, fixedToDouble(matrix[3]) / unitsPerEm,
+                        // the translation comes back in whole glyph units
+                        static_cast<double>(matrix[4]) / unitsPerEm,
+                        static_cast<double>(matrix[5]) / unitsPerEm};
+  }
+}
+
+void FontFile::readEncoding() {
+  FT_Face face = handles_->face;
+  T1_EncodingType type = T1_ENCODING_TYPE_NONE;
+  psFontValue(face, PS_DICT_ENCODING_TYPE, 0, type);
+  for (size_t code = 0; code < 256; ++code) {
+    std::string name;
+    switch (type) {
+      case T1_ENCODING_TYPE_ARRAY:
+        name = psFontString(face, PS_DICT_ENCODING_ENTRY, static_cast<FT_UInt>(code));
+        break;
+      case T1_ENCODING_TYPE_STANDARD: name = standardEncoding()[code]; break;
+      case T1_ENCODING_TYPE_ISOLATIN1: name = isoLatin1Encoding()[code]; break;
+      default: break;
+    }
+    encoding_[code] = name.empty() ? ".notdef" : name;
+  }
+}
+
+void FontFile::readGlyphNames() {
+  FT_Face face = handles_->face;
+  glyphNames_.reserve(static_cast<size_t>(face->num_glyphs));
+  char buffer[256];
+  for (FT_Long i = 0; i < face->num_glyphs; ++i) {
+    if (FT_Get_Glyph_Name(face, static_cast<FT_UInt>(i), buffer, sizeof buffer) != 0) continue;
+    glyphNames_.emplace_back(buffer);
+    glyphIndexByName_.emplace(glyphNames_.back(), static_cast<unsigned>(i));
+  }
+}
+
+std::optional<unsigned> FontFile::glyphIndex(std::string_view name) const {
+  auto found = glyphIndexByName_.find(std::string(name));
+  if (found == glyphIndexByName_.end()) return std::nullopt;
+  return found->second;
+}
+
+bool FontFile::hasGlyph(std::string_view name) const { return glyphIndex(name).has_value(); }
+
+Glyph FontFile::loadGlyph(std::string_view name) const {
+  std::optional<unsigned> index = glyphIndex(name);
+  if (!index) index = glyphIndex(".notdef");
+  if (!index) return {};
+  FT_Face face = handles_->face;
+  if (FT_Load_Glyph(face, *index, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) != 0 ||
+      face->glyph->format != FT_GLYPH_FORMAT_OUTLINE) {
+    return {};
+  }
+  Glyph glyph;
+  glyph.outline = outlineToPath(face->glyph->outline);
+  glyph.advanceX = static_cast<double>(face->glyph->advance.x);
+  glyph.advanceY = static_cast<double>(face->glyph->advance.y);
+  return glyph;
+}
+
+std::shared_ptr<const Glyph> GlyphCache::get(const FontFile& font, std::string_view glyphName) {
+  std::pair<uint64_t, std::string> key{font.id(), std::string(glyphName)};
+  auto found = glyphs_.find(key);
+  if (found != glyphs_.end()) return found->second;
+  if (glyphs_.size() >= capacity_) glyphs_.clear();
+  auto glyph = std::make_shared<const Glyph>(font.loadGlyph(glyphName));
+  glyphs_.emplace(std::move(key), glyph);
+  return glyph;
+}
+
+}  // namespace sinew::fonts
