@@ -19,7 +19,15 @@ add_executable(sinew_fonts_tests
   tests/type1_decrypt_test.cpp
   tests/type1_font_reader.cpp
   tests/type1_freetype_compare_test.cpp
+  tests/type1_synthetic_font_test.cpp
 )
 target_link_libraries(sinew_fonts_tests PRIVATE sinew_fonts GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(sinew_fonts_tests)
+
+if(SINEW_FUZZ)
+  add_executable(sinew_fonts_charstring_fuzzer fuzz/charstring_fuzzer.cpp)
+  target_compile_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(sinew_fonts_charstring_fuzzer PRIVATE sinew_fonts)
+endif()

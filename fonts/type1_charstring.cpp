@@ -14,8 +14,10 @@
 // - seac: an accented character is the base glyph plus the accent glyph, both looked up by
 //   StandardEncoding code; the accent is moved so that its side bearing point lands at
 //   (sbx + adx, ady), sbx being the composite's own, as FreeType and Ghostscript place it.
-// Like Ghostscript, closepath leaves the current point where it is; the next drawing operator
-// without a move starts a new subpath there.
+// Where a subpath starts when no move precedes the first line or curve follows Ghostscript (and
+// FreeType): after hsbw/sbw at the glyph origin, not at the side bearing - the glyph's path
+// continues from the show point - and after closepath at the current point, which closepath
+// leaves where it is.
 #include <cmath>
 #include <climits>
 
@@ -139,7 +141,7 @@ class CharstringMachine {
         return withArgs(4, [&](const double* a) { curveBy({0, a[0]}, {a[1], a[2]}, {a[3], 0}); });
       case kClosepath:
         if (!needMove_) path_.close();
-        needMove_ = true;
+        startNextSubpathAt(current_);
         operands_.clear();
         return Flow::Continue;
       case kCallsubr: return callSubr(depth);
@@ -175,7 +177,7 @@ class CharstringMachine {
     sideBearing_ = bothAxes ? Point{a[0], a[1]} : Point{a[0], 0};
     advance_ = bothAxes ? Point{a[2], a[3]} : Point{a[1], 0};
     current_ = origin_ + sideBearing_;
-    needMove_ = true;
+    startNextSubpathAt(origin_);
     operands_.clear();
     return Flow::Continue;
   }
@@ -183,12 +185,17 @@ class CharstringMachine {
   void moveBy(Point delta) {
     current_ = current_ + delta;
     // Inside flex the moves only carry points for OtherSubr 2 to record.
-    if (!inFlex_) needMove_ = true;
+    if (!inFlex_) startNextSubpathAt(current_);
+  }
+
+  void startNextSubpathAt(Point start) {
+    needMove_ = true;
+    nextSubpathStart_ = start;
   }
 
   void startSubpathIfNeeded() {
     if (!needMove_) return;
-    path_.moveTo(current_);
+    path_.moveTo(nextSubpathStart_);
     needMove_ = false;
   }
 
@@ -303,7 +310,7 @@ class CharstringMachine {
   bool runComponent(std::span<const uint8_t> charstring, Point origin, int depth) {
     origin_ = origin;
     current_ = origin;
-    needMove_ = true;
+    startNextSubpathAt(origin);
     inFlex_ = false;
     operands_.clear();
     // A component that runs off its end without endchar is accepted, as a glyph is.
@@ -319,7 +326,8 @@ class CharstringMachine {
   Point origin_{};  // where the glyph being run has its origin: non-zero for a seac accent
   Point sideBearing_{};
   Point advance_{};
-  bool needMove_ = true;
+  bool needMove_ = true;  // the next line or curve first moves to nextSubpathStart_
+  Point nextSubpathStart_{};
   bool inFlex_ = false;
   bool inSeac_ = false;
   std::vector<Point> flexPoints_;

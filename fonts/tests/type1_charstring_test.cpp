@@ -5,52 +5,15 @@
 
 #include "fonts/encodings.h"
 #include "fonts/type1.h"
+#include "type1_builder.h"
 
 namespace sinew::fonts {
 namespace {
 
+using testing::Program;
+using namespace testing::ops;
 using graphics::Point;
 using graphics::Verb;
-
-// Builds unencrypted charstrings (lenIV -1) operand by operand.
-class Program {
- public:
-  Program& n(int v) {
-    if (v >= -107 && v <= 107) {
-      bytes_.push_back(static_cast<uint8_t>(v + 139));
-    } else if (v >= 108 && v <= 1131) {
-      bytes_.push_back(static_cast<uint8_t>((v - 108) / 256 + 247));
-      bytes_.push_back(static_cast<uint8_t>((v - 108) % 256));
-    } else if (v >= -1131 && v <= -108) {
-      bytes_.push_back(static_cast<uint8_t>((-v - 108) / 256 + 251));
-      bytes_.push_back(static_cast<uint8_t>((-v - 108) % 256));
-    } else {
-      uint32_t u = static_cast<uint32_t>(v);
-      bytes_.insert(bytes_.end(), {255, uint8_t(u >> 24), uint8_t(u >> 16), uint8_t(u >> 8), uint8_t(u)});
-    }
-    return *this;
-  }
-  Program& op(int code) {
-    if (code >= 32) {
-      bytes_.push_back(12);
-      bytes_.push_back(static_cast<uint8_t>(code - 32));
-    } else {
-      bytes_.push_back(static_cast<uint8_t>(code));
-    }
-    return *this;
-  }
-  const std::vector<uint8_t>& bytes() const { return bytes_; }
-
- private:
-  std::vector<uint8_t> bytes_;
-};
-
-enum : int {
-  hstem = 1, vstem = 3, vmoveto = 4, rlineto = 5, hlineto = 6, vlineto = 7, rrcurveto = 8,
-  closepath = 9, callsubr = 10, return_ = 11, hsbw = 13, endchar = 14, rmoveto = 21,
-  hmoveto = 22, vhcurveto = 30, hvcurveto = 31, dotsection = 32, vstem3 = 33, hstem3 = 34,
-  seac = 38, sbw = 39, div = 44, callothersubr = 48, pop = 49, setcurrentpoint = 65,
-};
 
 struct Font {
   std::vector<std::vector<uint8_t>> subrs;
@@ -119,7 +82,8 @@ TEST(Charstring, CurvesAndSbw) {
   ASSERT_EQ(r.status, Type1Status::Ok);
   EXPECT_EQ(r.sideBearing, (Point{10, 20}));
   EXPECT_EQ(r.advance, (Point{700, 30}));
-  EXPECT_EQ(r.path.points(), (std::vector<Point>{{10, 20}, {11, 22}, {14, 26}, {19, 32},
+  // No move before the first curve: the subpath starts at the glyph origin, as in gs.
+  EXPECT_EQ(r.path.points(), (std::vector<Point>{{0, 0}, {11, 22}, {14, 26}, {19, 32},
                                                  {29, 32}, {49, 62}, {49, 102},
                                                  {49, 103}, {51, 106}, {55, 106}}));
 }
@@ -133,6 +97,16 @@ TEST(Charstring, HintsAreIgnoredAndDivWorks) {
   Type1GlyphResult r = run(p);
   ASSERT_EQ(r.status, Type1Status::Ok);
   EXPECT_EQ(r.path.points(), (std::vector<Point>{{3.5, 250}, {13.5, 250}}));
+}
+
+TEST(Charstring, LineWithoutMoveStartsAtTheOrigin) {
+  // Ghostscript and FreeType agree: hsbw places the current point at the side bearing, but the
+  // glyph's path continues from the origin, where show left the current point.
+  Program p;
+  p.n(40).n(500).op(hsbw).n(100).n(0).op(rlineto).n(10).op(hmoveto).n(5).op(vlineto).op(endchar);
+  Type1GlyphResult r = run(p);
+  ASSERT_EQ(r.status, Type1Status::Ok);
+  EXPECT_EQ(r.path.points(), (std::vector<Point>{{0, 0}, {140, 0}, {150, 0}, {150, 5}}));
 }
 
 TEST(Charstring, ClosepathKeepsTheCurrentPoint) {
@@ -206,8 +180,9 @@ TEST(Charstring, SeacComposesBaseAndAccent) {
   ASSERT_EQ(r.status, Type1Status::Ok);
   EXPECT_EQ(r.advance, (Point{600, 0}));
   EXPECT_EQ(r.sideBearing, (Point{10, 0}));
-  // Base from its side bearing (10,0); the accent's side bearing point lands at sbx + adx = 210.
-  EXPECT_EQ(r.path.points(), (std::vector<Point>{{10, 0}, {110, 0}, {210, 650}, {260, 700}}));
+  // The base's line starts at the origin and ends 100 past its side bearing (10,0); the accent's
+  // side bearing point lands at sbx + adx = 210.
+  EXPECT_EQ(r.path.points(), (std::vector<Point>{{0, 0}, {110, 0}, {210, 650}, {260, 700}}));
 }
 
 TEST(Charstring, SeacWithMissingComponentIsInvalid) {
@@ -221,13 +196,7 @@ TEST(Charstring, EncryptedWithLenIV) {
   p.n(0).n(250).op(hsbw).op(endchar);
   std::vector<uint8_t> plain = {9, 9, 9, 9};
   plain.insert(plain.end(), p.bytes().begin(), p.bytes().end());
-  uint16_t key = kCharstringKey;
-  std::vector<uint8_t> cipher;
-  for (uint8_t b : plain) {
-    uint8_t c = static_cast<uint8_t>(b ^ (key >> 8));
-    key = static_cast<uint16_t>((c + key) * 52845 + 22719);
-    cipher.push_back(c);
-  }
+  std::vector<uint8_t> cipher = testing::encryptType1(plain, kCharstringKey);
   CharstringContext context;
   Type1GlyphResult r = interpretCharstring(cipher, context);
   ASSERT_EQ(r.status, Type1Status::Ok);

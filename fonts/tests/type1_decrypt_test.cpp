@@ -7,19 +7,13 @@
 #include <string>
 
 #include "fonts/type1.h"
+#include "type1_builder.h"
 
 namespace sinew::fonts {
 namespace {
 
-// The inverse of the Type 1 cipher, to make test data.
 std::vector<uint8_t> encrypt(const std::vector<uint8_t>& plain, uint16_t key) {
-  std::vector<uint8_t> cipher;
-  for (uint8_t p : plain) {
-    uint8_t c = static_cast<uint8_t>(p ^ (key >> 8));
-    key = static_cast<uint16_t>((c + key) * 52845 + 22719);
-    cipher.push_back(c);
-  }
-  return cipher;
+  return testing::encryptType1(plain, key);
 }
 
 std::vector<uint8_t> bytesOf(std::string_view text) { return {text.begin(), text.end()}; }
