@@ -25,7 +25,9 @@ target_link_libraries(sinew_fonts_tests PRIVATE sinew_fonts GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(sinew_fonts_tests)
 
+# Configure with -DCMAKE_CXX_COMPILER=clang++-14 -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON.
 if(SINEW_FUZZ)
+  target_compile_options(sinew_fonts PRIVATE -fsanitize=fuzzer-no-link)
   add_executable(sinew_fonts_charstring_fuzzer fuzz/charstring_fuzzer.cpp)
   target_compile_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

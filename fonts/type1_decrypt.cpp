@@ -14,7 +14,8 @@ constexpr uint16_t kCipherIncrement = 22719;
 
 uint8_t decryptStep(uint8_t cipher, uint16_t& key) {
   uint8_t plain = static_cast<uint8_t>(cipher ^ (key >> 8));
-  key = static_cast<uint16_t>((cipher + key) * kCipherMultiplier + kCipherIncrement);
+  // In 32 unsigned bits: the product overflows int.
+  key = static_cast<uint16_t>((uint32_t{cipher} + key) * kCipherMultiplier + kCipherIncrement);
   return plain;
 }
 

@@ -54,7 +54,7 @@ inline std::vector<uint8_t> encryptType1(const std::vector<uint8_t>& plain, uint
   std::vector<uint8_t> cipher;
   for (uint8_t p : plain) {
     uint8_t c = static_cast<uint8_t>(p ^ (key >> 8));
-    key = static_cast<uint16_t>((c + key) * 52845 + 22719);
+    key = static_cast<uint16_t>((uint32_t{c} + key) * 52845u + 22719u);
     cipher.push_back(c);
   }
   return cipher;
