@@ -1,0 +1,35 @@
+find_package(Freetype REQUIRED)
+
+add_library(sinew_fonts
+  encodings.cpp
+  font_file.cpp
+  font_map.cpp
+  type1_charstring.cpp
+  type1_decrypt.cpp
+)
+target_include_directories(sinew_fonts PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sinew_fonts PUBLIC sinew_graphics PRIVATE Freetype::Freetype)
+
+add_executable(sinew_fonts_tests
+  tests/encodings_test.cpp
+  tests/font_file_test.cpp
+  tests/font_map_test.cpp
+  tests/metrics_test.cpp
+  tests/type1_charstring_test.cpp
+  tests/type1_decrypt_test.cpp
+  tests/type1_font_reader.cpp
+  tests/type1_freetype_compare_test.cpp
+  tests/type1_synthetic_font_test.cpp
+)
+target_link_libraries(sinew_fonts_tests PRIVATE sinew_fonts GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(sinew_fonts_tests)
+
+# Configure with -DCMAKE_CXX_COMPILER=clang++-14 -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON.
+if(SINEW_FUZZ)
+  target_compile_options(sinew_fonts PRIVATE -fsanitize=fuzzer-no-link)
+  add_executable(sinew_fonts_charstring_fuzzer fuzz/charstring_fuzzer.cpp)
+  target_compile_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(sinew_fonts_charstring_fuzzer PRIVATE sinew_fonts)
+endif()
