@@ -10,7 +10,10 @@
 
 #include "cli/options.h"
 #include "cli/output.h"
+#include "interp/dict.h"
 #include "interp/interpreter.h"
+#include "interp/scanner.h"
+#include "operators/font.h"
 #include "operators/graphics_state.h"
 #include "operators/operators.h"
 
@@ -48,6 +51,27 @@ void configureDevice(operators::GraphicsContext& g, const cli::Options& o) {
   g.initGraphics();
 }
 
+// Ghostscript defines every -d and -s switch in systemdict (and QUIET always), and programs test
+// them (waterfal.ps reads QUIET).
+void defineSwitches(interp::Interpreter& I, const cli::Options& o) {
+  auto define = [&](const std::string& name, const interp::Object& value) {
+    interp::dictPut(I.vm, I.systemdict.dict, I.vm.name(name), value);
+  };
+  interp::Vm::GlobalScope global(I.vm, true);
+  define("QUIET", interp::Object::makeBool(o.quiet));
+  for (const auto& d : o.definitions) {
+    interp::Object value;
+    if (d.isString) {
+      value = I.vm.newString(d.value);
+    } else if (d.value == "true" || d.value == "false") {
+      value = interp::Object::makeBool(d.value == "true");
+    } else if (!interp::parseNumber(d.value, value)) {
+      value = I.vm.name(d.value);
+    }
+    define(d.name, value);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +99,10 @@ int main(int argc, char** argv) {
   I.budgets.timeoutSeconds = opt.timeoutSeconds;
   for (const auto& f : opt.files)
     if (f != "-") I.filePolicy.allowRead(f);
+
+  defineSwitches(I, opt);
+  operators::setFontMessagesQuiet(I, opt.quiet);
+  operators::setSkeletalDraft(I, opt.draft);
 
   auto& graphics = operators::graphicsOf(I);
   configureDevice(graphics, opt);

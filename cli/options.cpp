@@ -168,6 +168,8 @@ std::optional<Options> parseOptions(int argc, char** argv, std::string& error) {
       std::string name = body.substr(0, eq), value = eq == std::string::npos ? "" : body.substr(eq + 1);
       if (name.empty()) { error = "bad switch " + a; return std::nullopt; }
       if (!applySwitch(o, name, value, eq != std::string::npos, error)) return std::nullopt;
+      bool isString = a[1] == 's';
+      o.definitions.push_back({name, eq == std::string::npos ? "true" : value, isString});
     } else if (a.size() > 1 && a[0] == '-') {
       error = "unknown option " + a;
       return std::nullopt;

@@ -27,6 +27,12 @@ struct Options {
   unsigned long long maxOperations = 0;
   double timeoutSeconds = 0;
   bool help = false, version = false;
+  // -dNAME[=token] and -sNAME=string, defined in systemdict as Ghostscript does.
+  struct Definition {
+    std::string name, value;
+    bool isString;
+  };
+  std::vector<Definition> definitions;
 };
 
 // Parses argv; on a bad command line returns nullopt and sets `error`.

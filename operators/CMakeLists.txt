@@ -5,6 +5,7 @@ add_library(sinew_operators
   dictionary.cpp
   errors.cpp
   file.cpp
+  font.cpp
   generic.cpp
   graphics_state.cpp
   image.cpp
@@ -15,6 +16,7 @@ add_library(sinew_operators
   paint.cpp
   path.cpp
   relational.cpp
+  show.cpp
   skeletal.cpp
   stack.cpp
   string.cpp
@@ -22,4 +24,4 @@ add_library(sinew_operators
   vm.cpp
 )
 target_include_directories(sinew_operators PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sinew_operators PUBLIC sinew_interp sinew_graphics sinew_skeletal)
+target_link_libraries(sinew_operators PUBLIC sinew_interp sinew_graphics sinew_skeletal sinew_fonts)

@@ -1,5 +1,6 @@
 #include "operators/operators.h"
 
+#include "operators/font.h"
 #include "operators/graphics_state.h"
 
 namespace sinew::operators {
@@ -22,6 +23,7 @@ void registerAllOperators(Interpreter& I) {
   registerPathOperators(I);
   registerPaintOperators(I);
   registerDeviceOperators(I);
+  registerFontOperators(I);
   registerSkeletalOperators(I);
   registerErrorOperators(I);  // last: errordict procedures refer to operators defined above
 }

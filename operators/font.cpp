@@ -1,0 +1,379 @@
+// Font operators (PLRM 8.1 "Font and Character Operators"): findfont through the font map of the
+// standard 35 fonts, definefont for fonts that programs build (Type 1 with eexec-encrypted
+// CharStrings, Type 3 with BuildGlyph/BuildChar), scalefont/makefont/setfont, and the
+// resource operators. The show family is in show.cpp.
+#include "operators/font.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "fonts/encodings.h"
+#include "fonts/font_file.h"
+#include "fonts/font_map.h"
+#include "interp/dict.h"
+#include "operators/font_internal.h"
+#include "operators/graphics_state.h"
+#include "operators/internal.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+
+FontContext& fontsOf(Interpreter& I) { return I.extension<FontContext>(); }
+
+namespace {
+
+Object nameObject(Interpreter& I, std::string_view s) { return I.vm.name(s); }
+
+Object encodingArray(Interpreter& I, const fonts::Encoding& e) {
+  Object a = I.vm.newArray(256);
+  for (int i = 0; i < 256; ++i) a.array->elements[i] = nameObject(I, e[i]);
+  return a;
+}
+
+Object numberArray(Interpreter& I, std::initializer_list<double> values, bool executable, bool integers) {
+  Object a = I.vm.newArray(values.size());
+  size_t i = 0;
+  for (double v : values)
+    a.array->elements[i++] = integers ? Object::makeInt(static_cast<int64_t>(std::lround(v)))
+                                      : Object::makeReal(static_cast<float>(v));
+  a.setExecutable(executable);
+  return a;
+}
+
+void put(Interpreter& I, const Object& d, std::string_view key, const Object& value) {
+  dictPut(I.vm, d.dict, nameObject(I, key), value);
+}
+
+Object fontIdObject(Interpreter& I, std::shared_ptr<FontHandle> handle) {
+  auto* store = I.vm.newExternal<FontIdStore>();
+  store->handle = std::move(handle);
+  Object o;
+  o.type = Type::FontID;
+  o.external = store;
+  return o;
+}
+
+// The font dictionary of a font file, as Ghostscript's findfont builds it.
+Object dictionaryForFile(Interpreter& I, const std::string& fontName,
+                         const std::shared_ptr<const fonts::FontFile>& file) {
+  auto& fc = fontsOf(I);
+  const fonts::FontInfo& info = file->info();
+  Vm::GlobalScope global(I.vm, true);
+  Object d = I.vm.newDict(20);
+  put(I, d, "FontName", nameObject(I, fontName));
+  put(I, d, "FontType", Object::makeInt(1));
+  put(I, d, "PaintType", Object::makeInt(0));
+  const Matrix& m = info.fontMatrix;
+  put(I, d, "FontMatrix", numberArray(I, {m.a, m.b, m.c, m.d, m.tx, m.ty}, false, false));
+  put(I, d, "FontBBox", numberArray(I, {info.bboxLeft, info.bboxBottom, info.bboxRight, info.bboxTop}, true, true));
+  bool standard = true;
+  const auto& builtin = file->builtinEncoding();
+  const fonts::Encoding& se = fonts::standardEncoding();
+  for (int i = 0; i < 256 && standard; ++i) standard = builtin[i] == se[i];
+  if (standard) {
+    put(I, d, "Encoding", fc.standardEncoding);
+  } else {
+    Object e = I.vm.newArray(256);
+    for (int i = 0; i < 256; ++i) e.array->elements[i] = nameObject(I, builtin[i]);
+    put(I, d, "Encoding", e);
+  }
+  Object fi = I.vm.newDict(10);
+  put(I, fi, "FamilyName", I.vm.newString(info.familyName));
+  put(I, fi, "FullName", I.vm.newString(info.fullName));
+  put(I, fi, "Weight", I.vm.newString(info.weight));
+  put(I, fi, "ItalicAngle", Object::makeReal(static_cast<float>(info.italicAngle)));
+  put(I, fi, "isFixedPitch", Object::makeBool(info.isFixedPitch));
+  put(I, fi, "UnderlinePosition", Object::makeInt(static_cast<int64_t>(std::lround(info.underlinePosition))));
+  put(I, fi, "UnderlineThickness", Object::makeInt(static_cast<int64_t>(std::lround(info.underlineThickness))));
+  put(I, d, "FontInfo", fi);
+  Object cs = I.vm.newDict(file->glyphNames().size());
+  int64_t index = 0;
+  for (const auto& g : file->glyphNames()) dictPut(I.vm, cs.dict, nameObject(I, g), Object::makeInt(index++));
+  put(I, d, "CharStrings", cs);
+  put(I, d, "Private", I.vm.newDict(4));
+  auto handle = std::make_shared<FontHandle>();
+  handle->kind = FontKind::File;
+  handle->file = file;
+  put(I, d, "FID", fontIdObject(I, handle));
+  d.dict->access = Access::ReadOnly;
+  return d;
+}
+
+std::shared_ptr<const fonts::FontFile> loadFontFile(Interpreter& I, const std::string& path) {
+  auto& fc = fontsOf(I);
+  auto it = fc.filesByPath.find(path);
+  if (it != fc.filesByPath.end()) return it->second;
+  fonts::FontLoadResult r = fonts::FontFile::open(path);
+  if (!r.font) return nullptr;
+  fc.filesByPath[path] = r.font;
+  return r.font;
+}
+
+std::string keyText(Interpreter& I, const Object& key) {
+  if (key.type == Type::Name) return std::string(I.vm.names.text(key.name));
+  if (key.type == Type::String) return std::string(stringView(key));
+  throwError(ErrorCode::typecheck);
+}
+
+}  // namespace
+
+Object findFont(Interpreter& I, const Object& key) {
+  auto& fc = fontsOf(I);
+  Object k = normalizeKey(I.vm, key);
+  if (const Object* f = dictFind(fc.fontDirectory.dict, k)) return *f;
+  std::string name = keyText(I, key);
+  auto path = fc.fontMap.findFontFile(name);
+  std::string loadedName = name;
+  if (!path) {
+    std::string substitute = fonts::substituteFontName(name);
+    if (!fc.quiet) std::fprintf(stderr, "%s\n", fonts::substitutionMessage(name, substitute).c_str());
+    loadedName = substitute;
+    path = fc.fontMap.findFontFile(substitute);
+    if (!path) throwError(ErrorCode::invalidfont);
+    Object known = Object::makeName(I.vm.names.intern(substitute), false);
+    if (const Object* f = dictFind(fc.fontDirectory.dict, known)) {
+      dictPut(I.vm, fc.fontDirectory.dict, k, *f);
+      return *f;
+    }
+  }
+  auto file = loadFontFile(I, *path);
+  if (!file) throwError(ErrorCode::invalidfont);
+  Object d = dictionaryForFile(I, loadedName, file);
+  dictPut(I.vm, fc.fontDirectory.dict, Object::makeName(I.vm.names.intern(loadedName), false), d);
+  dictPut(I.vm, fc.fontDirectory.dict, k, d);
+  return d;
+}
+
+const Object* fontEntry(Interpreter& I, const Object& font, const char* key) {
+  return dictFindName(font.dict, I.vm.names.intern(key));
+}
+
+Matrix fontMatrixOf(Interpreter& I, const Object& font) {
+  const Object* m = fontEntry(I, font, "FontMatrix");
+  if (!m) throwError(ErrorCode::invalidfont);
+  return matrixFromArray(*m);
+}
+
+std::shared_ptr<FontHandle> fontHandleOf(Interpreter& I, const Object& font) {
+  const Object* fid = fontEntry(I, font, "FID");
+  if (!fid || fid->type != Type::FontID) throwError(ErrorCode::invalidfont);
+  return static_cast<FontIdStore*>(fid->external)->handle;
+}
+
+namespace {
+
+// key findfont font
+void opFindfont(Interpreter& I) {
+  Object key = I.operand(0);
+  I.operand(0) = findFont(I, key);
+}
+
+// key font definefont font
+void opDefinefont(Interpreter& I) {
+  Object font = I.dictOperand(0);
+  Object key = I.operand(1);
+  checkReadable(font);
+  const Object* type = fontEntry(I, font, "FontType");
+  if (!type || type->type != Type::Integer) throwError(ErrorCode::invalidfont);
+  if (!fontEntry(I, font, "FontMatrix")) throwError(ErrorCode::invalidfont);
+  fontMatrixOf(I, font);
+  const Object* encoding = fontEntry(I, font, "Encoding");
+  if (!encoding || !encoding->isArrayLike()) throwError(ErrorCode::invalidfont);
+  const Object* fid = fontEntry(I, font, "FID");
+  if (!fid) {
+    auto handle = std::make_shared<FontHandle>();
+    if (type->integer == 3) {
+      if (!fontEntry(I, font, "BuildChar") && !fontEntry(I, font, "BuildGlyph")) throwError(ErrorCode::invalidfont);
+      handle->kind = FontKind::Type3;
+    } else if (type->integer == 1) {
+      const Object* cs = fontEntry(I, font, "CharStrings");
+      if (!cs || cs->type != Type::Dictionary) throwError(ErrorCode::invalidfont);
+      handle->kind = FontKind::EmbeddedType1;
+    } else {
+      throwError(ErrorCode::invalidfont);
+    }
+    checkWritable(font);
+    dictPut(I.vm, font.dict, nameObject(I, "FID"), fontIdObject(I, handle));
+  }
+  auto& fc = fontsOf(I);
+  dictPut(I.vm, fc.fontDirectory.dict, normalizeKey(I.vm, key), font);
+  font.dict->access = Access::ReadOnly;
+  I.pop(2);
+  I.push(font);
+}
+
+// key undefinefont -
+void opUndefinefont(Interpreter& I) {
+  Object key = I.operand(0);
+  dictRemove(I.vm, fontsOf(I).fontDirectory.dict, normalizeKey(I.vm, key));
+  I.pop();
+}
+
+Object transformedFont(Interpreter& I, const Object& font, const Matrix& m) {
+  checkReadable(font);
+  Matrix fm = concat(fontMatrixOf(I, font), m);
+  Object copy = I.vm.newDict(font.dict->count + 2);
+  for (const auto& e : font.dict->entries)
+    if (e.live) dictPut(I.vm, copy.dict, e.key, e.value);
+  Object fmArray = I.vm.newArray(6);
+  storeMatrix(I, fmArray, fm);
+  put(I, copy, "FontMatrix", fmArray);
+  copy.dict->access = Access::ReadOnly;
+  return copy;
+}
+
+// font scale scalefont font'
+void opScalefont(Interpreter& I) {
+  double s = I.numberOperand(0);
+  Object font = I.dictOperand(1);
+  Object r = transformedFont(I, font, Matrix::scaling(s, s));
+  I.pop(2);
+  I.push(r);
+}
+
+// font matrix makefont font'
+void opMakefont(Interpreter& I) {
+  Matrix m = matrixFromArray(I.operand(0));
+  Object font = I.dictOperand(1);
+  Object r = transformedFont(I, font, m);
+  I.pop(2);
+  I.push(r);
+}
+
+// font setfont -
+void opSetfont(Interpreter& I) {
+  Object font = I.dictOperand(0);
+  fontHandleOf(I, font);
+  graphicsOf(I).gs.font = font;
+  I.pop();
+}
+
+// key scale|matrix selectfont -
+void opSelectfont(Interpreter& I) {
+  Object scale = I.operand(0);
+  Object font = findFont(I, I.operand(1));
+  Matrix m = scale.isNumber() ? Matrix::scaling(scale.number(), scale.number()) : matrixFromArray(scale);
+  graphicsOf(I).gs.font = transformedFont(I, font, m);
+  I.pop(2);
+}
+
+// - currentfont font  /  - rootfont font
+void opCurrentfont(Interpreter& I) {
+  Object f = graphicsOf(I).gs.font;
+  if (f.type == Type::Null) f = findFont(I, I.vm.name("Courier"));
+  I.push(f);
+}
+
+// ---- resources (PLRM 3.9): every category is a dictionary in the resource directory ----
+
+Object categoryDict(Interpreter& I, const Object& category) {
+  auto& fc = fontsOf(I);
+  Object k = normalizeKey(I.vm, category);
+  if (k.type != Type::Name) throwError(ErrorCode::typecheck);
+  if (const Object* d = dictFind(fc.resources.dict, k)) return *d;
+  Vm::GlobalScope global(I.vm, true);
+  Object d = I.vm.newDict(16);
+  dictPut(I.vm, fc.resources.dict, k, d);
+  return d;
+}
+
+bool isFontCategory(Interpreter& I, const Object& category) {
+  return category.type == Type::Name && I.vm.names.text(category.name) == "Font";
+}
+
+// key category findresource instance
+void opFindresource(Interpreter& I) {
+  Object category = I.operand(0), key = I.operand(1);
+  if (isFontCategory(I, category)) {
+    Object f = findFont(I, key);
+    I.pop(2);
+    I.push(f);
+    return;
+  }
+  Object d = categoryDict(I, category);
+  const Object* v = dictFind(d.dict, normalizeKey(I.vm, key));
+  if (!v) throwError(ErrorCode::undefinedresource);
+  Object r = *v;
+  I.pop(2);
+  I.push(r);
+}
+
+// key instance category defineresource instance
+void opDefineresource(Interpreter& I) {
+  Object category = I.operand(0), instance = I.operand(1), key = I.operand(2);
+  if (isFontCategory(I, category)) {
+    I.pop();
+    opDefinefont(I);
+    return;
+  }
+  Object d = categoryDict(I, category);
+  dictPut(I.vm, d.dict, normalizeKey(I.vm, key), instance);
+  I.pop(3);
+  I.push(instance);
+}
+
+// key category undefineresource -
+void opUndefineresource(Interpreter& I) {
+  Object category = I.operand(0), key = I.operand(1);
+  Object d = isFontCategory(I, category) ? fontsOf(I).fontDirectory : categoryDict(I, category);
+  dictRemove(I.vm, d.dict, normalizeKey(I.vm, key));
+  I.pop(2);
+}
+
+// key category resourcestatus status size true | false
+void opResourcestatus(Interpreter& I) {
+  Object category = I.operand(0), key = I.operand(1);
+  bool found;
+  if (isFontCategory(I, category)) {
+    auto& fc = fontsOf(I);
+    found = dictFind(fc.fontDirectory.dict, normalizeKey(I.vm, key)) ||
+            (key.type == Type::Name && fc.fontMap.findFontFile(I.vm.names.text(key.name)));
+  } else {
+    found = dictFind(categoryDict(I, category).dict, normalizeKey(I.vm, key)) != nullptr;
+  }
+  I.pop(2);
+  if (found) {
+    I.push(Object::makeInt(1));
+    I.push(Object::makeInt(0));
+  }
+  I.push(Object::makeBool(found));
+}
+
+const OperatorDef kFontOperators[] = {
+    {"findfont", opFindfont},       {"definefont", opDefinefont}, {"undefinefont", opUndefinefont},
+    {"scalefont", opScalefont},     {"makefont", opMakefont},     {"setfont", opSetfont},
+    {"selectfont", opSelectfont},   {"currentfont", opCurrentfont}, {"rootfont", opCurrentfont},
+    {"findresource", opFindresource}, {"defineresource", opDefineresource},
+    {"undefineresource", opUndefineresource}, {"resourcestatus", opResourcestatus},
+};
+
+}  // namespace
+
+void FontContext::markRoots(const std::function<void(const Object&)>& mark) {
+  mark(fontDirectory);
+  mark(resources);
+  mark(standardEncoding);
+}
+
+void setFontMessagesQuiet(Interpreter& I, bool quiet) { fontsOf(I).quiet = quiet; }
+
+void registerFontOperators(Interpreter& I) {
+  auto context = std::make_unique<FontContext>();
+  {
+    Vm::GlobalScope global(I.vm, true);
+    context->fontDirectory = I.vm.newDict(64);
+    context->resources = I.vm.newDict(16);
+    context->standardEncoding = encodingArray(I, fonts::standardEncoding());
+    dictPut(I.vm, I.systemdict.dict, I.vm.name("StandardEncoding"), context->standardEncoding);
+    dictPut(I.vm, I.systemdict.dict, I.vm.name("ISOLatin1Encoding"), encodingArray(I, fonts::isoLatin1Encoding()));
+    dictPut(I.vm, I.systemdict.dict, I.vm.name("FontDirectory"), context->fontDirectory);
+    dictPut(I.vm, I.systemdict.dict, I.vm.name("GlobalFontDirectory"), context->fontDirectory);
+  }
+  I.addExtension(typeid(FontContext), std::move(context));
+  I.registerOperators(kFontOperators);
+  registerShowOperators(I);
+}
+
+}  // namespace sinew::operators

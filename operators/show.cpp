@@ -1,0 +1,443 @@
+// The show family (PLRM 5.1, 8.1): show, ashow, widthshow, awidthshow, kshow, xshow, yshow,
+// xyshow, cshow, glyphshow, stringwidth and charpath. One state machine (ShowJob) serves all of
+// them; it runs natively for glyphs that come from outlines and yields to PostScript through a
+// continuation for Type 3 BuildGlyph/BuildChar procedures and for kshow/cshow procedures.
+#include <cmath>
+
+#include "fonts/encodings.h"
+#include "fonts/type1.h"
+#include "interp/dict.h"
+#include "operators/font_internal.h"
+#include "operators/graphics_state.h"
+#include "operators/internal.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+
+namespace {
+
+GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
+
+constexpr int kMaxShowNesting = 16;
+
+enum class ShowMode { Show, Ashow, Widthshow, Awidthshow, Kshow, Xshow, Yshow, Xyshow, Cshow, Glyphshow,
+                      Stringwidth, Charpath };
+
+struct ShowJob final : ExternalStore {
+  ShowMode mode = ShowMode::Show;
+  std::vector<uint8_t> codes;
+  Object glyphName;  // glyphshow
+  size_t index = 0;
+  Object font, proc, widths;
+  uint32_t widthIndex = 0;
+  double ax = 0, ay = 0, cx = 0, cy = 0;
+  int widthChar = -1;
+  Point cursor;          // device space
+  Point totalWidth;      // user space (stringwidth)
+  bool procCalledForIndex = false;
+  bool inType3 = false;  // a BuildChar is running for codes[index]
+  Point type3Width;      // glyph space, from setcharwidth / setcachedevice
+  size_t savedStackDepth = 0;
+  PaintCapture* savedCapture = nullptr;
+  size_t byteSize() const override { return sizeof(*this) + codes.size(); }
+  void forEachReference(const std::function<void(const Object&)>& visit) const override {
+    visit(font);
+    visit(proc);
+    visit(widths);
+    visit(glyphName);
+  }
+};
+
+Object showContinue;
+
+// Discards what a BuildChar paints while only its width is wanted.
+class DiscardCapture final : public PaintCapture {
+ public:
+  void fill(const Path&, graphics::FillRule, Color) override {}
+} discardCapture;
+
+std::vector<ShowJob*>& type3Jobs() {
+  static std::vector<ShowJob*> jobs;
+  return jobs;
+}
+
+struct GlyphOutline {
+  Path path;       // glyph space
+  Point advance;   // glyph space
+};
+
+Object glyphNameFor(Interpreter& I, const ShowJob& job, int code) {
+  if (job.mode == ShowMode::Glyphshow) return job.glyphName;
+  const Object* enc = fontEntry(I, job.font, "Encoding");
+  if (!enc || !enc->isArrayLike() || static_cast<uint32_t>(code) >= enc->size) return I.vm.name(".notdef");
+  Object n = arrayData(*enc)[code];
+  if (n.type == Type::String) n = Object::makeName(I.vm.names.intern(stringView(n)), false);
+  if (n.type != Type::Name) return I.vm.name(".notdef");
+  return n;
+}
+
+std::optional<std::span<const uint8_t>> stringBytes(const Object* o) {
+  if (!o || o->type != Type::String) return std::nullopt;
+  return std::span<const uint8_t>(stringData(*o), o->size);
+}
+
+GlyphOutline embeddedType1Glyph(Interpreter& I, const Object& font, const Object& name) {
+  const Object* cs = fontEntry(I, font, "CharStrings");
+  const Object* priv = fontEntry(I, font, "Private");
+  if (!cs || cs->type != Type::Dictionary) throwError(ErrorCode::invalidfont);
+  const Object* program = dictFind(cs->dict, normalizeKey(I.vm, name));
+  if (!program) program = dictFindName(cs->dict, I.vm.names.intern(".notdef"));
+  if (!program) return {};
+  fonts::CharstringContext ctx;
+  const Object* subrs = nullptr;
+  if (priv && priv->type == Type::Dictionary) {
+    subrs = dictFindName(priv->dict, I.vm.names.intern("Subrs"));
+    const Object* lenIV = dictFindName(priv->dict, I.vm.names.intern("lenIV"));
+    if (lenIV && lenIV->type == Type::Integer) ctx.lenIV = static_cast<int>(lenIV->integer);
+  }
+  ctx.subr = [subrs](int i) -> std::optional<std::span<const uint8_t>> {
+    if (!subrs || !subrs->isArrayLike() || i < 0 || static_cast<uint32_t>(i) >= subrs->size) return std::nullopt;
+    return stringBytes(&arrayData(*subrs)[i]);
+  };
+  ctx.glyphForStandardCode = [&I, cs](int code) -> std::optional<std::span<const uint8_t>> {
+    if (code < 0 || code > 255) return std::nullopt;
+    std::string_view n = fonts::standardEncoding()[code];
+    return stringBytes(dictFindName(cs->dict, I.vm.names.intern(n)));
+  };
+  auto bytes = stringBytes(program);
+  if (!bytes) {
+    if (program->type == Type::Integer) return {};
+    throwError(ErrorCode::invalidfont);
+  }
+  fonts::Type1GlyphResult r = fonts::interpretCharstring(*bytes, ctx);
+  if (r.status != fonts::Type1Status::Ok) throwError(ErrorCode::invalidfont);
+  return {std::move(r.path), r.advance};
+}
+
+GlyphOutline outlineGlyph(Interpreter& I, const FontHandle& handle, const Object& font, const Object& name) {
+  if (handle.kind == FontKind::EmbeddedType1) return embeddedType1Glyph(I, font, name);
+  auto glyph = fontsOf(I).glyphCache.get(*handle.file, I.vm.names.text(name.name));
+  return {glyph->outline, {glyph->advanceX, 0}};
+}
+
+// The glyph -> device matrix for a glyph drawn at the cursor.
+Matrix glyphToDevice(Interpreter& I, const ShowJob& job) {
+  Matrix ctm = G(I).gs.ctm;
+  ctm.tx = std::round(job.cursor.x);
+  ctm.ty = std::round(job.cursor.y);
+  return concat(fontMatrixOf(I, job.font), ctm);
+}
+
+bool movesCursor(ShowMode m) { return m != ShowMode::Stringwidth && m != ShowMode::Cshow; }
+
+// Moves on after codes[index] whose advance (glyph space) is `advance`.
+void advance(Interpreter& I, ShowJob& job, Point glyphAdvance) {
+  Point user = fontMatrixOf(I, job.font).applyDelta(glyphAdvance);
+  int code = job.mode == ShowMode::Glyphshow ? -1 : job.codes[job.index];
+  if (job.mode == ShowMode::Ashow || job.mode == ShowMode::Awidthshow) user = user + Point{job.ax, job.ay};
+  if ((job.mode == ShowMode::Widthshow || job.mode == ShowMode::Awidthshow) && code == job.widthChar)
+    user = user + Point{job.cx, job.cy};
+  if (job.mode == ShowMode::Xshow || job.mode == ShowMode::Yshow || job.mode == ShowMode::Xyshow) {
+    auto next = [&]() {
+      if (job.widthIndex >= job.widths.size) throwError(ErrorCode::rangecheck);
+      const Object& v = arrayData(job.widths)[job.widthIndex++];
+      if (!v.isNumber()) throwError(ErrorCode::typecheck);
+      return v.number();
+    };
+    if (job.mode == ShowMode::Xshow) user = {next(), 0};
+    else if (job.mode == ShowMode::Yshow) user = {0, next()};
+    else { double x = next(); user = {x, next()}; }
+  }
+  job.totalWidth = job.totalWidth + user;
+  if (movesCursor(job.mode)) {
+    job.cursor = job.cursor + G(I).gs.ctm.applyDelta(user);
+    G(I).gs.path.moveTo(job.cursor);
+  }
+  ++job.index;
+  job.procCalledForIndex = false;
+}
+
+size_t glyphCount(const ShowJob& job) { return job.mode == ShowMode::Glyphshow ? 1 : job.codes.size(); }
+
+void finishShow(Interpreter& I, ShowJob& job) {
+  --fontsOf(I).showNesting;
+  if (job.mode == ShowMode::Stringwidth) {
+    I.push(realResult(job.totalWidth.x));
+    I.push(realResult(job.totalWidth.y));
+  }
+}
+
+// Starts the Type 3 procedure for the current glyph; the continuation resumes the job after it.
+void startType3Glyph(Interpreter& I, Object jobObject, ShowJob& job) {
+  auto& g = G(I);
+  Object buildGlyph = fontEntry(I, job.font, "BuildGlyph") ? *fontEntry(I, job.font, "BuildGlyph") : Object();
+  Object buildChar = fontEntry(I, job.font, "BuildChar") ? *fontEntry(I, job.font, "BuildChar") : Object();
+  int code = job.mode == ShowMode::Glyphshow ? 0 : job.codes[job.index];
+  job.savedStackDepth = g.stack.size();
+  g.stack.push_back(g.gs);  // gsave
+  g.stack.back().savedBy = nullptr;
+  g.gs.ctm = glyphToDevice(I, job);
+  g.gs.path.clear();
+  g.gs.font = job.font;
+  job.savedCapture = g.capture;
+  if (job.mode == ShowMode::Stringwidth || job.mode == ShowMode::Charpath || job.mode == ShowMode::Cshow)
+    g.capture = &discardCapture;
+  job.inType3 = true;
+  job.type3Width = {0, 0};
+  type3Jobs().push_back(&job);
+  I.push(job.font);
+  I.pushExec(jobObject);
+  I.pushExec(showContinue);
+  if (buildGlyph.isProcedure()) {
+    I.push(glyphNameFor(I, job, code));
+    I.pushExec(buildGlyph);
+  } else {
+    I.push(Object::makeInt(code));
+    if (!buildChar.isProcedure()) throwError(ErrorCode::invalidfont);
+    I.pushExec(buildChar);
+  }
+}
+
+void endType3Glyph(Interpreter& I, ShowJob& job) {
+  auto& g = G(I);
+  while (g.stack.size() > job.savedStackDepth + 1) g.stack.pop_back();  // unbalanced gsaves
+  if (g.stack.size() == job.savedStackDepth + 1) {
+    g.gs = std::move(g.stack.back());
+    g.stack.pop_back();
+  }
+  g.capture = job.savedCapture;
+  job.inType3 = false;
+  if (!type3Jobs().empty()) type3Jobs().pop_back();
+}
+
+// Runs glyphs until the job ends or needs PostScript to run.
+void runShow(Interpreter& I, Object jobObject) {
+  auto& job = *static_cast<ShowJob*>(jobObject.external);
+  auto handle = fontHandleOf(I, job.font);
+  auto& g = G(I);
+  while (job.index < glyphCount(job)) {
+    if (job.mode == ShowMode::Kshow && job.index > 0 && !job.procCalledForIndex) {
+      job.procCalledForIndex = true;
+      I.push(Object::makeInt(job.codes[job.index - 1]));
+      I.push(Object::makeInt(job.codes[job.index]));
+      I.pushExec(jobObject);
+      I.pushExec(showContinue);
+      I.pushExec(job.proc);
+      return;
+    }
+    int code = job.mode == ShowMode::Glyphshow ? -1 : job.codes[job.index];
+    if (handle->kind == FontKind::Type3) {
+      startType3Glyph(I, jobObject, job);
+      return;
+    }
+    Object name = glyphNameFor(I, job, code);
+    GlyphOutline glyph = outlineGlyph(I, *handle, job.font, name);
+    if (job.mode == ShowMode::Cshow) {
+      if (job.procCalledForIndex) {
+        job.procCalledForIndex = false;
+        ++job.index;
+        continue;
+      }
+      job.procCalledForIndex = true;
+      Point w = fontMatrixOf(I, job.font).applyDelta(glyph.advance);
+      I.push(Object::makeInt(code));
+      I.push(realResult(w.x));
+      I.push(realResult(w.y));
+      I.pushExec(jobObject);
+      I.pushExec(showContinue);
+      I.pushExec(job.proc);
+      return;
+    }
+    if (job.mode == ShowMode::Charpath) {
+      g.gs.path.append(glyph.path.transformed(glyphToDevice(I, job)));
+    } else if (job.mode != ShowMode::Stringwidth) {
+      g.fillPath(glyph.path.transformed(glyphToDevice(I, job)), graphics::FillRule::NonZero);
+    }
+    advance(I, job, glyph.advance);
+  }
+  finishShow(I, job);
+}
+
+// After a kshow/cshow procedure or a BuildChar: resume the job.
+void opShowContinue(Interpreter& I) {
+  Object jobObject = I.execStack().back();
+  I.execStack().pop_back();
+  auto& job = *static_cast<ShowJob*>(jobObject.external);
+  if (job.inType3) {
+    endType3Glyph(I, job);
+    advance(I, job, job.type3Width);
+  }
+  runShow(I, jobObject);
+}
+
+void cleanupShow(Interpreter& I) {
+  auto& job = *static_cast<ShowJob*>(I.execStack().back().external);
+  if (job.inType3) endType3Glyph(I, job);
+  --fontsOf(I).showNesting;
+}
+
+Object currentFontOrError(Interpreter& I) {
+  Object f = G(I).gs.font;
+  if (f.type == Type::Null) f = findFont(I, I.vm.name("Courier"));
+  return f;
+}
+
+// Makes a job for the string at operand `stringAt`; `operands` are popped once it is checked.
+ShowJob* newJob(Interpreter& I, ShowMode mode, size_t stringAt) {
+  auto* job = I.vm.newExternal<ShowJob>();
+  job->mode = mode;
+  if (mode == ShowMode::Glyphshow) {
+    Object n = I.operand(stringAt);
+    if (n.type != Type::Name && n.type != Type::String) throwError(ErrorCode::typecheck);
+    job->glyphName = normalizeKey(I.vm, n);
+  } else {
+    Object& s = I.stringOperand(stringAt);
+    checkReadable(s);
+    job->codes.assign(stringData(s), stringData(s) + s.size);
+  }
+  job->font = currentFontOrError(I);
+  fontHandleOf(I, job->font);
+  auto& g = G(I);
+  if (mode != ShowMode::Stringwidth && mode != ShowMode::Cshow) {
+    if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
+    job->cursor = g.gs.path.currentPoint();
+  }
+  return job;
+}
+
+void startJob(Interpreter& I, ShowJob* job, size_t operands) {
+  auto& fc = fontsOf(I);
+  if (fc.showNesting >= kMaxShowNesting) throwError(ErrorCode::limitcheck);
+  I.pop(operands);
+  ++fc.showNesting;
+  Object o;
+  o.type = Type::Internal;
+  o.external = job;
+  runShow(I, o);
+}
+
+// string show -
+void opShow(Interpreter& I) { startJob(I, newJob(I, ShowMode::Show, 0), 1); }
+
+// ax ay string ashow -
+void opAshow(Interpreter& I) {
+  double ay = I.numberOperand(1), ax = I.numberOperand(2);
+  ShowJob* job = newJob(I, ShowMode::Ashow, 0);
+  job->ax = ax;
+  job->ay = ay;
+  startJob(I, job, 3);
+}
+
+int64_t charOperand(Interpreter& I, size_t i) {
+  int64_t c = I.integerOperand(i);
+  return c & 0xFF;
+}
+
+// cx cy char string widthshow -
+void opWidthshow(Interpreter& I) {
+  int64_t c = charOperand(I, 1);
+  double cy = I.numberOperand(2), cx = I.numberOperand(3);
+  ShowJob* job = newJob(I, ShowMode::Widthshow, 0);
+  job->cx = cx;
+  job->cy = cy;
+  job->widthChar = static_cast<int>(c);
+  startJob(I, job, 4);
+}
+
+// cx cy char ax ay string awidthshow -
+void opAwidthshow(Interpreter& I) {
+  double ay = I.numberOperand(1), ax = I.numberOperand(2);
+  int64_t c = charOperand(I, 3);
+  double cy = I.numberOperand(4), cx = I.numberOperand(5);
+  ShowJob* job = newJob(I, ShowMode::Awidthshow, 0);
+  job->ax = ax;
+  job->ay = ay;
+  job->cx = cx;
+  job->cy = cy;
+  job->widthChar = static_cast<int>(c);
+  startJob(I, job, 6);
+}
+
+// proc string kshow -
+void opKshow(Interpreter& I) {
+  Object proc = I.procOperand(1);
+  ShowJob* job = newJob(I, ShowMode::Kshow, 0);
+  job->proc = proc;
+  startJob(I, job, 2);
+}
+
+// proc string cshow -
+void opCshow(Interpreter& I) {
+  Object proc = I.procOperand(1);
+  ShowJob* job = newJob(I, ShowMode::Cshow, 0);
+  job->proc = proc;
+  startJob(I, job, 2);
+}
+
+// Reads an xshow numarray, or a Level 2 encoded number string (only arrays are accepted here).
+template <ShowMode Mode>
+void xyShow(Interpreter& I) {
+  Object widths = I.operand(0);
+  if (!widths.isArrayLike()) throwError(ErrorCode::typecheck);
+  checkReadable(widths);
+  ShowJob* job = newJob(I, Mode, 1);
+  job->widths = widths;
+  startJob(I, job, 2);
+}
+
+// name glyphshow -
+void opGlyphshow(Interpreter& I) { startJob(I, newJob(I, ShowMode::Glyphshow, 0), 1); }
+
+// string stringwidth wx wy
+void opStringwidth(Interpreter& I) { startJob(I, newJob(I, ShowMode::Stringwidth, 0), 1); }
+
+// string bool charpath -
+void opCharpath(Interpreter& I) {
+  I.booleanOperand(0);
+  startJob(I, newJob(I, ShowMode::Charpath, 1), 2);
+}
+
+// wx wy setcharwidth -
+void opSetcharwidth(Interpreter& I) {
+  double wy = I.numberOperand(0), wx = I.numberOperand(1);
+  if (type3Jobs().empty()) throwError(ErrorCode::undefined);
+  type3Jobs().back()->type3Width = {wx, wy};
+  I.pop(2);
+}
+
+// wx wy llx lly urx ury setcachedevice -
+void opSetcachedevice(Interpreter& I) {
+  for (int i = 0; i < 6; ++i) I.numberOperand(i);
+  double wy = I.numberOperand(4), wx = I.numberOperand(5);
+  if (type3Jobs().empty()) throwError(ErrorCode::undefined);
+  type3Jobs().back()->type3Width = {wx, wy};
+  I.pop(6);
+}
+
+// w0x w0y llx lly urx ury w1x w1y vx vy setcachedevice2 -
+void opSetcachedevice2(Interpreter& I) {
+  for (int i = 0; i < 10; ++i) I.numberOperand(i);
+  double wy = I.numberOperand(8), wx = I.numberOperand(9);
+  if (type3Jobs().empty()) throwError(ErrorCode::undefined);
+  type3Jobs().back()->type3Width = {wx, wy};
+  I.pop(10);
+}
+
+const OperatorDef kShowOperators[] = {
+    {"show", opShow}, {"ashow", opAshow}, {"widthshow", opWidthshow}, {"awidthshow", opAwidthshow},
+    {"kshow", opKshow}, {"cshow", opCshow}, {"xshow", xyShow<ShowMode::Xshow>},
+    {"yshow", xyShow<ShowMode::Yshow>}, {"xyshow", xyShow<ShowMode::Xyshow>},
+    {"glyphshow", opGlyphshow}, {"stringwidth", opStringwidth}, {"charpath", opCharpath},
+    {"setcharwidth", opSetcharwidth}, {"setcachedevice", opSetcachedevice},
+    {"setcachedevice2", opSetcachedevice2},
+};
+
+}  // namespace
+
+void registerShowOperators(Interpreter& I) {
+  I.registerOperators(kShowOperators);
+  showContinue = Object::makeOperator(I.registerOperator("%show_continue", opShowContinue, MarkerKind::None, cleanupShow));
+}
+
+}  // namespace sinew::operators
