@@ -78,6 +78,8 @@ const OperatorDef kMiscOperators[] = {
 void registerMiscOperators(Interpreter& I) {
   I.registerOperators(kMiscOperators);
   dictPut(I.vm, I.systemdict.dict, I.vm.name("null"), Object());
+  // Ghostscript's scratch string for = and friends, which programs use too (waterfal.ps).
+  dictPut(I.vm, I.userdict.dict, I.vm.name("=string"), I.vm.newString(256));
 }
 
 }  // namespace sinew::operators
