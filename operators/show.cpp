@@ -124,8 +124,8 @@ GlyphOutline outlineGlyph(Interpreter& I, const FontHandle& handle, const Object
 // The glyph -> device matrix for a glyph drawn at the cursor.
 Matrix glyphToDevice(Interpreter& I, const ShowJob& job) {
   Matrix ctm = G(I).gs.ctm;
-  ctm.tx = std::round(job.cursor.x);
-  ctm.ty = std::round(job.cursor.y);
+  ctm.tx = job.cursor.x;
+  ctm.ty = job.cursor.y;
   return concat(fontMatrixOf(I, job.font), ctm);
 }
 
