@@ -25,3 +25,4 @@ find_package(Threads REQUIRED)
 # direction of dependency: graphics <- skeletal, raster, vector, fonts <- operators -> interp; cli on top.
 add_subdirectory(graphics)
 
+add_subdirectory(vector)

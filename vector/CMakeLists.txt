@@ -1,0 +1,18 @@
+find_package(ZLIB REQUIRED)
+
+add_library(sinew_vector
+  atomic_file.cpp
+  content_stream.cpp
+  drawable.cpp
+  encoding.cpp
+  eps_writer.cpp
+  number_format.cpp
+  pdf_writer.cpp
+  png_encoder.cpp
+  svg_writer.cpp
+  vector_writer.cpp
+)
+target_include_directories(sinew_vector PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sinew_vector PUBLIC sinew_graphics PRIVATE ZLIB::ZLIB)
+
+add_subdirectory(tests)

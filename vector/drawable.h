@@ -1,0 +1,39 @@
+// What of a display list can be written: every writer skips the same items, so a page looks the
+// same in PDF, SVG and EPS. Skipped are items that paint nothing (paths without segments, images
+// without samples or with a singular matrix) and items that cannot be represented (NaN or
+// infinite coordinates, sample buffers shorter than their size says, broken clip trees).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "graphics/display_list.h"
+
+namespace sinew::vector {
+
+bool isFinite(const graphics::Path& path);
+bool isFinite(const graphics::Matrix& m);
+// True if the path has a line or curve: a path of movetos alone fills and clips to nothing.
+bool hasSegments(const graphics::Path& path);
+
+// The clip paths from the outermost to `clip` itself, without the page (id 0); nullopt if the
+// chain cannot be drawn (unknown id, a parent that is not older than its child, a non-finite
+// path) or clips everything away (a path without segments).
+std::optional<std::vector<graphics::ClipId>> clipChain(const graphics::Page& page, graphics::ClipId clip);
+
+bool isDrawable(const graphics::Page& page, const graphics::FillItem& fill);
+bool isDrawable(const graphics::Page& page, const graphics::ImageItem& image);
+
+// Bytes per sample as the samples hold them: masks have one byte (0 or 255) per sample.
+int imageComponents(const graphics::ImageItem& image);
+
+// The page size in PostScript points; nullopt if the page has no area or a useless resolution.
+struct PageSizePoints {
+  double width = 0, height = 0;
+};
+std::optional<PageSizePoints> pageSizePoints(const graphics::Page& page);
+// Maps device pixels (y down) to points (y up), the first thing every PDF and EPS page sets.
+graphics::Matrix deviceToPoints(const graphics::Page& page);
+
+}  // namespace sinew::vector

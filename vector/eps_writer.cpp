@@ -1,0 +1,118 @@
+#include "vector/eps_writer.h"
+
+#include <cmath>
+#include <exception>
+
+#include "vector/content_stream.h"
+#include "vector/drawable.h"
+#include "vector/encoding.h"
+#include "vector/number_format.h"
+
+namespace sinew::vector {
+
+namespace {
+
+// The image procedures read their samples from the file right after their own name and then
+// discard the rest of the ASCII85 data, "~>" included, so the interpreter never sees it even when
+// the image needed fewer bytes than the filter had buffered.
+constexpr const char* kProlog =
+    "%%BeginProlog\n"
+    "/SinewDict 16 dict def\n"
+    "SinewDict begin\n"
+    "/m /moveto load def\n"
+    "/l /lineto load def\n"
+    "/c /curveto load def\n"
+    "/h /closepath load def\n"
+    "/f /fill load def\n"
+    "% dict Im -   samples follow as ASCII85\n"
+    "/Im { currentfile /ASCII85Decode filter exch dup /DataSource 3 index put image flushfile } bind def\n"
+    "% dict Mk -   mask bits follow as ASCII85\n"
+    "/Mk { currentfile /ASCII85Decode filter exch dup /DataSource 3 index put imagemask flushfile } bind def\n"
+    "end\n"
+    "%%EndProlog\n";
+
+std::string header(const PageSizePoints& size) {
+  std::string out = "%!PS-Adobe-3.0 EPSF-3.0\n";
+  out += "%%BoundingBox: 0 0 " + formatNumber(std::ceil(size.width), 0) + ' ' +
+         formatNumber(std::ceil(size.height), 0) + '\n';
+  out += "%%HiResBoundingBox: 0 0 " + formatNumber(size.width, 4) + ' ' + formatNumber(size.height, 4) + '\n';
+  out += "%%Creator: sinew\n%%LanguageLevel: 2\n%%Pages: 1\n%%EndComments\n";
+  return out;
+}
+
+void appendImage(ContentStreamBuilder& content, const graphics::ImageItem& image) {
+  // After the concat one unit is one sample, so the image matrix is the identity.
+  content.beginImage(image, image.imageToDevice);
+  std::string& out = content.out();
+  const std::string size = " /Width " + std::to_string(image.width) + " /Height " + std::to_string(image.height);
+  if (image.isMask) {
+    out += "<< /ImageType 1" + size + " /BitsPerComponent 1 /Decode [1 0] /ImageMatrix [1 0 0 1 0 0]";
+    out += image.interpolate ? " /Interpolate true >> Mk\n" : " >> Mk\n";
+    appendAscii85(out, packMaskBits(image));
+  } else {
+    const bool gray = image.components == 1;
+    out += gray ? "/DeviceGray setcolorspace\n" : "/DeviceRGB setcolorspace\n";
+    out += "<< /ImageType 1" + size + " /BitsPerComponent 8 /Decode ";
+    out += gray ? "[0 1]" : "[0 1 0 1 0 1]";
+    out += " /ImageMatrix [1 0 0 1 0 0]";
+    out += image.interpolate ? " /Interpolate true >> Im\n" : " >> Im\n";
+    appendAscii85(out, sampleBytes(image));
+  }
+  content.endImage();
+}
+
+}  // namespace
+
+std::string epsDocument(const graphics::Page& page) {
+  std::string out = header(*pageSizePoints(page));
+  out += kProlog;
+  out += "%%Page: 1 1\nSinewDict begin\nsave\n";
+  ContentStreamBuilder content(page, kPostScriptOperators);
+  for (const graphics::DisplayItem& item : page.items) {
+    if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
+      if (isDrawable(page, *fill)) content.fill(*fill);
+      continue;
+    }
+    const auto& image = std::get<graphics::ImageItem>(item);
+    if (isDrawable(page, image)) appendImage(content, image);
+  }
+  out += content.finish();
+  out += "restore\nend\n%%Trailer\n%%EOF\n";
+  return out;
+}
+
+ErrorMessage EpsWriter::open(const std::string& path) {
+  hasPage_ = false;
+  return file_.open(path);
+}
+
+ErrorMessage EpsWriter::addPage(const graphics::Page& page) {
+  if (!file_.isOpen()) return std::string("EPS writer: no open output file");
+  if (hasPage_) {
+    file_.abandon();
+    return std::string("EPS writer: an EPS file holds one page; put %d in the output name for one file per page");
+  }
+  if (!pageSizePoints(page)) {
+    file_.abandon();
+    return std::string("EPS writer: the page has no area or an invalid resolution");
+  }
+  try {
+    file_.write(epsDocument(page));
+  } catch (const std::exception& e) {
+    file_.abandon();
+    return std::string("EPS writer: ") + e.what();
+  }
+  hasPage_ = true;
+  return std::nullopt;
+}
+
+ErrorMessage EpsWriter::finish() {
+  if (!file_.isOpen()) return std::string("EPS writer: no open output file");
+  if (!hasPage_) {
+    file_.abandon();
+    return std::string("EPS writer: no page to write");
+  }
+  return file_.commit();
+}
+
+}  // namespace sinew::vector

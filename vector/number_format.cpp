@@ -1,0 +1,35 @@
+#include "vector/number_format.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace sinew::vector {
+
+void appendNumber(std::string& out, double value, int decimals) {
+  decimals = std::clamp(decimals, 0, 9);
+  if (std::isnan(value)) value = 0;
+  value = std::clamp(value, -kLargestCoordinate, kLargestCoordinate);
+  char buffer[48];
+  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  if (ec != std::errc()) {  // cannot happen for clamped values; print something valid regardless
+    out += '0';
+    return;
+  }
+  char* last = end;
+  if (std::find(buffer, end, '.') != end) {
+    while (last[-1] == '0') --last;
+    if (last[-1] == '.') --last;
+  }
+  std::string_view digits(buffer, static_cast<size_t>(last - buffer));
+  if (digits == "-0") digits = "0";  // tiny negatives round to zero; "-0" is legal but not canonical
+  out += digits;
+}
+
+std::string formatNumber(double value, int decimals) {
+  std::string out;
+  appendNumber(out, value, decimals);
+  return out;
+}
+
+}  // namespace sinew::vector

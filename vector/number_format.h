@@ -1,0 +1,18 @@
+// Numbers as PDF, PostScript and SVG want them: fixed decimals with trailing zeros trimmed,
+// independent of the C locale, so the same value always prints as the same bytes.
+#pragma once
+
+#include <string>
+
+namespace sinew::vector {
+
+// Coordinates beyond this are clamped: readers use floats or worse, and such points are far
+// outside any page anyway.
+inline constexpr double kLargestCoordinate = 1e9;
+
+// Appends `value` rounded to `decimals` places (0..9), trimmed ("1.5", "-2", "0"); NaN prints as 0,
+// magnitudes above kLargestCoordinate are clamped.
+void appendNumber(std::string& out, double value, int decimals);
+std::string formatNumber(double value, int decimals);
+
+}  // namespace sinew::vector

@@ -1,0 +1,278 @@
+#include "vector/svg_writer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <exception>
+#include <set>
+
+#include "vector/drawable.h"
+#include "vector/encoding.h"
+#include "vector/number_format.h"
+#include "vector/png_encoder.h"
+
+namespace sinew::vector {
+
+namespace {
+
+using graphics::Point;
+using graphics::Verb;
+
+constexpr int kCoordinateDecimals = 3;
+constexpr int kMatrixDecimals = 6;
+
+void appendPoint(std::string& out, Point p) {
+  appendNumber(out, p.x, kCoordinateDecimals);
+  out += ' ';
+  appendNumber(out, p.y, kCoordinateDecimals);
+}
+
+std::string pathData(const graphics::Path& path) {
+  std::string d;
+  bool hasCurrentPoint = false;
+  graphics::forEachSegment(path, [&](Verb verb, const Point* p) {
+    if (!d.empty() && verb != Verb::Close) d += ' ';
+    switch (verb) {
+      case Verb::Move:
+        d += 'M';
+        appendPoint(d, p[0]);
+        hasCurrentPoint = true;
+        break;
+      case Verb::Line:
+      case Verb::Cubic:
+        // A segment without a current point starts a subpath at its end, as in the PDF writer.
+        if (!hasCurrentPoint) {
+          d += 'M';
+          appendPoint(d, verb == Verb::Line ? p[0] : p[2]);
+          hasCurrentPoint = true;
+        } else if (verb == Verb::Line) {
+          d += 'L';
+          appendPoint(d, p[0]);
+        } else {
+          d += 'C';
+          appendPoint(d, p[0]);
+          d += ' ';
+          appendPoint(d, p[1]);
+          d += ' ';
+          appendPoint(d, p[2]);
+        }
+        break;
+      case Verb::Close:
+        if (hasCurrentPoint) d += 'Z';
+        break;
+    }
+  });
+  return d;
+}
+
+const char* ruleName(graphics::FillRule rule) {
+  return rule == graphics::FillRule::EvenOdd ? "evenodd" : "nonzero";
+}
+
+// Colour components as bytes; NaN counts as 0.
+std::array<uint8_t, 3> colorBytes(const graphics::Color& color) {
+  std::array<uint8_t, 3> bytes{};
+  const float components[3] = {color.r, color.g, color.b};
+  for (int i = 0; i < 3; ++i) {
+    const double clamped = components[i] >= 0 ? (components[i] <= 1 ? components[i] : 1.0) : 0.0;
+    bytes[size_t(i)] = static_cast<uint8_t>(std::lround(clamped * 255));
+  }
+  return bytes;
+}
+
+std::string hexColor(const graphics::Color& color) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string hex = "#";
+  for (uint8_t byte : colorBytes(color)) {
+    hex += kDigits[byte >> 4];
+    hex += kDigits[byte & 15];
+  }
+  return hex;
+}
+
+std::string clipId(graphics::ClipId clip) { return "clip" + std::to_string(clip); }
+
+// Nested groups, one per clip of the chain, so readers intersect the clips by nesting alone
+// (librsvg ignores clip-path on a <clipPath> element). Items with the same chain share groups.
+class ClipGroups {
+ public:
+  explicit ClipGroups(std::string& out) : out_(out) {}
+  void enter(const std::vector<graphics::ClipId>& chain) {
+    size_t common = 0;
+    while (common < open_.size() && common < chain.size() && open_[common] == chain[common]) ++common;
+    while (open_.size() > common) {
+      out_ += "</g>\n";
+      open_.pop_back();
+    }
+    for (size_t i = common; i < chain.size(); ++i) {
+      out_ += "<g clip-path=\"url(#" + clipId(chain[i]) + ")\">\n";
+      open_.push_back(chain[i]);
+    }
+  }
+  void closeAll() { enter({}); }
+
+ private:
+  std::string& out_;
+  std::vector<graphics::ClipId> open_;
+};
+
+// Clips that drawable items use, with their ancestors, in id order (parents first).
+std::set<graphics::ClipId> usedClips(const graphics::Page& page) {
+  std::set<graphics::ClipId> used;
+  for (const graphics::DisplayItem& item : page.items) {
+    const bool drawable = std::visit([&](const auto& x) { return isDrawable(page, x); }, item);
+    if (!drawable) continue;
+    const graphics::ClipId clip = std::visit([](const auto& x) { return x.clip; }, item);
+    const std::vector<graphics::ClipId> chain = clipChain(page, clip).value_or(std::vector<graphics::ClipId>{});
+    used.insert(chain.begin(), chain.end());
+  }
+  return used;
+}
+
+void appendClipDefinitions(std::string& out, const graphics::Page& page) {
+  const std::set<graphics::ClipId> used = usedClips(page);
+  if (used.empty()) return;
+  out += "<defs>\n";
+  for (graphics::ClipId id : used) {
+    const graphics::ClipNode& node = page.clips[id];
+    out += "<clipPath id=\"" + clipId(id) + "\"><path d=\"" +
+           pathData(node.path) + "\" clip-rule=\"" + ruleName(node.rule) + "\"/></clipPath>\n";
+  }
+  out += "</defs>\n";
+}
+
+// librsvg (2.54) ignores image-rendering and smooths every magnified image. An image without
+// /Interpolate is therefore embedded with each sample repeated `factor` times each way, so any
+// smoothing blurs at most a couple of device pixels at sample edges, as in the other formats.
+int replicationFactor(const graphics::ImageItem& image) {
+  if (image.interpolate) return 1;
+  constexpr int kMaxFactor = 8;
+  constexpr double kMaxPixels = 16e6;
+  const graphics::Matrix& m = image.imageToDevice;
+  const double sampleSize = std::min(std::hypot(m.a, m.b), std::hypot(m.c, m.d));  // in device pixels
+  int factor = static_cast<int>(std::clamp(std::ceil(sampleSize / 2), 1.0, double(kMaxFactor)));
+  const double samples = double(image.width) * double(image.height);
+  while (factor > 1 && samples * factor * factor > kMaxPixels) --factor;
+  return factor;
+}
+
+std::string replicated(std::string_view pixels, int width, int height, int bytesPerPixel, int factor) {
+  if (factor == 1) return std::string(pixels);
+  const size_t rowBytes = size_t(width) * size_t(bytesPerPixel);
+  std::string out;
+  out.reserve(pixels.size() * size_t(factor) * size_t(factor));
+  std::string row;
+  for (size_t y = 0; y < size_t(height); ++y) {
+    row.clear();
+    for (size_t x = 0; x < size_t(width); ++x) {
+      const std::string_view pixel = pixels.substr(y * rowBytes + x * size_t(bytesPerPixel), size_t(bytesPerPixel));
+      for (int k = 0; k < factor; ++k) row += pixel;
+    }
+    for (int k = 0; k < factor; ++k) out += row;
+  }
+  return out;
+}
+
+std::string imagePng(const graphics::ImageItem& image) {
+  const int factor = replicationFactor(image);
+  PngColor color = image.components == 1 ? PngColor::Gray : PngColor::Rgb;
+  std::string pixels;
+  if (image.isMask) {
+    // The fill colour everywhere, the mask as alpha.
+    color = PngColor::Rgba;
+    const std::array<uint8_t, 3> bytes = colorBytes(image.color);
+    const char rgb[3] = {char(bytes[0]), char(bytes[1]), char(bytes[2])};
+    const std::string_view alpha = sampleBytes(image);
+    pixels.reserve(alpha.size() * 4);
+    for (char a : alpha) {
+      pixels.append(rgb, 3);
+      pixels += a;
+    }
+  } else {
+    pixels = sampleBytes(image);
+  }
+  const int bytesPerPixel = static_cast<int>(color);
+  return encodePng(image.width * factor, image.height * factor, color,
+                   replicated(pixels, image.width, image.height, bytesPerPixel, factor));
+}
+
+// Images go inside the clip groups; the PNG, whatever its pixel count, fills width x height.
+void appendImage(std::string& out, const graphics::ImageItem& image) {
+  const graphics::Matrix& m = image.imageToDevice;
+  out += "<image width=\"" + std::to_string(image.width) + "\" height=\"" + std::to_string(image.height) +
+         "\" preserveAspectRatio=\"none\"";
+  if (!image.interpolate) out += " image-rendering=\"optimizeSpeed\"";
+  out += " transform=\"matrix(";
+  const double values[6] = {m.a, m.b, m.c, m.d, m.tx, m.ty};
+  for (int i = 0; i < 6; ++i) {
+    if (i > 0) out += ' ';
+    appendNumber(out, values[i], kMatrixDecimals);
+  }
+  // xlink:href rather than SVG 2's plain href: SVG 1.1 readers know only the former.
+  out += ")\" xlink:href=\"data:image/png;base64," + base64(imagePng(image)) + "\"/>\n";
+}
+
+}  // namespace
+
+std::string svgDocument(const graphics::Page& page) {
+  const PageSizePoints size = *pageSizePoints(page);
+  std::string out =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\"";
+  out += " width=\"" + formatNumber(size.width, 3) + "pt\" height=\"" + formatNumber(size.height, 3) + "pt\"";
+  out += " viewBox=\"0 0 " + std::to_string(page.widthPixels) + ' ' + std::to_string(page.heightPixels) + "\">\n";
+  appendClipDefinitions(out, page);
+  ClipGroups groups(out);
+  for (const graphics::DisplayItem& item : page.items) {
+    if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
+      if (!isDrawable(page, *fill)) continue;
+      groups.enter(*clipChain(page, fill->clip));
+      out += "<path d=\"" + pathData(fill->path) + "\" fill=\"" + hexColor(fill->color) + "\" fill-rule=\"" +
+             ruleName(fill->rule) + "\"/>\n";
+      continue;
+    }
+    const auto& image = std::get<graphics::ImageItem>(item);
+    if (!isDrawable(page, image)) continue;
+    groups.enter(*clipChain(page, image.clip));
+    appendImage(out, image);
+  }
+  groups.closeAll();
+  out += "</svg>\n";
+  return out;
+}
+
+ErrorMessage SvgWriter::open(const std::string& path) {
+  hasPage_ = false;
+  return file_.open(path);
+}
+
+ErrorMessage SvgWriter::addPage(const graphics::Page& page) {
+  if (!file_.isOpen()) return std::string("SVG writer: no open output file");
+  if (hasPage_) {
+    file_.abandon();
+    return std::string("SVG writer: an SVG file holds one page; put %d in the output name for one file per page");
+  }
+  if (!pageSizePoints(page)) {
+    file_.abandon();
+    return std::string("SVG writer: the page has no area or an invalid resolution");
+  }
+  try {
+    file_.write(svgDocument(page));
+  } catch (const std::exception& e) {
+    file_.abandon();
+    return std::string("SVG writer: ") + e.what();
+  }
+  hasPage_ = true;
+  return std::nullopt;
+}
+
+ErrorMessage SvgWriter::finish() {
+  if (!file_.isOpen()) return std::string("SVG writer: no open output file");
+  if (!hasPage_) {
+    file_.abandon();
+    return std::string("SVG writer: no page to write");
+  }
+  return file_.commit();
+}
+
+}  // namespace sinew::vector

@@ -1,0 +1,38 @@
+// Vector output: display-list pages written as flattened PDF, SVG or EPS that any reader shows.
+//
+// Every writer is used the same way:
+//   open(path)  addPage(page)...  finish()
+// and reports failure as an ErrorMessage (the caller prints it and exits with status 2).
+// Nothing appears under `path` until finish() succeeds; a writer destroyed before that removes
+// its temporary file. PDF holds every page in one file; SVG and EPS hold exactly one page, so
+// the caller opens one writer per page for them (see holdsManyPages).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "graphics/display_list.h"
+#include "vector/atomic_file.h"
+
+namespace sinew::vector {
+
+class VectorWriter {
+ public:
+  virtual ~VectorWriter() = default;
+  [[nodiscard]] virtual ErrorMessage open(const std::string& path) = 0;
+  [[nodiscard]] virtual ErrorMessage addPage(const graphics::Page& page) = 0;
+  [[nodiscard]] virtual ErrorMessage finish() = 0;
+};
+
+enum class VectorFormat { Pdf, Svg, Eps };
+
+// ".pdf", ".svg", ".eps" in any letter case; nullopt for anything else.
+std::optional<VectorFormat> formatFromExtension(std::string_view path);
+// Ghostscript's device names: "pdfwrite", "svg", "eps2write" and the older "epswrite".
+std::optional<VectorFormat> formatFromDeviceName(std::string_view device);
+bool holdsManyPages(VectorFormat format);
+std::unique_ptr<VectorWriter> makeVectorWriter(VectorFormat format);
+
+}  // namespace sinew::vector
