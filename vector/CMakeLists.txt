@@ -6,6 +6,7 @@ add_library(sinew_vector
   drawable.cpp
   encoding.cpp
   eps_writer.cpp
+  far_geometry.cpp
   number_format.cpp
   pdf_writer.cpp
   png_encoder.cpp

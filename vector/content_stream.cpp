@@ -1,6 +1,7 @@
 #include "vector/content_stream.h"
 
 #include "vector/drawable.h"
+#include "vector/far_geometry.h"
 #include "vector/number_format.h"
 
 namespace sinew::vector {
@@ -45,6 +46,10 @@ void ContentStreamBuilder::appendPoint(Point p) {
 }
 
 void ContentStreamBuilder::appendPath(const graphics::Path& path) {
+  withPathInBox(path, farBox(page_), [this](const graphics::Path& inBox) { appendPathInBox(inBox); });
+}
+
+void ContentStreamBuilder::appendPathInBox(const graphics::Path& path) {
   bool hasCurrentPoint = false;
   graphics::forEachSegment(path, [&](Verb verb, const Point* p) {
     switch (verb) {

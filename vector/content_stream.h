@@ -49,7 +49,9 @@ class ContentStreamBuilder {
  private:
   void setClip(graphics::ClipId clip);
   void setColor(const graphics::Color& color);
+  // Writes the path, first clipped to the far box if it reaches outside (far_geometry.h).
   void appendPath(const graphics::Path& path);
+  void appendPathInBox(const graphics::Path& path);
   void appendPoint(graphics::Point p);
 
   const graphics::Page& page_;

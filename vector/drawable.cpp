@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "vector/far_geometry.h"
 #include "vector/number_format.h"
 
 namespace sinew::vector {
@@ -28,6 +29,11 @@ bool hasSegments(const graphics::Path& path) {
   return false;
 }
 
+bool paintsSomething(const graphics::Page& page, const graphics::Path& path) {
+  if (!isFinite(path)) return false;
+  return withPathInBox(path, farBox(page), [](const graphics::Path& p) { return hasSegments(p); });
+}
+
 std::optional<std::vector<ClipId>> clipChain(const graphics::Page& page, ClipId clip) {
   std::vector<ClipId> chain;
   while (clip != 0) {
@@ -35,7 +41,7 @@ std::optional<std::vector<ClipId>> clipChain(const graphics::Page& page, ClipId 
     const graphics::ClipNode& node = page.clips[clip];
     // Parents are always created first; insisting on it also rules out cycles.
     if (node.parent >= clip) return std::nullopt;
-    if (!isFinite(node.path) || !hasSegments(node.path)) return std::nullopt;
+    if (!paintsSomething(page, node.path)) return std::nullopt;
     chain.push_back(clip);
     clip = node.parent;
   }
@@ -43,7 +49,7 @@ std::optional<std::vector<ClipId>> clipChain(const graphics::Page& page, ClipId 
 }
 
 bool isDrawable(const graphics::Page& page, const graphics::FillItem& fill) {
-  return hasSegments(fill.path) && isFinite(fill.path) && clipChain(page, fill.clip).has_value();
+  return paintsSomething(page, fill.path) && clipChain(page, fill.clip).has_value();
 }
 
 int imageComponents(const graphics::ImageItem& image) { return image.isMask ? 1 : image.components; }

@@ -17,9 +17,13 @@ bool isFinite(const graphics::Matrix& m);
 // True if the path has a line or curve: a path of movetos alone fills and clips to nothing.
 bool hasSegments(const graphics::Path& path);
 
+// True if the path is finite and, once clipped to the page's far box (far_geometry.h), still has
+// a segment.
+bool paintsSomething(const graphics::Page& page, const graphics::Path& path);
+
 // The clip paths from the outermost to `clip` itself, without the page (id 0); nullopt if the
 // chain cannot be drawn (unknown id, a parent that is not older than its child, a non-finite
-// path) or clips everything away (a path without segments).
+// path) or clips everything away (a path that paints nothing).
 std::optional<std::vector<graphics::ClipId>> clipChain(const graphics::Page& page, graphics::ClipId clip);
 
 bool isDrawable(const graphics::Page& page, const graphics::FillItem& fill);

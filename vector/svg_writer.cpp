@@ -8,6 +8,7 @@
 
 #include "vector/drawable.h"
 #include "vector/encoding.h"
+#include "vector/far_geometry.h"
 #include "vector/number_format.h"
 #include "vector/png_encoder.h"
 
@@ -27,7 +28,7 @@ void appendPoint(std::string& out, Point p) {
   appendNumber(out, p.y, kCoordinateDecimals);
 }
 
-std::string pathData(const graphics::Path& path) {
+std::string pathDataInBox(const graphics::Path& path) {
   std::string d;
   bool hasCurrentPoint = false;
   graphics::forEachSegment(path, [&](Verb verb, const Point* p) {
@@ -63,6 +64,11 @@ std::string pathData(const graphics::Path& path) {
     }
   });
   return d;
+}
+
+// Path data of the path clipped to the far box if it reaches outside (far_geometry.h).
+std::string pathData(const graphics::Page& page, const graphics::Path& path) {
+  return withPathInBox(path, farBox(page), [](const graphics::Path& inBox) { return pathDataInBox(inBox); });
 }
 
 const char* ruleName(graphics::FillRule rule) {
@@ -136,7 +142,7 @@ void appendClipDefinitions(std::string& out, const graphics::Page& page) {
   for (graphics::ClipId id : used) {
     const graphics::ClipNode& node = page.clips[id];
     out += "<clipPath id=\"" + clipId(id) + "\"><path d=\"" +
-           pathData(node.path) + "\" clip-rule=\"" + ruleName(node.rule) + "\"/></clipPath>\n";
+           pathData(page, node.path) + "\" clip-rule=\"" + ruleName(node.rule) + "\"/></clipPath>\n";
   }
   out += "</defs>\n";
 }
@@ -227,7 +233,7 @@ std::string svgDocument(const graphics::Page& page) {
     if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
       if (!isDrawable(page, *fill)) continue;
       groups.enter(*clipChain(page, fill->clip));
-      out += "<path d=\"" + pathData(fill->path) + "\" fill=\"" + hexColor(fill->color) + "\" fill-rule=\"" +
+      out += "<path d=\"" + pathData(page, fill->path) + "\" fill=\"" + hexColor(fill->color) + "\" fill-rule=\"" +
              ruleName(fill->rule) + "\"/>\n";
       continue;
     }
