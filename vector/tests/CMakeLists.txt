@@ -7,7 +7,12 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRE
 add_executable(sinew_vector_tests
   readers.cpp
   test_pages.cpp
+  far_geometry_test.cpp
+  format_units_test.cpp
+  pdf_writer_test.cpp
   rendering_test.cpp
+  svg_eps_writer_test.cpp
+  vector_writer_test.cpp
 )
 target_link_libraries(sinew_vector_tests PRIVATE sinew_vector OpenImageIO::OpenImageIO ZLIB::ZLIB GTest::gtest_main)
 

@@ -8,6 +8,16 @@
 #include <fstream>
 #include <sstream>
 
+namespace sinew::vector {
+void PrintTo(VectorFormat format, std::ostream* out) {
+  switch (format) {
+    case VectorFormat::Pdf: *out << "pdf"; break;
+    case VectorFormat::Svg: *out << "svg"; break;
+    case VectorFormat::Eps: *out << "eps"; break;
+  }
+}
+}  // namespace sinew::vector
+
 namespace sinew::vector::testing {
 
 namespace fs = std::filesystem;
@@ -42,7 +52,9 @@ std::string quoted(const fs::path& path) {
 
 // Reads a PNG, compositing any alpha over white.
 std::optional<RgbImage> decodePng(const fs::path& file) {
-  auto input = OIIO::ImageInput::open(file.string());
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha, as the file has it
+  auto input = OIIO::ImageInput::open(file.string(), &config);
   if (!input) return std::nullopt;
   const OIIO::ImageSpec& spec = input->spec();
   const int channels = spec.nchannels;

@@ -5,11 +5,17 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "graphics/display_list.h"
 #include "vector/vector_writer.h"
+
+namespace sinew::vector {
+// Test names and messages show the format's name.
+void PrintTo(VectorFormat format, std::ostream* out);
+}  // namespace sinew::vector
 
 namespace sinew::vector::testing {
 

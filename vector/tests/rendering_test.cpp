@@ -189,7 +189,7 @@ TEST_P(RenderingTest, BadItemsAreSkippedAndTheRestDraws) {
 INSTANTIATE_TEST_SUITE_P(Formats, RenderingTest,
                          ::testing::Values(VectorFormat::Pdf, VectorFormat::Svg, VectorFormat::Eps),
                          [](const ::testing::TestParamInfo<VectorFormat>& info) {
-                           return std::string(extension(info.param) + 1);
+                           return ::testing::PrintToString(info.param);
                          });
 
 }  // namespace

@@ -1,0 +1,127 @@
+// The structure of the one-page formats; rendering_test.cpp checks how they look.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "vector/eps_writer.h"
+#include "vector/svg_writer.h"
+#include "vector/tests/readers.h"
+#include "vector/tests/test_pages.h"
+
+namespace sinew::vector {
+namespace {
+
+size_t countOf(const std::string& text, const std::string& what) {
+  size_t count = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++count;
+  return count;
+}
+
+TEST(SvgWriter, SizeInPointsAndViewBoxInPixels) {
+  const std::string svg = svgDocument(testing::blankPage(200, 160, 144));
+  EXPECT_NE(svg.find("width=\"100pt\" height=\"80pt\" viewBox=\"0 0 200 160\""), std::string::npos) << svg;
+}
+
+TEST(SvgWriter, PathsCarryColourAndFillRule) {
+  const std::string svg = svgDocument(testing::starsPage());
+  EXPECT_EQ(countOf(svg, "<path "), 2u);
+  EXPECT_NE(svg.find("fill=\"#0000ff\" fill-rule=\"nonzero\""), std::string::npos);
+  EXPECT_NE(svg.find("fill=\"#0000ff\" fill-rule=\"evenodd\""), std::string::npos);
+  const std::string rectangles = svgDocument(testing::rectanglesPage());
+  EXPECT_NE(rectangles.find("<path d=\"M10 10 L40 10 L40 30 L10 30Z\" fill=\"#ff0000\""), std::string::npos);
+  EXPECT_NE(svgDocument(testing::curvePage()).find(" C"), std::string::npos);
+}
+
+TEST(SvgWriter, ClipChainsBecomeNestedGroupsSharedByConsecutiveItems) {
+  const std::string svg = svgDocument(testing::clippedPage());
+  EXPECT_EQ(countOf(svg, "<clipPath "), 3u);
+  EXPECT_NE(svg.find("clip-rule=\"evenodd\""), std::string::npos);
+  // Red under A∩B opens groups A then B; green under A closes B only; blue closes A.
+  const size_t red = svg.find("#ff0000"), green = svg.find("#00ff00"), blue = svg.find("#0000ff");
+  ASSERT_LT(red, green);
+  ASSERT_LT(green, blue);
+  EXPECT_NE(svg.find("<g clip-path=\"url(#clip1)\">\n<g clip-path=\"url(#clip2)\">\n<path"), std::string::npos);
+  EXPECT_EQ(countOf(svg.substr(red, green - red), "</g>"), 1u);
+  EXPECT_EQ(countOf(svg.substr(green, blue - green), "</g>"), 1u);
+  EXPECT_EQ(countOf(svg, "<g "), countOf(svg, "</g>"));
+}
+
+TEST(SvgWriter, ImagesArePngDataUrlsWithTheirMatrix) {
+  const std::string svg = svgDocument(testing::imagesPage());
+  EXPECT_EQ(countOf(svg, "xlink:href=\"data:image/png;base64,iVBORw0KGgo"), 2u);
+  EXPECT_NE(svg.find("transform=\"matrix(10 0 0 10 20 30)\""), std::string::npos);
+  EXPECT_NE(svg.find("transform=\"matrix(0 10 -10 0 90 10)\""), std::string::npos);
+}
+
+TEST(SvgWriter, HoldsOnePage) {
+  testing::ScratchDirectory scratch;
+  SvgWriter writer;
+  ASSERT_FALSE(writer.open(scratch.file("one.svg").string()));
+  ASSERT_FALSE(writer.addPage(testing::rectanglesPage()));
+  EXPECT_TRUE(writer.addPage(testing::rectanglesPage()).has_value());
+  EXPECT_TRUE(writer.finish().has_value());
+  EXPECT_TRUE(std::filesystem::is_empty(scratch.path()));
+}
+
+TEST(EpsWriter, HeaderAndBoundingBoxInPoints) {
+  const std::string eps = epsDocument(testing::blankPage(201, 160, 144));
+  EXPECT_EQ(eps.rfind("%!PS-Adobe-3.0 EPSF-3.0\n%%BoundingBox: 0 0 101 80\n%%HiResBoundingBox: 0 0 100.5 80\n", 0),
+            0u)
+      << eps.substr(0, 120);
+  EXPECT_NE(eps.find("[0.5 0 0 -0.5 0 80] concat\n"), std::string::npos);
+  EXPECT_EQ(eps.substr(eps.size() - 6), "%%EOF\n");
+}
+
+TEST(EpsWriter, UsesTheShortProceduresAndBalancesItsGsaves) {
+  graphics::Page page = testing::clippedPage();
+  for (const auto& item : testing::starsPage().items) page.items.push_back(item);
+  const std::string eps = epsDocument(page);
+  EXPECT_NE(eps.find("/m /moveto load def"), std::string::npos);
+  EXPECT_NE(eps.find("10 10 m\n50 10 l\n"), std::string::npos);
+  EXPECT_NE(eps.find("h\nclip newpath\n"), std::string::npos);
+  EXPECT_NE(eps.find("eoclip newpath\n"), std::string::npos);
+  EXPECT_NE(eps.find("1 0 0 setrgbcolor\n"), std::string::npos);
+  EXPECT_NE(eps.find("\neofill\n"), std::string::npos);
+  EXPECT_NE(eps.find("\nf\n"), std::string::npos);
+  EXPECT_EQ(countOf(eps, "gsave"), countOf(eps, "grestore"));
+}
+
+TEST(EpsWriter, ImageDataIsAscii85OnShortLinesThatNeverLookLikeComments) {
+  graphics::Page page = testing::imagesPage();
+  graphics::ImageItem big;
+  big.width = 64;
+  big.height = 64;
+  for (int i = 0; i < 64 * 64 * 3; ++i) big.samples.push_back(static_cast<uint8_t>((i * 37) & 0xff));
+  big.imageToDevice = {1, 0, 0, 1, 0, 0};
+  page.items.emplace_back(big);
+  for (const auto& item : testing::maskPage().items) page.items.push_back(item);
+  const std::string eps = epsDocument(page);
+  EXPECT_EQ(countOf(eps, ">> Im\n"), 3u);
+  EXPECT_EQ(countOf(eps, ">> Mk\n"), 1u);
+  EXPECT_EQ(countOf(eps, "~>\n"), 4u);
+  bool inProlog = true;
+  for (size_t start = 0; start < eps.size();) {
+    const size_t end = eps.find('\n', start);
+    ASSERT_NE(end, std::string::npos);
+    const std::string line = eps.substr(start, end - start);
+    EXPECT_LE(line.size(), 255u);
+    if (!inProlog && line.rfind("%", 0) == 0) {
+      EXPECT_TRUE(line == "%%Trailer" || line == "%%EOF") << line;
+    }
+    if (line == "%%Page: 1 1") inProlog = false;
+    start = end + 1;
+  }
+}
+
+TEST(EpsWriter, HoldsOnePage) {
+  testing::ScratchDirectory scratch;
+  EpsWriter writer;
+  ASSERT_FALSE(writer.open(scratch.file("one.eps").string()));
+  ASSERT_FALSE(writer.addPage(testing::rectanglesPage()));
+  EXPECT_TRUE(writer.addPage(testing::rectanglesPage()).has_value());
+  EXPECT_TRUE(writer.finish().has_value());
+  EXPECT_TRUE(std::filesystem::is_empty(scratch.path()));
+}
+
+}  // namespace
+}  // namespace sinew::vector
