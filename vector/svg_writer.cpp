@@ -149,14 +149,14 @@ void appendClipDefinitions(std::string& out, const graphics::Page& page) {
 
 // librsvg (2.54) ignores image-rendering and smooths every magnified image. An image without
 // /Interpolate is therefore embedded with each sample repeated `factor` times each way, so any
-// smoothing blurs at most a couple of device pixels at sample edges, as in the other formats.
+// smoothing blurs about a device pixel at sample edges, as antialiasing does in the other formats.
 int replicationFactor(const graphics::ImageItem& image) {
   if (image.interpolate) return 1;
   constexpr int kMaxFactor = 8;
   constexpr double kMaxPixels = 16e6;
   const graphics::Matrix& m = image.imageToDevice;
   const double sampleSize = std::min(std::hypot(m.a, m.b), std::hypot(m.c, m.d));  // in device pixels
-  int factor = static_cast<int>(std::clamp(std::ceil(sampleSize / 2), 1.0, double(kMaxFactor)));
+  int factor = static_cast<int>(std::clamp(std::ceil(sampleSize), 1.0, double(kMaxFactor)));
   const double samples = double(image.width) * double(image.height);
   while (factor > 1 && samples * factor * factor > kMaxPixels) --factor;
   return factor;

@@ -4,7 +4,7 @@
 #include <zlib.h>
 
 #include <cstdlib>
-#include <regex>
+#include <string_view>
 
 #include "vector/tests/readers.h"
 #include "vector/tests/test_pages.h"
@@ -26,10 +26,15 @@ std::string writePdf(const std::vector<graphics::Page>& pages, const ScratchDire
 // The inflated data of every "stream" in the file, in order.
 std::vector<std::string> inflatedStreams(const std::string& pdf) {
   std::vector<std::string> streams;
-  const std::regex lengthThenStream(R"(/Length (\d+) >>\nstream\n)");
-  for (auto it = std::sregex_iterator(pdf.begin(), pdf.end(), lengthThenStream); it != std::sregex_iterator(); ++it) {
-    const size_t start = size_t(it->position(0) + it->length(0));
-    const size_t length = std::stoul((*it)[1]);
+  for (size_t at = pdf.find("/Length "); at != std::string::npos; at = pdf.find("/Length ", at + 1)) {
+    size_t digitsEnd = 0;
+    const size_t length = std::stoul(pdf.substr(at + 8, 20), &digitsEnd);
+    const std::string_view marker = " >>\nstream\n";
+    const size_t start = at + 8 + digitsEnd + marker.size();
+    if (pdf.compare(at + 8 + digitsEnd, marker.size(), marker) != 0) {
+      ADD_FAILURE() << "no stream after /Length at " << at;
+      continue;
+    }
     std::string out(1 << 20, '\0');
     uLongf size = out.size();
     if (uncompress(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(pdf.data() + start),
@@ -52,12 +57,12 @@ TEST(PdfWriter, XrefOffsetsPointAtTheirObjects) {
   const size_t xref = std::stoul(pdf.substr(startxref + 10));
   ASSERT_EQ(pdf.compare(xref, 5, "xref\n"), 0);
 
-  std::smatch header;
-  const std::string fromXref = pdf.substr(xref);
-  ASSERT_TRUE(std::regex_search(fromXref, header, std::regex(R"(^xref\n0 (\d+)\n)")));
-  const int count = std::stoi(header[1]);
+  ASSERT_EQ(pdf.compare(xref, 7, "xref\n0 "), 0);
+  size_t digits = 0;
+  const int count = std::stoi(pdf.substr(xref + 7, 12), &digits);
+  ASSERT_EQ(pdf[xref + 7 + digits], '\n');
   EXPECT_NE(pdf.find("/Size " + std::to_string(count) + " "), std::string::npos);
-  const size_t entries = xref + size_t(header.length(0));
+  const size_t entries = xref + 7 + digits + 1;
   EXPECT_EQ(pdf.substr(entries, 20), "0000000000 65535 f \n");
   for (int number = 1; number < count; ++number) {
     const std::string entry = pdf.substr(entries + 20 * size_t(number), 20);
