@@ -20,21 +20,25 @@ namespace {
 constexpr int kCoordinateDecimals = 3;
 constexpr int kColorDecimals = 4;
 constexpr int kMatrixDecimals = 6;
+// The page matrix is 72 / resolution: keep its digits even at absurd resolutions.
+constexpr int kPageMatrixDecimals = 9;
 
 }  // namespace
 
 ContentStreamBuilder::ContentStreamBuilder(const graphics::Page& page, const OperatorDialect& ops)
     : page_(page), ops_(ops) {
-  appendMatrix(deviceToPoints(page));
+  appendMatrix(deviceToPoints(page), kPageMatrixDecimals);
   out_ += '\n';
 }
 
-void ContentStreamBuilder::appendMatrix(const graphics::Matrix& m) {
+void ContentStreamBuilder::appendMatrix(const graphics::Matrix& m) { appendMatrix(m, kMatrixDecimals); }
+
+void ContentStreamBuilder::appendMatrix(const graphics::Matrix& m, int decimals) {
   out_ += ops_.matrixOpen;
   const double values[6] = {m.a, m.b, m.c, m.d, m.tx, m.ty};
   for (int i = 0; i < 6; ++i) {
     if (i > 0) out_ += ' ';
-    appendNumber(out_, values[i], kMatrixDecimals);
+    appendNumber(out_, values[i], decimals);
   }
   out_ += ops_.matrixClose;
 }

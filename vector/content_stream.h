@@ -44,9 +44,11 @@ class ContentStreamBuilder {
   std::string finish();
 
   std::string& out() { return out_; }
+  // The six numbers and the dialect's concatenation, e.g. "1 0 0 1 5 5 cm".
   void appendMatrix(const graphics::Matrix& m);
 
  private:
+  void appendMatrix(const graphics::Matrix& m, int decimals);
   void setClip(graphics::ClipId clip);
   void setColor(const graphics::Color& color);
   // Writes the path, first clipped to the far box if it reaches outside (far_geometry.h).

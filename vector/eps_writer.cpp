@@ -77,7 +77,9 @@ std::string epsDocument(const graphics::Page& page) {
     if (isDrawable(page, image)) appendImage(content, image);
   }
   out += content.finish();
-  out += "restore\nend\n%%Trailer\n%%EOF\n";
+  // showpage so the file also prints on its own; importers redefine it, and Ghostscript adds
+  // none of its own when the file has one.
+  out += "restore\nend\nshowpage\n%%Trailer\n%%EOF\n";
   return out;
 }
 

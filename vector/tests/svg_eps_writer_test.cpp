@@ -69,7 +69,8 @@ TEST(EpsWriter, HeaderAndBoundingBoxInPoints) {
             0u)
       << eps.substr(0, 120);
   EXPECT_NE(eps.find("[0.5 0 0 -0.5 0 80] concat\n"), std::string::npos);
-  EXPECT_EQ(eps.substr(eps.size() - 6), "%%EOF\n");
+  const std::string ending = "restore\nend\nshowpage\n%%Trailer\n%%EOF\n";
+  EXPECT_EQ(eps.substr(eps.size() - ending.size()), ending);
 }
 
 TEST(EpsWriter, UsesTheShortProceduresAndBalancesItsGsaves) {
