@@ -128,6 +128,14 @@ TEST(PdfWriter, ImagesAreFlateXObjectsDrawnThroughTheUnitSquare) {
   EXPECT_NE(streams[3].find("1 0 1 rg\nq\n40 0 0 -40 30 60 cm\n/Im3 Do\nQ\n"), std::string::npos);
 }
 
+TEST(PdfWriter, InterpolateIsPassedOn) {
+  ScratchDirectory scratch;
+  graphics::Page page = testing::imagesPage();
+  EXPECT_EQ(writePdf({page}, scratch).find("/Interpolate"), std::string::npos);
+  std::get<graphics::ImageItem>(page.items[0]).interpolate = true;
+  EXPECT_NE(writePdf({page}, scratch).find("/Interpolate true"), std::string::npos);
+}
+
 TEST(PdfWriter, EveryPageRendersInOneFile) {
   if (!testing::isInstalled("pdftoppm")) GTEST_SKIP() << "pdftoppm is not installed";
   ScratchDirectory scratch;

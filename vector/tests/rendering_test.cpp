@@ -58,6 +58,15 @@ TEST_P(RenderingTest, PageSizeIsTheDevicePageInPoints) {
   EXPECT_EQ(image.height, 80);
 }
 
+TEST_P(RenderingTest, EmptyPageIsWhite) {
+  const RgbImage image = render(blankPage(30, 20));
+  ASSERT_EQ(image.width, 30);
+  ASSERT_EQ(image.height, 20);
+  for (int y = 0; y < 20; y += 3) {
+    for (int x = 0; x < 30; x += 3) EXPECT_TRUE(pixelIs(image, x, y, kWhite));
+  }
+}
+
 TEST_P(RenderingTest, Rectangles) {
   const RgbImage image = render(rectanglesPage());
   EXPECT_TRUE(pixelIs(image, 12, 12, kRed));
