@@ -25,9 +25,9 @@ constexpr int kPageMatrixDecimals = 9;
 
 }  // namespace
 
-ContentStreamBuilder::ContentStreamBuilder(const graphics::Page& page, const OperatorDialect& ops)
-    : page_(page), ops_(ops) {
-  appendMatrix(deviceToPoints(page), kPageMatrixDecimals);
+ContentStreamBuilder::ContentStreamBuilder(const DrawableItems& drawable, const OperatorDialect& ops)
+    : drawable_(drawable), page_(drawable.page()), ops_(ops) {
+  appendMatrix(deviceToPoints(page_), kPageMatrixDecimals);
   out_ += '\n';
 }
 
@@ -100,8 +100,7 @@ void ContentStreamBuilder::setClip(graphics::ClipId clip) {
   if (clip == 0) return;
   out_ += ops_.save;
   out_ += '\n';
-  const std::vector<graphics::ClipId> chain = clipChain(page_, clip).value_or(std::vector<graphics::ClipId>{});
-  for (graphics::ClipId id : chain) {
+  for (graphics::ClipId id : drawable_.clipChain(clip)) {
     const graphics::ClipNode& node = page_.clips[id];
     appendPath(node.path);
     out_ += node.rule == graphics::FillRule::EvenOdd ? ops_.evenOddClip : ops_.clip;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "graphics/display_list.h"
+#include "vector/drawable.h"
 
 namespace sinew::vector {
 
@@ -32,9 +33,9 @@ extern const OperatorDialect kPostScriptOperators;
 
 class ContentStreamBuilder {
  public:
-  ContentStreamBuilder(const graphics::Page& page, const OperatorDialect& ops);
+  ContentStreamBuilder(const DrawableItems& drawable, const OperatorDialect& ops);
 
-  // Fills a drawable item (see drawable.h), first switching to its clip and colour.
+  // Fills an item that `drawable` accepts, first switching to its clip and colour.
   void fill(const graphics::FillItem& item);
   // Switches to the image's clip (and, for masks, colour), then opens a save level and applies
   // `imageMatrix`; the caller appends the image itself and then calls endImage().
@@ -56,6 +57,7 @@ class ContentStreamBuilder {
   void appendPathInBox(const graphics::Path& path);
   void appendPoint(graphics::Point p);
 
+  const DrawableItems& drawable_;
   const graphics::Page& page_;
   const OperatorDialect& ops_;
   std::string out_;

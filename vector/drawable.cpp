@@ -34,27 +34,33 @@ bool paintsSomething(const graphics::Page& page, const graphics::Path& path) {
   return withPathInBox(path, farBox(page), [](const graphics::Path& p) { return hasSegments(p); });
 }
 
-std::optional<std::vector<ClipId>> clipChain(const graphics::Page& page, ClipId clip) {
-  std::vector<ClipId> chain;
-  while (clip != 0) {
-    if (clip >= page.clips.size()) return std::nullopt;
-    const graphics::ClipNode& node = page.clips[clip];
-    // Parents are always created first; insisting on it also rules out cycles.
-    if (node.parent >= clip) return std::nullopt;
-    if (!paintsSomething(page, node.path)) return std::nullopt;
-    chain.push_back(clip);
-    clip = node.parent;
+DrawableItems::DrawableItems(const graphics::Page& page) : page_(page), usableClips_(page.clips.size(), false) {
+  // Parents come before children, so one pass in id order sees every parent decided.
+  for (ClipId id = 1; id < page.clips.size(); ++id) {
+    const graphics::ClipNode& node = page.clips[id];
+    const bool parentUsable = node.parent == 0 || (node.parent < id && usableClips_[node.parent]);
+    usableClips_[id] = parentUsable && paintsSomething(page, node.path);
   }
+}
+
+bool DrawableItems::isUsableClip(ClipId clip) const {
+  return clip == 0 || (clip < usableClips_.size() && usableClips_[clip]);
+}
+
+std::vector<ClipId> DrawableItems::clipChain(ClipId clip) const {
+  std::vector<ClipId> chain;
+  for (; clip != 0 && isUsableClip(clip); clip = page_.clips[clip].parent) chain.push_back(clip);
   return std::vector<ClipId>(chain.rbegin(), chain.rend());
 }
 
-bool isDrawable(const graphics::Page& page, const graphics::FillItem& fill) {
-  return paintsSomething(page, fill.path) && clipChain(page, fill.clip).has_value();
+bool DrawableItems::isDrawable(const graphics::FillItem& fill) const {
+  return isUsableClip(fill.clip) && paintsSomething(page_, fill.path);
 }
 
 int imageComponents(const graphics::ImageItem& image) { return image.isMask ? 1 : image.components; }
 
-bool isDrawable(const graphics::Page& page, const graphics::ImageItem& image) {
+bool DrawableItems::isDrawable(const graphics::ImageItem& image) const {
+  if (!isUsableClip(image.clip)) return false;
   if (image.width <= 0 || image.height <= 0) return false;
   if (!image.isMask && image.components != 1 && image.components != 3) return false;
   const uint64_t needed = uint64_t(image.width) * uint64_t(image.height) * uint64_t(imageComponents(image));
@@ -62,8 +68,11 @@ bool isDrawable(const graphics::Page& page, const graphics::ImageItem& image) {
   const graphics::Matrix& m = image.imageToDevice;
   if (!isFinite(m)) return false;
   const double det = m.determinant();
-  if (!std::isfinite(det) || det == 0) return false;
-  return clipChain(page, image.clip).has_value();
+  return std::isfinite(det) && det != 0;
+}
+
+bool DrawableItems::isDrawable(const graphics::DisplayItem& item) const {
+  return std::visit([this](const auto& x) { return isDrawable(x); }, item);
 }
 
 std::optional<PageSizePoints> pageSizePoints(const graphics::Page& page) {

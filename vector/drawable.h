@@ -21,13 +21,26 @@ bool hasSegments(const graphics::Path& path);
 // a segment.
 bool paintsSomething(const graphics::Page& page, const graphics::Path& path);
 
-// The clip paths from the outermost to `clip` itself, without the page (id 0); nullopt if the
-// chain cannot be drawn (unknown id, a parent that is not older than its child, a non-finite
-// path) or clips everything away (a path that paints nothing).
-std::optional<std::vector<graphics::ClipId>> clipChain(const graphics::Page& page, graphics::ClipId clip);
+// The items of one page that can be written, with the page's clips checked once: a clip is
+// usable if its parent is usable and older than it (which also rules out cycles) and its path
+// paints something. Items under an unusable clip are skipped: it is broken, or clips all away.
+class DrawableItems {
+ public:
+  explicit DrawableItems(const graphics::Page& page);
 
-bool isDrawable(const graphics::Page& page, const graphics::FillItem& fill);
-bool isDrawable(const graphics::Page& page, const graphics::ImageItem& image);
+  const graphics::Page& page() const { return page_; }
+  bool isUsableClip(graphics::ClipId clip) const;
+  // The clips from the outermost to `clip` itself, without the page (id 0); `clip` must be usable.
+  std::vector<graphics::ClipId> clipChain(graphics::ClipId clip) const;
+
+  bool isDrawable(const graphics::FillItem& fill) const;
+  bool isDrawable(const graphics::ImageItem& image) const;
+  bool isDrawable(const graphics::DisplayItem& item) const;
+
+ private:
+  const graphics::Page& page_;
+  std::vector<bool> usableClips_;  // by clip id
+};
 
 // Bytes per sample as the samples hold them: masks have one byte (0 or 255) per sample.
 int imageComponents(const graphics::ImageItem& image);

@@ -67,14 +67,15 @@ std::string epsDocument(const graphics::Page& page) {
   std::string out = header(*pageSizePoints(page));
   out += kProlog;
   out += "%%Page: 1 1\nSinewDict begin\nsave\n";
-  ContentStreamBuilder content(page, kPostScriptOperators);
+  const DrawableItems drawable(page);
+  ContentStreamBuilder content(drawable, kPostScriptOperators);
   for (const graphics::DisplayItem& item : page.items) {
     if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
-      if (isDrawable(page, *fill)) content.fill(*fill);
+      if (drawable.isDrawable(*fill)) content.fill(*fill);
       continue;
     }
     const auto& image = std::get<graphics::ImageItem>(item);
-    if (isDrawable(page, image)) appendImage(content, image);
+    if (drawable.isDrawable(image)) appendImage(content, image);
   }
   out += content.finish();
   // showpage so the file also prints on its own; importers redefine it, and Ghostscript adds

@@ -75,16 +75,17 @@ int PdfWriter::writeImage(const graphics::ImageItem& image) {
 void PdfWriter::writePage(const graphics::Page& page) {
   const int pageObject = reserveObject();
   const int contentObject = reserveObject();
-  ContentStreamBuilder content(page, kPdfOperators);
+  const DrawableItems drawable(page);
+  ContentStreamBuilder content(drawable, kPdfOperators);
   std::string xobjects;
   int imageCount = 0;
   for (const graphics::DisplayItem& item : page.items) {
     if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
-      if (isDrawable(page, *fill)) content.fill(*fill);
+      if (drawable.isDrawable(*fill)) content.fill(*fill);
       continue;
     }
     const auto& image = std::get<graphics::ImageItem>(item);
-    if (!isDrawable(page, image)) continue;
+    if (!drawable.isDrawable(image)) continue;
     const std::string name = "/Im" + std::to_string(++imageCount);
     xobjects += name + ' ' + reference(writeImage(image)) + ' ';
     content.beginImage(image, graphics::concat(unitSquareToSampleGrid(image), image.imageToDevice));

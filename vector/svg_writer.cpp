@@ -123,20 +123,23 @@ class ClipGroups {
 };
 
 // Clips that drawable items use, with their ancestors, in id order (parents first).
-std::set<graphics::ClipId> usedClips(const graphics::Page& page) {
+std::set<graphics::ClipId> usedClips(const DrawableItems& drawable) {
   std::set<graphics::ClipId> used;
-  for (const graphics::DisplayItem& item : page.items) {
-    const bool drawable = std::visit([&](const auto& x) { return isDrawable(page, x); }, item);
-    if (!drawable) continue;
+  graphics::ClipId previous = 0;
+  for (const graphics::DisplayItem& item : drawable.page().items) {
+    if (!drawable.isDrawable(item)) continue;
     const graphics::ClipId clip = std::visit([](const auto& x) { return x.clip; }, item);
-    const std::vector<graphics::ClipId> chain = clipChain(page, clip).value_or(std::vector<graphics::ClipId>{});
+    if (clip == previous) continue;  // runs of items share a clip
+    previous = clip;
+    const std::vector<graphics::ClipId> chain = drawable.clipChain(clip);
     used.insert(chain.begin(), chain.end());
   }
   return used;
 }
 
-void appendClipDefinitions(std::string& out, const graphics::Page& page) {
-  const std::set<graphics::ClipId> used = usedClips(page);
+void appendClipDefinitions(std::string& out, const DrawableItems& drawable) {
+  const graphics::Page& page = drawable.page();
+  const std::set<graphics::ClipId> used = usedClips(drawable);
   if (used.empty()) return;
   out += "<defs>\n";
   for (graphics::ClipId id : used) {
@@ -227,19 +230,20 @@ std::string svgDocument(const graphics::Page& page) {
       "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\"";
   out += " width=\"" + formatNumber(size.width, 3) + "pt\" height=\"" + formatNumber(size.height, 3) + "pt\"";
   out += " viewBox=\"0 0 " + std::to_string(page.widthPixels) + ' ' + std::to_string(page.heightPixels) + "\">\n";
-  appendClipDefinitions(out, page);
+  const DrawableItems drawable(page);
+  appendClipDefinitions(out, drawable);
   ClipGroups groups(out);
   for (const graphics::DisplayItem& item : page.items) {
     if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
-      if (!isDrawable(page, *fill)) continue;
-      groups.enter(*clipChain(page, fill->clip));
+      if (!drawable.isDrawable(*fill)) continue;
+      groups.enter(drawable.clipChain(fill->clip));
       out += "<path d=\"" + pathData(page, fill->path) + "\" fill=\"" + hexColor(fill->color) + "\" fill-rule=\"" +
              ruleName(fill->rule) + "\"/>\n";
       continue;
     }
     const auto& image = std::get<graphics::ImageItem>(item);
-    if (!isDrawable(page, image)) continue;
-    groups.enter(*clipChain(page, image.clip));
+    if (!drawable.isDrawable(image)) continue;
+    groups.enter(drawable.clipChain(image.clip));
     appendImage(out, image);
   }
   groups.closeAll();
