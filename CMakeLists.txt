@@ -24,5 +24,4 @@ find_package(Threads REQUIRED)
 # One library per folder; each lists only the layers below it, so the build enforces the
 # direction of dependency: graphics <- skeletal, raster, vector, fonts <- operators -> interp; cli on top.
 add_subdirectory(graphics)
-
 add_subdirectory(vector)
