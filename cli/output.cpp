@@ -5,6 +5,7 @@
 
 #include "raster/image_output.h"
 #include "raster/render.h"
+#include "vector/vector_writer.h"
 
 namespace sinew::cli {
 
@@ -18,13 +19,17 @@ raster::RenderOptions renderOptions(const Options& o) {
   return r;
 }
 
-// No output file: pages are rendered (so that timing and errors are as with output) and dropped.
+// No output file: pages are rendered and dropped, as the contract says (so that a run without
+// output costs what a run with output costs, less the writing).
 class DiscardOutput final : public PageOutput {
  public:
   explicit DiscardOutput(const Options& o) : PageOutput(o) {}
 
  protected:
-  std::string writePage(const graphics::Page&, int) override { return {}; }
+  std::string writePage(const graphics::Page& page, int) override {
+    raster::renderPage(page, renderOptions(options_));
+    return {};
+  }
 };
 
 class RasterOutput final : public PageOutput {
@@ -50,6 +55,38 @@ class RasterOutput final : public PageOutput {
   raster::OutputFormat format_;
 };
 
+// PDF gathers every page in one file; SVG and EPS write one file per page.
+class VectorOutput final : public PageOutput {
+ public:
+  VectorOutput(const Options& o, vector::VectorFormat f) : PageOutput(o), format_(f) {}
+
+ protected:
+  std::string writePage(const graphics::Page& page, int pageNumber) override {
+    if (vector::holdsManyPages(format_)) {
+      if (!document_) {
+        document_ = vector::makeVectorWriter(format_);
+        if (auto e = document_->open(options_.outputFile)) return *e;
+      }
+      if (auto e = document_->addPage(page)) return *e;
+      return {};
+    }
+    auto writer = vector::makeVectorWriter(format_);
+    if (auto e = writer->open(pathForPage(pageNumber))) return *e;
+    if (auto e = writer->addPage(page)) return *e;
+    if (auto e = writer->finish()) return *e;
+    return {};
+  }
+  std::string finishOutput() override {
+    if (!document_) return {};
+    auto e = document_->finish();
+    return e ? *e : std::string();
+  }
+
+ private:
+  vector::VectorFormat format_;
+  std::unique_ptr<vector::VectorWriter> document_;
+};
+
 std::string extensionOf(const std::string& path) {
   size_t dot = path.rfind('.');
   if (dot == std::string::npos) return {};
@@ -62,6 +99,9 @@ std::string extensionOf(const std::string& path) {
 
 std::unique_ptr<PageOutput> PageOutput::create(const Options& o, std::string& error) {
   if (o.outputFile.empty()) return std::make_unique<DiscardOutput>(o);
+  auto vectorFormat = o.device.empty() ? vector::formatFromExtension(o.outputFile)
+                                       : vector::formatFromDeviceName(o.device);
+  if (vectorFormat) return std::make_unique<VectorOutput>(o, *vectorFormat);
   std::optional<raster::OutputFormat> format;
   if (!o.device.empty()) {
     format = raster::formatForDevice(o.device);
