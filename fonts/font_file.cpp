@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -49,19 +50,32 @@ std::string psFontString(FT_Face face, PS_Dict_Keys key, FT_UInt index) {
   return text;
 }
 
-// FreeType keeps ItalicAngle as a whole number; the font's clear text has the exact value.
-std::optional<double> italicAngleFromClearText(const std::vector<uint8_t>& bytes) {
-  static constexpr std::string_view key = "/ItalicAngle";
+// The text before eexec, where FontInfo and FontMatrix usually stand as literals. FreeType keeps
+// ItalicAngle only as a whole number and FontMatrix without its translation, so both are read
+// from here when they can be.
+std::string_view clearText(const std::vector<uint8_t>& bytes) {
   std::string_view text(reinterpret_cast<const char*>(bytes.data()),
                         std::min<size_t>(bytes.size(), 64 * 1024));
-  size_t eexec = text.find("eexec");
-  size_t at = text.substr(0, eexec).find(key);
+  return text.substr(0, text.find("eexec"));
+}
+
+// The `count` numbers after `key` (skipping white space and an opening bracket or brace).
+std::optional<std::vector<double>> clearTextNumbers(std::string_view text, std::string_view key,
+                                                    size_t count) {
+  size_t at = text.find(key);
   if (at == std::string_view::npos) return std::nullopt;
-  std::string number(text.substr(at + key.size(), 32));
-  char* end = nullptr;
-  double value = std::strtod(number.c_str(), &end);
-  if (end == number.c_str() || !std::isfinite(value)) return std::nullopt;
-  return value;
+  const char* cursor = text.data() + at + key.size();
+  const char* end = text.data() + text.size();
+  std::vector<double> numbers;
+  while (numbers.size() < count) {
+    while (cursor < end && *cursor != '\0' && std::strchr(" \t\r\n[{", *cursor)) ++cursor;
+    double value = 0;
+    auto [next, error] = std::from_chars(cursor, end, value);
+    if (error != std::errc() || !std::isfinite(value)) return std::nullopt;
+    numbers.push_back(value);
+    cursor = next;
+  }
+  return numbers;
 }
 
 struct OutlineSink {
@@ -167,8 +181,9 @@ void FontFile::readInfo() {
   info_.familyName = text(fontInfo.family_name);
   info_.fullName = text(fontInfo.full_name);
   info_.weight = text(fontInfo.weight);
-  info_.italicAngle = italicAngleFromClearText(handles_->bytes)
-                          .value_or(static_cast<double>(fontInfo.italic_angle));
+  std::string_view clear = clearText(handles_->bytes);
+  std::optional<std::vector<double>> italicAngle = clearTextNumbers(clear, "/ItalicAngle", 1);
+  info_.italicAngle = italicAngle ? (*italicAngle)[0] : static_cast<double>(fontInfo.italic_angle);
   info_.isFixedPitch = fontInfo.is_fixed_pitch != 0;
   info_.underlinePosition = fontInfo.underline_position;
   info_.underlineThickness = fontInfo.underline_thickness;
@@ -182,20 +197,38 @@ void FontFile::readInfo() {
     info_.bboxRight = fixedToDouble(box[2]);
     info_.bboxTop = fixedToDouble(box[3]);
   }
-  // FreeType normalises FontMatrix to a unit matrix and units_per_EM (1000 for [0.001 0 0 0.001]).
-  FT_Fixed matrix[6];
-  bool haveMatrix = face->units_per_EM > 0;
-  for (FT_UInt i = 0; i < 6; ++i) {
-    haveMatrix = haveMatrix && psFontValue(face, PS_DICT_FONT_MATRIX, i, matrix[i]);
+  if (std::optional<std::vector<double>> m = clearTextNumbers(clear, "/FontMatrix", 6)) {
+    info_.fontMatrix = {(*m)[0], (*m)[1], (*m)[2], (*m)[3], (*m)[4], (*m)[5]};
+    prepareUndoingFreeTypeTransform();
+    return;
   }
+  // FreeType divides FontMatrix by its d entry and keeps 1/d as units_per_EM; its entries come
+  // in FT_Matrix order xx xy yx yy, that is a c b d.
+  FT_Fixed m[4];
+  bool haveMatrix = face->units_per_EM > 0;
+  for (FT_UInt i = 0; i < 4; ++i) haveMatrix = haveMatrix && psFontValue(face, PS_DICT_FONT_MATRIX, i, m[i]);
   if (haveMatrix) {
     double unitsPerEm = face->units_per_EM;
-    info_.fontMatrix = {fixedToDouble(matrix[0]) / unitsPerEm, fixedToDouble(matrix[1]) / unitsPerEm,
-                        fixedToDouble(matrix[2]) / unitsPerEm, fixedToDouble(matrix[3]) / unitsPerEm,
-                        // the translation comes back in whole glyph units
-                        static_cast<double>(matrix[4]) / unitsPerEm,
-                        static_cast<double>(matrix[5]) / unitsPerEm};
+    info_.fontMatrix = {fixedToDouble(m[0]) / unitsPerEm, fixedToDouble(m[2]) / unitsPerEm,
+                        fixedToDouble(m[1]) / unitsPerEm, fixedToDouble(m[3]) / unitsPerEm, 0, 0};
+    prepareUndoingFreeTypeTransform();
   }
+}
+
+// With FT_LOAD_NO_SCALE FreeType still maps outlines through FontMatrix divided by |d| (its
+// translation cut to whole units), which is the identity for the usual [k 0 0 k 0 0], and gives
+// as advance the x of the mapped width vector plus that translation. Glyph space is what the
+// PostScript side needs, so any other such map is undone.
+void FontFile::prepareUndoingFreeTypeTransform() {
+  const graphics::Matrix& m = info_.fontMatrix;
+  double scale = std::abs(m.d);
+  if (scale == 0) return;
+  graphics::Matrix applied{m.a / scale, m.b / scale, m.c / scale, m.d / scale,
+                           std::trunc(m.tx / scale), std::trunc(m.ty / scale)};
+  std::optional<graphics::Matrix> inverse = applied.inverted();
+  if (applied.isIdentity() || !inverse || applied.a == 0) return;
+  freeTypeTransform_ = applied;
+  undoFreeTypeTransform_ = *inverse;
 }
 
 void FontFile::readEncoding() {
@@ -247,7 +280,10 @@ Glyph FontFile::loadGlyph(std::string_view name) const {
   Glyph glyph;
   glyph.outline = outlineToPath(face->glyph->outline);
   glyph.advanceX = static_cast<double>(face->glyph->advance.x);
-  glyph.advanceY = static_cast<double>(face->glyph->advance.y);
+  if (freeTypeTransform_) {
+    glyph.outline = glyph.outline.transformed(undoFreeTypeTransform_);
+    glyph.advanceX = (glyph.advanceX - freeTypeTransform_->tx) / freeTypeTransform_->a;
+  }
   return glyph;
 }
 

@@ -33,8 +33,10 @@ struct FontInfo {
 
 struct Glyph {
   graphics::Path outline;  // glyph space; Type 1 outlines are all lines and cubics
-  double advanceX = 0;     // glyph units (FreeType gives whole units)
-  double advanceY = 0;
+  // Glyph units. FreeType gives whole units; for a FontMatrix other than [k 0 0 k 0 0] outline
+  // and width come back from FreeType's rounded transformed values, so within half a unit.
+  // FreeType reports horizontal advances only: an sbw's vertical wy is not available here.
+  double advanceX = 0;
 };
 
 class FontFile;
@@ -72,6 +74,7 @@ class FontFile {
   explicit FontFile(std::unique_ptr<FreeTypeHandles> handles);
   static FontLoadResult finishLoading(std::unique_ptr<FreeTypeHandles> handles, int error);
   void readInfo();
+  void prepareUndoingFreeTypeTransform();
   void readEncoding();
   void readGlyphNames();
   std::optional<unsigned> glyphIndex(std::string_view name) const;
@@ -82,6 +85,8 @@ class FontFile {
   std::array<std::string, 256> encoding_;
   std::vector<std::string> glyphNames_;
   std::unordered_map<std::string, unsigned> glyphIndexByName_;
+  std::optional<graphics::Matrix> freeTypeTransform_;  // set when FreeType's is not the identity
+  graphics::Matrix undoFreeTypeTransform_;
 };
 
 // Glyphs by (font, glyph name), shared so that every show of a glyph reuses one outline.

@@ -69,7 +69,6 @@ TEST(FontFile, WidthsMatchAfm) {
   EXPECT_EQ(font->loadGlyph("l").advanceX, 222);
   EXPECT_EQ(font->loadGlyph("o").advanceX, 556);
   EXPECT_EQ(font->loadGlyph("space").advanceX, 278);
-  EXPECT_EQ(font->loadGlyph("H").advanceY, 0);
 }
 
 TEST(FontFile, OutlineIsInGlyphSpaceAndMatchesAfmBox) {

@@ -40,7 +40,8 @@ void appendEntry(std::vector<uint8_t>& out, const std::string& head, const std::
 // A PFA file: clear text, then the private dictionary under binary eexec, then the trailer.
 std::vector<uint8_t> buildFont(const std::vector<std::vector<uint8_t>>& subrs,
                                const std::map<std::string, std::vector<uint8_t>>& glyphs,
-                               const std::map<int, std::string>& encoding) {
+                               const std::map<int, std::string>& encoding,
+                               const std::string& fontMatrix) {
   std::vector<uint8_t> file;
   appendText(file,
              "%!PS-AdobeFont-1.0: SinewTest 001.000\n"
@@ -50,7 +51,7 @@ std::vector<uint8_t> buildFont(const std::vector<std::vector<uint8_t>>& subrs,
              "/Weight (Medium) readonly def\n/ItalicAngle -7.25 def\n/isFixedPitch false def\n"
              "/UnderlinePosition -90 def\n/UnderlineThickness 40 def\nend readonly def\n"
              "/FontName /SinewTest def\n/PaintType 0 def\n/FontType 1 def\n"
-             "/FontMatrix [0.001 0 0 0.001 0 0] readonly def\n"
+             "/FontMatrix " + fontMatrix + " readonly def\n"
              "/FontBBox {-50 -200 1000 900} readonly def\n"
              "/Encoding 256 array\n0 1 255 {1 index exch /.notdef put} for\n");
   for (const auto& [code, name] : encoding) {
@@ -88,7 +89,7 @@ struct SyntheticFont {
   std::map<std::string, std::vector<uint8_t>> glyphs;
 };
 
-SyntheticFont makeFont() {
+SyntheticFont makeFont(const std::string& fontMatrix = "[0.001 0 0 0.001 0 0]") {
   std::vector<std::vector<uint8_t>> subrs = {
       Program().n(3).n(0).op(callothersubr).op(pop).op(pop).op(setcurrentpoint).op(return_).bytes(),
       Program().n(0).n(1).op(callothersubr).op(return_).bytes(),
@@ -123,7 +124,8 @@ SyntheticFont makeFont() {
                     .op(endchar).bytes();
   SyntheticFont font;
   font.file = buildFont(subrs, glyphs, {{'A', "A"}, {0301, "Aacute"}, {'o', "o"}, {'f', "f"},
-                                        {'d', "d"}, {0302, "acute"}});
+                                        {'d', "d"}, {0302, "acute"}},
+                        fontMatrix);
   font.glyphs = glyphs;
   return font;
 }
@@ -255,6 +257,28 @@ TEST_F(SyntheticType1, MutatedFontsNeverCrash) {
     }
   }
   EXPECT_GT(loadedCount, 0);
+}
+
+// FreeType maps outlines through a FontMatrix that is not [k 0 0 k 0 0]; FontFile undoes it.
+TEST(SyntheticType1Skewed, OutlinesStayInGlyphSpace) {
+  SyntheticFont synthetic = makeFont("[0.002 0 0.0005 0.002 0.05 0.1]");
+  FontLoadResult loaded = FontFile::fromMemory(synthetic.file);
+  ASSERT_TRUE(loaded.font) << loaded.error;
+  EXPECT_EQ(loaded.font->info().fontMatrix, (graphics::Matrix{0.002, 0, 0.0005, 0.002, 0.05, 0.1}));
+  auto program = testing::readType1Program(synthetic.file);
+  ASSERT_TRUE(program);
+  CharstringContext context = program->context();
+  for (const auto& [name, charstring] : program->charStrings) {
+    Type1GlyphResult ours = interpretCharstring(charstring, context);
+    Glyph reference = loaded.font->loadGlyph(name);
+    EXPECT_NEAR(reference.advanceX, ours.advance.x, 0.5 + 1e-9) << name;
+    Point refMin{}, refMax{}, ourMin{}, ourMax{};
+    ASSERT_EQ(reference.outline.bounds(refMin, refMax), ours.path.bounds(ourMin, ourMax)) << name;
+    EXPECT_NEAR(refMin.x, ourMin.x, 0.5 + 1e-9) << name;
+    EXPECT_NEAR(refMin.y, ourMin.y, 0.5 + 1e-9) << name;
+    EXPECT_NEAR(refMax.x, ourMax.x, 0.5 + 1e-9) << name;
+    EXPECT_NEAR(refMax.y, ourMax.y, 0.5 + 1e-9) << name;
+  }
 }
 
 }  // namespace
