@@ -2,6 +2,7 @@
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
+#include FT_FONT_FORMATS_H
 #include FT_OUTLINE_H
 #include FT_TYPE1_TABLES_H
 
@@ -160,10 +161,8 @@ FontLoadResult FontFile::finishLoading(std::unique_ptr<FreeTypeHandles> handles,
   if (error != 0 || !handles->face) {
     return {nullptr, "not a font FreeType can read (FreeType error " + std::to_string(error) + ")"};
   }
-  PS_FontInfoRec fontInfo;
-  if (FT_Get_PS_Font_Info(handles->face, &fontInfo) != 0) {
-    return {nullptr, "not a Type 1 font"};
-  }
+  const char* format = FT_Get_Font_Format(handles->face);
+  if (!format || std::string_view(format) != "Type 1") return {nullptr, "not a Type 1 font"};
   std::shared_ptr<FontFile> font(new FontFile(std::move(handles)));
   font->readInfo();
   font->readEncoding();
@@ -197,11 +196,16 @@ void FontFile::readInfo() {
     info_.bboxRight = fixedToDouble(box[2]);
     info_.bboxTop = fixedToDouble(box[3]);
   }
-  if (std::optional<std::vector<double>> m = clearTextNumbers(clear, "/FontMatrix", 6)) {
+  readFontMatrix(clear);
+  prepareUndoingFreeTypeTransform();
+}
+
+void FontFile::readFontMatrix(std::string_view clearText) {
+  if (std::optional<std::vector<double>> m = clearTextNumbers(clearText, "/FontMatrix", 6)) {
     info_.fontMatrix = {(*m)[0], (*m)[1], (*m)[2], (*m)[3], (*m)[4], (*m)[5]};
-    prepareUndoingFreeTypeTransform();
     return;
   }
+  FT_Face face = handles_->face;
   // FreeType divides FontMatrix by its d entry and keeps 1/d as units_per_EM; its entries come
   // in FT_Matrix order xx xy yx yy, that is a c b d.
   FT_Fixed m[4];
@@ -211,7 +215,6 @@ void FontFile::readInfo() {
     double unitsPerEm = face->units_per_EM;
     info_.fontMatrix = {fixedToDouble(m[0]) / unitsPerEm, fixedToDouble(m[2]) / unitsPerEm,
                         fixedToDouble(m[1]) / unitsPerEm, fixedToDouble(m[3]) / unitsPerEm, 0, 0};
-    prepareUndoingFreeTypeTransform();
   }
 }
 

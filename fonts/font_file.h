@@ -74,6 +74,7 @@ class FontFile {
   explicit FontFile(std::unique_ptr<FreeTypeHandles> handles);
   static FontLoadResult finishLoading(std::unique_ptr<FreeTypeHandles> handles, int error);
   void readInfo();
+  void readFontMatrix(std::string_view clearText);
   void prepareUndoingFreeTypeTransform();
   void readEncoding();
   void readGlyphNames();

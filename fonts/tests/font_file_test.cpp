@@ -113,6 +113,12 @@ TEST(FontFile, RejectsGarbageAndMissingFiles) {
   EXPECT_FALSE(garbage.font);
   EXPECT_FALSE(garbage.error.empty());
   EXPECT_FALSE(FontFile::fromMemory({}).font);
+  const char* openType = "/usr/share/fonts/opentype/urw-base35/NimbusSans-Regular.otf";
+  if (std::ifstream(openType)) {
+    FontLoadResult cff = FontFile::open(openType);
+    EXPECT_FALSE(cff.font);
+    EXPECT_NE(cff.error.find("not a Type 1 font"), std::string::npos);
+  }
   FontLoadResult missing = FontFile::open("/nonexistent/font.t1");
   EXPECT_FALSE(missing.font);
   EXPECT_NE(missing.error.find("/nonexistent/font.t1"), std::string::npos);
