@@ -45,6 +45,8 @@ struct FontLoadResult {
   std::string error;                     // why, when font is null
 };
 
+// Not thread-safe: loading a glyph uses the FreeType face. Share a FontFile between threads only
+// with a lock, or open one per thread.
 class FontFile {
  public:
   static FontLoadResult open(const std::string& path);
