@@ -149,9 +149,15 @@ void advance(Interpreter& I, ShowJob& job, Point glyphAdvance) {
     else if (job.mode == ShowMode::Yshow) user = {0, next()};
     else { double x = next(); user = {x, next()}; }
   }
+  // As Ghostscript, advances are kept in device space in 24.8 fixed point: each glyph's advance
+  // is cut to 1/256 device pixel before it is added (stringwidth reports the same sums).
+  const Matrix& ctm = G(I).gs.ctm;
+  Point device = ctm.applyDelta(user);
+  device = {std::trunc(device.x * 256) / 256, std::trunc(device.y * 256) / 256};
+  if (auto inverse = ctm.inverted()) user = inverse->applyDelta(device);
   job.totalWidth = job.totalWidth + user;
   if (movesCursor(job.mode)) {
-    job.cursor = job.cursor + G(I).gs.ctm.applyDelta(user);
+    job.cursor = job.cursor + device;
     G(I).gs.path.moveTo(job.cursor);
   }
   ++job.index;
