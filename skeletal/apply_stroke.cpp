@@ -62,7 +62,9 @@ namespace {
 constexpr uint32_t kRandomSeed = 0x5eed;
 constexpr int kRandomBurnIn = 32;
 
-double deviceScale(const graphics::Matrix& m) { return std::sqrt(std::fabs(m.determinant())); }
+double deviceScale(const graphics::Matrix& m) {
+  return std::sqrt(std::fabs(m.determinant()));
+}
 
 bool hasSelfApplication(const Picture& picture, const std::string& name) {
   return std::any_of(picture.begin(), picture.end(), [&](const PictureElement& e) {
@@ -75,10 +77,14 @@ bool hasSelfApplication(const Picture& picture, const std::string& name) {
 WidthSpec deferredWidth(const SubStrokeApplication& sub, const Deformation& deformation,
                         bool proportional) {
   std::vector<Polyline> lines = flattenForFill(sub.path, deformation.frame().thickness * 1e-3);
-  if (lines.empty()) return sub.width.scaled(deformation.lateralScale(sub.path.currentPoint(), false));
+  if (lines.empty()) {
+    return sub.width.scaled(deformation.lateralScale(sub.path.currentPoint(), false));
+  }
   const Polyline& line = lines.front();
   std::vector<double> along{0};
-  for (size_t i = 1; i < line.size(); ++i) along.push_back(along.back() + graphics::length(line[i] - line[i - 1]));
+  for (size_t i = 1; i < line.size(); ++i) {
+    along.push_back(along.back() + graphics::length(line[i] - line[i - 1]));
+  }
   size_t samples = std::max<size_t>(9, (sub.width.values.size() - 1) * 4 + 1);
   WidthSpec out;
   out.values.clear();
@@ -106,8 +112,8 @@ class Applier {
     const Path& path;
     const WidthSpec& width;
     double shearDegrees;
-    int selfDepth;   // levels of `self` expansion above this application
-    int nesting;     // sub-stroke applications above this one, of any name
+    int selfDepth;  // levels of `self` expansion above this application
+    int nesting;    // sub-stroke applications above this one, of any name
     graphics::Matrix toDevice;
   };
 
@@ -160,8 +166,9 @@ StrokeError Applier::apply(const Request& request, std::vector<FleshItem>& out) 
     double size = std::max(length, request.width.maxMagnitude()) * deviceScale(request.toDevice);
     if (request.selfDepth >= definition->maxDepth || size < definition->minSize) {
       if (definition->terminal.empty()) return StrokeError::None;
-      Request terminal{definition->terminal, request.path, request.width, request.shearDegrees,
-                       0, request.nesting + 1, request.toDevice};
+      Request terminal{
+          definition->terminal, request.path,    request.width, request.shearDegrees, 0,
+          request.nesting + 1,  request.toDevice};
       return apply(terminal, out);
     }
   }
@@ -187,8 +194,8 @@ StrokeError Applier::applyAlong(const Request& request, const StrokeDefinition& 
                         backboneLength * effective.effective.backboneScale, definition.thickness};
   Deformation deformation(frame, skeleton, request.width);
   FleshFitter fitter(deformation, request.toDevice, tolerance_, budget_);
-  bool random = definition.method == RecursionMethod::Random &&
-                hasSelfApplication(picture, request.name);
+  bool random =
+      definition.method == RecursionMethod::Random && hasSelfApplication(picture, request.name);
   for (const PictureElement& element : picture) {
     StrokeError error = StrokeError::None;
     if (const auto* item = std::get_if<FleshItem>(&element)) {
@@ -217,17 +224,16 @@ StrokeError Applier::paintItem(const FleshItem& item, FleshFitter& fitter, bool 
 }
 
 StrokeError Applier::applySubStroke(const Request& request, const StrokeDefinition& definition,
-                                    const SubStrokeApplication& sub,
-                                    const Deformation& deformation, FleshFitter& fitter,
-                                    std::vector<FleshItem>& out) {
+                                    const SubStrokeApplication& sub, const Deformation& deformation,
+                                    FleshFitter& fitter, std::vector<FleshItem>& out) {
   int selfDepth = sub.strokeName == request.name ? request.selfDepth + 1 : 0;
   if (definition.subStrokes == SubStrokeMode::Deferred) {
     Path mappedPath;
     if (!fitter.mapPath(sub.path, mappedPath)) return StrokeError::LimitCheck;
-    WidthSpec width = deferredWidth(sub, deformation,
-                                    definition.subStrokeWidth == SubStrokeWidth::Proportional);
-    Request inner{sub.strokeName, mappedPath, width, sub.shearDegrees, selfDepth,
-                  request.nesting + 1, request.toDevice};
+    WidthSpec width =
+        deferredWidth(sub, deformation, definition.subStrokeWidth == SubStrokeWidth::Proportional);
+    Request inner{sub.strokeName, mappedPath,          width,           sub.shearDegrees,
+                  selfDepth,      request.nesting + 1, request.toDevice};
     return apply(inner, out);
   }
   // Flattened: the sub-stroke is drawn in definition space, at the resolution the outer map
@@ -238,7 +244,7 @@ StrokeError Applier::applySubStroke(const Request& request, const StrokeDefiniti
   graphics::Matrix definitionToDevice =
       graphics::concat(graphics::Matrix::scaling(spread, spread), request.toDevice);
   std::vector<FleshItem> flat;
-  Request inner{sub.strokeName, sub.path, sub.width, sub.shearDegrees, selfDepth,
+  Request inner{sub.strokeName,      sub.path,          sub.width, sub.shearDegrees, selfDepth,
                 request.nesting + 1, definitionToDevice};
   StrokeError error = apply(inner, flat);
   if (error != StrokeError::None) return error;
@@ -309,11 +315,12 @@ StrokeError applyStroke(const StrokeLibrary& library, const std::string& name,
                         std::vector<FleshItem>& out) {
   Applier applier(library, application, budget);
   std::vector<FleshItem> items;
-  Applier::Request request{name, application.path, application.width, application.shearDegrees,
-                           0, 0, application.ctm};
+  Applier::Request request{name, application.path, application.width, application.shearDegrees, 0,
+                           0,    application.ctm};
   StrokeError error = applier.apply(request, items);
   if (error != StrokeError::None) return error;
-  out.insert(out.end(), std::make_move_iterator(items.begin()), std::make_move_iterator(items.end()));
+  out.insert(out.end(), std::make_move_iterator(items.begin()),
+             std::make_move_iterator(items.end()));
   return StrokeError::None;
 }
 

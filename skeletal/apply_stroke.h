@@ -14,14 +14,14 @@
 namespace sinew::skeletal {
 
 struct Application {
-  Path path;                   // user space; every subpath is applied separately
-  WidthSpec width;             // user space; a profile is sampled along each subpath
+  Path path;        // user space; every subpath is applied separately
+  WidthSpec width;  // user space; a profile is sampled along each subpath
   double shearDegrees = 0;
   Join join = Join::Miter;
   double miterLimit = 10;
-  graphics::Matrix ctm;        // user -> device; only for the tolerance and /MinSize
-  double tolerance = 0.1;      // device pixels
-  Color currentColor;          // what black becomes under /Colorize
+  graphics::Matrix ctm;    // user -> device; only for the tolerance and /MinSize
+  double tolerance = 0.1;  // device pixels
+  Color currentColor;      // what black becomes under /Colorize
 };
 
 enum class StrokeError {

@@ -37,17 +37,16 @@ Path blendPaths(const std::vector<const Path*>& paths, const std::vector<double>
   return withPoints(*paths.front(), points);
 }
 
-PictureElement blendElement(const std::vector<const Picture*>& pictures, size_t index,
-                            const std::vector<double>& weights) {
+PictureElement blendElement(const Picture& base, const std::vector<const Picture*>& pictures,
+                            size_t index, const std::vector<double>& weights) {
   std::vector<const Path*> paths;
   for (const Picture* p : pictures) {
     const PictureElement& e = (*p)[index];
     paths.push_back(std::holds_alternative<FleshItem>(e) ? &std::get<FleshItem>(e).path
-                                                          : &std::get<SubStrokeApplication>(e).path);
+                                                         : &std::get<SubStrokeApplication>(e).path);
   }
-  // Paint and names come from the base picture (pictures[base] is the k = 1 one, any is fine
-  // for structure); geometry, widths and shears are blended.
-  PictureElement out = (*pictures.front())[index];
+  // Paint and names come from the base picture; geometry, widths and shears are blended.
+  PictureElement out = base[index];
   if (auto* item = std::get_if<FleshItem>(&out)) {
     item->path = blendPaths(paths, weights);
     return out;
@@ -81,7 +80,7 @@ Picture blendExamples(const StrokeDefinition& definition, double k) {
   Picture out;
   out.reserve(definition.picture.size());
   for (size_t i = 0; i < definition.picture.size(); ++i) {
-    out.push_back(blendElement(pictures, i, weights));
+    out.push_back(blendElement(definition.picture, pictures, i, weights));
   }
   return out;
 }

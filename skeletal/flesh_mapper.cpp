@@ -13,10 +13,12 @@ using graphics::cross;
 using graphics::dot;
 using graphics::leftNormal;
 
-constexpr int kMaxSubdivision = 24;        // halvings of one flesh segment
+constexpr int kMaxSubdivision = 24;  // halvings of one flesh segment
 constexpr double kLineSamples[3] = {0.25, 0.5, 0.75};
 
-bool finitePoint(Point p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool finitePoint(Point p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
 
 Point bezier(Point p0, Point c1, Point c2, Point p3, double t) {
   double s = 1 - t;
@@ -81,12 +83,8 @@ bool FleshFitter::mapPath(const Path& definitionPath, Path& out) {
         mappedCurrent = mappedStart = deformation_.map(p[0]);
         mappedPath.moveTo(mappedCurrent);
         return;
-      case graphics::Verb::Line:
-        curve.p[3] = p[0];
-        break;
-      case graphics::Verb::Cubic:
-        curve = Curve{{current, p[0], p[1], p[2]}, true};
-        break;
+      case graphics::Verb::Line: curve.p[3] = p[0]; break;
+      case graphics::Verb::Cubic: curve = Curve{{current, p[0], p[1], p[2]}, true}; break;
       case graphics::Verb::Close:
         if (!(current == start)) {
           curve.p[3] = start;
@@ -123,7 +121,8 @@ bool FleshFitter::fit(const Curve& curve, double t0, double t1, Point q0, Point 
     // tolerance: the mapped curve is about `size` device pixels long.
     Point middle = mapped(curve, 0.5 * (t0 + t1));
     double size = deviceDistance(q0, middle) + deviceDistance(middle, q1);
-    double precision = std::max((t1 - t0) * 1e-12, (t1 - t0) * 1e-3 * tolerance_ / std::max(size, 1e-300));
+    double precision =
+        std::max((t1 - t0) * 1e-12, (t1 - t0) * 1e-3 * tolerance_ / std::max(size, 1e-300));
     double lo = t0 + margin, hi = t1 - margin;
     for (int i = 0; i < 64 && hi - lo > precision; ++i) {
       double mid = 0.5 * (lo + hi);
@@ -142,8 +141,8 @@ bool FleshFitter::fit(const Curve& curve, double t0, double t1, Point q0, Point 
   return fitSmooth(curve, t0, t1, q0, q1, depth, out);
 }
 
-bool FleshFitter::fitSmooth(const Curve& curve, double t0, double t1, Point q0, Point q1,
-                            int depth, Path& out) {
+bool FleshFitter::fitSmooth(const Curve& curve, double t0, double t1, Point q0, Point q1, int depth,
+                            Path& out) {
   if (!budget_.spend(1)) return false;
   double span = t1 - t0;
   Point samples[3];

@@ -14,10 +14,10 @@ namespace sinew::skeletal {
 
 // Caps on the work of one application, shared by everything it expands into.
 struct Budget {
-  size_t maxSegments = 4'000'000;  // output path segments
-  int maxNesting = 64;             // sub-stroke applications inside one another
-  size_t maxRandomPoints = 50'000; // dots of one /Random attractor
-  size_t segments = 0;             // used so far
+  size_t maxSegments = 4'000'000;   // output path segments
+  int maxNesting = 64;              // sub-stroke applications inside one another
+  size_t maxRandomPoints = 50'000;  // dots of one /Random attractor
+  size_t segments = 0;              // used so far
 
   bool spend(size_t n) {
     segments += n;
@@ -76,7 +76,8 @@ class FleshFitter {
     Point at(double t) const;
   };
   bool fit(const Curve& curve, double t0, double t1, Point q0, Point q1, int depth, Path& out);
-  bool fitSmooth(const Curve& curve, double t0, double t1, Point q0, Point q1, int depth, Path& out);
+  bool fitSmooth(const Curve& curve, double t0, double t1, Point q0, Point q1, int depth,
+                 Path& out);
   double deviceDistance(Point a, Point b) const;
   Point mapped(const Curve& curve, double t) const { return deformation_.map(curve.at(t)); }
 

@@ -29,7 +29,8 @@ std::vector<double> catmullRomWeights(const std::vector<double>& knots, double k
     w[end] += 1;
     return w;
   }
-  size_t i = static_cast<size_t>(std::upper_bound(knots.begin(), knots.end(), k) - knots.begin()) - 1;
+  size_t i =
+      static_cast<size_t>(std::upper_bound(knots.begin(), knots.end(), k) - knots.begin()) - 1;
   i = std::min(i, n - 2);
   double h = knots[i + 1] - knots[i];
   double t = (k - knots[i]) / h, t2 = t * t, t3 = t2 * t;
@@ -114,7 +115,8 @@ std::vector<double> exampleWeights(const std::vector<double>& knots, double k,
                                                     : catmullRomWeights(knots, k);
 }
 
-KeyframeError catmullRomKeyframes(const std::vector<NumericTree>& keys, double t, NumericTree& out) {
+KeyframeError catmullRomKeyframes(const std::vector<NumericTree>& keys, double t,
+                                  NumericTree& out) {
   if (keys.size() < 2 || std::isnan(t)) return KeyframeError::RangeCheck;
   for (const NumericTree& key : keys) {
     if (!sameShape(key, keys.front())) return KeyframeError::RangeCheck;

@@ -22,7 +22,9 @@ struct NumericTree {
   std::vector<NumericTree> elements;
 
   static NumericTree leaf(double v) { return NumericTree{false, v, {}}; }
-  static NumericTree array(std::vector<NumericTree> e) { return NumericTree{true, 0, std::move(e)}; }
+  static NumericTree array(std::vector<NumericTree> e) {
+    return NumericTree{true, 0, std::move(e)};
+  }
   friend bool operator==(const NumericTree&, const NumericTree&) = default;
 };
 

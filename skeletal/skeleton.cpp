@@ -11,8 +11,8 @@ using graphics::cross;
 using graphics::dot;
 using graphics::leftNormal;
 
-constexpr int kArcSamples = 48;      // chords per cubic in its arc-length table
-constexpr double kMaxTilt = 1e8;     // tan of a half-turn that is all but a U-turn
+constexpr int kArcSamples = 48;   // chords per cubic in its arc-length table
+constexpr double kMaxTilt = 1e8;  // tan of a half-turn that is all but a U-turn
 
 Point bezierPoint(Point p0, Point c1, Point c2, Point p3, double t) {
   double s = 1 - t;
@@ -28,7 +28,9 @@ Point bezierSecondDerivative(Point p0, Point c1, Point c2, Point p3, double t) {
   return (c2 - c1 * 2 + p0) * (6 * (1 - t)) + (p3 - c2 * 2 + c1) * (6 * t);
 }
 
-bool finitePoint(Point p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool finitePoint(Point p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
 
 Point unit(Point v) {
   double l = graphics::length(v);
@@ -173,8 +175,9 @@ void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& option
   double scale = std::fabs(in.p3.x) + std::fabs(in.p3.y) + 1e-300;
   Point dIn = in.cubic ? firstDirection({in.p3 - in.c2, in.p3 - in.c1, in.p3 - in.p0}, scale)
                        : unit(in.p3 - in.p0);
-  Point dOut = out.cubic ? firstDirection({out.c1 - out.p0, out.c2 - out.p0, out.p3 - out.p0}, scale)
-                         : unit(out.p3 - out.p0);
+  Point dOut = out.cubic
+                   ? firstDirection({out.c1 - out.p0, out.c2 - out.p0, out.p3 - out.p0}, scale)
+                   : unit(out.p3 - out.p0);
   double turn = std::atan2(cross(dIn, dOut), dot(dIn, dOut));
   if (std::fabs(turn) < 1e-9) return;
   double halfTan = std::clamp(std::tan(turn / 2), -kMaxTilt, kMaxTilt);
@@ -197,8 +200,8 @@ void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& option
   wedge.outTangent = dOut;
   wedge.sigma = out.start;
   wedge.outerSide = turn > 0 ? -1 : 1;
-  wedge.shape = options.join == Join::Miter ? (mitreWithinLimit ? Join::Miter : Join::Bevel)
-                                            : options.join;
+  wedge.shape =
+      options.join == Join::Miter ? (mitreWithinLimit ? Join::Miter : Join::Bevel) : options.join;
   wedges_.push_back(wedge);
 }
 
@@ -221,8 +224,10 @@ Skeleton::Frame Skeleton::frameAt(const Segment& segment, double s) const {
   double speed = graphics::length(d1);
   if (!(speed > segment.length * 1e-9)) {  // a cusp: take the chord around it, no curvature
     constexpr double kStep = 1e-4;
-    Point after = bezierPoint(segment.p0, segment.c1, segment.c2, segment.p3, std::min(1.0, t + kStep));
-    Point before = bezierPoint(segment.p0, segment.c1, segment.c2, segment.p3, std::max(0.0, t - kStep));
+    Point after =
+        bezierPoint(segment.p0, segment.c1, segment.c2, segment.p3, std::min(1.0, t + kStep));
+    Point before =
+        bezierPoint(segment.p0, segment.c1, segment.c2, segment.p3, std::max(0.0, t - kStep));
     f.tangent = unit(after - before);
     return f;
   }
@@ -291,7 +296,7 @@ double Skeleton::lateralConvergence(double sigma, double n) const {
 
 int Skeleton::pieceAt(double sigma, double n) const {
   shear(sigma, n);
-  int segment = sigma < 0 ? -1
+  int segment = sigma < 0         ? -1
                 : sigma > length_ ? static_cast<int>(segments_.size())
                                   : static_cast<int>(segmentAt(sigma));
   if (style_ == StrokeStyle::Ribbon) return segment;

@@ -1,8 +1,8 @@
 #include "skeletal/speed_lines.h"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <random>
 
 #include "skeletal/flatten.h"
@@ -149,7 +149,8 @@ std::vector<SpeedLine> speedLines(const Path& outline, const std::vector<Matrix>
         covered += untilNext;
         double t = covered / acrossLength;
         double fraction = options.length * (1 - jitter * uniform());
-        out.push_back(makeLine(graphics::lerp(object[i], object[j], t), configurations, options, fraction));
+        out.push_back(
+            makeLine(graphics::lerp(object[i], object[j], t), configurations, options, fraction));
         untilNext = nextSpacing();
       }
       untilNext -= acrossLength - covered;

@@ -12,17 +12,17 @@
 namespace sinew::skeletal {
 
 struct SpeedLineOptions {
-  double spacing = 4;   // between line bases, across the motion, user space
-  double length = 1;    // fraction of the way back to the oldest configuration
-  double width = 1;     // base width of a triangle
-  double jitter = 0;    // 0..1: randomness of spacing and length
+  double spacing = 4;  // between line bases, across the motion, user space
+  double length = 1;   // fraction of the way back to the oldest configuration
+  double width = 1;    // base width of a triangle
+  double jitter = 0;   // 0..1: randomness of spacing and length
   uint32_t seed = 0;
 };
 
 struct SpeedLine {
-  graphics::Point base;    // on the trailing edge, at the newest configuration
-  graphics::Path trail;    // Catmull-Rom curve from the base back through the older positions
-  graphics::Path triangle; // base `width` across the motion, apex at the trail's end
+  graphics::Point base;     // on the trailing edge, at the newest configuration
+  graphics::Path trail;     // Catmull-Rom curve from the base back through the older positions
+  graphics::Path triangle;  // base `width` across the motion, apex at the trail's end
 };
 
 // `outline` is the object in its own coordinates; `configurations` (at least two, oldest first)

@@ -57,7 +57,9 @@ Anchor Anchor::rectangle(Point lowerLeft, Point upperRight, Point origin) {
 
 namespace {
 
-bool finite(Point p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool finite(Point p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
 
 bool pathIsFinite(const Path& path) {
   return std::all_of(path.points().begin(), path.points().end(), finite);
@@ -99,7 +101,8 @@ DefinitionError checkExamples(const StrokeDefinition& d) {
     factors.push_back(example.k);
     if (example.picture.size() != d.picture.size()) return DefinitionError::ExampleMismatch;
     for (size_t i = 0; i < d.picture.size(); ++i) {
-      if (DefinitionError e = checkElement(example.picture[i]); e != DefinitionError::None) return e;
+      if (DefinitionError e = checkElement(example.picture[i]); e != DefinitionError::None)
+        return e;
       if (!sameShape(d.picture[i], example.picture[i])) return DefinitionError::ExampleMismatch;
     }
   }

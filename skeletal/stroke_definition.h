@@ -75,7 +75,7 @@ enum class RecursionMethod { Recurse, Random };
 // Why a definition is refused; every case is a PostScript rangecheck from defstroke.
 enum class DefinitionError {
   None,
-  EmptyPicture,         // no items to take a default backbone from
+  EmptyPicture,  // no items to take a default backbone from
   ZeroLengthBackbone,
   BadThickness,         // <= 0 or not finite
   NonFiniteCoordinate,  // NaN or infinity anywhere in the definition
@@ -99,8 +99,8 @@ struct StrokeDefinition {
   StrokeStyle style = StrokeStyle::Normal;
   bool colorize = false;
   int maxDepth = 6;
-  double minSize = 0.5;       // device pixels
-  std::string terminal;       // empty: no terminal stroke
+  double minSize = 0.5;  // device pixels
+  std::string terminal;  // empty: no terminal stroke
   RecursionMethod method = RecursionMethod::Recurse;
 
   DefinitionError validate() const;

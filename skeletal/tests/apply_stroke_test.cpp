@@ -16,7 +16,9 @@ using testing::polyline;
 using testing::rectanglePath;
 using testing::rectangleStroke;
 
-FleshItem item(Path path, Color color = {}) { return FleshItem{std::move(path), FillRule::NonZero, color}; }
+FleshItem item(Path path, Color color = {}) {
+  return FleshItem{std::move(path), FillRule::NonZero, color};
+}
 
 Application along(Path path, double width) {
   Application app;
@@ -91,7 +93,7 @@ TEST(ApplyStroke, ShearTurnsTheLateralAxisTowardTheDirectionOfTravel) {
   app.shearDegrees = 45;
   auto out = apply(library, "rect", app);
   double s = std::sqrt(0.5);
-  EXPECT_NEAR(coveredArea(out, -50, 50, 0.05), 200 * 40 * s, 5);  // rows quantise the height
+  EXPECT_NEAR(coveredArea(out, -50, 50, 0.05), 200 * 40 * s, 5);    // rows quantise the height
   EXPECT_TRUE(coversPoint(out, {200 + 20 * s - 1, 20 * s - 0.5}));  // the leaning top end
   EXPECT_FALSE(coversPoint(out, {1, 20 * s - 0.5}));
 }
@@ -175,8 +177,10 @@ TEST(ApplyStroke, ExamplesAreInterpolatedAtTheApplicationsAspectFactor) {
 StrokeDefinition binaryRecursion(int maxDepth, bool withTrunk) {
   StrokeDefinition d;
   if (withTrunk) d.picture.push_back(item(rectanglePath({0, -0.1}, {1, 0.1})));
-  d.picture.push_back(SubStrokeApplication{"tree", polyline({{0, 0.2}, {0.5, 0.2}}), WidthSpec::constant(0.5), 0});
-  d.picture.push_back(SubStrokeApplication{"tree", polyline({{0.5, -0.2}, {1, -0.2}}), WidthSpec::constant(0.5), 0});
+  d.picture.push_back(
+      SubStrokeApplication{"tree", polyline({{0, 0.2}, {0.5, 0.2}}), WidthSpec::constant(0.5), 0});
+  d.picture.push_back(SubStrokeApplication{"tree", polyline({{0.5, -0.2}, {1, -0.2}}),
+                                           WidthSpec::constant(0.5), 0});
   d.maxDepth = maxDepth;
   d.minSize = 0;
   d.terminal = "leaf";
@@ -219,8 +223,10 @@ TEST(ApplyStroke, BudgetExceededIsLimitcheckAndOutputsNothing) {
   // Mutual recursion through other names runs into the nesting limit.
   StrokeLibrary cycle;
   StrokeDefinition a, b;
-  a.picture.push_back(SubStrokeApplication{"b", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
-  b.picture.push_back(SubStrokeApplication{"a", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
+  a.picture.push_back(
+      SubStrokeApplication{"b", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
+  b.picture.push_back(
+      SubStrokeApplication{"a", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
   cycle.define("a", a);
   cycle.define("b", b);
   Budget fresh;
@@ -234,7 +240,8 @@ TEST(ApplyStroke, UndefinedNamesAndBadWidths) {
   apply(library, "nothing", app, StrokeError::Undefined);
   StrokeDefinition outer;
   outer.picture.push_back(item(rectanglePath({0, 0}, {1, 1})));
-  outer.picture.push_back(SubStrokeApplication{"gone", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
+  outer.picture.push_back(
+      SubStrokeApplication{"gone", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
   library.define("outer", outer);
   EXPECT_TRUE(apply(library, "outer", app, StrokeError::Undefined).empty());
   app.width = WidthSpec{{}};
@@ -246,7 +253,8 @@ TEST(ApplyStroke, UndefinedNamesAndBadWidths) {
 TEST(ApplyStroke, SubStrokesAreLookedUpAtApplicationTime) {
   StrokeLibrary library = libraryWith("inner", rectangleStroke());
   StrokeDefinition outer;
-  outer.picture.push_back(SubStrokeApplication{"inner", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(0.5), 0});
+  outer.picture.push_back(
+      SubStrokeApplication{"inner", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(0.5), 0});
   library.define("outer", outer);
   Application app = along(polyline({{0, 0}, {100, 0}}), 40);
   EXPECT_NEAR(coveredArea(apply(library, "outer", app), -50, 50, 0.05), 100 * 20, 1);
@@ -257,7 +265,8 @@ TEST(ApplyStroke, SubStrokesAreLookedUpAtApplicationTime) {
 StrokeLibrary nested(SubStrokeMode mode, SubStrokeWidth width) {
   StrokeLibrary library = libraryWith("inner", rectangleStroke());
   StrokeDefinition outer;
-  outer.picture.push_back(SubStrokeApplication{"inner", polyline({{0, 0.25}, {1, 0.25}}), WidthSpec::constant(0.5), 0});
+  outer.picture.push_back(
+      SubStrokeApplication{"inner", polyline({{0, 0.25}, {1, 0.25}}), WidthSpec::constant(0.5), 0});
   outer.subStrokes = mode;
   outer.subStrokeWidth = width;
   library.define("outer", outer);
@@ -277,10 +286,12 @@ TEST(ApplyStroke, DeferredAndFlattenedAgreeAlongAStraightPath) {
 TEST(ApplyStroke, ProportionalWidthFollowsTheConvergenceOnTheInnerSide) {
   // A left turn: the sub-stroke lies on the inner side, where lateral lines converge.
   Application app = along(polyline({{0, 0}, {100, 0}, {100, 100}}), 40);
-  double proportional =
-      coveredArea(apply(nested(SubStrokeMode::Deferred, SubStrokeWidth::Proportional), "outer", app), -50, 150, 0.05);
+  double proportional = coveredArea(
+      apply(nested(SubStrokeMode::Deferred, SubStrokeWidth::Proportional), "outer", app), -50, 150,
+      0.05);
   double invariant =
-      coveredArea(apply(nested(SubStrokeMode::Deferred, SubStrokeWidth::Invariant), "outer", app), -50, 150, 0.05);
+      coveredArea(apply(nested(SubStrokeMode::Deferred, SubStrokeWidth::Invariant), "outer", app),
+                  -50, 150, 0.05);
   EXPECT_LT(proportional, invariant - 50);
 }
 
@@ -304,9 +315,10 @@ TEST(ApplyStroke, FleshCurvesAreSubdividedNotJustTheirControlPoints) {
   // points would give a straight chord.
   StrokeDefinition d;
   d.picture.push_back(item(polyline({{0, 0.4}, {1, 0.4}, {1, 0.5}, {0, 0.5}}, true)));
-  auto out = apply(libraryWith("band", d), "band",
-                   along(polyline({{0, 0}, {100, 0}, {100, 100}}), 100));
-  EXPECT_TRUE(coversPoint(out, {55, 45}));   // the band turns the inner corner near (60, 40)-(50, 50)
+  auto out =
+      apply(libraryWith("band", d), "band", along(polyline({{0, 0}, {100, 0}, {100, 100}}), 100));
+  EXPECT_TRUE(
+      coversPoint(out, {55, 45}));  // the band turns the inner corner near (60, 40)-(50, 50)
   EXPECT_FALSE(coversPoint(out, {30, 70}));  // and does not cut across it
 }
 
@@ -322,7 +334,8 @@ TEST(ApplyStroke, DegenerateApplicationsPaintNothingAndStayFinite) {
   apply(library, "rect", along(polyline({{0, 0}, {50, 0}, {50, 0}, {0, 0}}), 10));
   apply(library, "rect", along(polyline({{0, 0}, {1e150, 1e150}}), 1e-150));
   apply(library, "rect", along(polyline({{0, 0}, {1e-150, 0}}), 1e150));
-  apply(library, "rect", along(polyline({{0, 0}, {std::numeric_limits<double>::infinity(), 0}}), 1));
+  apply(library, "rect",
+        along(polyline({{0, 0}, {std::numeric_limits<double>::infinity(), 0}}), 1));
 }
 
 TEST(ApplyStroke, RandomMethodPlotsTheAttractorDeterministically) {
@@ -357,7 +370,8 @@ TEST(ApplyStroke, FiftyThousandVertexFleshAlongACubicTakesMilliseconds) {
   s.cubicTo({300, 400}, {600, -400}, {900, 0});
   auto start = std::chrono::steady_clock::now();
   auto out = apply(library, "dense", along(s, 30));
-  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(out.size(), 1u);
   EXPECT_GE(testing::segmentCount(out[0].path), 50000u);
   RecordProperty("milliseconds", std::to_string(ms));

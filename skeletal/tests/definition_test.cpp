@@ -1,9 +1,8 @@
-#include "skeletal/stroke_definition.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "skeletal/stroke_definition.h"
 #include "tests/test_support.h"
 
 namespace sinew::skeletal {
@@ -35,7 +34,8 @@ TEST(StrokeDefinition, RangecheckCases) {
   d.minSize = -0.5;
   EXPECT_EQ(d.validate(), DefinitionError::BadMinSize);
   d = rectangleStroke();
-  d.picture.push_back(SubStrokeApplication{"x", testing::polyline({{0, 0}, {1, 0}}), WidthSpec{{}}, 0});
+  d.picture.push_back(
+      SubStrokeApplication{"x", testing::polyline({{0, 0}, {1, 0}}), WidthSpec{{}}, 0});
   EXPECT_EQ(d.validate(), DefinitionError::BadWidth);
 }
 

@@ -39,8 +39,9 @@ TEST(ExampleWeights, PolynomialReproducesAQuadraticCatmullRomDoesNot) {
   std::vector<double> knots{1, 2, 4};
   std::vector<double> square{1, 4, 16};
   EXPECT_NEAR(blend(exampleWeights(knots, 3, ExampleInterpolation::Polynomial), square), 9, 1e-9);
-  EXPECT_GT(std::fabs(blend(exampleWeights(knots, 3, ExampleInterpolation::CatmullRom), square) - 9),
-            0.1);
+  EXPECT_GT(
+      std::fabs(blend(exampleWeights(knots, 3, ExampleInterpolation::CatmullRom), square) - 9),
+      0.1);
 }
 
 TEST(ExampleWeights, ExtrapolateLinearlyOutsideTheExamples) {
@@ -73,7 +74,8 @@ TEST(CatmullRomKeyframes, PassesThroughKeysAndClampsTime) {
   EXPECT_DOUBLE_EQ(out.number, 0);
   ASSERT_EQ(catmullRomKeyframes(keys, 99, out), KeyframeError::None);
   EXPECT_DOUBLE_EQ(out.number, 5);
-  // Halfway through the first span the keys (0 duplicated, 0, 10, 5) weigh -1/16, 9/16, 9/16, -1/16.
+  // Halfway through the first span the keys (0 duplicated, 0, 10, 5) weigh -1/16, 9/16, 9/16,
+  // -1/16.
   ASSERT_EQ(catmullRomKeyframes(keys, 0.5, out), KeyframeError::None);
   EXPECT_NEAR(out.number, 9.0 / 16 * 10 - 1.0 / 16 * 5, 1e-12);
 }

@@ -3,7 +3,6 @@
 // limit. The references are Ghostscript's own stroke outlines (ghostscript_outlines.h).
 #include <gtest/gtest.h>
 
-
 #include "tests/test_support.h"
 
 namespace sinew::skeletal {
@@ -32,8 +31,9 @@ Path zigzag(bool closed = false) {
   return polyline({{50, 50}, {250, 80}, {300, 250}, {150, 300}, {120, 180}}, closed);
 }
 
-// Rows 0.05 units apart, exact along each row. The outlines are about 1500 units long; Ghostscript's
-// are rounded to 0.01 and its round joins flattened, so a few square units of difference remain.
+// Rows 0.05 units apart, exact along each row. The outlines are about 1500 units long;
+// Ghostscript's are rounded to 0.01 and its round joins flattened, so a few square units of
+// difference remain.
 constexpr double kStep = 0.05;
 constexpr double kAllowed = 6;
 
@@ -60,7 +60,8 @@ TEST(RectangleFleshMatchesPostScriptStroke, BevelJoins) {
 TEST(RectangleFleshMatchesPostScriptStroke, MitresBeyondTheLimitBecomeBevels) {
   Path ours = applyRectangle(zigzag(), Join::Miter, 1.3);
   expectSameArea(ours, pathFromOutline(testing::kZigzagMiterLimit13));
-  EXPECT_GT(differenceArea(ours, pathFromOutline(testing::kZigzagMiter), 0, 400, kStep), 10 * kAllowed);
+  EXPECT_GT(differenceArea(ours, pathFromOutline(testing::kZigzagMiter), 0, 400, kStep),
+            10 * kAllowed);
 }
 
 TEST(RectangleFleshMatchesPostScriptStroke, ClosedSubpathHasAJointAtTheClosingPoint) {

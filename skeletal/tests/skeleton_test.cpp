@@ -44,13 +44,14 @@ TEST(Skeleton, CubicIsParametrisedByArcLength) {
   // Halfway along is the symmetric point; the normal points to the centre.
   double r = 100 / std::sqrt(2.0);
   expectNear(s[0].map(s[0].length() / 2, 0), {r, r}, 1e-6);
-  expectNear(s[0].map(s[0].length() / 2, 10), {r - 10 / std::sqrt(2.0), r - 10 / std::sqrt(2.0)}, 0.05);
+  expectNear(s[0].map(s[0].length() / 2, 10), {r - 10 / std::sqrt(2.0), r - 10 / std::sqrt(2.0)},
+             0.05);
 }
 
 TEST(Skeleton, CornerSidesMeetOnTheBisector) {
   auto s = Skeleton::fromPath(polyline({{0, 0}, {100, 0}, {100, 100}}), {});
   ASSERT_EQ(s.size(), 1u);
-  expectNear(s[0].map(100, 10), {90, 10});    // inner side: where the inner edges cross
+  expectNear(s[0].map(100, 10), {90, 10});     // inner side: where the inner edges cross
   expectNear(s[0].map(100, -10), {110, -10});  // outer side: the mitre point
   EXPECT_TRUE(s[0].wedges().empty());
 }

@@ -96,7 +96,9 @@ inline double differenceArea(const Path& a, const Path& b, double minY, double m
   auto la = flattenForFill(a, 0.01), lb = flattenForFill(b, 0.01);
   double area = 0;
   for (double y = minY + step / 2; y < maxY; y += step) {
-    area += symmetricDifference(rowSpans(la, y, FillRule::NonZero), rowSpans(lb, y, FillRule::NonZero)) * step;
+    area += symmetricDifference(rowSpans(la, y, FillRule::NonZero),
+                                rowSpans(lb, y, FillRule::NonZero)) *
+            step;
   }
   return area;
 }
@@ -116,7 +118,10 @@ inline Path polyline(std::initializer_list<Point> points, bool closed = false) {
   Path path;
   bool first = true;
   for (Point p : points) {
-    if (first) path.moveTo(p); else path.lineTo(p);
+    if (first)
+      path.moveTo(p);
+    else
+      path.lineTo(p);
     first = false;
   }
   if (closed) path.close();
