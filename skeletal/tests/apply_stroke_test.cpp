@@ -394,3 +394,53 @@ TEST(StrokeOutline, CollectsAllItemsIntoOnePath) {
 
 }  // namespace
 }  // namespace sinew::skeletal
+
+namespace sinew::skeletal {
+namespace {
+
+double distanceToPolylines(Point p, const std::vector<Polyline>& lines) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Polyline& l : lines) {
+    for (size_t i = 0; i + 1 < l.size(); ++i) {
+      Point d = l[i + 1] - l[i];
+      double len2 = graphics::dot(d, d);
+      double t = len2 > 0 ? std::clamp(graphics::dot(p - l[i], d) / len2, 0.0, 1.0) : 0;
+      best = std::min(best, graphics::length(p - (l[i] + d * t)));
+    }
+  }
+  return best;
+}
+
+TEST(ApplyStroke, OutputIsWithinTheToleranceInDevicePixels) {
+  // The flesh's top edge, mapped point by point, must lie within 0.1 device pixel of the
+  // output, with a CTM that scales by 4 (so 0.025 in user space), along an S curve.
+  auto library = testing::rectangleStroke();
+  StrokeLibrary lib;
+  lib.define("rect", library);
+  Path s;
+  s.moveTo({0, 0});
+  s.cubicTo({100, 150}, {200, -150}, {300, 0});
+  Application app;
+  app.path = s;
+  app.width = WidthSpec::constant(40);
+  app.ctm = graphics::Matrix::scaling(4, 4);
+  Budget budget;
+  std::vector<FleshItem> out;
+  ASSERT_EQ(applyStroke(lib, "rect", app, budget, out), StrokeError::None);
+  ASSERT_EQ(out.size(), 1u);
+  auto lines = flattenForFill(out[0].path, 1e-4);
+  auto skeleton = Skeleton::fromPath(s, {});
+  double worst = 0;
+  for (int i = 1; i < 1000; ++i) {
+    double sigma = skeleton[0].length() * i / 1000.0;
+    for (double n : {20.0, -20.0}) {
+      worst = std::max(worst, distanceToPolylines(skeleton[0].map(sigma, n), lines));
+    }
+  }
+  EXPECT_LT(worst * 4, 0.1);
+  EXPECT_GT(worst, 0);  // the fit is not a dense polyline through every sample
+  EXPECT_LT(testing::segmentCount(out[0].path), 200u);
+}
+
+}  // namespace
+}  // namespace sinew::skeletal
