@@ -14,7 +14,7 @@ namespace sinew::skeletal {
 
 // Caps on the work of one application, shared by everything it expands into.
 struct Budget {
-  size_t maxSegments = 4'000'000;   // output path segments
+  size_t maxSegments = 2'000'000;   // output path segments (about 100 MB of path at most)
   int maxNesting = 64;              // sub-stroke applications inside one another
   size_t maxRandomPoints = 50'000;  // dots of one /Random attractor
   size_t segments = 0;              // used so far

@@ -13,9 +13,12 @@ using testing::itemsAsPath;
 using testing::pathFromOutline;
 using testing::polyline;
 
-Path applyRectangle(const Path& path, Join join, double miterLimit) {
+Path applyRectangle(const Path& path, Join join, double miterLimit,
+                    Overlap overlap = Overlap::Avoid) {
   StrokeLibrary library;
-  EXPECT_EQ(library.define("rect", testing::rectangleStroke()), DefinitionError::None);
+  StrokeDefinition rectangle = testing::rectangleStroke();
+  rectangle.overlap = overlap;
+  EXPECT_EQ(library.define("rect", rectangle), DefinitionError::None);
   Application app;
   app.path = path;
   app.width = WidthSpec::constant(30);
@@ -62,6 +65,17 @@ TEST(RectangleFleshMatchesPostScriptStroke, MitresBeyondTheLimitBecomeBevels) {
   expectSameArea(ours, pathFromOutline(testing::kZigzagMiterLimit13));
   EXPECT_GT(differenceArea(ours, pathFromOutline(testing::kZigzagMiter), 0, 400, kStep),
             10 * kAllowed);
+}
+
+// With naive normals the segments' rectangles overlap on the inner side, but their union is
+// still what `stroke` paints.
+TEST(RectangleFleshMatchesPostScriptStroke, AllowOverlapPaintsTheSameUnion) {
+  expectSameArea(applyRectangle(zigzag(), Join::Miter, 10, Overlap::Allow),
+                 pathFromOutline(testing::kZigzagMiter));
+  expectSameArea(applyRectangle(zigzag(), Join::Round, 10, Overlap::Allow),
+                 pathFromOutline(testing::kZigzagRound));
+  expectSameArea(applyRectangle(zigzag(), Join::Bevel, 10, Overlap::Allow),
+                 pathFromOutline(testing::kZigzagBevel));
 }
 
 TEST(RectangleFleshMatchesPostScriptStroke, ClosedSubpathHasAJointAtTheClosingPoint) {
