@@ -444,3 +444,23 @@ TEST(ApplyStroke, OutputIsWithinTheToleranceInDevicePixels) {
 
 }  // namespace
 }  // namespace sinew::skeletal
+
+namespace sinew::skeletal {
+namespace {
+
+TEST(ApplyStroke, ExamplesBlendSubStrokeWidths) {
+  StrokeLibrary library;
+  library.define("rect", rectangleStroke());
+  StrokeDefinition d;
+  d.picture.push_back(
+      SubStrokeApplication{"rect", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(0.5), 0});
+  d.examples.push_back(
+      {3, {SubStrokeApplication{"rect", polyline({{0, 0}, {3, 0}}), WidthSpec::constant(0.25), 0}}});
+  library.define("outer", d);
+  // k = (200 / 100) / 1 = 2: the sub-stroke is 0.375 thicknesses wide, 37.5 user units.
+  auto out = apply(library, "outer", along(polyline({{0, 0}, {200, 0}}), 100));
+  EXPECT_NEAR(coveredArea(out, -60, 60, 0.05), 200 * 37.5, 2);
+}
+
+}  // namespace
+}  // namespace sinew::skeletal
