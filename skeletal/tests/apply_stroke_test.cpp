@@ -203,6 +203,14 @@ TEST(ApplyStroke, RecursionDrawsMToTheNTerminals) {
   }
 }
 
+TEST(ApplyStroke, FlattenedRecursionDrawsTheSameCount) {
+  StrokeLibrary library = treeLibrary(3, true);
+  StrokeDefinition d = binaryRecursion(3, true);
+  d.subStrokes = SubStrokeMode::Flattened;
+  library.define("tree", d);
+  EXPECT_EQ(apply(library, "tree", along(polyline({{0, 0}, {800, 0}}), 100)).size(), 15u);
+}
+
 TEST(ApplyStroke, RecursionStopsBelowMinSize) {
   StrokeLibrary library = treeLibrary(10, false);
   StrokeDefinition d = binaryRecursion(10, false);
@@ -332,6 +340,7 @@ TEST(ApplyStroke, DegenerateApplicationsPaintNothingAndStayFinite) {
   cusp.cubicTo({100, 100}, {0, 100}, {100, 0});
   apply(library, "rect", along(cusp, 10));
   apply(library, "rect", along(polyline({{0, 0}, {50, 0}, {50, 0}, {0, 0}}), 10));
+  apply(library, "rect", along(polyline({{0, 0}, {50, 0}}, true), 10));
   apply(library, "rect", along(polyline({{0, 0}, {1e150, 1e150}}), 1e-150));
   apply(library, "rect", along(polyline({{0, 0}, {1e-150, 0}}), 1e150));
   apply(library, "rect",
