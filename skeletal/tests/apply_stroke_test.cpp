@@ -16,7 +16,9 @@ using testing::polyline;
 using testing::rectanglePath;
 using testing::rectangleStroke;
 
-FleshItem item(Path path, Color color = {}) { return FleshItem{std::move(path), FillRule::NonZero, color}; }
+FleshItem item(Path path, Color color = {}) {
+  return FleshItem{std::move(path), FillRule::NonZero, color};
+}
 
 Application along(Path path, double width) {
   Application app;
@@ -91,7 +93,7 @@ TEST(ApplyStroke, ShearTurnsTheLateralAxisTowardTheDirectionOfTravel) {
   app.shearDegrees = 45;
   auto out = apply(library, "rect", app);
   double s = std::sqrt(0.5);
-  EXPECT_NEAR(coveredArea(out, -50, 50, 0.05), 200 * 40 * s, 5);  // rows quantise the height
+  EXPECT_NEAR(coveredArea(out, -50, 50, 0.05), 200 * 40 * s, 5);    // rows quantise the height
   EXPECT_TRUE(coversPoint(out, {200 + 20 * s - 1, 20 * s - 0.5}));  // the leaning top end
   EXPECT_FALSE(coversPoint(out, {1, 20 * s - 0.5}));
 }
@@ -175,8 +177,10 @@ TEST(ApplyStroke, ExamplesAreInterpolatedAtTheApplicationsAspectFactor) {
 StrokeDefinition binaryRecursion(int maxDepth, bool withTrunk) {
   StrokeDefinition d;
   if (withTrunk) d.picture.push_back(item(rectanglePath({0, -0.1}, {1, 0.1})));
-  d.picture.push_back(SubStrokeApplication{"tree", polyline({{0, 0.2}, {0.5, 0.2}}), WidthSpec::constant(0.5), 0});
-  d.picture.push_back(SubStrokeApplication{"tree", polyline({{0.5, -0.2}, {1, -0.2}}), WidthSpec::constant(0.5), 0});
+  d.picture.push_back(
+      SubStrokeApplication{"tree", polyline({{0, 0.2}, {0.5, 0.2}}), WidthSpec::constant(0.5), 0});
+  d.picture.push_back(SubStrokeApplication{"tree", polyline({{0.5, -0.2}, {1, -0.2}}),
+                                           WidthSpec::constant(0.5), 0});
   d.maxDepth = maxDepth;
   d.minSize = 0;
   d.terminal = "leaf";
@@ -199,6 +203,14 @@ TEST(ApplyStroke, RecursionDrawsMToTheNTerminals) {
   }
 }
 
+TEST(ApplyStroke, FlattenedRecursionDrawsTheSameCount) {
+  StrokeLibrary library = treeLibrary(3, true);
+  StrokeDefinition d = binaryRecursion(3, true);
+  d.subStrokes = SubStrokeMode::Flattened;
+  library.define("tree", d);
+  EXPECT_EQ(apply(library, "tree", along(polyline({{0, 0}, {800, 0}}), 100)).size(), 15u);
+}
+
 TEST(ApplyStroke, RecursionStopsBelowMinSize) {
   StrokeLibrary library = treeLibrary(10, false);
   StrokeDefinition d = binaryRecursion(10, false);
@@ -219,8 +231,10 @@ TEST(ApplyStroke, BudgetExceededIsLimitcheckAndOutputsNothing) {
   // Mutual recursion through other names runs into the nesting limit.
   StrokeLibrary cycle;
   StrokeDefinition a, b;
-  a.picture.push_back(SubStrokeApplication{"b", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
-  b.picture.push_back(SubStrokeApplication{"a", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
+  a.picture.push_back(
+      SubStrokeApplication{"b", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
+  b.picture.push_back(
+      SubStrokeApplication{"a", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
   cycle.define("a", a);
   cycle.define("b", b);
   Budget fresh;
@@ -234,7 +248,8 @@ TEST(ApplyStroke, UndefinedNamesAndBadWidths) {
   apply(library, "nothing", app, StrokeError::Undefined);
   StrokeDefinition outer;
   outer.picture.push_back(item(rectanglePath({0, 0}, {1, 1})));
-  outer.picture.push_back(SubStrokeApplication{"gone", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
+  outer.picture.push_back(
+      SubStrokeApplication{"gone", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
   library.define("outer", outer);
   EXPECT_TRUE(apply(library, "outer", app, StrokeError::Undefined).empty());
   app.width = WidthSpec{{}};
@@ -246,7 +261,8 @@ TEST(ApplyStroke, UndefinedNamesAndBadWidths) {
 TEST(ApplyStroke, SubStrokesAreLookedUpAtApplicationTime) {
   StrokeLibrary library = libraryWith("inner", rectangleStroke());
   StrokeDefinition outer;
-  outer.picture.push_back(SubStrokeApplication{"inner", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(0.5), 0});
+  outer.picture.push_back(
+      SubStrokeApplication{"inner", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(0.5), 0});
   library.define("outer", outer);
   Application app = along(polyline({{0, 0}, {100, 0}}), 40);
   EXPECT_NEAR(coveredArea(apply(library, "outer", app), -50, 50, 0.05), 100 * 20, 1);
@@ -257,7 +273,8 @@ TEST(ApplyStroke, SubStrokesAreLookedUpAtApplicationTime) {
 StrokeLibrary nested(SubStrokeMode mode, SubStrokeWidth width) {
   StrokeLibrary library = libraryWith("inner", rectangleStroke());
   StrokeDefinition outer;
-  outer.picture.push_back(SubStrokeApplication{"inner", polyline({{0, 0.25}, {1, 0.25}}), WidthSpec::constant(0.5), 0});
+  outer.picture.push_back(
+      SubStrokeApplication{"inner", polyline({{0, 0.25}, {1, 0.25}}), WidthSpec::constant(0.5), 0});
   outer.subStrokes = mode;
   outer.subStrokeWidth = width;
   library.define("outer", outer);
@@ -277,10 +294,12 @@ TEST(ApplyStroke, DeferredAndFlattenedAgreeAlongAStraightPath) {
 TEST(ApplyStroke, ProportionalWidthFollowsTheConvergenceOnTheInnerSide) {
   // A left turn: the sub-stroke lies on the inner side, where lateral lines converge.
   Application app = along(polyline({{0, 0}, {100, 0}, {100, 100}}), 40);
-  double proportional =
-      coveredArea(apply(nested(SubStrokeMode::Deferred, SubStrokeWidth::Proportional), "outer", app), -50, 150, 0.05);
+  double proportional = coveredArea(
+      apply(nested(SubStrokeMode::Deferred, SubStrokeWidth::Proportional), "outer", app), -50, 150,
+      0.05);
   double invariant =
-      coveredArea(apply(nested(SubStrokeMode::Deferred, SubStrokeWidth::Invariant), "outer", app), -50, 150, 0.05);
+      coveredArea(apply(nested(SubStrokeMode::Deferred, SubStrokeWidth::Invariant), "outer", app),
+                  -50, 150, 0.05);
   EXPECT_LT(proportional, invariant - 50);
 }
 
@@ -304,9 +323,10 @@ TEST(ApplyStroke, FleshCurvesAreSubdividedNotJustTheirControlPoints) {
   // points would give a straight chord.
   StrokeDefinition d;
   d.picture.push_back(item(polyline({{0, 0.4}, {1, 0.4}, {1, 0.5}, {0, 0.5}}, true)));
-  auto out = apply(libraryWith("band", d), "band",
-                   along(polyline({{0, 0}, {100, 0}, {100, 100}}), 100));
-  EXPECT_TRUE(coversPoint(out, {55, 45}));   // the band turns the inner corner near (60, 40)-(50, 50)
+  auto out =
+      apply(libraryWith("band", d), "band", along(polyline({{0, 0}, {100, 0}, {100, 100}}), 100));
+  EXPECT_TRUE(
+      coversPoint(out, {55, 45}));  // the band turns the inner corner near (60, 40)-(50, 50)
   EXPECT_FALSE(coversPoint(out, {30, 70}));  // and does not cut across it
 }
 
@@ -320,9 +340,11 @@ TEST(ApplyStroke, DegenerateApplicationsPaintNothingAndStayFinite) {
   cusp.cubicTo({100, 100}, {0, 100}, {100, 0});
   apply(library, "rect", along(cusp, 10));
   apply(library, "rect", along(polyline({{0, 0}, {50, 0}, {50, 0}, {0, 0}}), 10));
+  apply(library, "rect", along(polyline({{0, 0}, {50, 0}}, true), 10));
   apply(library, "rect", along(polyline({{0, 0}, {1e150, 1e150}}), 1e-150));
   apply(library, "rect", along(polyline({{0, 0}, {1e-150, 0}}), 1e150));
-  apply(library, "rect", along(polyline({{0, 0}, {std::numeric_limits<double>::infinity(), 0}}), 1));
+  apply(library, "rect",
+        along(polyline({{0, 0}, {std::numeric_limits<double>::infinity(), 0}}), 1));
 }
 
 TEST(ApplyStroke, RandomMethodPlotsTheAttractorDeterministically) {
@@ -357,7 +379,8 @@ TEST(ApplyStroke, FiftyThousandVertexFleshAlongACubicTakesMilliseconds) {
   s.cubicTo({300, 400}, {600, -400}, {900, 0});
   auto start = std::chrono::steady_clock::now();
   auto out = apply(library, "dense", along(s, 30));
-  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(out.size(), 1u);
   EXPECT_GE(testing::segmentCount(out[0].path), 50000u);
   RecordProperty("milliseconds", std::to_string(ms));
@@ -376,6 +399,76 @@ TEST(StrokeOutline, CollectsAllItemsIntoOnePath) {
   size_t moves = 0;
   for (auto v : outline.verbs()) moves += v == graphics::Verb::Move;
   EXPECT_EQ(moves, 2u);
+}
+
+}  // namespace
+}  // namespace sinew::skeletal
+
+namespace sinew::skeletal {
+namespace {
+
+double distanceToPolylines(Point p, const std::vector<Polyline>& lines) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Polyline& l : lines) {
+    for (size_t i = 0; i + 1 < l.size(); ++i) {
+      Point d = l[i + 1] - l[i];
+      double len2 = graphics::dot(d, d);
+      double t = len2 > 0 ? std::clamp(graphics::dot(p - l[i], d) / len2, 0.0, 1.0) : 0;
+      best = std::min(best, graphics::length(p - (l[i] + d * t)));
+    }
+  }
+  return best;
+}
+
+TEST(ApplyStroke, OutputIsWithinTheToleranceInDevicePixels) {
+  // The flesh's top edge, mapped point by point, must lie within 0.1 device pixel of the
+  // output, with a CTM that scales by 4 (so 0.025 in user space), along an S curve.
+  auto library = testing::rectangleStroke();
+  StrokeLibrary lib;
+  lib.define("rect", library);
+  Path s;
+  s.moveTo({0, 0});
+  s.cubicTo({100, 150}, {200, -150}, {300, 0});
+  Application app;
+  app.path = s;
+  app.width = WidthSpec::constant(40);
+  app.ctm = graphics::Matrix::scaling(4, 4);
+  Budget budget;
+  std::vector<FleshItem> out;
+  ASSERT_EQ(applyStroke(lib, "rect", app, budget, out), StrokeError::None);
+  ASSERT_EQ(out.size(), 1u);
+  auto lines = flattenForFill(out[0].path, 1e-4);
+  auto skeleton = Skeleton::fromPath(s, {});
+  double worst = 0;
+  for (int i = 1; i < 1000; ++i) {
+    double sigma = skeleton[0].length() * i / 1000.0;
+    for (double n : {20.0, -20.0}) {
+      worst = std::max(worst, distanceToPolylines(skeleton[0].map(sigma, n), lines));
+    }
+  }
+  EXPECT_LT(worst * 4, 0.1);
+  EXPECT_GT(worst, 0);  // the fit is not a dense polyline through every sample
+  EXPECT_LT(testing::segmentCount(out[0].path), 200u);
+}
+
+}  // namespace
+}  // namespace sinew::skeletal
+
+namespace sinew::skeletal {
+namespace {
+
+TEST(ApplyStroke, ExamplesBlendSubStrokeWidths) {
+  StrokeLibrary library;
+  library.define("rect", rectangleStroke());
+  StrokeDefinition d;
+  d.picture.push_back(
+      SubStrokeApplication{"rect", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(0.5), 0});
+  d.examples.push_back(
+      {3, {SubStrokeApplication{"rect", polyline({{0, 0}, {3, 0}}), WidthSpec::constant(0.25), 0}}});
+  library.define("outer", d);
+  // k = (200 / 100) / 1 = 2: the sub-stroke is 0.375 thicknesses wide, 37.5 user units.
+  auto out = apply(library, "outer", along(polyline({{0, 0}, {200, 0}}), 100));
+  EXPECT_NEAR(coveredArea(out, -60, 60, 0.05), 200 * 37.5, 2);
 }
 
 }  // namespace
