@@ -263,7 +263,9 @@ Page busyPage() {
     page.items.push_back(FillItem{path, i % 2 ? FillRule::EvenOdd : FillRule::NonZero,
                                   Color{unit(random), unit(random), unit(random)}, clips[i % 3]});
     if (i % 15 == 7) {
-      ImageItem image;
+      // Built in place: copying a fresh ImageItem into the variant trips a false
+      // -Wmaybe-uninitialized in g++ 12 under the sanitizers.
+      ImageItem& image = std::get<ImageItem>(page.items.emplace_back(std::in_place_type<ImageItem>));
       image.width = 5;
       image.height = 4;
       image.components = 3;
@@ -271,7 +273,6 @@ Page busyPage() {
       image.imageToDevice = Matrix{30, 11, -9, 25, coordinate(random), coordinate(random)};
       image.interpolate = i % 2;
       image.clip = clips[(i + 1) % 3];
-      page.items.push_back(image);
     }
   }
   return page;
