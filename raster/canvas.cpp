@@ -41,11 +41,11 @@ void BandCanvas::reset(int width, int top, int height, Pixel16 background) {
 void BandCanvas::blendSpan(int y, int x, int count, const uint8_t* coverage, const uint8_t* mask,
                            Pixel16 color) {
   uint16_t* dst = pixelAt(x, y);
-  for (int i = 0; i < count; ++i, dst += 4) {
-    unsigned c = coverage[i];
-    if (mask) c = (c * mask[i] + 127) / 255;
-    blendInto(dst, color, c);
+  if (!mask) {
+    for (int i = 0; i < count; ++i, dst += 4) blendInto(dst, color, coverage[i]);
+    return;
   }
+  for (int i = 0; i < count; ++i, dst += 4) blendInto(dst, color, (coverage[i] * mask[i] + 127u) / 255);
 }
 
 void BandCanvas::copyTo(Image& out, BlendSpace space) const {

@@ -49,9 +49,9 @@ class BandCanvas {
       for (int c = 0; c < 4; ++c) dst[c] = color[c];
       return;
     }
+    const uint32_t keep = 255 - coverage;
     for (int c = 0; c < 4; ++c) {
-      int32_t delta = (static_cast<int32_t>(color[c]) - dst[c]) * static_cast<int32_t>(coverage);
-      dst[c] = static_cast<uint16_t>(dst[c] + (delta + (delta >= 0 ? 127 : -127)) / 255);
+      dst[c] = static_cast<uint16_t>((dst[c] * keep + color[c] * coverage + 127) / 255);
     }
   }
 

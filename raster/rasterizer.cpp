@@ -137,9 +137,10 @@ void Rasterizer::addPath(const graphics::Path& path, double tolerance) {
         double minY = std::min({current.y, p[0].y, p[1].y, p[2].y});
         double maxY = std::max({current.y, p[0].y, p[1].y, p[2].y});
         double minX = std::min({current.x, p[0].x, p[1].x, p[2].x});
-        // A curve wholly above, below or right of the page affects no pixel through its shape,
-        // only through where it ends; a chord does as well and costs one edge.
-        if (maxY <= 0 || minY >= pageHeight_ || minX >= pageWidth_ + 1) {
+        // A curve wholly above, below or right of the target affects none of its pixels through
+        // its shape, only through where it ends; its chord, inside the same hull, does as well
+        // and costs one edge. This keeps the result independent of the target.
+        if (maxY <= target_.y0 || minY >= target_.y1 || minX >= target_.x1 + 1) {
           lineTo(p[2]);
         } else {
           internal::flattenCubic(current, p[0], p[1], p[2], tolerance,
@@ -201,6 +202,13 @@ void Rasterizer::addPageClippedSegment(Point a, Point b) {
   };
   Point from = a.y < top ? atY(top) : a.y > bottom ? atY(bottom) : a;
   Point to = b.y < top ? atY(top) : b.y > bottom ? atY(bottom) : b;
+  // Rows outside the target are never swept. Dropping such an edge is exact, but clipping it
+  // to the target would move its fixed-point endpoints, so edges that reach in stay whole.
+  const double targetTop = target_.y0, targetBottom = target_.y1;
+  if ((from.y <= targetTop && to.y <= targetTop) ||
+      (from.y >= targetBottom && to.y >= targetBottom)) {
+    return;
+  }
 
   // Split at x = -1 and x = width + 1, then project the outer parts onto those lines.
   const double left = -1, right = pageWidth_ + 1.0;

@@ -21,8 +21,9 @@ using graphics::Page;
 
 namespace {
 
-// Largest band canvas (8 bytes a pixel) the renderer picks by itself.
-constexpr size_t kAutoBandBytes = size_t{32} << 20;
+// The band canvas (8 bytes a pixel) the renderer aims for when it picks the band height: small
+// enough to stay in cache while many small items land at scattered places on it.
+constexpr size_t kAutoBandBytes = size_t{1} << 20;
 
 bool drawable(const ImageItem& image) {
   if (image.width <= 0 || image.height <= 0) return false;
@@ -216,10 +217,10 @@ void renderBand(const PreparedPage& prepared, int top, int bottom, BandWorker& w
 
 int chooseBandHeight(int width, int height, int threads, int requested) {
   if (requested > 0) return std::min(requested, height);
-  int memoryRows = static_cast<int>(
-      std::max<size_t>(1, kAutoBandBytes / (static_cast<size_t>(width) * 8)));
-  int rows = threads > 1 ? std::max(16, (height + threads * 4 - 1) / (threads * 4)) : height;
-  return std::clamp(std::min(rows, memoryRows), 1, height);
+  int cacheRows = static_cast<int>(kAutoBandBytes / (static_cast<size_t>(width) * 8));
+  // At least a few bands per thread, so threads finishing early find more work.
+  int shareRows = (height + threads * 4 - 1) / (threads * 4);
+  return std::clamp(std::min(cacheRows, shareRows), std::min(16, height), height);
 }
 
 template <typename ImageType>
