@@ -29,39 +29,40 @@ void ClipMaskCache::reset(const graphics::Page& page, const std::vector<IntRect>
   cachedBytes_ = 0;
 }
 
-const ClipMask* ClipMaskCache::mask(graphics::ClipId id, Rasterizer& rasterizer) {
+const ClipMask* ClipMaskCache::mask(graphics::ClipId id, IntRect area, Rasterizer& rasterizer) {
   if (id == 0) return nullptr;
-  if (masks_[id]) return masks_[id].get();
-  // Walk up to the nearest ancestor already built (or the page), then build downwards.
+  // Walk up while a node's mask is missing or too small, noting what each must be built over:
+  // a node's parent must cover the whole region the node is built over.
   chain_.clear();
-  for (graphics::ClipId node = id; node != 0 && !masks_[node]; node = parentOf(*page_, node)) {
-    chain_.push_back(node);
+  IntRect region = area.intersect(band_).intersect((*clipBounds_)[id]);
+  graphics::ClipId node = id;
+  for (; node != 0; node = parentOf(*page_, node)) {
+    const ClipMask* cached = masks_[node].get();
+    if (cached && cached->bounds.intersect(region) == region) break;
+    // The first build covers what is asked for; a second means the clip is shared: build it all.
+    IntRect buildRegion = cached ? (*clipBounds_)[node].intersect(band_) : region;
+    chain_.push_back({node, buildRegion});
+    region = buildRegion;
   }
-  if (cachedBytes_ > kCacheBudgetBytes) {
-    graphics::ClipId keep = parentOf(*page_, chain_.back());
-    for (graphics::ClipId other = 1; other < masks_.size(); ++other) {
-      if (other != keep) release(other);
-    }
-  }
+  if (cachedBytes_ > kCacheBudgetBytes) releaseAllBut(node);
   for (size_t i = chain_.size(); i-- > 0;) {
-    graphics::ClipId node = chain_[i];
-    graphics::ClipId parent = parentOf(*page_, node);
-    build(node, parent == 0 ? nullptr : masks_[parent].get(), rasterizer);
+    graphics::ClipId parent = parentOf(*page_, chain_[i].id);
+    build(chain_[i].id, chain_[i].region, parent == 0 ? nullptr : masks_[parent].get(), rasterizer);
     // Over budget: the parent is no longer needed for this chain, so let it go.
     if (cachedBytes_ > kCacheBudgetBytes && parent != 0) release(parent);
   }
   return masks_[id].get();
 }
 
-void ClipMaskCache::build(graphics::ClipId id, const ClipMask* parent, Rasterizer& rasterizer) {
+void ClipMaskCache::build(graphics::ClipId id, IntRect region, const ClipMask* parent,
+                          Rasterizer& rasterizer) {
+  release(id);
   auto mask = std::make_unique<ClipMask>();
-  mask->bounds = (*clipBounds_)[id].intersect(band_);
-  if (mask->bounds.empty()) {
-    mask->bounds = {};
-  } else {
-    mask->coverage.assign(static_cast<size_t>(mask->bounds.width()) * mask->bounds.height(), 0);
+  if (!region.empty()) {
+    mask->bounds = region;
+    mask->coverage.assign(static_cast<size_t>(region.width()) * region.height(), 0);
     const graphics::ClipNode& node = page_->clips[id];
-    rasterizer.reset(page_->widthPixels, page_->heightPixels, mask->bounds);
+    rasterizer.reset(page_->widthPixels, page_->heightPixels, region);
     rasterizer.addPath(node.path);
     ClipMask& out = *mask;
     rasterizer.sweep(node.rule, antialias_, [&](int y, int x, int count, const uint8_t* row) {
@@ -81,6 +82,12 @@ void ClipMaskCache::release(graphics::ClipId id) {
   if (!masks_[id]) return;
   cachedBytes_ -= masks_[id]->coverage.size();
   masks_[id].reset();
+}
+
+void ClipMaskCache::releaseAllBut(graphics::ClipId keep) {
+  for (graphics::ClipId other = 1; other < masks_.size(); ++other) {
+    if (other != keep) release(other);
+  }
 }
 
 }  // namespace sinew::raster

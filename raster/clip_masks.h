@@ -1,4 +1,7 @@
 // Coverage masks for the clips of a page, computed per band on demand and cached by clip id.
+// A mask is first built only over the area the first item under it needs, so a clip used once
+// (gsave ... clip ... grestore around one small item) costs that item's area; when a later item
+// needs more, the mask is rebuilt over the clip's whole extent in the band, once.
 #pragma once
 
 #include <memory>
@@ -32,14 +35,19 @@ class ClipMaskCache {
  public:
   void reset(const graphics::Page& page, const std::vector<IntRect>& clipBounds, IntRect band,
              bool antialias);
-  // The mask of clip `id` within the band; null for clip 0 (the whole page). The id must be valid.
-  // Uses `rasterizer`, so call it before starting a shape of one's own; the pointer stays valid
-  // until the next call.
-  const ClipMask* mask(graphics::ClipId id, Rasterizer& rasterizer);
+  // The mask of clip `id` covering at least `area` (within the band and the clip's bounds);
+  // null for clip 0, the whole page. The id must be valid. Uses `rasterizer`, so call it before
+  // starting a shape of one's own; the pointer stays valid until the next call.
+  const ClipMask* mask(graphics::ClipId id, IntRect area, Rasterizer& rasterizer);
 
  private:
-  void build(graphics::ClipId id, const ClipMask* parent, Rasterizer& rasterizer);
+  struct PendingBuild {
+    graphics::ClipId id;
+    IntRect region;
+  };
+  void build(graphics::ClipId id, IntRect region, const ClipMask* parent, Rasterizer& rasterizer);
   void release(graphics::ClipId id);
+  void releaseAllBut(graphics::ClipId keep);
 
   const graphics::Page* page_ = nullptr;
   const std::vector<IntRect>* clipBounds_ = nullptr;
@@ -47,7 +55,7 @@ class ClipMaskCache {
   bool antialias_ = true;
   std::vector<std::unique_ptr<ClipMask>> masks_;
   size_t cachedBytes_ = 0;
-  std::vector<graphics::ClipId> chain_;
+  std::vector<PendingBuild> chain_;
 };
 
 }  // namespace sinew::raster

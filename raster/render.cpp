@@ -89,7 +89,7 @@ struct BandWorker {
 
 void paintFill(const PreparedPage& prepared, const FillItem& fill, IntRect area,
                BandWorker& worker) {
-  const ClipMask* mask = worker.masks.mask(fill.clip, worker.rasterizer);
+  const ClipMask* mask = worker.masks.mask(fill.clip, area, worker.rasterizer);
   if (mask) area = area.intersect(mask->bounds);
   if (area.empty()) return;
   Pixel16 color = toBlendSpace(fill.color, prepared.space);
@@ -170,7 +170,7 @@ class ImageSampler {
 // does, images are not antialiased at their edges).
 void paintImage(const PreparedPage& prepared, const ImageItem& image, IntRect area,
                 BandWorker& worker) {
-  const ClipMask* mask = worker.masks.mask(image.clip, worker.rasterizer);
+  const ClipMask* mask = worker.masks.mask(image.clip, area, worker.rasterizer);
   if (mask) area = area.intersect(mask->bounds);
   if (area.empty()) return;
   const graphics::Matrix inverse = *image.imageToDevice.inverted();

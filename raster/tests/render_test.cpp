@@ -134,6 +134,42 @@ TEST(Render, AntialiasedClipScalesCoverage) {
   EXPECT_EQ(pixel(image, 2, 0), kWhite);
 }
 
+TEST(Render, SharedClipServesItemsAnywhereInIt) {
+  Page page = blankPage(20, 20);
+  graphics::ClipId clip = page.addClip(0, polygonPath({{0, 0}, {20, 0}, {0, 20}}), FillRule::NonZero);
+  // The first item asks for a small corner of the mask, the second for more of it.
+  page.items.push_back(FillItem{rectanglePath(1, 1, 3, 3), FillRule::NonZero, Color{1, 0, 0}, clip});
+  page.items.push_back(FillItem{rectanglePath(0, 0, 20, 20), FillRule::NonZero, Color{0, 0, 1}, clip});
+  page.items.push_back(FillItem{rectanglePath(4, 4, 6, 6), FillRule::NonZero, Color{1, 0, 0}, clip});
+  Image image = renderPage(page);
+  EXPECT_EQ(pixel(image, 1, 1), kBlue);
+  EXPECT_EQ(pixel(image, 5, 5), kRed);
+  EXPECT_EQ(pixel(image, 12, 2), kBlue);
+  EXPECT_EQ(pixel(image, 2, 16), kBlue);
+  EXPECT_EQ(pixel(image, 15, 15), kWhite);
+}
+
+TEST(Render, DeepClipChainsAndManyClips) {
+  Page page = blankPage(300, 300);
+  graphics::ClipId clip = 0;
+  for (int i = 0; i < 1000; ++i) {
+    clip = page.addClip(clip, rectanglePath(i * 0.03, 0, 300, 300), FillRule::NonZero);
+  }
+  page.items.push_back(FillItem{rectanglePath(0, 0, 300, 300), FillRule::NonZero, Color{}, clip});
+  // Each of these small items has a page-sized clip of its own.
+  for (int i = 0; i < 3000; ++i) {
+    graphics::ClipId own = page.addClip(0, rectanglePath(0, 0, 300, 300), FillRule::NonZero);
+    double x = i % 290, y = 150 + (i / 290) * 10;
+    page.items.push_back(FillItem{rectanglePath(x, y, x + 3, y + 3), FillRule::NonZero,
+                                  Color{1, 0, 0}, own});
+  }
+  Image image = renderPage(page);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(pixel(image, 0, 0), kWhite);  // clipped away by x >= 29.97
+  EXPECT_EQ(pixel(image, 100, 100), kBlack);
+  EXPECT_EQ(pixel(image, 1, 151), kRed);
+}
+
 ImageItem twoSampleImage() {
   ImageItem image;
   image.width = 2;
