@@ -107,7 +107,7 @@ TEST_F(ImageOutputTest, PngAlphaKeepsTransparency) {
   EXPECT_EQ(p[1], 0);
 }
 
-TEST_F(ImageOutputTest, SixteenBitPngAndGray) {
+TEST_F(ImageOutputTest, SixteenBitPngAndTiffAndGray) {
   Image16 deep;
   deep.allocate(2, 1);
   deep.pixels = {1000, 2000, 3000, 65535, 65535, 65535, 65535, 65535};
@@ -121,6 +121,14 @@ TEST_F(ImageOutputTest, SixteenBitPngAndGray) {
   EXPECT_EQ(samples[0], 1000);
   EXPECT_EQ(samples[2], 3000);
   input->close();
+
+  ASSERT_EQ(writeImage(deep, file("d.tif"), *formatForDevice("tiff48nc")), "");
+  auto tiff = OIIO::ImageInput::open(file("d.tif"));
+  ASSERT_TRUE(tiff);
+  EXPECT_EQ(tiff->spec().format, OIIO::TypeDesc::UINT16);
+  ASSERT_TRUE(tiff->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT16, samples));
+  EXPECT_EQ(samples[1], 2000);
+  tiff->close();
 
   Image card = testCard();
   ASSERT_EQ(writeImage(card, file("g.png"), *formatForDevice("pnggray")), "");

@@ -268,6 +268,47 @@ TEST(Render, BadInputIsSkippedNotFatal) {
   EXPECT_EQ(pixel(out, 0, 0), (Rgba{0, 255, 0, 255}));
 }
 
+TEST(Render, RandomGarbageGeometryNeverBreaks) {
+  std::mt19937 random(7);
+  const double specials[] = {NAN, INFINITY, -INFINITY, 1e300, -1e300, 1e18, -1e18, 0, 0.5, 3e38};
+  std::uniform_int_distribution<int> pick(0, 9);
+  std::uniform_real_distribution<double> near(-20, 80);
+  auto coordinate = [&] { return pick(random) < 3 ? specials[pick(random)] : near(random); };
+  Page page = blankPage(64, 48);
+  for (int i = 0; i < 300; ++i) {
+    graphics::Path path;
+    path.moveTo({coordinate(), coordinate()});
+    for (int k = 0; k < 6; ++k) {
+      if (k % 2) {
+        path.cubicTo({coordinate(), coordinate()}, {coordinate(), coordinate()},
+                     {coordinate(), coordinate()});
+      } else {
+        path.lineTo({coordinate(), coordinate()});
+      }
+    }
+    graphics::ClipId clip = i % 5 == 0 ? page.addClip(0, path, FillRule::EvenOdd) : 0;
+    page.items.push_back(FillItem{path, FillRule::NonZero, Color{0.5f, 0.5f, 0.5f}, clip});
+    if (i % 10 == 0) {
+      ImageItem& image = std::get<ImageItem>(page.items.emplace_back(std::in_place_type<ImageItem>));
+      image.width = 3;
+      image.height = 2;
+      image.components = 1;
+      image.samples = {0, 50, 100, 150, 200, 250};
+      image.imageToDevice = Matrix{coordinate(), coordinate(), coordinate(), coordinate(),
+                                   coordinate(), coordinate()};
+      image.interpolate = i % 20 == 0;
+      image.clip = clip;
+    }
+  }
+  RenderOptions options;
+  options.bandHeight = 5;
+  Image image = renderPage(page, options);
+  ASSERT_FALSE(image.empty());
+  options.bandHeight = 0;
+  options.threads = 1;
+  EXPECT_EQ(renderPage(page, options).pixels, image.pixels);
+}
+
 TEST(Render, ResolutionIsCarriedToTheImage) {
   Page page = blankPage(2, 2);
   page.xResolution = 300;
