@@ -45,7 +45,8 @@ void BandCanvas::blendSpan(int y, int x, int count, const uint8_t* coverage, con
     for (int i = 0; i < count; ++i, dst += 4) blendInto(dst, color, coverage[i]);
     return;
   }
-  for (int i = 0; i < count; ++i, dst += 4) blendInto(dst, color, (coverage[i] * mask[i] + 127u) / 255);
+  for (int i = 0; i < count; ++i, dst += 4)
+    blendInto(dst, color, (coverage[i] * mask[i] + 127u) / 255);
 }
 
 void BandCanvas::copyTo(Image& out, BlendSpace space) const {

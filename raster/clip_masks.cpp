@@ -67,7 +67,8 @@ void ClipMaskCache::build(graphics::ClipId id, IntRect region, const ClipMask* p
     ClipMask& out = *mask;
     rasterizer.sweep(node.rule, antialias_, [&](int y, int x, int count, const uint8_t* row) {
       uint8_t* dst = out.coverage.data() +
-                     static_cast<size_t>(y - out.bounds.y0) * out.bounds.width() + (x - out.bounds.x0);
+                     static_cast<size_t>(y - out.bounds.y0) * out.bounds.width() +
+                     (x - out.bounds.x0);
       const uint8_t* outer = parent ? parent->rowAt(x, y) : nullptr;
       for (int i = 0; i < count; ++i) {
         dst[i] = outer ? static_cast<uint8_t>((row[i] * outer[i] + 127) / 255) : row[i];

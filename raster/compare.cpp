@@ -28,7 +28,9 @@ double psnr(const Image& a, const Image& b) {
 
 namespace {
 
-uint8_t byteFrom(float v) { return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); }
+uint8_t byteFrom(float v) {
+  return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255));
+}
 
 // One pixel of `channels` floats (straight or premultiplied as OpenImageIO hands them over,
 // which is premultiplied whenever there is alpha) into 8-bit RGBA.
@@ -72,8 +74,8 @@ std::optional<Image> readImage(const std::string& path) {
     return std::nullopt;
   }
   // Float formats hold linear light; integer formats hold encoded values.
-  const bool linear = spec.format.basetype == OIIO::TypeDesc::HALF ||
-                      spec.format.basetype == OIIO::TypeDesc::FLOAT;
+  const bool linear =
+      spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT;
   Image image;
   image.allocate(spec.width, spec.height);
   const double perInch = spec.get_string_attribute("ResolutionUnit") == "cm" ? 2.54 : 1.0;

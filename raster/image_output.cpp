@@ -18,7 +18,7 @@ namespace {
 
 constexpr const char* kFixedDateTime = "1980:01:01 00:00:00";
 // Rec. 709 / sRGB primaries and D65 white: red x y, green x y, blue x y, white x y.
-constexpr float kRec709Chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f,
+constexpr float kRec709Chromaticities[8] = {0.64f, 0.33f, 0.30f,   0.60f,
                                             0.15f, 0.06f, 0.3127f, 0.3290f};
 
 std::string lowercase(std::string_view text) {
@@ -79,7 +79,9 @@ std::vector<Out> integerSamples(const BasicImage<In>& image, ChannelLayout layou
   const uint32_t maxIn = BasicImage<In>::kMaxValue;
   std::vector<Out> out(static_cast<size_t>(image.width) * image.height * channels);
   const double maxOut = BasicImage<Out>::kMaxValue;
-  auto convert = [&](double v) { return static_cast<Out>(std::lround(std::min(v * scale, maxOut))); };
+  auto convert = [&](double v) {
+    return static_cast<Out>(std::lround(std::min(v * scale, maxOut)));
+  };
   Out* dst = out.data();
   for (size_t i = 0; i < image.pixels.size(); i += 4, dst += channels) {
     const In* p = image.pixels.data() + i;
@@ -130,14 +132,14 @@ std::vector<uint16_t> linearHalfSamples(const BasicImage<In>& image, ChannelLayo
 std::string temporaryPathFor(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   std::filesystem::path target(path);
-  std::string name = "." + target.filename().string() + ".sinew-" + std::to_string(getpid()) +
-                     "-" + std::to_string(counter++) + ".tmp";
+  std::string name = "." + target.filename().string() + ".sinew-" + std::to_string(getpid()) + "-" +
+                     std::to_string(counter++) + ".tmp";
   return (target.parent_path() / name).string();
 }
 
-std::string writeSamples(const std::string& path, const OutputFormat& format, int width,
-                         int height, double xResolution, double yResolution,
-                         OIIO::TypeDesc sampleType, const void* samples) {
+std::string writeSamples(const std::string& path, const OutputFormat& format, int width, int height,
+                         double xResolution, double yResolution, OIIO::TypeDesc sampleType,
+                         const void* samples) {
   const int channels = channelCount(format.channels);
   OIIO::ImageSpec spec(width, height, channels, sampleType);
   if (format.channels == ChannelLayout::RGBA) spec.alpha_channel = 3;
@@ -157,8 +159,11 @@ std::string writeSamples(const std::string& path, const OutputFormat& format, in
       break;
   }
 
-  std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(oiioFormatName(format.type));
-  if (!output) return "cannot write " + std::string(oiioFormatName(format.type)) + " files: " + OIIO::geterror();
+  std::unique_ptr<OIIO::ImageOutput> output =
+      OIIO::ImageOutput::create(oiioFormatName(format.type));
+  if (!output)
+    return "cannot write " + std::string(oiioFormatName(format.type)) +
+           " files: " + OIIO::geterror();
   const std::string temporary = temporaryPathFor(path);
   std::string error;
   if (!output->open(temporary, spec)) {
@@ -201,8 +206,8 @@ std::string writeAny(const BasicImage<In>& image, const std::string& path,
                         image.yResolution, OIIO::TypeDesc::UINT16, samples.data());
   }
   std::vector<uint8_t> samples = integerSamples<uint8_t>(image, format.channels);
-  return writeSamples(path, format, image.width, image.height, image.xResolution,
-                      image.yResolution, OIIO::TypeDesc::UINT8, samples.data());
+  return writeSamples(path, format, image.width, image.height, image.xResolution, image.yResolution,
+                      OIIO::TypeDesc::UINT8, samples.data());
 }
 
 }  // namespace

@@ -259,8 +259,7 @@ Rasterizer::SweepRegion Rasterizer::beginSweep() {
   slotCount_ = static_cast<size_t>(region_.cellEnd - region_.cellBegin) + 1;
   cells_.assign(slotCount_ * static_cast<size_t>(chunkRows()), 0);
   coverage_.assign(slotCount_ - 1, 0);
-  std::sort(edges_.begin(), edges_.end(),
-            [](const Edge& a, const Edge& b) { return a.y0 < b.y0; });
+  std::sort(edges_.begin(), edges_.end(), [](const Edge& a, const Edge& b) { return a.y0 < b.y0; });
   activeEdges_.clear();
   nextEdge_ = 0;
   return region_;

@@ -86,7 +86,8 @@ class Rasterizer {
   int64_t minX_ = 0, maxX_ = 0, minY_ = 0, maxY_ = 0;  // bounds of edges_, fixed point
 
   SweepRegion region_;
-  size_t slotCount_ = 0;  // cells per chunk row: one for everything left of the region, then one per pixel
+  size_t slotCount_ =
+      0;  // cells per chunk row: one for everything left of the region, then one per pixel
   int chunkBegin_ = 0;
   std::vector<int64_t> cells_;  // chunk rows x slots: signed area/cover deltas
   std::vector<RowExtent> rowExtents_;

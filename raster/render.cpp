@@ -57,10 +57,12 @@ struct PreparedPage {
 };
 
 PreparedPage preparePage(const Page& page, const RenderOptions& options) {
-  PreparedPage prepared{page, options,
-                        options.blend == RenderOptions::Blend::Linear ? BlendSpace::Linear
-                                                                      : BlendSpace::Encoded,
-                        clipPixelBounds(page), {}};
+  PreparedPage prepared{
+      page,
+      options,
+      options.blend == RenderOptions::Blend::Linear ? BlendSpace::Linear : BlendSpace::Encoded,
+      clipPixelBounds(page),
+      {}};
   prepared.itemBounds.reserve(page.items.size());
   for (const graphics::DisplayItem& item : page.items) {
     IntRect bounds = std::visit(
@@ -96,11 +98,10 @@ void paintFill(const PreparedPage& prepared, const FillItem& fill, IntRect area,
   Rasterizer& rasterizer = worker.rasterizer;
   rasterizer.reset(prepared.page.widthPixels, prepared.page.heightPixels, area);
   rasterizer.addPath(fill.path);
-  rasterizer.sweep(fill.rule, prepared.options.antialias,
-                   [&](int y, int x, int count, const uint8_t* coverage) {
-                     worker.canvas.blendSpan(y, x, count, coverage,
-                                             mask ? mask->rowAt(x, y) : nullptr, color);
-                   });
+  rasterizer.sweep(
+      fill.rule, prepared.options.antialias, [&](int y, int x, int count, const uint8_t* coverage) {
+        worker.canvas.blendSpan(y, x, count, coverage, mask ? mask->rowAt(x, y) : nullptr, color);
+      });
 }
 
 // Reads an image's samples as colours in the blend space, or as alpha for a mask.
@@ -189,8 +190,8 @@ void paintImage(const PreparedPage& prepared, const ImageItem& image, IntRect ar
                                            : sampler.nearestAlpha(uv.x, uv.y);
         worker.canvas.blendPixel(y, x, maskColor, (alpha * clipCoverage + 127) / 255);
       } else {
-        Pixel16 color = image.interpolate ? sampler.interpolated(uv.x, uv.y)
-                                          : sampler.nearest(uv.x, uv.y);
+        Pixel16 color =
+            image.interpolate ? sampler.interpolated(uv.x, uv.y) : sampler.nearest(uv.x, uv.y);
         worker.canvas.blendPixel(y, x, color, clipCoverage);
       }
     }

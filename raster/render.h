@@ -7,7 +7,7 @@
 namespace sinew::raster {
 
 struct RenderOptions {
-  int threads = 0;     // 0 = all cores
+  int threads = 0;  // 0 = all cores
   // Rows per band. 0 lets the renderer choose (bands of about 1 MB of canvas, at least a few
   // per thread). The output is the same, byte for byte, whatever the choice.
   int bandHeight = 0;

@@ -1,9 +1,9 @@
-#include "raster/internal_flatten.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
+
+#include "raster/internal_flatten.h"
 
 namespace sinew::raster::internal {
 namespace {

@@ -65,8 +65,8 @@ Page equivalentPage() {
   page.items.push_back(FillItem{userPath(star), FillRule::EvenOdd, Color{0.2f, 0.7f, 0.3f}, 0});
   graphics::ClipId clip =
       page.addClip(0, userPath(testing::rectanglePath(10, 10, 70, 40)), FillRule::NonZero);
-  page.items.push_back(FillItem{userPath(testing::rectanglePath(0, 0, 100, 100)),
-                                FillRule::NonZero, Color{0.9f, 0.6f, 0.1f}, clip});
+  page.items.push_back(FillItem{userPath(testing::rectanglePath(0, 0, 100, 100)), FillRule::NonZero,
+                                Color{0.9f, 0.6f, 0.1f}, clip});
   graphics::ImageItem image;
   image.width = 2;
   image.height = 2;

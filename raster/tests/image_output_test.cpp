@@ -38,10 +38,10 @@ Image testCard() {
   image.allocate(4, 3);
   image.xResolution = 150;
   image.yResolution = 150;
-  const uint8_t pixels[12][4] = {
-      {255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255},
-      {0, 0, 0, 255}, {128, 128, 128, 255}, {10, 200, 30, 255}, {128, 0, 0, 128},
-      {40, 40, 40, 255}, {250, 240, 230, 255}, {1, 2, 3, 255}, {77, 88, 99, 255}};
+  const uint8_t pixels[12][4] = {{255, 0, 0, 255},     {0, 255, 0, 255}, {0, 0, 255, 255},
+                                 {255, 255, 255, 255}, {0, 0, 0, 255},   {128, 128, 128, 255},
+                                 {10, 200, 30, 255},   {128, 0, 0, 128}, {40, 40, 40, 255},
+                                 {250, 240, 230, 255}, {1, 2, 3, 255},   {77, 88, 99, 255}};
   for (int i = 0; i < 12; ++i) std::copy(pixels[i], pixels[i] + 4, image.pixels.begin() + i * 4);
   return image;
 }
@@ -156,8 +156,8 @@ TEST_F(ImageOutputTest, ExrIsLinearPremultipliedHalfWithRec709Primaries) {
   EXPECT_FLOAT_EQ(static_cast<const float*>(chroma->data())[7], 0.3290f);
   std::vector<float> samples(12 * 4);
   ASSERT_TRUE(input->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, samples.data()));
-  EXPECT_NEAR(samples[5 * 4], 0.2158f, 1e-3);     // 128/255 encoded is 0.2158 linear
-  EXPECT_NEAR(samples[7 * 4], 0.502f, 1e-3);      // full red at alpha 128/255, premultiplied
+  EXPECT_NEAR(samples[5 * 4], 0.2158f, 1e-3);  // 128/255 encoded is 0.2158 linear
+  EXPECT_NEAR(samples[7 * 4], 0.502f, 1e-3);   // full red at alpha 128/255, premultiplied
   EXPECT_NEAR(samples[7 * 4 + 3], 0.502f, 1e-3);
   input->close();
   std::optional<Image> back = readImage(file("c.exr"));
@@ -239,7 +239,8 @@ TEST(Compare, PsnrOfKnownDifferences) {
 
 TEST(Compare, ReadingAMissingOrBrokenFileFails) {
   EXPECT_FALSE(readImage("/nonexistent/file.png"));
-  std::string path = (fs::temp_directory_path() / ("sinew-broken-" + std::to_string(getpid()) + ".png")).string();
+  std::string path =
+      (fs::temp_directory_path() / ("sinew-broken-" + std::to_string(getpid()) + ".png")).string();
   std::ofstream(path) << "garbage";
   EXPECT_FALSE(readImage(path));
   fs::remove(path);

@@ -29,7 +29,8 @@ inline graphics::Path polygonPath(const std::vector<graphics::Point>& points) {
 // Coverage of every pixel of a width x height page, row-major, 0..255.
 inline std::vector<int> rasterize(const graphics::Path& path, int width, int height,
                                   graphics::FillRule rule = graphics::FillRule::NonZero,
-                                  bool antialias = true, IntRect target = {0, 0, 1 << 20, 1 << 20}) {
+                                  bool antialias = true,
+                                  IntRect target = {0, 0, 1 << 20, 1 << 20}) {
   Rasterizer rasterizer;
   rasterizer.reset(width, height, target);
   rasterizer.addPath(path);

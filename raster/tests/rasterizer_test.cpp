@@ -37,7 +37,8 @@ TEST(Rasterizer, HalfPixelOffsetSquareHalfCoversTwoPixels) {
 
 TEST(Rasterizer, TriangleCoverageSumsToItsArea) {
   Path triangle = polygonPath({{1.3, 0.7}, {17.9, 5.2}, {6.1, 13.35}});
-  double area = std::abs(graphics::cross(Point{17.9 - 1.3, 5.2 - 0.7}, Point{6.1 - 1.3, 13.35 - 0.7})) / 2;
+  double area =
+      std::abs(graphics::cross(Point{17.9 - 1.3, 5.2 - 0.7}, Point{6.1 - 1.3, 13.35 - 0.7})) / 2;
   // Each pixel rounds to 1/255; average rounding error is far below that.
   auto coverage = rasterize(triangle, 20, 16);
   EXPECT_NEAR(totalCoverage(coverage) / area, 1.0, 1e-3);
@@ -55,7 +56,10 @@ Path star() {
   for (int i = 0; i < 5; ++i) {
     double angle = M_PI / 2 + i * 4 * M_PI / 5;
     Point p{20 + 15 * std::cos(angle), 20 - 15 * std::sin(angle)};
-    if (i == 0) path.moveTo(p); else path.lineTo(p);
+    if (i == 0)
+      path.moveTo(p);
+    else
+      path.lineTo(p);
   }
   path.close();
   return path;

@@ -101,8 +101,10 @@ TEST(Render, ClipRestrictsFill) {
   Page page = blankPage(8, 8);
   graphics::ClipId outer = page.addClip(0, rectanglePath(2, 2, 6, 6), FillRule::NonZero);
   graphics::ClipId inner = page.addClip(outer, rectanglePath(4, 0, 8, 8), FillRule::NonZero);
-  page.items.push_back(FillItem{rectanglePath(0, 0, 8, 8), FillRule::NonZero, Color{1, 0, 0}, outer});
-  page.items.push_back(FillItem{rectanglePath(0, 0, 8, 8), FillRule::NonZero, Color{0, 0, 1}, inner});
+  page.items.push_back(
+      FillItem{rectanglePath(0, 0, 8, 8), FillRule::NonZero, Color{1, 0, 0}, outer});
+  page.items.push_back(
+      FillItem{rectanglePath(0, 0, 8, 8), FillRule::NonZero, Color{0, 0, 1}, inner});
   Image image = renderPage(page);
   EXPECT_EQ(pixel(image, 1, 1), kWhite);
   EXPECT_EQ(pixel(image, 2, 2), kRed);
@@ -136,11 +138,15 @@ TEST(Render, AntialiasedClipScalesCoverage) {
 
 TEST(Render, SharedClipServesItemsAnywhereInIt) {
   Page page = blankPage(20, 20);
-  graphics::ClipId clip = page.addClip(0, polygonPath({{0, 0}, {20, 0}, {0, 20}}), FillRule::NonZero);
+  graphics::ClipId clip =
+      page.addClip(0, polygonPath({{0, 0}, {20, 0}, {0, 20}}), FillRule::NonZero);
   // The first item asks for a small corner of the mask, the second for more of it.
-  page.items.push_back(FillItem{rectanglePath(1, 1, 3, 3), FillRule::NonZero, Color{1, 0, 0}, clip});
-  page.items.push_back(FillItem{rectanglePath(0, 0, 20, 20), FillRule::NonZero, Color{0, 0, 1}, clip});
-  page.items.push_back(FillItem{rectanglePath(4, 4, 6, 6), FillRule::NonZero, Color{1, 0, 0}, clip});
+  page.items.push_back(
+      FillItem{rectanglePath(1, 1, 3, 3), FillRule::NonZero, Color{1, 0, 0}, clip});
+  page.items.push_back(
+      FillItem{rectanglePath(0, 0, 20, 20), FillRule::NonZero, Color{0, 0, 1}, clip});
+  page.items.push_back(
+      FillItem{rectanglePath(4, 4, 6, 6), FillRule::NonZero, Color{1, 0, 0}, clip});
   Image image = renderPage(page);
   EXPECT_EQ(pixel(image, 1, 1), kBlue);
   EXPECT_EQ(pixel(image, 5, 5), kRed);
@@ -160,8 +166,8 @@ TEST(Render, DeepClipChainsAndManyClips) {
   for (int i = 0; i < 3000; ++i) {
     graphics::ClipId own = page.addClip(0, rectanglePath(0, 0, 300, 300), FillRule::NonZero);
     double x = i % 290, y = 150 + (i / 290) * 10;
-    page.items.push_back(FillItem{rectanglePath(x, y, x + 3, y + 3), FillRule::NonZero,
-                                  Color{1, 0, 0}, own});
+    page.items.push_back(
+        FillItem{rectanglePath(x, y, x + 3, y + 3), FillRule::NonZero, Color{1, 0, 0}, own});
   }
   Image image = renderPage(page);
   ASSERT_FALSE(image.empty());
@@ -252,7 +258,8 @@ TEST(Render, BadInputIsSkippedNotFatal) {
   Page page = blankPage(4, 4);
   page.items.push_back(FillItem{rectanglePath(0, 0, 4, 4), FillRule::NonZero, Color{}, 99});
   page.items.push_back(FillItem{rectanglePath(0, 0, NAN, 4), FillRule::NonZero, Color{}, 0});
-  page.items.push_back(FillItem{rectanglePath(0, 0, 4, 4), FillRule::NonZero, Color{NAN, 2, -1}, 0});
+  page.items.push_back(
+      FillItem{rectanglePath(0, 0, 4, 4), FillRule::NonZero, Color{NAN, 2, -1}, 0});
   ImageItem shortSamples = twoSampleImage();
   shortSamples.samples.resize(3);
   page.items.push_back(shortSamples);
@@ -289,13 +296,14 @@ TEST(Render, RandomGarbageGeometryNeverBreaks) {
     graphics::ClipId clip = i % 5 == 0 ? page.addClip(0, path, FillRule::EvenOdd) : 0;
     page.items.push_back(FillItem{path, FillRule::NonZero, Color{0.5f, 0.5f, 0.5f}, clip});
     if (i % 10 == 0) {
-      ImageItem& image = std::get<ImageItem>(page.items.emplace_back(std::in_place_type<ImageItem>));
+      ImageItem& image =
+          std::get<ImageItem>(page.items.emplace_back(std::in_place_type<ImageItem>));
       image.width = 3;
       image.height = 2;
       image.components = 1;
       image.samples = {0, 50, 100, 150, 200, 250};
-      image.imageToDevice = Matrix{coordinate(), coordinate(), coordinate(), coordinate(),
-                                   coordinate(), coordinate()};
+      image.imageToDevice = Matrix{coordinate(), coordinate(), coordinate(),
+                                   coordinate(), coordinate(), coordinate()};
       image.interpolate = i % 20 == 0;
       image.clip = clip;
     }
@@ -326,8 +334,8 @@ Page busyPage() {
   std::uniform_real_distribution<float> unit(0, 1);
   graphics::ClipId circleish = page.addClip(
       0, polygonPath({{20, 10}, {160, 30}, {150, 120}, {40, 125}, {5, 60}}), FillRule::NonZero);
-  graphics::ClipId nested = page.addClip(circleish, rectanglePath(30.5, 0, 140.25, 97.3),
-                                         FillRule::EvenOdd);
+  graphics::ClipId nested =
+      page.addClip(circleish, rectanglePath(30.5, 0, 140.25, 97.3), FillRule::EvenOdd);
   graphics::ClipId clips[] = {0, circleish, nested};
   for (int i = 0; i < 60; ++i) {
     std::vector<graphics::Point> points;
@@ -342,7 +350,8 @@ Page busyPage() {
     if (i % 15 == 7) {
       // Built in place: copying a fresh ImageItem into the variant trips a false
       // -Wmaybe-uninitialized in g++ 12 under the sanitizers.
-      ImageItem& image = std::get<ImageItem>(page.items.emplace_back(std::in_place_type<ImageItem>));
+      ImageItem& image =
+          std::get<ImageItem>(page.items.emplace_back(std::in_place_type<ImageItem>));
       image.width = 5;
       image.height = 4;
       image.components = 3;
