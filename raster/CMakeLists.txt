@@ -26,4 +26,5 @@ add_executable(sinew_raster_tests
 )
 target_link_libraries(sinew_raster_tests PRIVATE sinew_raster OpenImageIO::OpenImageIO GTest::gtest_main)
 include(GoogleTest)
-gtest_discover_tests(sinew_raster_tests)
+# Loading OpenImageIO's libraries takes seconds on a busy machine; do not fail the build on it.
+gtest_discover_tests(sinew_raster_tests DISCOVERY_TIMEOUT 120)

@@ -42,7 +42,9 @@
 // to [-1, width + 1]: an edge is split where it crosses those lines and the outer parts are
 // projected onto them. A piece left of the page keeps its full height at x = -1, so it still
 // contributes cover to every pixel to its right; a piece right of the page can affect no pixel.
-// The target rectangle (a band, a clip's bounds) is handled the same way inside the sweep: cells
+// The target rectangle (a band, a clip's bounds) must not change any pixel's value, so edges
+// are never cut at it (that would move fixed-point endpoints). Edges wholly above or below it
+// are dropped, and curves wholly outside it become chords, both exact; inside the sweep, cells
 // left of it collapse into one slot whose value only feeds the running sum.
 //
 // Memory and work. Edges are kept in a vector; the sweep visits only the rows and columns the
