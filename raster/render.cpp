@@ -21,8 +21,9 @@ using graphics::Page;
 
 namespace {
 
-// Largest band canvas (8 bytes a pixel) the renderer picks by itself.
-constexpr size_t kAutoBandBytes = size_t{32} << 20;
+// The band canvas (8 bytes a pixel) the renderer aims for when it picks the band height: small
+// enough to stay in cache while many small items land at scattered places on it.
+constexpr size_t kAutoBandBytes = size_t{1} << 20;
 
 bool drawable(const ImageItem& image) {
   if (image.width <= 0 || image.height <= 0) return false;
@@ -56,10 +57,12 @@ struct PreparedPage {
 };
 
 PreparedPage preparePage(const Page& page, const RenderOptions& options) {
-  PreparedPage prepared{page, options,
-                        options.blend == RenderOptions::Blend::Linear ? BlendSpace::Linear
-                                                                      : BlendSpace::Encoded,
-                        clipPixelBounds(page), {}};
+  PreparedPage prepared{
+      page,
+      options,
+      options.blend == RenderOptions::Blend::Linear ? BlendSpace::Linear : BlendSpace::Encoded,
+      clipPixelBounds(page),
+      {}};
   prepared.itemBounds.reserve(page.items.size());
   for (const graphics::DisplayItem& item : page.items) {
     IntRect bounds = std::visit(
@@ -88,18 +91,17 @@ struct BandWorker {
 
 void paintFill(const PreparedPage& prepared, const FillItem& fill, IntRect area,
                BandWorker& worker) {
-  const ClipMask* mask = worker.masks.mask(fill.clip, worker.rasterizer);
+  const ClipMask* mask = worker.masks.mask(fill.clip, area, worker.rasterizer);
   if (mask) area = area.intersect(mask->bounds);
   if (area.empty()) return;
   Pixel16 color = toBlendSpace(fill.color, prepared.space);
   Rasterizer& rasterizer = worker.rasterizer;
   rasterizer.reset(prepared.page.widthPixels, prepared.page.heightPixels, area);
   rasterizer.addPath(fill.path);
-  rasterizer.sweep(fill.rule, prepared.options.antialias,
-                   [&](int y, int x, int count, const uint8_t* coverage) {
-                     worker.canvas.blendSpan(y, x, count, coverage,
-                                             mask ? mask->rowAt(x, y) : nullptr, color);
-                   });
+  rasterizer.sweep(
+      fill.rule, prepared.options.antialias, [&](int y, int x, int count, const uint8_t* coverage) {
+        worker.canvas.blendSpan(y, x, count, coverage, mask ? mask->rowAt(x, y) : nullptr, color);
+      });
 }
 
 // Reads an image's samples as colours in the blend space, or as alpha for a mask.
@@ -169,7 +171,7 @@ class ImageSampler {
 // does, images are not antialiased at their edges).
 void paintImage(const PreparedPage& prepared, const ImageItem& image, IntRect area,
                 BandWorker& worker) {
-  const ClipMask* mask = worker.masks.mask(image.clip, worker.rasterizer);
+  const ClipMask* mask = worker.masks.mask(image.clip, area, worker.rasterizer);
   if (mask) area = area.intersect(mask->bounds);
   if (area.empty()) return;
   const graphics::Matrix inverse = *image.imageToDevice.inverted();
@@ -188,8 +190,8 @@ void paintImage(const PreparedPage& prepared, const ImageItem& image, IntRect ar
                                            : sampler.nearestAlpha(uv.x, uv.y);
         worker.canvas.blendPixel(y, x, maskColor, (alpha * clipCoverage + 127) / 255);
       } else {
-        Pixel16 color = image.interpolate ? sampler.interpolated(uv.x, uv.y)
-                                          : sampler.nearest(uv.x, uv.y);
+        Pixel16 color =
+            image.interpolate ? sampler.interpolated(uv.x, uv.y) : sampler.nearest(uv.x, uv.y);
         worker.canvas.blendPixel(y, x, color, clipCoverage);
       }
     }
@@ -216,10 +218,10 @@ void renderBand(const PreparedPage& prepared, int top, int bottom, BandWorker& w
 
 int chooseBandHeight(int width, int height, int threads, int requested) {
   if (requested > 0) return std::min(requested, height);
-  int memoryRows = static_cast<int>(
-      std::max<size_t>(1, kAutoBandBytes / (static_cast<size_t>(width) * 8)));
-  int rows = threads > 1 ? std::max(16, (height + threads * 4 - 1) / (threads * 4)) : height;
-  return std::clamp(std::min(rows, memoryRows), 1, height);
+  int cacheRows = static_cast<int>(kAutoBandBytes / (static_cast<size_t>(width) * 8));
+  // At least a few bands per thread, so threads finishing early find more work.
+  int shareRows = (height + threads * 4 - 1) / (threads * 4);
+  return std::clamp(std::min(cacheRows, shareRows), std::min(16, height), height);
 }
 
 template <typename ImageType>

@@ -38,10 +38,10 @@ Image testCard() {
   image.allocate(4, 3);
   image.xResolution = 150;
   image.yResolution = 150;
-  const uint8_t pixels[12][4] = {
-      {255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255},
-      {0, 0, 0, 255}, {128, 128, 128, 255}, {10, 200, 30, 255}, {128, 0, 0, 128},
-      {40, 40, 40, 255}, {250, 240, 230, 255}, {1, 2, 3, 255}, {77, 88, 99, 255}};
+  const uint8_t pixels[12][4] = {{255, 0, 0, 255},     {0, 255, 0, 255}, {0, 0, 255, 255},
+                                 {255, 255, 255, 255}, {0, 0, 0, 255},   {128, 128, 128, 255},
+                                 {10, 200, 30, 255},   {128, 0, 0, 128}, {40, 40, 40, 255},
+                                 {250, 240, 230, 255}, {1, 2, 3, 255},   {77, 88, 99, 255}};
   for (int i = 0; i < 12; ++i) std::copy(pixels[i], pixels[i] + 4, image.pixels.begin() + i * 4);
   return image;
 }
@@ -107,7 +107,7 @@ TEST_F(ImageOutputTest, PngAlphaKeepsTransparency) {
   EXPECT_EQ(p[1], 0);
 }
 
-TEST_F(ImageOutputTest, SixteenBitPngAndGray) {
+TEST_F(ImageOutputTest, SixteenBitPngAndTiffAndGray) {
   Image16 deep;
   deep.allocate(2, 1);
   deep.pixels = {1000, 2000, 3000, 65535, 65535, 65535, 65535, 65535};
@@ -121,6 +121,14 @@ TEST_F(ImageOutputTest, SixteenBitPngAndGray) {
   EXPECT_EQ(samples[0], 1000);
   EXPECT_EQ(samples[2], 3000);
   input->close();
+
+  ASSERT_EQ(writeImage(deep, file("d.tif"), *formatForDevice("tiff48nc")), "");
+  auto tiff = OIIO::ImageInput::open(file("d.tif"));
+  ASSERT_TRUE(tiff);
+  EXPECT_EQ(tiff->spec().format, OIIO::TypeDesc::UINT16);
+  ASSERT_TRUE(tiff->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT16, samples));
+  EXPECT_EQ(samples[1], 2000);
+  tiff->close();
 
   Image card = testCard();
   ASSERT_EQ(writeImage(card, file("g.png"), *formatForDevice("pnggray")), "");
@@ -148,8 +156,8 @@ TEST_F(ImageOutputTest, ExrIsLinearPremultipliedHalfWithRec709Primaries) {
   EXPECT_FLOAT_EQ(static_cast<const float*>(chroma->data())[7], 0.3290f);
   std::vector<float> samples(12 * 4);
   ASSERT_TRUE(input->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, samples.data()));
-  EXPECT_NEAR(samples[5 * 4], 0.2158f, 1e-3);     // 128/255 encoded is 0.2158 linear
-  EXPECT_NEAR(samples[7 * 4], 0.502f, 1e-3);      // full red at alpha 128/255, premultiplied
+  EXPECT_NEAR(samples[5 * 4], 0.2158f, 1e-3);  // 128/255 encoded is 0.2158 linear
+  EXPECT_NEAR(samples[7 * 4], 0.502f, 1e-3);   // full red at alpha 128/255, premultiplied
   EXPECT_NEAR(samples[7 * 4 + 3], 0.502f, 1e-3);
   input->close();
   std::optional<Image> back = readImage(file("c.exr"));
@@ -231,7 +239,8 @@ TEST(Compare, PsnrOfKnownDifferences) {
 
 TEST(Compare, ReadingAMissingOrBrokenFileFails) {
   EXPECT_FALSE(readImage("/nonexistent/file.png"));
-  std::string path = (fs::temp_directory_path() / ("sinew-broken-" + std::to_string(getpid()) + ".png")).string();
+  std::string path =
+      (fs::temp_directory_path() / ("sinew-broken-" + std::to_string(getpid()) + ".png")).string();
   std::ofstream(path) << "garbage";
   EXPECT_FALSE(readImage(path));
   fs::remove(path);

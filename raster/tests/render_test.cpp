@@ -101,8 +101,10 @@ TEST(Render, ClipRestrictsFill) {
   Page page = blankPage(8, 8);
   graphics::ClipId outer = page.addClip(0, rectanglePath(2, 2, 6, 6), FillRule::NonZero);
   graphics::ClipId inner = page.addClip(outer, rectanglePath(4, 0, 8, 8), FillRule::NonZero);
-  page.items.push_back(FillItem{rectanglePath(0, 0, 8, 8), FillRule::NonZero, Color{1, 0, 0}, outer});
-  page.items.push_back(FillItem{rectanglePath(0, 0, 8, 8), FillRule::NonZero, Color{0, 0, 1}, inner});
+  page.items.push_back(
+      FillItem{rectanglePath(0, 0, 8, 8), FillRule::NonZero, Color{1, 0, 0}, outer});
+  page.items.push_back(
+      FillItem{rectanglePath(0, 0, 8, 8), FillRule::NonZero, Color{0, 0, 1}, inner});
   Image image = renderPage(page);
   EXPECT_EQ(pixel(image, 1, 1), kWhite);
   EXPECT_EQ(pixel(image, 2, 2), kRed);
@@ -132,6 +134,46 @@ TEST(Render, AntialiasedClipScalesCoverage) {
   EXPECT_EQ(pixel(image, 0, 0), kBlack);
   EXPECT_EQ(pixel(image, 1, 0), (Rgba{127, 127, 127, 255}));
   EXPECT_EQ(pixel(image, 2, 0), kWhite);
+}
+
+TEST(Render, SharedClipServesItemsAnywhereInIt) {
+  Page page = blankPage(20, 20);
+  graphics::ClipId clip =
+      page.addClip(0, polygonPath({{0, 0}, {20, 0}, {0, 20}}), FillRule::NonZero);
+  // The first item asks for a small corner of the mask, the second for more of it.
+  page.items.push_back(
+      FillItem{rectanglePath(1, 1, 3, 3), FillRule::NonZero, Color{1, 0, 0}, clip});
+  page.items.push_back(
+      FillItem{rectanglePath(0, 0, 20, 20), FillRule::NonZero, Color{0, 0, 1}, clip});
+  page.items.push_back(
+      FillItem{rectanglePath(4, 4, 6, 6), FillRule::NonZero, Color{1, 0, 0}, clip});
+  Image image = renderPage(page);
+  EXPECT_EQ(pixel(image, 1, 1), kBlue);
+  EXPECT_EQ(pixel(image, 5, 5), kRed);
+  EXPECT_EQ(pixel(image, 12, 2), kBlue);
+  EXPECT_EQ(pixel(image, 2, 16), kBlue);
+  EXPECT_EQ(pixel(image, 15, 15), kWhite);
+}
+
+TEST(Render, DeepClipChainsAndManyClips) {
+  Page page = blankPage(300, 300);
+  graphics::ClipId clip = 0;
+  for (int i = 0; i < 1000; ++i) {
+    clip = page.addClip(clip, rectanglePath(i * 0.03, 0, 300, 300), FillRule::NonZero);
+  }
+  page.items.push_back(FillItem{rectanglePath(0, 0, 300, 300), FillRule::NonZero, Color{}, clip});
+  // Each of these small items has a page-sized clip of its own.
+  for (int i = 0; i < 3000; ++i) {
+    graphics::ClipId own = page.addClip(0, rectanglePath(0, 0, 300, 300), FillRule::NonZero);
+    double x = i % 290, y = 150 + (i / 290) * 10;
+    page.items.push_back(
+        FillItem{rectanglePath(x, y, x + 3, y + 3), FillRule::NonZero, Color{1, 0, 0}, own});
+  }
+  Image image = renderPage(page);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(pixel(image, 0, 0), kWhite);  // clipped away by x >= 29.97
+  EXPECT_EQ(pixel(image, 100, 100), kBlack);
+  EXPECT_EQ(pixel(image, 1, 151), kRed);
 }
 
 ImageItem twoSampleImage() {
@@ -216,7 +258,8 @@ TEST(Render, BadInputIsSkippedNotFatal) {
   Page page = blankPage(4, 4);
   page.items.push_back(FillItem{rectanglePath(0, 0, 4, 4), FillRule::NonZero, Color{}, 99});
   page.items.push_back(FillItem{rectanglePath(0, 0, NAN, 4), FillRule::NonZero, Color{}, 0});
-  page.items.push_back(FillItem{rectanglePath(0, 0, 4, 4), FillRule::NonZero, Color{NAN, 2, -1}, 0});
+  page.items.push_back(
+      FillItem{rectanglePath(0, 0, 4, 4), FillRule::NonZero, Color{NAN, 2, -1}, 0});
   ImageItem shortSamples = twoSampleImage();
   shortSamples.samples.resize(3);
   page.items.push_back(shortSamples);
@@ -230,6 +273,48 @@ TEST(Render, BadInputIsSkippedNotFatal) {
   ASSERT_FALSE(out.empty());
   // Only the third fill painted: NaN red became 0, green clamped to 1, blue to 0.
   EXPECT_EQ(pixel(out, 0, 0), (Rgba{0, 255, 0, 255}));
+}
+
+TEST(Render, RandomGarbageGeometryNeverBreaks) {
+  std::mt19937 random(7);
+  const double specials[] = {NAN, INFINITY, -INFINITY, 1e300, -1e300, 1e18, -1e18, 0, 0.5, 3e38};
+  std::uniform_int_distribution<int> pick(0, 9);
+  std::uniform_real_distribution<double> near(-20, 80);
+  auto coordinate = [&] { return pick(random) < 3 ? specials[pick(random)] : near(random); };
+  Page page = blankPage(64, 48);
+  for (int i = 0; i < 300; ++i) {
+    graphics::Path path;
+    path.moveTo({coordinate(), coordinate()});
+    for (int k = 0; k < 6; ++k) {
+      if (k % 2) {
+        path.cubicTo({coordinate(), coordinate()}, {coordinate(), coordinate()},
+                     {coordinate(), coordinate()});
+      } else {
+        path.lineTo({coordinate(), coordinate()});
+      }
+    }
+    graphics::ClipId clip = i % 5 == 0 ? page.addClip(0, path, FillRule::EvenOdd) : 0;
+    page.items.push_back(FillItem{path, FillRule::NonZero, Color{0.5f, 0.5f, 0.5f}, clip});
+    if (i % 10 == 0) {
+      ImageItem& image =
+          std::get<ImageItem>(page.items.emplace_back(std::in_place_type<ImageItem>));
+      image.width = 3;
+      image.height = 2;
+      image.components = 1;
+      image.samples = {0, 50, 100, 150, 200, 250};
+      image.imageToDevice = Matrix{coordinate(), coordinate(), coordinate(),
+                                   coordinate(), coordinate(), coordinate()};
+      image.interpolate = i % 20 == 0;
+      image.clip = clip;
+    }
+  }
+  RenderOptions options;
+  options.bandHeight = 5;
+  Image image = renderPage(page, options);
+  ASSERT_FALSE(image.empty());
+  options.bandHeight = 0;
+  options.threads = 1;
+  EXPECT_EQ(renderPage(page, options).pixels, image.pixels);
 }
 
 TEST(Render, ResolutionIsCarriedToTheImage) {
@@ -249,8 +334,8 @@ Page busyPage() {
   std::uniform_real_distribution<float> unit(0, 1);
   graphics::ClipId circleish = page.addClip(
       0, polygonPath({{20, 10}, {160, 30}, {150, 120}, {40, 125}, {5, 60}}), FillRule::NonZero);
-  graphics::ClipId nested = page.addClip(circleish, rectanglePath(30.5, 0, 140.25, 97.3),
-                                         FillRule::EvenOdd);
+  graphics::ClipId nested =
+      page.addClip(circleish, rectanglePath(30.5, 0, 140.25, 97.3), FillRule::EvenOdd);
   graphics::ClipId clips[] = {0, circleish, nested};
   for (int i = 0; i < 60; ++i) {
     std::vector<graphics::Point> points;
@@ -263,7 +348,10 @@ Page busyPage() {
     page.items.push_back(FillItem{path, i % 2 ? FillRule::EvenOdd : FillRule::NonZero,
                                   Color{unit(random), unit(random), unit(random)}, clips[i % 3]});
     if (i % 15 == 7) {
-      ImageItem image;
+      // Built in place: copying a fresh ImageItem into the variant trips a false
+      // -Wmaybe-uninitialized in g++ 12 under the sanitizers.
+      ImageItem& image =
+          std::get<ImageItem>(page.items.emplace_back(std::in_place_type<ImageItem>));
       image.width = 5;
       image.height = 4;
       image.components = 3;
@@ -271,7 +359,6 @@ Page busyPage() {
       image.imageToDevice = Matrix{30, 11, -9, 25, coordinate(random), coordinate(random)};
       image.interpolate = i % 2;
       image.clip = clips[(i + 1) % 3];
-      page.items.push_back(image);
     }
   }
   return page;
