@@ -1,5 +1,6 @@
 #include "graphics/dash.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sinew::graphics {
@@ -20,7 +21,7 @@ class DashCursor {
       phase -= remaining_;
       advance();
     }
-    remaining_ -= phase;
+    remaining_ = std::max(0.0, remaining_ - phase);
   }
   bool on() const { return index_ % 2 == 0; }
   double remaining() const { return remaining_; }
@@ -105,6 +106,10 @@ void dashPolyline(const Polyline& line, const DashPattern& pattern, std::vector<
     const PolylineVertex& b = v[(i + 1) % v.size()];
     double segmentLength = length(b.point - a);
     Point direction = b.point - a;
+    if (!std::isfinite(segmentLength)) {  // overflowing coordinates: nothing sensible to dash
+      dasher.end();
+      continue;
+    }
     double position = 0;
     // Each pass either ends the segment or ends a pattern element (counted against the budget).
     while (cursor.remaining() <= segmentLength - position) {

@@ -209,6 +209,33 @@ TEST(Stroke, DashesInUserSpace) {
   expectBounds(squares, {-7.07031, -7.07031, 77.7734, 77.7734}, 0.01);
 }
 
+// Painted area against Ghostscript 10.00.0 rendering with anti-aliasing at 8x (576 dpi):
+//   << /PageSize [200 200] >> setpagedevice false setstrokeadjust [2 0.5 0.3 1 20 30] concat
+//   newpath 10 10 moveto 60 10 lineto 60 40 20 60 10 90 curveto 40 100 lineto
+//   8 setlinewidth 1 setlinecap 0 setlinejoin [12 6 0 6] 3 setdash stroke showpage
+// run with gs -sDEVICE=pgmraw -r576 -dGraphicsAlphaBits=4, the coverage summed over all pixels
+// and divided by 64: 2590.37 dashed, 2731.57 without the setdash. The same setup filling a plain
+// 50 x 8 butt line gives 744.13 for an exact 740: gs's coverage runs high by about 0.02 units
+// per unit of outline perimeter, so the exact area must be a little below gs's figure.
+void expectJustBelow(double exact, double ghostscriptCoverage) {
+  EXPECT_LT(exact, ghostscriptCoverage);
+  EXPECT_GT(exact, ghostscriptCoverage * 0.99);
+}
+
+TEST(Stroke, MatchesGhostscriptCoverageUnderASkewedCtm) {
+  Matrix ctm{2, 0.5, 0.3, 1, 20, 30};
+  Path path;
+  path.moveTo(ctm.apply({10, 10}));
+  path.lineTo(ctm.apply({60, 10}));
+  path.cubicTo(ctm.apply({60, 40}), ctm.apply({20, 60}), ctm.apply({10, 90}));
+  path.lineTo(ctm.apply({40, 100}));
+  StrokeStyle s = style(8, LineCap::Round, LineJoin::Miter);
+  expectJustBelow(area(strokeOutline(path, s, ctm, kTolerance)), 2731.57);
+  s.dashArray = {12, 6, 0, 6};
+  s.dashOffset = 3;
+  expectJustBelow(area(strokeOutline(path, s, ctm, kTolerance)), 2590.37);
+}
+
 TEST(Stroke, ZeroWidthIsOneDevicePixel) {
   Path line = polyline({{0, 0}, {100, 0}});
   Path hairline = strokeOutline(line, style(0, LineCap::Butt), Matrix::scaling(10, 10), kTolerance);
