@@ -72,6 +72,24 @@ class Dasher {
   bool drawing_ = false;
 };
 
+Point unitOr(Point v, Point fallback) {
+  double l = length(v);
+  return l > 0 && std::isfinite(l) ? v * (1 / l) : fallback;
+}
+
+// A dash end a fraction f of the way from a to b. Inside a flattened curve its tangent is
+// interpolated between the vertices' tangents, so that its cap is square to the curve.
+PolylineVertex pointBetween(const PolylineVertex& a, const PolylineVertex& b, double f) {
+  PolylineVertex p{lerp(a.point, b.point, f)};
+  bool curved = a.tangentOut.x != 0 || a.tangentOut.y != 0 || b.tangentIn.x != 0 || b.tangentIn.y != 0;
+  if (curved) {
+    Point chord = unitOr(b.point - a.point, {1, 0});
+    Point tangent = lerp(unitOr(a.tangentOut, chord), unitOr(b.tangentIn, chord), f);
+    p.tangentIn = p.tangentOut = unitOr(tangent, chord);
+  }
+  return p;
+}
+
 }  // namespace
 
 bool isDashingPattern(const DashPattern& pattern) {
@@ -118,13 +136,16 @@ void dashPolyline(const Polyline& line, const DashPattern& pattern, std::vector<
         return;
       }
       position += cursor.remaining();
-      PolylineVertex p{lerp(a, b.point, position / segmentLength)};
+      PolylineVertex p = position >= segmentLength ? b
+                         : position <= 0           ? v[i]
+                                                   : pointBetween(v[i], b, position / segmentLength);
       if (cursor.on()) {
         dasher.extend(p);
         dasher.end();
         endedOnce = true;
       } else {
-        dasher.begin(p, direction);
+        bool curved = p.tangentOut.x != 0 || p.tangentOut.y != 0;
+        dasher.begin(p, curved ? p.tangentOut : direction);
       }
       cursor.advance();
     }

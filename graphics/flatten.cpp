@@ -21,9 +21,21 @@ Point cubicAt(Point p0, Point p1, Point p2, Point p3, double t) {
   return {b0 * p0.x + b1 * p1.x + b2 * p2.x + b3 * p3.x, b0 * p0.y + b1 * p1.y + b2 * p2.y + b3 * p3.y};
 }
 
+// The total turn of the control polygon, in radians: an upper bound for the curve's.
+double controlPolygonTurn(Point p0, Point p1, Point p2, Point p3) {
+  double turn = 0;
+  Point previous{};
+  for (Point leg : {p1 - p0, p2 - p1, p3 - p2}) {
+    if (leg.x == 0 && leg.y == 0) continue;
+    if (previous.x != 0 || previous.y != 0) turn += std::fabs(std::atan2(cross(previous, leg), dot(previous, leg)));
+    previous = leg;
+  }
+  return turn;
+}
+
 }  // namespace
 
-int cubicSegmentCount(Point p0, Point p1, Point p2, Point p3, double tolerance) {
+int cubicSegmentCount(Point p0, Point p1, Point p2, Point p3, double tolerance, double offsetDistance) {
   tolerance = sanitizedTolerance(tolerance);
   // Wang: n uniform steps keep the chord within (3/4) * max|second difference| / n^2 of a cubic.
   Point d1 = p0 - p1 * 2 + p2;
@@ -31,13 +43,18 @@ int cubicSegmentCount(Point p0, Point p1, Point p2, Point p3, double tolerance) 
   double m = std::max(length(d1), length(d2));
   if (!std::isfinite(m)) return 1;
   double n = std::ceil(std::sqrt(0.75 * m / tolerance));
+  if (offsetDistance > tolerance && std::isfinite(offsetDistance)) {
+    double maxTurn = 2 * std::acos(1 - tolerance / offsetDistance);
+    n = std::max(n, std::ceil(controlPolygonTurn(p0, p1, p2, p3) / maxTurn));
+  }
   if (!(n >= 1)) return 1;
   if (n >= kMaxSegmentsPerCurve) return kMaxSegmentsPerCurve;
   return static_cast<int>(n);
 }
 
-void flattenCubic(Point p0, Point p1, Point p2, Point p3, double tolerance, std::vector<Point>& out) {
-  int n = cubicSegmentCount(p0, p1, p2, p3, tolerance);
+void flattenCubic(Point p0, Point p1, Point p2, Point p3, double tolerance, std::vector<Point>& out,
+                  double offsetDistance) {
+  int n = cubicSegmentCount(p0, p1, p2, p3, tolerance, offsetDistance);
   // Evaluating each point directly (not by forward differences) keeps the error from accumulating
   // over the up to 65536 steps.
   for (int i = 1; i < n; ++i) out.push_back(cubicAt(p0, p1, p2, p3, static_cast<double>(i) / n));

@@ -8,6 +8,29 @@ namespace sinew::graphics {
 
 namespace {
 
+// Below this cosine of the turn between two chords a curve is treated as having a corner (a cusp).
+constexpr double kSmoothTurnCosine = 0.5;
+
+Point unit(Point v) { return v * (1 / length(v)); }
+
+// The tangent at an interior vertex of a flattened curve: the bisector of its two chords.
+void estimateTangent(std::vector<PolylineVertex>& vertices, size_t i) {
+  Point in = unit(vertices[i].point - vertices[i - 1].point);
+  Point out = unit(vertices[i + 1].point - vertices[i].point);
+  Point tangent = in + out;
+  if (!(dot(in, out) >= kSmoothTurnCosine) || !std::isfinite(tangent.x) || !std::isfinite(tangent.y)) return;
+  vertices[i].tangentIn = vertices[i].tangentOut = unit(tangent);
+}
+
+// The direction a cubic leaves p0 in: towards the first control point distinct from p0.
+Point startTangent(Point p0, Point p1, Point p2, Point p3) {
+  for (Point q : {p1, p2, p3}) {
+    Point d = q - p0;
+    if (d.x != 0 || d.y != 0) return std::isfinite(d.x) && std::isfinite(d.y) ? d : Point{};
+  }
+  return {};
+}
+
 class PolylineBuilder {
  public:
   explicit PolylineBuilder(std::vector<Polyline>& out) : out_(out) {}
@@ -50,9 +73,11 @@ class PolylineBuilder {
     bool added = false;
     for (size_t i = 0; i < points.size(); ++i) added = add(points[i], i + 1 < points.size()) || added;
     if (!added) return;
-    current_.vertices[startIndex].tangentOut = tangentOut;
+    auto& vertices = current_.vertices;
+    vertices[startIndex].tangentOut = tangentOut;
     last().inCurve = false;
     last().tangentIn = tangentIn;
+    for (size_t i = startIndex + 1; i + 1 < vertices.size(); ++i) estimateTangent(vertices, i);
   }
   void finish() {
     if (active_ && !current_.vertices.empty()) out_.push_back(std::move(current_));
@@ -66,18 +91,9 @@ class PolylineBuilder {
   bool active_ = false;
 };
 
-// The direction a cubic leaves p0 in: towards the first control point distinct from p0.
-Point startTangent(Point p0, Point p1, Point p2, Point p3) {
-  for (Point q : {p1, p2, p3}) {
-    Point d = q - p0;
-    if (d.x != 0 || d.y != 0) return std::isfinite(d.x) && std::isfinite(d.y) ? d : Point{};
-  }
-  return {};
-}
-
 }  // namespace
 
-std::vector<Polyline> flattenToPolylines(const Path& path, double tolerance) {
+std::vector<Polyline> flattenToPolylines(const Path& path, double tolerance, double offsetDistance) {
   std::vector<Polyline> lines;
   PolylineBuilder builder(lines);
   std::vector<Point> curvePoints;
@@ -104,7 +120,7 @@ std::vector<Polyline> flattenToPolylines(const Path& path, double tolerance) {
         ensureOpen();
         builder.markDrawn();
         curvePoints.clear();
-        flattenCubic(current, p[0], p[1], p[2], tolerance, curvePoints);
+        flattenCubic(current, p[0], p[1], p[2], tolerance, curvePoints, offsetDistance);
         builder.addCurve(curvePoints, startTangent(current, p[0], p[1], p[2]),
                          startTangent(p[2], p[1], p[0], current) * -1);
         current = p[2];

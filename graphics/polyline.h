@@ -9,12 +9,14 @@ namespace sinew::graphics {
 
 struct PolylineVertex {
   Point point;
-  // An interior point of a flattened curve: the stroker joins here smoothly (round), whatever the
-  // line join, since the corner is an artefact of flattening.
+  // An interior point of a flattened curve: never a corner for the line join, since the corner is
+  // an artefact of flattening.
   bool inCurve = false;
-  // Where a curve ends or starts here, its true tangent arriving or leaving (zero where there is no
-  // curve). Caps and joins at curve ends use these, not the chords, whose direction is off by up
-  // to half a flattening step - an error the line width would magnify.
+  // The curve's tangent arriving here and leaving from here, zero where no curve passes. At the
+  // ends of a curve it is the exact tangent; inside a curve it is estimated from the neighbouring
+  // chords (and left zero where they turn sharply, near a cusp). The stroker makes the stroke
+  // square to these rather than to the chords, whose direction is off by up to half a flattening
+  // step - an error the line width would magnify.
   Point tangentIn{}, tangentOut{};
 };
 
@@ -30,8 +32,9 @@ struct Polyline {
 };
 
 // Flattens every subpath that has at least one segment or a closepath (a lone moveto draws
-// nothing when stroked) with the given tolerance. Non-finite points are skipped.
-std::vector<Polyline> flattenToPolylines(const Path& path, double tolerance);
+// nothing when stroked) with the given tolerance, which also holds for offsets as far out as
+// `offsetDistance` (see cubicSegmentCount). Non-finite points are skipped.
+std::vector<Polyline> flattenToPolylines(const Path& path, double tolerance, double offsetDistance = 0);
 
 // The arc length of the polyline, the closing segment included when it is closed.
 double polylineLength(const Polyline& line);

@@ -19,18 +19,24 @@
 //     the segment it lies on, so that round and square caps can draw it.
 //
 //  3. Outline pieces. Instead of tracing the two offset curves of a polyline and resolving where
-//     they cross themselves, the outline is a union of small convex pieces: one rectangle per
-//     segment, one wedge per join (the triangle of a bevel, the quadrilateral of a miter, a pie
-//     slice for round) on the outer side of the turn, and the caps (a rectangle for square, a half
-//     disc for round). Each piece is a closed subpath oriented with positive area, so filling the
-//     whole with the nonzero rule paints exactly their union - however the pieces overlap, and
-//     whatever the inner side of a sharp turn does. The price is a longer path;
-//     the gain is that nothing can go wrong with self-intersections. Round parts are polygons
-//     whose chords are within the tolerance of the circle. At vertices that come from flattening a
-//     curve the join is round and on both sides: there the corner is an artefact of flattening,
-//     and the two wedges make the union the area swept by the curve's perpendicular, even where
-//     the curve is tighter than half the line width (there the segment rectangles alone would
-//     leave gaps beyond the centre of curvature).
+//     they cross themselves, the outline is a union of small convex pieces: one per segment (the
+//     area its perpendicular sweeps), one wedge per join on the outer side of the turn (the
+//     triangle of a bevel, the quadrilateral of a miter, a pie slice for round) and the caps (a
+//     rectangle for square, a half disc for round). Each piece is a closed subpath oriented with
+//     positive area, so filling the whole with the nonzero rule paints exactly their union -
+//     however the pieces overlap, and whatever the inner side of a sharp turn does. The price is
+//     a longer path; the gain is that nothing can go wrong with self-intersections. Round parts
+//     are polygons whose chords are within the tolerance of the circle.
+//     Curves need care, because the line width magnifies direction errors: a chord of a
+//     flattened curve is off the curve's direction by up to half a flattening step, which moves
+//     the edge of a stroke w wide by w/2 times that angle. So the flattening keeps the turn per
+//     step small enough for offsets w/2 out (flatten.cpp), every vertex of a curve carries the
+//     curve's tangent (exact at the curve's ends, the chords' bisector inside), and a segment's
+//     piece runs from the perpendicular at one vertex to the perpendicular at the next. Inside a
+//     curve neighbouring pieces then share an edge and need no join; at a curve's end the cap or
+//     join is square to the curve. Where the line is wider than the curve is tight the two
+//     perpendiculars of a piece cross near the centre of curvature, and the piece becomes the two
+//     triangles on either side of the crossing, the area a perpendicular turning about it sweeps.
 //
 //  4. To the device. Every piece is mapped through the CTM; the pieces are re-oriented there if the
 //     CTM mirrors.
@@ -123,7 +129,7 @@ class PolylineStroker {
     }
     size_t segmentCount = line.closed ? v.size() : v.size() - 1;
     auto vertexAt = [&](size_t i) -> const PolylineVertex& { return v[i % v.size()]; };
-    for (size_t i = 0; i < segmentCount; ++i) segment(vertexAt(i).point, vertexAt(i + 1).point);
+    for (size_t i = 0; i < segmentCount; ++i) segment(vertexAt(i), vertexAt(i + 1));
     size_t firstJoin = line.closed ? 0 : 1;
     size_t lastJoin = line.closed ? v.size() : v.size() - 1;
     for (size_t i = firstJoin; i < lastJoin; ++i) {
@@ -131,7 +137,8 @@ class PolylineStroker {
       Point chordIn = normalized(at.point - vertexAt(i + v.size() - 1).point);
       Point chordOut = normalized(vertexAt(i + 1).point - at.point);
       if (at.inCurve) {
-        curveJoin(at.point, chordIn, chordOut);
+        // Smooth (the pieces meet) unless the flattening left no tangent here: a cusp.
+        if (at.tangentIn.x == 0 && at.tangentIn.y == 0) curveJoin(at.point, chordIn, chordOut);
         continue;
       }
       join(at.point, arrivingTangent(at, chordIn), leavingTangent(at, chordOut), g_.join);
@@ -145,31 +152,44 @@ class PolylineStroker {
  private:
   Point normal(Point unitDirection) const { return leftNormal(unitDirection) * g_.halfWidth; }
 
-  // Where a curve arrives at or leaves a corner or an end, its chord and its true tangent differ a
-  // little: the perpendicular pivots between them (a curve join), and the join or cap uses the
-  // tangent.
-  Point arrivingTangent(const PolylineVertex& at, Point chord) {
-    if (at.tangentIn.x == 0 && at.tangentIn.y == 0) return chord;
-    Point tangent = normalized(at.tangentIn);
-    curveJoin(at.point, chord, tangent);
-    return tangent;
+  // Where a curve arrives at or leaves a corner or an end, the join or cap is set by the curve's
+  // true tangent there, not by the chord, which is off by up to half a flattening step.
+  static Point arrivingTangent(const PolylineVertex& at, Point chord) {
+    return at.tangentIn.x == 0 && at.tangentIn.y == 0 ? chord : normalized(at.tangentIn);
   }
-  Point leavingTangent(const PolylineVertex& at, Point chord) {
-    if (at.tangentOut.x == 0 && at.tangentOut.y == 0) return chord;
-    Point tangent = normalized(at.tangentOut);
-    curveJoin(at.point, tangent, chord);
-    return tangent;
+  static Point leavingTangent(const PolylineVertex& at, Point chord) {
+    return at.tangentOut.x == 0 && at.tangentOut.y == 0 ? chord : normalized(at.tangentOut);
   }
 
-  void segment(Point a, Point b) {
-    Point n = normal(normalized(b - a));
-    Point quad[4] = {a - n, b - n, b + n, a + n};
+  // The piece of one segment: the area swept by its perpendicular, which turns from square to the
+  // curve's tangent at a to square to it at b (the chord's normal on straight segments, so then a
+  // rectangle). Neighbouring pieces inside a curve share their perpendicular, so they meet without
+  // gaps or joins. Where the line is wider than the curve is tight, the two perpendiculars cross
+  // (near the centre of curvature) and the piece is the two triangles on either side of the
+  // crossing, as a perpendicular turning about that point sweeps them.
+  void segment(const PolylineVertex& a, const PolylineVertex& b) {
+    Point chord = normalized(b.point - a.point);
+    Point na = normal(leavingTangent(a, chord)), nb = normal(arrivingTangent(b, chord));
+    double denominator = cross(na, nb);
+    if (denominator != 0) {
+      // a + t na = b + s nb; the perpendiculars cross within the stroke if |t|, |s| < 1.
+      double t = cross(b.point - a.point, nb) / denominator;
+      double s = cross(b.point - a.point, na) / denominator;
+      if (std::fabs(t) < 1 && std::fabs(s) < 1) {
+        Point crossing = a.point + na * t;
+        Point near[3] = {crossing, a.point + na, b.point + nb};
+        Point far[3] = {crossing, a.point - na, b.point - nb};
+        writer_.polygon(near);
+        writer_.polygon(far);
+        return;
+      }
+    }
+    Point quad[4] = {a.point - na, b.point - nb, b.point + nb, a.point + na};
     writer_.polygon(quad);
   }
 
-  // Inside a flattened curve the perpendicular line segment that sweeps out the stroke pivots
-  // about the vertex: round wedges on both sides. The inner one matters where the curve is
-  // tighter than half the line width; elsewhere the segment rectangles already cover it.
+  // At a cusp inside a curve the perpendicular that sweeps out the stroke turns about the vertex:
+  // round wedges on both sides.
   void curveJoin(Point at, Point in, Point out) {
     double turn = cross(in, out), along = dot(in, out);
     if (turn == 0 && along > 0) return;
@@ -333,9 +353,9 @@ Path strokeOutline(const Path& devicePath, const StrokeStyle& style, const Matri
   double userTolerance = tolerance / maxScale(ctm);
   if (!(userTolerance > 0) || !std::isfinite(userTolerance)) return outline;
 
-  std::vector<Polyline> lines = flattenToPolylines(devicePath.transformed(*inverse), userTolerance);
   double lineWidth = std::fabs(style.lineWidth);
   if (!std::isfinite(lineWidth)) return outline;
+  std::vector<Polyline> lines = flattenToPolylines(devicePath.transformed(*inverse), userTolerance, lineWidth / 2);
   if (style.strokeAdjust) adjustStrokes(lines, ctm, *inverse, lineWidth);
 
   DashPattern pattern{style.dashArray, style.dashOffset};

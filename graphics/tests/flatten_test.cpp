@@ -58,6 +58,16 @@ TEST(Flatten, ChordsStayWithinTolerance) {
   }
 }
 
+TEST(Flatten, OffsetDistanceLimitsTheTurnPerSegment) {
+  // A quarter circle of radius 10: offsets 100 out need about 0.04 radians per step for 0.01.
+  Point p0{10, 0}, p1{10, 5.5228}, p2{5.5228, 10}, p3{0, 10};
+  int plain = cubicSegmentCount(p0, p1, p2, p3, 0.01);
+  int offset = cubicSegmentCount(p0, p1, p2, p3, 0.01, 100);
+  EXPECT_GT(offset, plain);
+  EXPECT_GE(offset, static_cast<int>(std::ceil(M_PI / 2 / (2 * std::acos(1 - 0.01 / 100)))));
+  EXPECT_EQ(cubicSegmentCount(p0, p1, p2, p3, 0.01, std::nan("")), plain);
+}
+
 TEST(Flatten, FlattenPathKeepsStructure) {
   Path path;
   path.moveTo({0, 0});

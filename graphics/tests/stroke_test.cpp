@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "graphics/arc.h"
+#include "graphics/flatten.h"
 #include "graphics/measure.h"
 
 namespace sinew::graphics {
@@ -171,17 +172,53 @@ TEST(Stroke, CurvesAreStrokedWithinTolerance) {
   appendArc(circle, {}, {0, 0}, 50, 0, 360, ArcDirection::CounterClockwise);
   circle.close();
   Path ring = strokeOutline(circle, style(10, LineCap::Butt), {}, kTolerance);
-  EXPECT_NEAR(area(ring), M_PI * (55 * 55 - 45 * 45), 3);
-  expectBounds(ring, {-55, -55, 55, 55}, 0.05);
+  EXPECT_NEAR(area(ring), M_PI * (55 * 55 - 45 * 45), 0.5);
+  expectBounds(ring, {-55, -55, 55, 55}, 0.02);
   // A curve much tighter than the line is wide still covers its swept area: a quarter circle of
   // radius 5 stroked 40 wide: the normals sweep from radius -15 to radius 25 about the centre.
   Path tight;
   appendArc(tight, {}, {0, 0}, 5, 0, 90, ArcDirection::CounterClockwise);
   Path swept = strokeOutline(tight, style(40, LineCap::Butt), {}, kTolerance);
-  expectBounds(swept, {-15, -15, 25, 25}, 0.05);
+  expectBounds(swept, {-15, -15, 25, 25}, 0.01);
   // The quarter annulus from radius 0 to 25, plus the quarter disc of radius 15 on the far side
   // of the centre that the inner ends sweep.
-  EXPECT_NEAR(area(swept), M_PI / 4 * (25 * 25 + 15 * 15), 3);
+  EXPECT_NEAR(area(swept), M_PI / 4 * (25 * 25 + 15 * 15), 0.5);
+  expectPositivePieces(swept);
+}
+
+int windingAt(const Path& outline, Point p) {
+  std::vector<std::vector<Point>> contours;
+  flattenToContours(outline, kTolerance, contours);
+  int winding = 0;
+  for (const auto& contour : contours)
+    for (size_t i = 0; i < contour.size(); ++i) {
+      Point a = contour[i], b = contour[(i + 1) % contour.size()];
+      if ((a.y <= p.y) == (b.y <= p.y)) continue;
+      if (a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) > p.x) winding += b.y > a.y ? 1 : -1;
+    }
+  return winding;
+}
+
+TEST(Stroke, DashEndsOnCurvesAreSquareToTheCurve) {
+  // A circle of radius 50, 20 wide, dashed one eighth on, one eighth off: four sectors of 45
+  // degrees of the annulus between radii 40 and 60.
+  Path circle;
+  appendArc(circle, {}, {0, 0}, 50, 0, 360, ArcDirection::CounterClockwise);
+  circle.close();
+  StrokeStyle s = style(20, LineCap::Butt);
+  double eighth = 2 * M_PI * 50 / 8;
+  s.dashArray = {eighth, eighth};
+  Path dashed = strokeOutline(circle, s, {}, kTolerance);
+  EXPECT_NEAR(area(dashed), M_PI * (60 * 60 - 40 * 40) / 2, 0.5);
+  // The first dash ends on the 45-degree radius, at both edges of the stroke: a butt end square
+  // to the chord instead of the curve would be off by 0.2 at the edges.
+  auto at = [](double radius, double degrees) {
+    return Point{radius * std::cos(degrees * M_PI / 180), radius * std::sin(degrees * M_PI / 180)};
+  };
+  for (double radius : {40.2, 59.8}) {
+    EXPECT_NE(windingAt(dashed, at(radius, 44.9)), 0) << radius;
+    EXPECT_EQ(windingAt(dashed, at(radius, 45.1)), 0) << radius;
+  }
 }
 
 TEST(Stroke, DashesInUserSpace) {
