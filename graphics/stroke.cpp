@@ -64,6 +64,7 @@ namespace sinew::graphics {
 namespace {
 
 constexpr int kMaxArcSegments = 1024;
+constexpr double kMinTangentChordCosine = 0.5;
 constexpr double kMinTolerance = 1e-6;
 
 Point normalized(Point v) {
@@ -169,7 +170,19 @@ class PolylineStroker {
   // crossing, as a perpendicular turning about that point sweeps them.
   void segment(const PolylineVertex& a, const PolylineVertex& b) {
     Point chord = normalized(b.point - a.point);
-    Point na = normal(leavingTangent(a, chord)), nb = normal(arrivingTangent(b, chord));
+    Point start = leavingTangent(a, chord), end = arrivingTangent(b, chord);
+    // A tangent far from its chord (a curve that starts or ends in a cusp, flattened coarsely
+    // because the line is thin) would twist the piece: there the perpendicular turns about the
+    // vertex from the tangent to the chord instead.
+    if (dot(start, chord) < kMinTangentChordCosine) {
+      curveJoin(a.point, start, chord);
+      start = chord;
+    }
+    if (dot(end, chord) < kMinTangentChordCosine) {
+      curveJoin(b.point, chord, end);
+      end = chord;
+    }
+    Point na = normal(start), nb = normal(end);
     double denominator = cross(na, nb);
     if (denominator != 0) {
       // a + t na = b + s nb; the perpendiculars cross within the stroke if |t|, |s| < 1.
@@ -188,8 +201,8 @@ class PolylineStroker {
     writer_.polygon(quad);
   }
 
-  // At a cusp inside a curve the perpendicular that sweeps out the stroke turns about the vertex:
-  // round wedges on both sides.
+  // Where the perpendicular that sweeps out the stroke has to turn about a vertex (a cusp, or a
+  // tangent far from its chord): round wedges on both sides.
   void curveJoin(Point at, Point in, Point out) {
     double turn = cross(in, out), along = dot(in, out);
     if (turn == 0 && along > 0) return;

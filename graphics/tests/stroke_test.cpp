@@ -221,6 +221,32 @@ TEST(Stroke, DashEndsOnCurvesAreSquareToTheCurve) {
   }
 }
 
+TEST(Stroke, LoopsAndCuspsAreCoveredWithoutHoles) {
+  // Every point of the centre line must be painted, whatever the curve and the width.
+  const Point curves[][4] = {{{0, 0}, {100, 100}, {0, 100}, {100, 0}},      // a loop
+                             {{0, 0}, {100, 50}, {0, 50}, {100, 0}},        // near a cusp
+                             {{0, 0}, {100, 0}, {-100, 0}, {0, 0}},         // folds back on itself
+                             {{0, 0}, {0, 0}, {50, 80}, {100, 0}}};         // coincident control
+  for (const auto& c : curves) {
+    Path path;
+    path.moveTo(c[0]);
+    path.cubicTo(c[1], c[2], c[3]);
+    for (double width : {0.5, 10.0, 200.0}) {
+      for (LineCap cap : {LineCap::Butt, LineCap::Round}) {
+        Path outline = strokeOutline(path, style(width, cap, LineJoin::Miter), {}, 0.25);
+        expectPositivePieces(outline);
+        // Parameters between the flattening's (which may put a vertex, where pieces only touch,
+        // exactly on the cusp).
+        for (int i = 0; i < 64; ++i) {
+          double t = (i + 0.37) / 64, u = 1 - t;
+          Point p = c[0] * (u * u * u) + c[1] * (3 * u * u * t) + c[2] * (3 * u * t * t) + c[3] * (t * t * t);
+          ASSERT_NE(windingAt(outline, p), 0) << "curve " << (&c - curves) << " width " << width << " t " << t;
+        }
+      }
+    }
+  }
+}
+
 TEST(Stroke, DashesInUserSpace) {
   Path line = polyline({{0, 0}, {100, 0}});
   StrokeStyle s = style(10, LineCap::Butt);
