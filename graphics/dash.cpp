@@ -54,9 +54,13 @@ class Dasher {
     current_.vertices.push_back(vertex);
   }
   void end() {
-    if (drawing_) dashes_.push_back(std::move(current_));
+    if (drawing_) {
+      dashes_.push_back(std::move(current_));
+      ++ended_;
+    }
     drawing_ = false;
   }
+  size_t endedCount() const { return ended_; }
   bool drawing() const { return drawing_; }
   // Counts one pattern element; false once the budget is spent.
   bool spend() {
@@ -70,6 +74,7 @@ class Dasher {
   size_t& budget_;
   Polyline current_;
   bool drawing_ = false;
+  size_t ended_ = 0;
 };
 
 Point unitOr(Point v, Point fallback) {
@@ -90,6 +95,37 @@ PolylineVertex pointBetween(const PolylineVertex& a, const PolylineVertex& b, do
   return p;
 }
 
+// Walks the segment a -> b, starting and ending dashes where pattern elements end. Returns false
+// once the budget is spent.
+bool dashSegment(const PolylineVertex& a, const PolylineVertex& b, DashCursor& cursor, Dasher& dasher) {
+  Point direction = b.point - a.point;
+  double segmentLength = length(direction);
+  if (!std::isfinite(segmentLength)) {  // overflowing coordinates: nothing sensible to dash
+    dasher.end();
+    return true;
+  }
+  double position = 0;
+  // Each pass ends a pattern element; the segment's remainder is consumed after the loop.
+  while (cursor.remaining() <= segmentLength - position) {
+    if (!dasher.spend()) return false;
+    position += cursor.remaining();
+    PolylineVertex p = position >= segmentLength ? b
+                       : position <= 0           ? a
+                                                 : pointBetween(a, b, position / segmentLength);
+    if (cursor.on()) {
+      dasher.extend(p);
+      dasher.end();
+    } else {
+      bool curved = p.tangentOut.x != 0 || p.tangentOut.y != 0;
+      dasher.begin(p, curved ? p.tangentOut : direction);
+    }
+    cursor.advance();
+  }
+  cursor.consume(segmentLength - position);
+  if (dasher.drawing()) dasher.extend(b);
+  return true;
+}
+
 }  // namespace
 
 bool isDashingPattern(const DashPattern& pattern) {
@@ -104,58 +140,33 @@ bool isDashingPattern(const DashPattern& pattern) {
 
 void dashPolyline(const Polyline& line, const DashPattern& pattern, std::vector<Polyline>& dashes,
                   size_t& budget) {
+  if (!isDashingPattern(pattern)) {  // nothing to cut with: the line stays solid
+    dashes.push_back(line);
+    return;
+  }
   double sum = 0;
   for (double length : pattern.lengths) sum += length;
-  double cycle = pattern.lengths.size() % 2 == 0 ? sum : 2 * sum;
-  DashCursor cursor(pattern, cycle);
-  Dasher dasher(dashes, budget);
+  DashCursor cursor(pattern, pattern.lengths.size() % 2 == 0 ? sum : 2 * sum);
   const auto& v = line.vertices;
   if (v.size() == 1) {  // a degenerate subpath is one dot, if the pattern is on where it starts
     if (cursor.on()) dashes.push_back(line);
     return;
   }
+  Dasher dasher(dashes, budget);
   size_t segmentCount = line.closed ? v.size() : v.size() - 1;
   size_t firstDash = dashes.size();
   bool onAtStart = cursor.on();
-  bool endedOnce = false;
   if (onAtStart) dasher.begin(v[0], v[1].point - v[0].point);
   for (size_t i = 0; i < segmentCount; ++i) {
-    Point a = v[i].point;
-    const PolylineVertex& b = v[(i + 1) % v.size()];
-    double segmentLength = length(b.point - a);
-    Point direction = b.point - a;
-    if (!std::isfinite(segmentLength)) {  // overflowing coordinates: nothing sensible to dash
+    if (!dashSegment(v[i], v[(i + 1) % v.size()], cursor, dasher)) {
       dasher.end();
-      continue;
+      return;
     }
-    double position = 0;
-    // Each pass either ends the segment or ends a pattern element (counted against the budget).
-    while (cursor.remaining() <= segmentLength - position) {
-      if (!dasher.spend()) {
-        dasher.end();
-        return;
-      }
-      position += cursor.remaining();
-      PolylineVertex p = position >= segmentLength ? b
-                         : position <= 0           ? v[i]
-                                                   : pointBetween(v[i], b, position / segmentLength);
-      if (cursor.on()) {
-        dasher.extend(p);
-        dasher.end();
-        endedOnce = true;
-      } else {
-        bool curved = p.tangentOut.x != 0 || p.tangentOut.y != 0;
-        dasher.begin(p, curved ? p.tangentOut : direction);
-      }
-      cursor.advance();
-    }
-    cursor.consume(segmentLength - position);
-    if (dasher.drawing()) dasher.extend(b);
   }
   if (line.closed && onAtStart && dasher.drawing()) {
     // On through the start of a closed subpath: as in Ghostscript the last dash continues into
     // the first, joined at the start point, or the whole subpath stays closed if it never broke.
-    if (!endedOnce) {
+    if (dasher.endedCount() == 0) {
       dashes.push_back(line);
       return;
     }

@@ -25,7 +25,8 @@ bool isDashingPattern(const DashPattern& pattern);
 // line that is "on" where it starts and ends has its last dash joined to its first, as Ghostscript
 // does. A dash of zero length is a single vertex whose direction is the tangent of the segment it
 // lies on. Every pattern element that ends costs one unit of `budget`; once it is spent the rest
-// of the line is dropped, so a tiny pattern on a huge path cannot run away.
+// of the line is dropped, so a tiny pattern on a huge path cannot run away. A pattern that is not
+// isDashingPattern leaves the line solid.
 void dashPolyline(const Polyline& line, const DashPattern& pattern, std::vector<Polyline>& dashes,
                   size_t& budget);
 

@@ -27,7 +27,8 @@ double controlPolygonTurn(Point p0, Point p1, Point p2, Point p3) {
   Point previous{};
   for (Point leg : {p1 - p0, p2 - p1, p3 - p2}) {
     if (leg.x == 0 && leg.y == 0) continue;
-    if (previous.x != 0 || previous.y != 0) turn += std::fabs(std::atan2(cross(previous, leg), dot(previous, leg)));
+    if (previous.x != 0 || previous.y != 0)
+      turn += std::fabs(std::atan2(cross(previous, leg), dot(previous, leg)));
     previous = leg;
   }
   return turn;

@@ -56,7 +56,8 @@ std::vector<double> bandBoundaries(const std::vector<Edge>& edges) {
   return ys;
 }
 
-double coveredWidth(const std::vector<Edge>& edges, double y, FillRule rule, std::vector<Crossing>& crossings) {
+double coveredWidth(const std::vector<Edge>& edges, double y, FillRule rule,
+                    std::vector<Crossing>& crossings) {
   crossings.clear();
   for (const Edge& e : edges) {
     if (y < e.a.y || y >= e.b.y) continue;

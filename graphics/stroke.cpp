@@ -146,7 +146,8 @@ class PolylineStroker {
     }
     if (!line.closed) {
       cap(v.front().point, leavingTangent(v.front(), normalized(v[1].point - v[0].point)), true);
-      cap(v.back().point, arrivingTangent(v.back(), normalized(v.back().point - v[v.size() - 2].point)), false);
+      cap(v.back().point, arrivingTangent(v.back(), normalized(v.back().point - v[v.size() - 2].point)),
+          false);
     }
   }
 
@@ -279,7 +280,8 @@ class PolylineStroker {
     double ratio = std::clamp(1 - g_.tolerance / radius, -1.0, 1.0);
     double step = std::min(2 * std::acos(ratio), M_PI / 2);
     double count = std::ceil(std::fabs(sweep) / step);
-    int segments = std::isfinite(count) ? static_cast<int>(std::clamp(count, 1.0, double(kMaxArcSegments))) : 1;
+    int segments =
+        std::isfinite(count) ? static_cast<int>(std::clamp(count, 1.0, double(kMaxArcSegments))) : 1;
     for (int i = 0; i <= segments; ++i) scratch_.push_back(center + rotated(from, sweep * i / segments));
   }
 
@@ -290,8 +292,9 @@ class PolylineStroker {
 
 void removeRepeatedVertices(Polyline& line) {
   auto& v = line.vertices;
-  auto last = std::unique(v.begin(), v.end(),
-                          [](const PolylineVertex& a, const PolylineVertex& b) { return a.point == b.point; });
+  auto last = std::unique(v.begin(), v.end(), [](const PolylineVertex& a, const PolylineVertex& b) {
+    return a.point == b.point;
+  });
   v.erase(last, v.end());
   if (line.closed && v.size() > 1 && v.back().point == v.front().point) v.pop_back();
 }
@@ -330,14 +333,17 @@ double snapToPixels(double coordinate, double widthPixels) {
 
 // Stroke adjustment: moves corner vertices in device space so that the edges of horizontal and
 // vertical lines land on pixel boundaries; flattened-curve vertices stay put to keep curves smooth.
-void adjustStrokes(std::vector<Polyline>& lines, const Matrix& ctm, const Matrix& inverse, double& lineWidth) {
+void adjustStrokes(std::vector<Polyline>& lines, const Matrix& ctm, const Matrix& inverse,
+                   double& lineWidth) {
   bool hairline = lineWidth == 0;
   if (!hairline && isConformal(ctm)) {
     double scale = std::sqrt(std::fabs(ctm.determinant()));
     lineWidth = std::max(1.0, std::round(lineWidth * scale)) / scale;
   }
-  double pixelsX = hairline ? 1 : std::max(1.0, std::round(deviceWidthAcross({0, 1}, lineWidth, ctm, inverse)));
-  double pixelsY = hairline ? 1 : std::max(1.0, std::round(deviceWidthAcross({1, 0}, lineWidth, ctm, inverse)));
+  double pixelsX =
+      hairline ? 1 : std::max(1.0, std::round(deviceWidthAcross({0, 1}, lineWidth, ctm, inverse)));
+  double pixelsY =
+      hairline ? 1 : std::max(1.0, std::round(deviceWidthAcross({1, 0}, lineWidth, ctm, inverse)));
   for (Polyline& line : lines) {
     for (auto& vertex : line.vertices) {
       if (vertex.inCurve) continue;
@@ -368,7 +374,8 @@ Path strokeOutline(const Path& devicePath, const StrokeStyle& style, const Matri
 
   double lineWidth = std::fabs(style.lineWidth);
   if (!std::isfinite(lineWidth)) return outline;
-  std::vector<Polyline> lines = flattenToPolylines(devicePath.transformed(*inverse), userTolerance, lineWidth / 2);
+  std::vector<Polyline> lines =
+      flattenToPolylines(devicePath.transformed(*inverse), userTolerance, lineWidth / 2);
   if (style.strokeAdjust) adjustStrokes(lines, ctm, *inverse, lineWidth);
 
   DashPattern pattern{style.dashArray, style.dashOffset};

@@ -40,7 +40,8 @@ void expectPath(const Path& path, const std::vector<Element>& expected) {
     EXPECT_EQ(actual[i].verb, expected[i].verb) << "element " << i;
     ASSERT_EQ(actual[i].numbers.size(), expected[i].numbers.size()) << "element " << i;
     for (size_t k = 0; k < actual[i].numbers.size(); ++k)
-      EXPECT_NEAR(actual[i].numbers[k], expected[i].numbers[k], kGsTolerance) << "element " << i << " number " << k;
+      EXPECT_NEAR(actual[i].numbers[k], expected[i].numbers[k], kGsTolerance)
+          << "element " << i << " number " << k;
   }
 }
 
@@ -117,7 +118,8 @@ TEST(Arc, EqualAnglesGiveADegenerateCurve) {
 TEST(Arc, MapsThroughASkewedCtm) {
   // newpath gsave [2 0.5 0.3 1 100 50] concat 0 0 10 30 200 arc initmatrix pp
   Path path;
-  ASSERT_TRUE(appendArc(path, {2, 0.5, 0.3, 1, 100, 50}, {0, 0}, 10, 30, 200, ArcDirection::CounterClockwise));
+  ASSERT_TRUE(
+      appendArc(path, {2, 0.5, 0.3, 1, 100, 50}, {0, 0}, 10, 30, 200, ArcDirection::CounterClockwise));
   expectPath(path, {{'m', {118.82, 59.332}},
                     {'c', {116.18, 61.5313, 110.145, 61.7852, 103.0, 60.0}},
                     {'c', {91.957, 57.2422, 81.6563, 50.5195, 80.0, 45.0}},
@@ -154,7 +156,8 @@ TEST(ArcTo, NegativeRadiusAndObtuseAngle) {
   Path negative;
   negative.moveTo({0, 0});
   ASSERT_TRUE(appendArcTo(negative, {}, {0, 0}, {10, 0}, {10, 10}, -3));
-  expectPath(negative, {{'m', {0, 0}}, {'l', {13.0, 0.0}}, {'c', {11.3438, 0.0, 10.0, -1.34375, 10.0, -3.0}}});
+  expectPath(negative,
+             {{'m', {0, 0}}, {'l', {13.0, 0.0}}, {'c', {11.3438, 0.0, 10.0, -1.34375, 10.0, -3.0}}});
   // newpath 0 0 moveto 10 0 0 1 3 arct
   Path sharp;
   sharp.moveTo({0, 0});

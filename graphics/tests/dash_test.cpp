@@ -36,6 +36,15 @@ TEST(Dash, ValidPatterns) {
   EXPECT_FALSE(isDashingPattern({{3, 1}, std::nan("")}));
 }
 
+TEST(Dash, InvalidPatternsLeaveTheLineSolid) {
+  Polyline l = line({{0, 0}, {100, 0}});
+  for (DashPattern bad : {DashPattern{{}, 0}, DashPattern{{0, 0}, 0}, DashPattern{{-1, 2}, 0}}) {
+    auto dashes = dash(l, bad);
+    ASSERT_EQ(dashes.size(), 1u);
+    expectDash(dashes[0], {{0, 0}, {100, 0}});
+  }
+}
+
 TEST(Dash, OffsetStartsInsideThePattern) {
   // Ghostscript 10: 0 0 moveto 100 0 lineto [30 20] 45 setdash strokepath -> dashes 5..35, 55..85
   auto dashes = dash(line({{0, 0}, {100, 0}}), {{30, 20}, 45});

@@ -240,7 +240,8 @@ TEST(Stroke, LoopsAndCuspsAreCoveredWithoutHoles) {
         for (int i = 0; i < 64; ++i) {
           double t = (i + 0.37) / 64, u = 1 - t;
           Point p = c[0] * (u * u * u) + c[1] * (3 * u * u * t) + c[2] * (3 * u * t * t) + c[3] * (t * t * t);
-          ASSERT_NE(windingAt(outline, p), 0) << "curve " << (&c - curves) << " width " << width << " t " << t;
+          ASSERT_NE(windingAt(outline, p), 0)
+              << "curve " << (&c - curves) << " width " << width << " t " << t;
         }
       }
     }
@@ -309,9 +310,11 @@ TEST(Stroke, ZeroWidthIsOneDevicePixel) {
 TEST(Stroke, StrokeAdjustSnapsToPixels) {
   StrokeStyle s = style(1, LineCap::Butt);
   s.strokeAdjust = true;
-  expectBounds(strokeOutline(polyline({{10.2, 20.1}, {50.3, 20.1}}), s, {}, kTolerance), {10.5, 20, 50.5, 21}, 1e-9);
+  expectBounds(strokeOutline(polyline({{10.2, 20.1}, {50.3, 20.1}}), s, {}, kTolerance), {10.5, 20, 50.5, 21},
+               1e-9);
   s.lineWidth = 1.7;  // rounds to 2 pixels, centred on a pixel edge
-  expectBounds(strokeOutline(polyline({{10.2, 20.4}, {50.3, 20.4}}), s, {}, kTolerance), {10, 19, 50, 21}, 1e-9);
+  expectBounds(strokeOutline(polyline({{10.2, 20.4}, {50.3, 20.4}}), s, {}, kTolerance), {10, 19, 50, 21},
+               1e-9);
 }
 
 TEST(Stroke, SingularCtmGivesNothing) {
