@@ -108,6 +108,11 @@ bool dashSegment(const PolylineVertex& a, const PolylineVertex& b, DashCursor& c
   // Each pass ends a pattern element; the segment's remainder is consumed after the loop.
   while (cursor.remaining() <= segmentLength - position) {
     if (!dasher.spend()) return false;
+    if (cursor.remaining() > 0 && position + cursor.remaining() == position) {
+      // The pattern is too fine to move along a segment this long (1e300): nothing to draw.
+      dasher.end();
+      return true;
+    }
     position += cursor.remaining();
     PolylineVertex p = position >= segmentLength ? b
                        : position <= 0           ? a

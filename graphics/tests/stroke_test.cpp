@@ -354,3 +354,63 @@ TEST(Stroke, MaxScaleIsTheLargestSingularValue) {
 
 }  // namespace
 }  // namespace sinew::graphics
+
+namespace sinew::graphics {
+namespace {
+
+// A fixed-seed generator, so the test is the same on every run and platform.
+class Lcg {
+ public:
+  double next() {
+    state_ = state_ * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state_ >> 11) / static_cast<double>(1ull << 53);
+  }
+  double coordinate() {
+    double r = next();
+    if (r < 0.02) return std::numeric_limits<double>::quiet_NaN();
+    if (r < 0.04) return std::numeric_limits<double>::infinity();
+    if (r < 0.06) return 1e300;
+    if (r < 0.10) return 0;
+    return (next() - 0.5) * 400;
+  }
+
+ private:
+  uint64_t state_ = 12345;
+};
+
+TEST(Stroke, RandomInputIsSafeAndDeterministic) {
+  Lcg random;
+  for (int round = 0; round < 200; ++round) {
+    StrokeStyle s;
+    s.lineWidth = random.next() < 0.1 ? 0 : random.next() * 30;
+    s.cap = static_cast<LineCap>(static_cast<int>(random.next() * 3));
+    s.join = static_cast<LineJoin>(static_cast<int>(random.next() * 3));
+    s.miterLimit = 1 + random.next() * 20;
+    // Dashes no finer than 1 and only on paths of ordinary size: a dashed path of length 1e300
+    // just runs into the dash budget (see BadInputNeitherCrashesNorHangs), slowly.
+    bool dashed = random.next() < 0.4;
+    if (dashed) s.dashArray = {1 + random.next() * 20, random.next() * 20};
+    s.dashOffset = random.next() * 50;
+    s.strokeAdjust = random.next() < 0.3;
+    auto coordinate = [&] { return dashed ? (random.next() - 0.5) * 400 : random.coordinate(); };
+    Path path;
+    int elements = 1 + static_cast<int>(random.next() * 8);
+    for (int i = 0; i < elements; ++i) {
+      double kind = random.next();
+      Point p{coordinate(), coordinate()};
+      if (kind < 0.2) path.moveTo(p);
+      else if (kind < 0.6) path.lineTo(p);
+      else if (kind < 0.9) path.cubicTo({coordinate(), coordinate()}, {coordinate(), coordinate()}, p);
+      else path.close();
+    }
+    Matrix ctm{1 + random.next(), random.next() - 0.5, random.next() - 0.5, 1 + random.next(), 0, 0};
+    Path outline = strokeOutline(path, s, ctm, 0.25);
+    for (Point p : outline.points()) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << round;
+    Path again = strokeOutline(path, s, ctm, 0.25);
+    ASSERT_EQ(again.points(), outline.points()) << round;
+    ASSERT_EQ(again.verbs(), outline.verbs()) << round;
+  }
+}
+
+}  // namespace
+}  // namespace sinew::graphics
