@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "graphics/arc.h"
+#include "graphics/flatten.h"
 #include "graphics/measure.h"
 
 namespace sinew::graphics {
@@ -171,17 +172,80 @@ TEST(Stroke, CurvesAreStrokedWithinTolerance) {
   appendArc(circle, {}, {0, 0}, 50, 0, 360, ArcDirection::CounterClockwise);
   circle.close();
   Path ring = strokeOutline(circle, style(10, LineCap::Butt), {}, kTolerance);
-  EXPECT_NEAR(area(ring), M_PI * (55 * 55 - 45 * 45), 3);
-  expectBounds(ring, {-55, -55, 55, 55}, 0.05);
+  EXPECT_NEAR(area(ring), M_PI * (55 * 55 - 45 * 45), 0.5);
+  expectBounds(ring, {-55, -55, 55, 55}, 0.02);
   // A curve much tighter than the line is wide still covers its swept area: a quarter circle of
   // radius 5 stroked 40 wide: the normals sweep from radius -15 to radius 25 about the centre.
   Path tight;
   appendArc(tight, {}, {0, 0}, 5, 0, 90, ArcDirection::CounterClockwise);
   Path swept = strokeOutline(tight, style(40, LineCap::Butt), {}, kTolerance);
-  expectBounds(swept, {-15, -15, 25, 25}, 0.05);
+  expectBounds(swept, {-15, -15, 25, 25}, 0.01);
   // The quarter annulus from radius 0 to 25, plus the quarter disc of radius 15 on the far side
   // of the centre that the inner ends sweep.
-  EXPECT_NEAR(area(swept), M_PI / 4 * (25 * 25 + 15 * 15), 3);
+  EXPECT_NEAR(area(swept), M_PI / 4 * (25 * 25 + 15 * 15), 0.5);
+  expectPositivePieces(swept);
+}
+
+int windingAt(const Path& outline, Point p) {
+  std::vector<std::vector<Point>> contours;
+  flattenToContours(outline, kTolerance, contours);
+  int winding = 0;
+  for (const auto& contour : contours)
+    for (size_t i = 0; i < contour.size(); ++i) {
+      Point a = contour[i], b = contour[(i + 1) % contour.size()];
+      if ((a.y <= p.y) == (b.y <= p.y)) continue;
+      if (a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) > p.x) winding += b.y > a.y ? 1 : -1;
+    }
+  return winding;
+}
+
+TEST(Stroke, DashEndsOnCurvesAreSquareToTheCurve) {
+  // A circle of radius 50, 20 wide, dashed one eighth on, one eighth off: four sectors of 45
+  // degrees of the annulus between radii 40 and 60.
+  Path circle;
+  appendArc(circle, {}, {0, 0}, 50, 0, 360, ArcDirection::CounterClockwise);
+  circle.close();
+  StrokeStyle s = style(20, LineCap::Butt);
+  double eighth = 2 * M_PI * 50 / 8;
+  s.dashArray = {eighth, eighth};
+  Path dashed = strokeOutline(circle, s, {}, kTolerance);
+  EXPECT_NEAR(area(dashed), M_PI * (60 * 60 - 40 * 40) / 2, 0.5);
+  // The first dash ends on the 45-degree radius, at both edges of the stroke: a butt end square
+  // to the chord instead of the curve would be off by 0.2 at the edges.
+  auto at = [](double radius, double degrees) {
+    return Point{radius * std::cos(degrees * M_PI / 180), radius * std::sin(degrees * M_PI / 180)};
+  };
+  for (double radius : {40.2, 59.8}) {
+    EXPECT_NE(windingAt(dashed, at(radius, 44.9)), 0) << radius;
+    EXPECT_EQ(windingAt(dashed, at(radius, 45.1)), 0) << radius;
+  }
+}
+
+TEST(Stroke, LoopsAndCuspsAreCoveredWithoutHoles) {
+  // Every point of the centre line must be painted, whatever the curve and the width.
+  const Point curves[][4] = {{{0, 0}, {100, 100}, {0, 100}, {100, 0}},      // a loop
+                             {{0, 0}, {100, 50}, {0, 50}, {100, 0}},        // near a cusp
+                             {{0, 0}, {100, 0}, {-100, 0}, {0, 0}},         // folds back on itself
+                             {{0, 0}, {0, 0}, {50, 80}, {100, 0}}};         // coincident control
+  for (const auto& c : curves) {
+    Path path;
+    path.moveTo(c[0]);
+    path.cubicTo(c[1], c[2], c[3]);
+    for (double width : {0.5, 10.0, 200.0}) {
+      for (LineCap cap : {LineCap::Butt, LineCap::Round}) {
+        Path outline = strokeOutline(path, style(width, cap, LineJoin::Miter), {}, 0.25);
+        expectPositivePieces(outline);
+        // Parameters between the flattening's (which may put a vertex, where pieces only touch,
+        // exactly on the cusp).
+        for (int i = 0; i < 64; ++i) {
+          double t = (i + 0.37) / 64, u = 1 - t;
+          Point p = c[0] * (u * u * u) + c[1] * (3 * u * u * t) + c[2] * (3 * u * t * t) + c[3] * (t * t * t);
+          ASSERT_NE(windingAt(outline, p), 0)
+              << "curve " << (&c - curves) << " width " << width << " t " << t;
+        }
+      }
+    }
+  }
 }
 
 TEST(Stroke, DashesInUserSpace) {
@@ -209,6 +273,33 @@ TEST(Stroke, DashesInUserSpace) {
   expectBounds(squares, {-7.07031, -7.07031, 77.7734, 77.7734}, 0.01);
 }
 
+// Painted area against Ghostscript 10.00.0 rendering with anti-aliasing at 8x (576 dpi):
+//   << /PageSize [200 200] >> setpagedevice false setstrokeadjust [2 0.5 0.3 1 20 30] concat
+//   newpath 10 10 moveto 60 10 lineto 60 40 20 60 10 90 curveto 40 100 lineto
+//   8 setlinewidth 1 setlinecap 0 setlinejoin [12 6 0 6] 3 setdash stroke showpage
+// run with gs -sDEVICE=pgmraw -r576 -dGraphicsAlphaBits=4, the coverage summed over all pixels
+// and divided by 64: 2590.37 dashed, 2731.57 without the setdash. The same setup filling a plain
+// 50 x 8 butt line gives 744.13 for an exact 740: gs's coverage runs high by about 0.02 units
+// per unit of outline perimeter, so the exact area must be a little below gs's figure.
+void expectJustBelow(double exact, double ghostscriptCoverage) {
+  EXPECT_LT(exact, ghostscriptCoverage);
+  EXPECT_GT(exact, ghostscriptCoverage * 0.99);
+}
+
+TEST(Stroke, MatchesGhostscriptCoverageUnderASkewedCtm) {
+  Matrix ctm{2, 0.5, 0.3, 1, 20, 30};
+  Path path;
+  path.moveTo(ctm.apply({10, 10}));
+  path.lineTo(ctm.apply({60, 10}));
+  path.cubicTo(ctm.apply({60, 40}), ctm.apply({20, 60}), ctm.apply({10, 90}));
+  path.lineTo(ctm.apply({40, 100}));
+  StrokeStyle s = style(8, LineCap::Round, LineJoin::Miter);
+  expectJustBelow(area(strokeOutline(path, s, ctm, kTolerance)), 2731.57);
+  s.dashArray = {12, 6, 0, 6};
+  s.dashOffset = 3;
+  expectJustBelow(area(strokeOutline(path, s, ctm, kTolerance)), 2590.37);
+}
+
 TEST(Stroke, ZeroWidthIsOneDevicePixel) {
   Path line = polyline({{0, 0}, {100, 0}});
   Path hairline = strokeOutline(line, style(0, LineCap::Butt), Matrix::scaling(10, 10), kTolerance);
@@ -219,9 +310,11 @@ TEST(Stroke, ZeroWidthIsOneDevicePixel) {
 TEST(Stroke, StrokeAdjustSnapsToPixels) {
   StrokeStyle s = style(1, LineCap::Butt);
   s.strokeAdjust = true;
-  expectBounds(strokeOutline(polyline({{10.2, 20.1}, {50.3, 20.1}}), s, {}, kTolerance), {10.5, 20, 50.5, 21}, 1e-9);
+  expectBounds(strokeOutline(polyline({{10.2, 20.1}, {50.3, 20.1}}), s, {}, kTolerance), {10.5, 20, 50.5, 21},
+               1e-9);
   s.lineWidth = 1.7;  // rounds to 2 pixels, centred on a pixel edge
-  expectBounds(strokeOutline(polyline({{10.2, 20.4}, {50.3, 20.4}}), s, {}, kTolerance), {10, 19, 50, 21}, 1e-9);
+  expectBounds(strokeOutline(polyline({{10.2, 20.4}, {50.3, 20.4}}), s, {}, kTolerance), {10, 19, 50, 21},
+               1e-9);
 }
 
 TEST(Stroke, SingularCtmGivesNothing) {
@@ -257,6 +350,66 @@ TEST(Stroke, MaxScaleIsTheLargestSingularValue) {
   EXPECT_DOUBLE_EQ(maxScale(Matrix::scaling(3, -2)), 3);
   EXPECT_NEAR(maxScale(Matrix::rotation(30)), 1, 1e-12);
   EXPECT_NEAR(maxScale({1, 0, 1, 1, 0, 0}), (1 + std::sqrt(5.0)) / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace sinew::graphics
+
+namespace sinew::graphics {
+namespace {
+
+// A fixed-seed generator, so the test is the same on every run and platform.
+class Lcg {
+ public:
+  double next() {
+    state_ = state_ * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state_ >> 11) / static_cast<double>(1ull << 53);
+  }
+  double coordinate() {
+    double r = next();
+    if (r < 0.02) return std::numeric_limits<double>::quiet_NaN();
+    if (r < 0.04) return std::numeric_limits<double>::infinity();
+    if (r < 0.06) return 1e300;
+    if (r < 0.10) return 0;
+    return (next() - 0.5) * 400;
+  }
+
+ private:
+  uint64_t state_ = 12345;
+};
+
+TEST(Stroke, RandomInputIsSafeAndDeterministic) {
+  Lcg random;
+  for (int round = 0; round < 200; ++round) {
+    StrokeStyle s;
+    s.lineWidth = random.next() < 0.1 ? 0 : random.next() * 30;
+    s.cap = static_cast<LineCap>(static_cast<int>(random.next() * 3));
+    s.join = static_cast<LineJoin>(static_cast<int>(random.next() * 3));
+    s.miterLimit = 1 + random.next() * 20;
+    // Dashes no finer than 1 and only on paths of ordinary size: a dashed path of length 1e300
+    // just runs into the dash budget (see BadInputNeitherCrashesNorHangs), slowly.
+    bool dashed = random.next() < 0.4;
+    if (dashed) s.dashArray = {1 + random.next() * 20, random.next() * 20};
+    s.dashOffset = random.next() * 50;
+    s.strokeAdjust = random.next() < 0.3;
+    auto coordinate = [&] { return dashed ? (random.next() - 0.5) * 400 : random.coordinate(); };
+    Path path;
+    int elements = 1 + static_cast<int>(random.next() * 8);
+    for (int i = 0; i < elements; ++i) {
+      double kind = random.next();
+      Point p{coordinate(), coordinate()};
+      if (kind < 0.2) path.moveTo(p);
+      else if (kind < 0.6) path.lineTo(p);
+      else if (kind < 0.9) path.cubicTo({coordinate(), coordinate()}, {coordinate(), coordinate()}, p);
+      else path.close();
+    }
+    Matrix ctm{1 + random.next(), random.next() - 0.5, random.next() - 0.5, 1 + random.next(), 0, 0};
+    Path outline = strokeOutline(path, s, ctm, 0.25);
+    for (Point p : outline.points()) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << round;
+    Path again = strokeOutline(path, s, ctm, 0.25);
+    ASSERT_EQ(again.points(), outline.points()) << round;
+    ASSERT_EQ(again.verbs(), outline.verbs()) << round;
+  }
 }
 
 }  // namespace
