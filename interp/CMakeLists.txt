@@ -1,6 +1,9 @@
 add_library(sinew_interp
   dict.cpp
   file_policy.cpp
+  filters.cpp
+  filters_encode.cpp
+  filters_extra.cpp
   format.cpp
   interpreter.cpp
   scanner.cpp
@@ -8,3 +11,7 @@ add_library(sinew_interp
   vm.cpp
 )
 target_include_directories(sinew_interp PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(ZLIB REQUIRED)
+target_link_libraries(sinew_interp PUBLIC ZLIB::ZLIB)
+
+add_subdirectory(tests)

@@ -1,0 +1,349 @@
+#include "interp/filters.h"
+
+#include <algorithm>
+#include <zlib.h>
+
+#include "interp/errors.h"
+#include "interp/filters_internal.h"
+
+namespace sinew::interp {
+
+namespace {
+
+int hexDigit(int c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+bool isWhite(int c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == 0; }
+
+// <hex digits> with white space anywhere; '>' ends the data, an odd last digit is followed by 0.
+class AsciiHexDecode final : public DecodeStream {
+ public:
+  using DecodeStream::DecodeStream;
+
+ protected:
+  bool produce(std::vector<uint8_t>& out) override {
+    int high = -1;
+    for (;;) {
+      int c = source_->read();
+      if (c < 0 || c == '>') {
+        if (high >= 0) out.push_back(static_cast<uint8_t>(high << 4));
+        return false;
+      }
+      if (isWhite(c)) continue;
+      int d = hexDigit(c);
+      if (d < 0) return fail();
+      if (high < 0) {
+        high = d;
+      } else {
+        out.push_back(static_cast<uint8_t>(high << 4 | d));
+        high = -1;
+        if (out.size() >= kChunk) return true;
+      }
+    }
+  }
+};
+
+// Base-85 groups of five characters ('!'..'u'), 'z' for four zero bytes, '~>' at the end.
+class Ascii85Decode final : public DecodeStream {
+ public:
+  using DecodeStream::DecodeStream;
+
+ protected:
+  bool produce(std::vector<uint8_t>& out) override {
+    uint32_t digits[5];
+    int n = 0;
+    for (;;) {
+      int c = source_->read();
+      if (isWhite(c)) continue;
+      if (c < 0 || c == '~') {
+        if (c == '~') {
+          int d;
+          do d = source_->read(); while (isWhite(d));
+          if (d != '>') return fail();
+        }
+        if (n == 1) return fail();
+        if (n > 1) {
+          for (int i = n; i < 5; ++i) digits[i] = 84;
+          if (!emitGroup(digits, n - 1, out)) return fail();
+        }
+        return false;
+      }
+      if (c == 'z' && n == 0) {
+        out.insert(out.end(), 4, 0);
+      } else if (c >= '!' && c <= 'u') {
+        digits[n++] = static_cast<uint32_t>(c - '!');
+        if (n == 5) {
+          if (!emitGroup(digits, 4, out)) return fail();
+          n = 0;
+        }
+      } else {
+        return fail();
+      }
+      if (n == 0 && out.size() >= kChunk) return true;
+    }
+  }
+
+ private:
+  static bool emitGroup(const uint32_t* d, int bytes, std::vector<uint8_t>& out) {
+    uint64_t v = 0;
+    for (int i = 0; i < 5; ++i) v = v * 85 + d[i];
+    if (v > 0xFFFFFFFFu) return false;
+    for (int i = 0; i < bytes; ++i) out.push_back(static_cast<uint8_t>(v >> (24 - 8 * i)));
+    return true;
+  }
+};
+
+// length byte n: 0-127 copy n+1 bytes, 129-255 repeat the next byte 257-n times, 128 ends.
+class RunLengthDecode final : public DecodeStream {
+ public:
+  using DecodeStream::DecodeStream;
+
+ protected:
+  bool produce(std::vector<uint8_t>& out) override {
+    while (out.size() < kChunk) {
+      int n = source_->read();
+      if (n < 0 || n == 128) return false;
+      if (n < 128) {
+        for (int i = 0; i <= n; ++i) {
+          int c = source_->read();
+          if (c < 0) return false;
+          out.push_back(static_cast<uint8_t>(c));
+        }
+      } else {
+        int c = source_->read();
+        if (c < 0) return false;
+        out.insert(out.end(), static_cast<size_t>(257 - n), static_cast<uint8_t>(c));
+      }
+    }
+    return true;
+  }
+};
+
+class FlateDecode final : public DecodeStream {
+ public:
+  FlateDecode(std::shared_ptr<Stream> source, bool closeSource, const FilterParams& p)
+      : DecodeStream(std::move(source), closeSource), predictor_(p) {
+    zs_.zalloc = Z_NULL;
+    zs_.zfree = Z_NULL;
+    zs_.opaque = Z_NULL;
+    zs_.next_in = Z_NULL;
+    zs_.avail_in = 0;
+    if (inflateInit(&zs_) != Z_OK) failed_ = true;
+  }
+  ~FlateDecode() override { inflateEnd(&zs_); }
+
+ protected:
+  bool produce(std::vector<uint8_t>& out) override {
+    if (failed_) return false;
+    uint8_t buf[kChunk];
+    for (;;) {
+      if (zs_.avail_in == 0) {
+        size_t n = 0;
+        for (int c; n < sizeof input_ && (c = source_->read()) >= 0;) input_[n++] = static_cast<uint8_t>(c);
+        if (n == 0) return predictor_.finish(out), false;  // truncated data: what was decoded stands
+        zs_.next_in = input_;
+        zs_.avail_in = static_cast<uInt>(n);
+      }
+      zs_.next_out = buf;
+      zs_.avail_out = sizeof buf;
+      int rc = inflate(&zs_, Z_NO_FLUSH);
+      size_t got = sizeof buf - zs_.avail_out;
+      predictor_.feed(buf, got, out);
+      if (rc == Z_STREAM_END) return predictor_.finish(out), false;
+      if (rc != Z_OK && rc != Z_BUF_ERROR) return fail();
+      if (!out.empty()) return true;
+    }
+  }
+
+ private:
+  z_stream zs_{};
+  uint8_t input_[kChunk];
+  Predictor predictor_;
+};
+
+// Variable-width codes (9 to 12 bits), 256 clears the table, 257 ends the data.
+class LzwDecode final : public DecodeStream {
+ public:
+  LzwDecode(std::shared_ptr<Stream> source, bool closeSource, const FilterParams& p)
+      : DecodeStream(std::move(source), closeSource), predictor_(p), earlyChange_(p.earlyChange) {
+    reset();
+  }
+
+ protected:
+  bool produce(std::vector<uint8_t>& out) override {
+    std::vector<uint8_t> decoded;
+    while (decoded.size() < kChunk) {
+      int code = nextCode();
+      if (code < 0 || code == 257) {
+        predictor_.feed(decoded.data(), decoded.size(), out);
+        predictor_.finish(out);
+        return false;
+      }
+      if (code == 256) {
+        reset();
+        continue;
+      }
+      if (!decodeCode(code, decoded)) return fail();
+    }
+    predictor_.feed(decoded.data(), decoded.size(), out);
+    return true;
+  }
+
+ private:
+  struct Entry {
+    int prefix;
+    uint8_t last, first;
+    uint16_t length;
+  };
+
+  void reset() {
+    table_.resize(258);
+    for (int i = 0; i < 256; ++i) table_[i] = {-1, static_cast<uint8_t>(i), static_cast<uint8_t>(i), 1};
+    width_ = 9;
+    previous_ = -1;
+  }
+
+  int nextCode() {
+    while (bitCount_ < width_) {
+      int c = source_->read();
+      if (c < 0) return -1;
+      bits_ = (bits_ << 8) | static_cast<uint32_t>(c);
+      bitCount_ += 8;
+    }
+    bitCount_ -= width_;
+    return static_cast<int>((bits_ >> bitCount_) & ((1u << width_) - 1));
+  }
+
+  void append(int code, std::vector<uint8_t>& out) const {
+    size_t start = out.size();
+    out.resize(start + table_[code].length);
+    for (int c = code; c >= 0; c = table_[c].prefix) out[start + table_[c].length - 1] = table_[c].last;
+  }
+
+  bool decodeCode(int code, std::vector<uint8_t>& out) {
+    int size = static_cast<int>(table_.size());
+    if (code > size || (code == size && previous_ < 0)) return false;
+    if (previous_ >= 0 && size < 4096) {
+      uint8_t first = code < size ? table_[code].first : table_[previous_].first;
+      const Entry& p = table_[previous_];
+      table_.push_back({previous_, first, p.first, static_cast<uint16_t>(p.length + 1)});
+    }
+    append(code, out);
+    previous_ = code;
+    int next = static_cast<int>(table_.size()) + earlyChange_;
+    if (next >= 2048) width_ = 12;
+    else if (next >= 1024) width_ = 11;
+    else if (next >= 512) width_ = 10;
+    return true;
+  }
+
+  Predictor predictor_;
+  int earlyChange_;
+  std::vector<Entry> table_;
+  int width_ = 9;
+  int previous_ = -1;
+  uint32_t bits_ = 0;
+  int bitCount_ = 0;
+};
+
+}  // namespace
+
+// ---- Decoder base ---------------------------------------------------------------------------
+
+int DecodeStream::readByte() {
+  while (next_ >= buffer_.size()) {
+    if (ended_ || closed_) return -1;
+    buffer_.clear();
+    next_ = 0;
+    if (!produce(buffer_)) ended_ = true;
+  }
+  return buffer_[next_++];
+}
+
+void DecodeStream::close() {
+  if (closed_) return;
+  closed_ = true;
+  if (closeSource_) source_->close();
+}
+
+// ---- Procedure and string adapters ------------------------------------------------------------
+
+int ProcedureSourceStream::readByte() {
+  while (used_ >= chunk_.size()) {
+    if (ended_ || closed_) return -1;
+    chunk_.clear();
+    used_ = 0;
+    if (!next_(chunk_) || chunk_.empty()) ended_ = true;
+  }
+  return static_cast<uint8_t>(chunk_[used_++]);
+}
+
+bool ProcedureTargetStream::write(const uint8_t* data, size_t n) {
+  if (closed_) return false;
+  pending_.append(reinterpret_cast<const char*>(data), n);
+  while (pending_.size() >= kChunk) {
+    deliver_(pending_.substr(0, kChunk));
+    pending_.erase(0, kChunk);
+  }
+  return true;
+}
+
+void ProcedureTargetStream::flush() {
+  if (closed_ || pending_.empty()) return;
+  std::string chunk;
+  chunk.swap(pending_);
+  deliver_(chunk);
+}
+
+void ProcedureTargetStream::close() {
+  if (closed_) return;
+  flush();
+  closed_ = true;
+  deliver_(std::string());
+}
+
+bool StringTargetStream::write(const uint8_t* data, size_t n) {
+  if (closed_) return false;
+  size_t room = capacity_ - used_;
+  std::copy_n(data, std::min(n, room), data_ + used_);
+  used_ += std::min(n, room);
+  if (n > room) failed_ = true;
+  return n <= room;
+}
+
+// ---- Factories ----------------------------------------------------------------------------------
+
+bool isDecodeFilter(std::string_view name) {
+  return name == "ASCIIHexDecode" || name == "ASCII85Decode" || name == "RunLengthDecode" ||
+         name == "FlateDecode" || name == "LZWDecode" || name == "SubFileDecode" || name == "eexecDecode";
+}
+
+std::shared_ptr<Stream> makeDecodeFilter(std::string_view name, std::shared_ptr<Stream> source,
+                                         const FilterParams& p) {
+  bool cs = p.closeSource;
+  if ((name == "FlateDecode" || name == "LZWDecode") && !Predictor::valid(p)) throwError(ErrorCode::rangecheck);
+  std::shared_ptr<Stream> s;
+  if (name == "ASCIIHexDecode") s = std::make_shared<AsciiHexDecode>(std::move(source), cs);
+  else if (name == "ASCII85Decode") s = std::make_shared<Ascii85Decode>(std::move(source), cs);
+  else if (name == "RunLengthDecode") s = std::make_shared<RunLengthDecode>(std::move(source), cs);
+  else if (name == "FlateDecode") s = std::make_shared<FlateDecode>(std::move(source), cs, p);
+  else if (name == "LZWDecode") s = std::make_shared<LzwDecode>(std::move(source), cs, p);
+  else if (name == "SubFileDecode") s = makeSubFileDecode(std::move(source), p);
+  else if (name == "eexecDecode") s = makeEexecDecode(std::move(source), p);
+  return s;
+}
+
+bool decodeAll(std::string_view filter, const std::vector<uint8_t>& in, std::vector<uint8_t>& out,
+               const FilterParams& params) {
+  auto s = makeDecodeFilter(filter, std::make_shared<MemoryStream>(in), params);
+  if (!s) return false;
+  out.clear();
+  for (int c; (c = s->read()) >= 0;) out.push_back(static_cast<uint8_t>(c));
+  return !s->failed();
+}
+
+}  // namespace sinew::interp

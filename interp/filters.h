@@ -1,0 +1,110 @@
+// Filter streams (PLRM 3.8.4): decoders that read from another stream and encoders that write to
+// one. A filter's source or target is always a Stream; strings and procedures are adapted to
+// streams by the operator layer (see ProcedureSourceStream, ProcedureTargetStream and
+// StringTargetStream below).
+//
+// Decoders produce data in chunks (DecodeStream::produce) except eexecDecode and SubFileDecode,
+// which take exactly the bytes they consume from their source, so that after the filter reaches
+// its end (or is closed) the source is positioned right after the encoded data - Type 1 fonts
+// rely on that to read the clear text after their encrypted part.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "interp/stream.h"
+
+namespace sinew::interp {
+
+// Parameters of the filter dictionary (or the operands some filters take), already checked for
+// type by the operator layer.
+struct FilterParams {
+  // FlateDecode / LZWDecode predictors.
+  int predictor = 1;
+  int colors = 1;
+  int bitsPerComponent = 8;
+  int columns = 1;
+  int earlyChange = 1;  // LZWDecode
+  // SubFileDecode.
+  int64_t eodCount = 0;
+  std::string eodString;
+  // eexecDecode.
+  uint16_t eexecKey = 55665;
+  // RunLengthEncode.
+  int64_t recordSize = 0;
+  // Closing the filter closes its source (decoders) or target (encoders) too.
+  bool closeSource = false;
+  bool closeTarget = false;
+};
+
+// Is `name` a filter this library makes? (false: the filter operator raises undefined)
+bool isDecodeFilter(std::string_view name);
+bool isEncodeFilter(std::string_view name);
+// Raise rangecheck for parameters out of range.
+std::shared_ptr<Stream> makeDecodeFilter(std::string_view name, std::shared_ptr<Stream> source,
+                                         const FilterParams& params);
+std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<Stream> target,
+                                         const FilterParams& params);
+
+// A data source that is a procedure: `next` runs it and stores the string it returned; false
+// (or an empty string) is the end of the data.
+class ProcedureSourceStream final : public Stream {
+ public:
+  using Next = std::function<bool(std::string&)>;
+  explicit ProcedureSourceStream(Next next) : next_(std::move(next)) { name_ = "%procedure"; }
+  bool canRead() const override { return !closed_; }
+  int64_t bytesAvailable() override { return closed_ ? -1 : static_cast<int64_t>(chunk_.size() - used_); }
+
+ protected:
+  int readByte() override;
+
+ private:
+  Next next_;
+  std::string chunk_;
+  size_t used_ = 0;
+  bool ended_ = false;
+};
+
+// A data target that is a procedure: `deliver` runs it with the bytes written (and once with an
+// empty string when the filter is closed).
+class ProcedureTargetStream final : public Stream {
+ public:
+  using Deliver = std::function<void(const std::string&)>;
+  explicit ProcedureTargetStream(Deliver deliver) : deliver_(std::move(deliver)) { name_ = "%procedure"; }
+  bool write(const uint8_t* data, size_t n) override;
+  bool canWrite() const override { return !closed_; }
+  void flush() override;
+  void close() override;
+
+ private:
+  static constexpr size_t kChunk = 512;
+  Deliver deliver_;
+  std::string pending_;
+};
+
+// A data target that is a string: bytes fill it from the start; writing past its end fails
+// (ioerror), as in Ghostscript.
+class StringTargetStream final : public Stream {
+ public:
+  StringTargetStream(uint8_t* data, size_t capacity) : data_(data), capacity_(capacity) { name_ = "%string"; }
+  bool write(const uint8_t* data, size_t n) override;
+  bool canWrite() const override { return !closed_; }
+  size_t used() const { return used_; }
+
+ private:
+  uint8_t* data_;
+  size_t capacity_;
+  size_t used_ = 0;
+};
+
+// Encoders and decoders as plain functions over whole buffers (used by tests and by operators
+// that need a one-shot conversion). Decoders return false on malformed data.
+bool decodeAll(std::string_view filter, const std::vector<uint8_t>& in, std::vector<uint8_t>& out,
+               const FilterParams& params = {});
+std::vector<uint8_t> encodeAll(std::string_view filter, const std::vector<uint8_t>& in,
+                               const FilterParams& params = {});
+
+}  // namespace sinew::interp

@@ -1,0 +1,85 @@
+// The pieces the filter implementations share: the decoder and encoder bases and the
+// FlateDecode/LZWDecode predictors.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "interp/filters.h"
+
+namespace sinew::interp {
+
+// A decoder: produce() appends the next decoded bytes and returns false once the data has ended
+// (after appending the last bytes, if any). Malformed data: fail().
+class DecodeStream : public Stream {
+ public:
+  DecodeStream(std::shared_ptr<Stream> source, bool closeSource)
+      : source_(std::move(source)), closeSource_(closeSource) { name_ = "%filter"; }
+  bool canRead() const override { return !closed_; }
+  int64_t bytesAvailable() override {
+    return closed_ ? -1 : static_cast<int64_t>(buffer_.size() - next_);
+  }
+  void close() override;
+
+ protected:
+  static constexpr size_t kChunk = 512;
+  int readByte() override;
+  virtual bool produce(std::vector<uint8_t>& out) = 0;
+  bool fail() {
+    failed_ = true;
+    return false;
+  }
+  std::shared_ptr<Stream> source_;
+
+ private:
+  bool closeSource_;
+  std::vector<uint8_t> buffer_;
+  size_t next_ = 0;
+  bool ended_ = false;
+};
+
+// An encoder: encode() turns input into output bytes, finish() writes what the end of the data
+// needs (a partial group, the EOD marker). Output goes to the target as it accumulates.
+class EncodeStream : public Stream {
+ public:
+  EncodeStream(std::shared_ptr<Stream> target, bool closeTarget)
+      : target_(std::move(target)), closeTarget_(closeTarget) { name_ = "%filter"; }
+  bool canWrite() const override { return !closed_; }
+  bool write(const uint8_t* data, size_t n) override;
+  void flush() override;
+  void close() override;
+
+ protected:
+  virtual void encode(const uint8_t* data, size_t n, std::vector<uint8_t>& out) = 0;
+  virtual void finish(std::vector<uint8_t>& out) {}
+
+ private:
+  bool deliver();
+  std::shared_ptr<Stream> target_;
+  bool closeTarget_;
+  std::vector<uint8_t> out_;
+};
+
+// Undoes a TIFF (2) or PNG (10-15) predictor row by row; predictor 1 passes bytes through.
+class Predictor {
+ public:
+  explicit Predictor(const FilterParams& p);
+  static bool valid(const FilterParams& p);
+  void feed(const uint8_t* data, size_t n, std::vector<uint8_t>& out);
+  void finish(std::vector<uint8_t>& out);  // a last partial row is decoded as far as it goes
+
+ private:
+  void decodeRow(std::vector<uint8_t>& out);
+  void decodeTiffRow();
+  void decodePngRow(int type);
+
+  int predictor_, colors_, bpc_;
+  size_t rowBytes_, pixelBytes_;
+  std::vector<uint8_t> row_, previous_;
+  size_t filled_ = 0;
+};
+
+std::shared_ptr<Stream> makeSubFileDecode(std::shared_ptr<Stream> source, const FilterParams& p);
+std::shared_ptr<Stream> makeEexecDecode(std::shared_ptr<Stream> source, const FilterParams& p);
+
+}  // namespace sinew::interp

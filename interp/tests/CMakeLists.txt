@@ -1,0 +1,4 @@
+include(GoogleTest)
+add_executable(sinew_filters_tests filters_test.cpp)
+target_link_libraries(sinew_filters_tests PRIVATE sinew_interp GTest::gtest_main)
+gtest_discover_tests(sinew_filters_tests)
