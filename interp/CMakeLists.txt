@@ -4,6 +4,7 @@ add_library(sinew_interp
   filters.cpp
   filters_encode.cpp
   filters_extra.cpp
+  line_input.cpp
   format.cpp
   interpreter.cpp
   scanner.cpp

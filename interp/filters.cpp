@@ -283,27 +283,32 @@ int ProcedureSourceStream::readByte() {
 }
 
 bool ProcedureTargetStream::write(const uint8_t* data, size_t n) {
-  if (closed_) return false;
-  pending_.append(reinterpret_cast<const char*>(data), n);
-  while (pending_.size() >= kChunk) {
-    deliver_(pending_.substr(0, kChunk));
-    pending_.erase(0, kChunk);
+  if (closed_ || failed_) return false;
+  for (size_t i = 0; i < n; ++i) {
+    if (pending_.size() >= capacity_) {
+      capacity_ = deliver_(pending_, true);
+      pending_.clear();
+      if (capacity_ == 0) {  // a procedure that gives no room would never let the data out
+        failed_ = true;
+        return false;
+      }
+    }
+    pending_ += static_cast<char>(data[i]);
   }
   return true;
 }
 
 void ProcedureTargetStream::flush() {
   if (closed_ || pending_.empty()) return;
-  std::string chunk;
-  chunk.swap(pending_);
-  deliver_(chunk);
+  capacity_ = deliver_(pending_, true);
+  pending_.clear();
 }
 
 void ProcedureTargetStream::close() {
   if (closed_) return;
-  flush();
   closed_ = true;
-  deliver_(std::string());
+  deliver_(pending_, false);
+  pending_.clear();
 }
 
 bool StringTargetStream::write(const uint8_t* data, size_t n) {

@@ -68,11 +68,13 @@ class ProcedureSourceStream final : public Stream {
   bool ended_ = false;
 };
 
-// A data target that is a procedure: `deliver` runs it with the bytes written (and once with an
-// empty string when the filter is closed).
+// A data target that is a procedure, with Ghostscript's protocol: the procedure is called with
+// a string holding the data and `true` (or `false` when the filter is closed) and returns the
+// string to fill next; so the first call, made when the first byte arrives, passes an empty
+// string. `deliver` runs it and returns the length of the string it returned.
 class ProcedureTargetStream final : public Stream {
  public:
-  using Deliver = std::function<void(const std::string&)>;
+  using Deliver = std::function<size_t(const std::string& data, bool more)>;
   explicit ProcedureTargetStream(Deliver deliver) : deliver_(std::move(deliver)) { name_ = "%procedure"; }
   bool write(const uint8_t* data, size_t n) override;
   bool canWrite() const override { return !closed_; }
@@ -80,9 +82,9 @@ class ProcedureTargetStream final : public Stream {
   void close() override;
 
  private:
-  static constexpr size_t kChunk = 512;
   Deliver deliver_;
   std::string pending_;
+  size_t capacity_ = 0;
 };
 
 // A data target that is a string: bytes fill it from the start; writing past its end fails

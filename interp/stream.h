@@ -122,7 +122,12 @@ class StdioStream final : public Stream {
 // The store behind a file object.
 struct FileStore final : ExternalStore {
   std::shared_ptr<Stream> stream;
+  // What a filter's stream uses and the collector must keep: its source or target object.
+  std::vector<Object> references;
   explicit FileStore(std::shared_ptr<Stream> s) : stream(std::move(s)) {}
+  void forEachReference(const std::function<void(const Object&)>& visit) const override {
+    for (const Object& o : references) visit(o);
+  }
   size_t byteSize() const override { return sizeof(*this) + 64; }
 };
 

@@ -4,6 +4,7 @@ add_library(sinew_operators
   dictionary.cpp
   errors.cpp
   file.cpp
+  filter.cpp
   generic.cpp
   math.cpp
   misc.cpp

@@ -1,10 +1,16 @@
 // File operators (PLRM 8.1 "File Operators") and the text output of =, ==, stack and pstack.
-// Every open goes through the interpreter's FilePolicy.
+// Every open goes through the interpreter's FilePolicy. Behaviour follows Ghostscript 10: a file
+// read to its end is closed; a closed file reads as empty and refuses writes (invalidaccess);
+// filters have no position.
+#include <algorithm>
 #include <cstdio>
+#include <glob.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "interp/format.h"
 #include "interp/interpreter.h"
+#include "interp/line_input.h"
 #include "operators/internal.h"
 #include "operators/operators.h"
 
@@ -14,13 +20,21 @@ using namespace interp;
 
 namespace {
 
+std::shared_ptr<Stream> streamPtr(const Object& f) { return static_cast<FileStore*>(f.external)->stream; }
 Stream& streamOf(const Object& f) { return *static_cast<FileStore*>(f.external)->stream; }
 
-Stream& readableFile(Interpreter& I, size_t i) {
+bool isStandardFile(Interpreter& I, const Object& f) {
+  return f.external == I.stdinFile.external || f.external == I.stdoutFile.external ||
+         f.external == I.stderrFile.external;
+}
+
+// The stream of the file operand i for reading; nullptr if the file is closed (it reads as empty).
+std::shared_ptr<Stream> readableFile(Interpreter& I, size_t i) {
   Object& f = I.operandOfType(i, Type::File);
   if (f.access() >= Access::ExecuteOnly) throwError(ErrorCode::invalidaccess);
-  Stream& s = streamOf(f);
-  if (!s.canRead()) throwError(ErrorCode::ioerror);
+  auto s = streamPtr(f);
+  if (s->closed()) return nullptr;
+  if (!s->canRead()) throwError(ErrorCode::invalidaccess);
   return s;
 }
 
@@ -28,8 +42,19 @@ Stream& writableFile(Interpreter& I, size_t i) {
   Object& f = I.operandOfType(i, Type::File);
   if (f.access() != Access::Unlimited) throwError(ErrorCode::invalidaccess);
   Stream& s = streamOf(f);
-  if (!s.canWrite()) throwError(ErrorCode::ioerror);
+  if (!s.canWrite()) throwError(ErrorCode::invalidaccess);
   return s;
+}
+
+// Reads one byte of the file operand i: -1 at the end of the data, where the file is closed (the
+// standard files stay open); ioerror if the data is bad.
+int readByte(Interpreter& I, Stream& s, size_t i) {
+  int c = s.read();
+  if (c < 0) {
+    if (s.failed()) throwError(ErrorCode::ioerror);
+    if (!isStandardFile(I, I.operand(i))) s.close();
+  }
+  return c;
 }
 
 std::string stringArg(Interpreter& I, size_t i) {
@@ -38,17 +63,62 @@ std::string stringArg(Interpreter& I, size_t i) {
   return std::string(stringView(s));
 }
 
-// Reads standard input up to the end of a line (%lineedit) for the interactive forms.
-std::shared_ptr<Stream> lineFromStdin(Interpreter& I) {
+// (%lineedit) reads a line of standard input, (%statementedit) lines until the statement is
+// complete.
+std::shared_ptr<Stream> editedInput(Interpreter& I, bool statement) {
   Stream& in = streamOf(I.stdinFile);
-  std::vector<uint8_t> line;
-  int c;
-  while ((c = in.read()) >= 0) {
-    line.push_back(static_cast<uint8_t>(c));
-    if (c == '\n') break;
+  std::string text;
+  for (;;) {
+    int c;
+    size_t before = text.size();
+    while ((c = in.read()) >= 0) {
+      text += static_cast<char>(c);
+      if (c == '\n') break;
+    }
+    if (text.size() == before || !statement || isCompleteStatement(text)) break;
   }
-  if (line.empty()) throwError(ErrorCode::undefinedfilename);
-  return std::make_shared<MemoryStream>(std::move(line), "%lineedit");
+  if (text.empty()) throwError(ErrorCode::undefinedfilename);
+  return std::make_shared<MemoryStream>(std::vector<uint8_t>(text.begin(), text.end()), "%lineedit");
+}
+
+bool standardFile(Interpreter& I, const std::string& name, const std::string& access, Object& result) {
+  if (name == "%stdin") result = I.stdinFile;
+  else if (name == "%stdout") result = I.stdoutFile;
+  else if (name == "%stderr") result = I.stderrFile;
+  else if (name == "%lineedit" || name == "%statementedit") {
+    if (access != "r") throwError(ErrorCode::invalidfileaccess);
+    result = I.newFileObject(editedInput(I, name == "%statementedit"));
+    result.setAccess(Access::ReadOnly);
+    return true;
+  } else return false;
+  if ((access == "r") != (name == "%stdin")) throwError(ErrorCode::invalidfileaccess);
+  return true;
+}
+
+// The error for a file the policy does not give: under SAFER everything out of bounds is
+// invalidfileaccess, whether it exists or not (as Ghostscript).
+[[noreturn]] void refuse(Interpreter& I, bool missing) {
+  throwError(missing && !I.filePolicy.safer() ? ErrorCode::undefinedfilename : ErrorCode::invalidfileaccess);
+}
+
+Object openDiskFile(Interpreter& I, const std::string& name, const std::string& access) {
+  if (access == "r") {
+    bool missing = false;
+    std::string path = I.filePolicy.resolveForRead(name, missing);
+    if (path.empty()) refuse(I, missing);
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throwError(ErrorCode::undefinedfilename);
+    Object o = I.newFileObject(std::make_shared<StdioStream>(f, name, true, false, true));
+    o.setAccess(Access::ReadOnly);
+    return o;
+  }
+  std::string path = I.filePolicy.resolveForWrite(name);
+  if (path.empty()) throwError(ErrorCode::invalidfileaccess);
+  bool plus = access.size() > 1;
+  const char* mode = access[0] == 'r' ? "r+b" : access[0] == 'w' ? (plus ? "w+b" : "wb") : (plus ? "a+b" : "ab");
+  FILE* f = std::fopen(path.c_str(), mode);
+  if (!f) throwError(ErrorCode::undefinedfilename);
+  return I.newFileObject(std::make_shared<StdioStream>(f, name, plus || access[0] == 'r', true, true));
 }
 
 // filename access file file
@@ -56,35 +126,10 @@ void opFile(Interpreter& I) {
   std::string access = stringArg(I, 0);
   std::string name = stringArg(I, 1);
   Object result;
-  if (name == "%stdin") result = I.stdinFile;
-  else if (name == "%stdout") result = I.stdoutFile;
-  else if (name == "%stderr") result = I.stderrFile;
-  else if (name == "%lineedit" || name == "%statementedit") result = I.newFileObject(lineFromStdin(I));
-  if (result.type == Type::File) {
-    bool wantWrite = access != "r";
-    if (wantWrite != streamOf(result).canWrite() && !(name == "%stdin" && access == "r"))
+  if (!standardFile(I, name, access, result)) {
+    if (access != "r" && access != "w" && access != "a" && access != "r+" && access != "w+" && access != "a+")
       throwError(ErrorCode::invalidfileaccess);
-    I.pop(2);
-    I.push(result);
-    return;
-  }
-  if (access != "r" && access != "w" && access != "a" && access != "r+" && access != "w+" && access != "a+")
-    throwError(ErrorCode::invalidfileaccess);
-  if (access == "r") {
-    bool missing = false;
-    std::string path = I.filePolicy.resolveForRead(name, missing);
-    if (path.empty()) throwError(missing ? ErrorCode::undefinedfilename : ErrorCode::invalidfileaccess);
-    FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throwError(ErrorCode::undefinedfilename);
-    result = I.newFileObject(std::make_shared<StdioStream>(f, name, true, false, true));
-  } else {
-    std::string path = I.filePolicy.resolveForWrite(name);
-    if (path.empty()) throwError(ErrorCode::invalidfileaccess);
-    std::string mode = access[0] == 'r' ? "r+b" : access[0] == 'w' ? (access.size() > 1 ? "w+b" : "wb")
-                                                                    : (access.size() > 1 ? "a+b" : "ab");
-    FILE* f = std::fopen(path.c_str(), mode.c_str());
-    if (!f) throwError(access[0] == 'r' ? ErrorCode::undefinedfilename : ErrorCode::invalidfileaccess);
-    result = I.newFileObject(std::make_shared<StdioStream>(f, name, access.size() > 1 || access[0] == 'r', true, true));
+    result = openDiskFile(I, name, access);
   }
   I.pop(2);
   I.push(result);
@@ -93,14 +138,16 @@ void opFile(Interpreter& I) {
 // file closefile -
 void opClosefile(Interpreter& I) {
   Object& f = I.operandOfType(0, Type::File);
-  streamOf(f).close();
+  // The standard files are shared by every file object naming them: closing flushes them.
+  if (isStandardFile(I, f)) streamOf(f).flush();
+  else streamOf(f).close();
   I.pop();
 }
 
 // file read int true | false
 void opRead(Interpreter& I) {
-  Stream& s = readableFile(I, 0);
-  int c = s.read();
+  auto s = readableFile(I, 0);
+  int c = s ? readByte(I, *s, 0) : -1;
   I.pop();
   if (c < 0) {
     I.push(Object::makeBool(false));
@@ -119,71 +166,70 @@ void opWrite(Interpreter& I) {
   I.pop(2);
 }
 
-// file string readstring substring bool
-void opReadstring(Interpreter& I) {
+// Reads into the string operand 0 from the file operand 1 with `fill`, which returns the
+// number of bytes stored and whether the string was filled (the boolean result).
+template <typename Fill>
+void readIntoString(Interpreter& I, Fill fill) {
   Object str = I.stringOperand(0);
   checkWritable(str);
-  Stream& s = readableFile(I, 1);
-  uint32_t n = 0;
-  for (; n < str.size; ++n) {
-    int c = s.read();
-    if (c < 0) break;
-    stringData(str)[n] = static_cast<uint8_t>(c);
-  }
-  bool full = n == str.size;
-  str.size = n;
+  auto s = readableFile(I, 1);
+  std::pair<uint32_t, bool> r{0, false};
+  if (s) r = fill(*s, stringData(str), str.size);
+  str.size = r.first;
   I.pop(2);
   I.push(str);
-  I.push(Object::makeBool(full));
+  I.push(Object::makeBool(r.second));
+}
+
+// file string readstring substring bool
+void opReadstring(Interpreter& I) {
+  if (I.stringOperand(0).size == 0) throwError(ErrorCode::rangecheck);
+  readIntoString(I, [&](Stream& s, uint8_t* out, uint32_t size) {
+    uint32_t n = 0;
+    for (int c; n < size && (c = readByte(I, s, 1)) >= 0;) out[n++] = static_cast<uint8_t>(c);
+    return std::make_pair(n, n == size);
+  });
+}
+
+int hexValue(int c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
 }
 
 // file string readhexstring substring bool
 void opReadhexstring(Interpreter& I) {
-  Object str = I.stringOperand(0);
-  checkWritable(str);
-  Stream& s = readableFile(I, 1);
-  uint32_t n = 0;
-  int high = -1;
-  while (n < str.size) {
-    int c = s.read();
-    if (c < 0) break;
-    int d = (c >= '0' && c <= '9') ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10
-            : (c >= 'A' && c <= 'F') ? c - 'A' + 10 : -1;
-    if (d < 0) continue;
-    if (high < 0) high = d;
-    else { stringData(str)[n++] = static_cast<uint8_t>(high * 16 + d); high = -1; }
-  }
-  bool full = n == str.size;
-  str.size = n;
-  I.pop(2);
-  I.push(str);
-  I.push(Object::makeBool(full));
+  readIntoString(I, [&](Stream& s, uint8_t* out, uint32_t size) {
+    uint32_t n = 0;
+    int high = -1;
+    for (int c; n < size && (c = readByte(I, s, 1)) >= 0;) {
+      int d = hexValue(c);
+      if (d < 0) continue;
+      if (high < 0) high = d;
+      else { out[n++] = static_cast<uint8_t>(high * 16 + d); high = -1; }
+    }
+    return std::make_pair(n, n == size);
+  });
 }
 
 // file string readline substring bool
 void opReadline(Interpreter& I) {
-  Object str = I.stringOperand(0);
-  checkWritable(str);
-  Stream& s = readableFile(I, 1);
-  uint32_t n = 0;
-  bool sawEnd = false;
-  for (;;) {
-    int c = s.read();
-    if (c < 0) break;
-    if (c == '\n') { sawEnd = true; break; }
-    if (c == '\r') {
-      int next = s.read();
-      if (next != '\n') s.unread(next);
-      sawEnd = true;
-      break;
+  readIntoString(I, [&](Stream& s, uint8_t* out, uint32_t size) {
+    uint32_t n = 0;
+    for (;;) {
+      int c = readByte(I, s, 1);
+      if (c < 0) return std::make_pair(n, false);
+      if (c == '\n') return std::make_pair(n, true);
+      if (c == '\r') {
+        int next = s.read();
+        if (next != '\n') s.unread(next);
+        return std::make_pair(n, true);
+      }
+      if (n == size) throwError(ErrorCode::rangecheck);
+      out[n++] = static_cast<uint8_t>(c);
     }
-    if (n == str.size) throwError(ErrorCode::rangecheck);
-    stringData(str)[n++] = static_cast<uint8_t>(c);
-  }
-  str.size = n;
-  I.pop(2);
-  I.push(str);
-  I.push(Object::makeBool(sawEnd));
+  });
 }
 
 // file string writestring -
@@ -207,11 +253,13 @@ void opWritehexstring(Interpreter& I) {
   I.pop(2);
 }
 
+bool isFilter(const Stream& s) { return s.name() == "%filter"; }
+
 // file bytesavailable int
 void opBytesavailable(Interpreter& I) {
   Object& f = I.operandOfType(0, Type::File);
-  int64_t n = streamOf(f).bytesAvailable();
-  f = Object::makeInt(n);
+  Stream& s = streamOf(f);
+  f = Object::makeInt(s.closed() || isFilter(s) ? -1 : s.bytesAvailable());
 }
 
 // - flush -
@@ -220,9 +268,14 @@ void opFlush(Interpreter& I) { I.out().flush(); }
 // file flushfile -
 void opFlushfile(Interpreter& I) {
   Object& f = I.operandOfType(0, Type::File);
-  Stream& s = streamOf(f);
-  if (s.canWrite()) s.flush();
-  else while (s.read() >= 0) {}  // an input file is read to its end
+  auto s = streamPtr(f);
+  if (s->canWrite()) {
+    s->flush();
+  } else if (s->canRead()) {
+    while (s->read() >= 0) {}  // an input file is read to its end
+    if (s->failed()) throwError(ErrorCode::ioerror);
+    if (!isStandardFile(I, f)) s->close();
+  }
   I.pop();
 }
 
@@ -239,33 +292,33 @@ void opStatus(Interpreter& I) {
   std::string name = stringArg(I, 0);
   bool missing = false;
   std::string path = I.filePolicy.resolveForRead(name, missing);
+  struct stat st;
   I.pop();
-  FILE* f = path.empty() ? nullptr : std::fopen(path.c_str(), "rb");
-  if (!f) {
+  if (path.empty() || stat(path.c_str(), &st) != 0) {
     I.push(Object::makeBool(false));
     return;
   }
-  std::fseek(f, 0, SEEK_END);
-  long size = std::ftell(f);
-  std::fclose(f);
-  I.push(Object::makeInt((size + 1023) / 1024));
-  I.push(Object::makeInt(size));
-  I.push(Object::makeInt(0));
-  I.push(Object::makeInt(0));
+  I.push(Object::makeInt(st.st_blocks));
+  I.push(Object::makeInt(st.st_size));
+  I.push(Object::makeInt(st.st_mtime));
+  I.push(Object::makeInt(st.st_ctime));
   I.push(Object::makeBool(true));
 }
 
 // file fileposition int
 void opFileposition(Interpreter& I) {
   Object& f = I.operandOfType(0, Type::File);
-  f = Object::makeInt(streamOf(f).position());
+  Stream& s = streamOf(f);
+  if (s.closed() || isFilter(s)) throwError(ErrorCode::ioerror);
+  f = Object::makeInt(s.position());
 }
 
 // file int setfileposition -
 void opSetfileposition(Interpreter& I) {
   int64_t pos = I.integerOperand(0);
   Object& f = I.operandOfType(1, Type::File);
-  if (!streamOf(f).seek(pos)) throwError(ErrorCode::ioerror);
+  Stream& s = streamOf(f);
+  if (s.closed() || isFilter(s) || pos < 0 || !s.seek(pos)) throwError(ErrorCode::ioerror);
   I.pop(2);
 }
 
@@ -274,7 +327,7 @@ void opRun(Interpreter& I) {
   std::string name = stringArg(I, 0);
   bool missing = false;
   std::string path = I.filePolicy.resolveForRead(name, missing);
-  if (path.empty()) throwError(missing ? ErrorCode::undefinedfilename : ErrorCode::invalidfileaccess);
+  if (path.empty()) refuse(I, missing);
   FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throwError(ErrorCode::undefinedfilename);
   Object file = I.newFileObject(std::make_shared<StdioStream>(f, name, true, false, true), true);
@@ -297,7 +350,7 @@ void opCurrentfile(Interpreter& I) {
 void opDeletefile(Interpreter& I) {
   std::string name = stringArg(I, 0);
   if (!I.filePolicy.mayDelete(name)) throwError(ErrorCode::invalidfileaccess);
-  if (unlink(name.c_str()) != 0) throwError(ErrorCode::undefinedfilename);
+  if (unlink(name.c_str()) != 0) throwError(ErrorCode::ioerror);
   I.pop();
 }
 
@@ -305,18 +358,62 @@ void opDeletefile(Interpreter& I) {
 void opRenamefile(Interpreter& I) {
   std::string to = stringArg(I, 0), from = stringArg(I, 1);
   if (!I.filePolicy.mayDelete(from) || !I.filePolicy.mayDelete(to)) throwError(ErrorCode::invalidfileaccess);
-  if (std::rename(from.c_str(), to.c_str()) != 0) throwError(ErrorCode::undefinedfilename);
+  if (std::rename(from.c_str(), to.c_str()) != 0) throwError(ErrorCode::ioerror);
   I.pop(2);
+}
+
+// filenameforall keeps on the execution stack, below its continuation:
+//   %filenameforall_mark  names  index  proc  scratch
+constexpr size_t kEnumerationFrame = 5;
+
+void opFilenameforallMark(Interpreter&) {}
+
+void opFilenameforallNext(Interpreter& I) {
+  auto& es = I.execStack();
+  Object* frame = es.data() + es.size() - kEnumerationFrame;
+  Object& names = frame[1];
+  Object& index = frame[2];
+  if (index.integer >= names.size) {
+    es.resize(es.size() - kEnumerationFrame);
+    return;
+  }
+  Object name = names.array->elements[names.offset + static_cast<uint32_t>(index.integer)];
+  ++index.integer;
+  Object scratch = frame[4];
+  Object proc = frame[3];
+  if (name.size > scratch.size) {
+    es.resize(es.size() - kEnumerationFrame);
+    throwError(ErrorCode::rangecheck);
+  }
+  std::copy_n(stringData(name), name.size, stringData(scratch));
+  scratch.size = name.size;
+  I.push(scratch);
+  I.pushExec(I.operatorObject("%filenameforall_next"));
+  I.pushExec(proc);
 }
 
 // template proc scratch filenameforall -
 void opFilenameforall(Interpreter& I) {
-  I.stringOperand(0);
-  I.procOperand(1);
-  I.stringOperand(2);
-  if (!I.filePolicy.mayEnumerate()) throwError(ErrorCode::invalidfileaccess);
-  // Enumerating the file system is refused under SAFER; without it, nothing is enumerated yet.
+  Object scratch = I.stringOperand(0);
+  checkWritable(scratch);
+  Object proc = I.procOperand(1);
+  std::string pattern = stringArg(I, 2);
+  if (!I.filePolicy.mayEnumerate() || !FilePolicy::isPlainPath(pattern)) throwError(ErrorCode::invalidfileaccess);
+  glob_t g{};
+  std::vector<std::string> found;
+  if (glob(pattern.c_str(), GLOB_NOSORT, nullptr, &g) == 0)
+    for (size_t i = 0; i < g.gl_pathc; ++i) found.emplace_back(g.gl_pathv[i]);
+  globfree(&g);
+  std::sort(found.begin(), found.end());
+  Object names = I.vm.newArray(found.size());
+  for (size_t i = 0; i < found.size(); ++i) names.array->elements[i] = I.vm.newString(found[i]);
   I.pop(3);
+  I.pushExec(I.operatorObject("%filenameforall_mark"));
+  I.pushExec(names);
+  I.pushExec(Object::makeInt(0));
+  I.pushExec(proc);
+  I.pushExec(scratch);
+  opFilenameforallNext(I);
 }
 
 void writeOut(Interpreter& I, const std::string& text) {
@@ -393,10 +490,14 @@ const OperatorDef kFileOperators[] = {
     {"print", opPrint},         {"=", opEquals},                  {"=only", opEqualsOnly},
     {"==", opEqualsEquals},     {"==only", opEqualsEqualsOnly},   {"stack", opStack},
     {"pstack", opPstack},       {"setobjectformat", opSetobjectformat}, {"=print", opEqualsOnly},
+    {"%filenameforall_next", opFilenameforallNext},
 };
 
 }  // namespace
 
-void registerFileOperators(Interpreter& I) { I.registerOperators(kFileOperators); }
+void registerFileOperators(Interpreter& I) {
+  I.registerOperators(kFileOperators);
+  I.registerOperator("%filenameforall_mark", opFilenameforallMark, MarkerKind::Loop);
+}
 
 }  // namespace sinew::operators

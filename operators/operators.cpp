@@ -14,6 +14,7 @@ void registerAllOperators(Interpreter& I) {
   registerTypeOperators(I);
   registerVmOperators(I);
   registerFileOperators(I);
+  registerFilterOperators(I);
   registerMiscOperators(I);
   registerErrorOperators(I);  // last: errordict procedures refer to operators defined above
 }

@@ -19,6 +19,7 @@ void registerControlOperators(Interpreter&);
 void registerTypeOperators(Interpreter&);
 void registerVmOperators(Interpreter&);
 void registerFileOperators(Interpreter&);
+void registerFilterOperators(Interpreter&);
 void registerMiscOperators(Interpreter&);
 void registerErrorOperators(Interpreter&);
 

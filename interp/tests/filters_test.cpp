@@ -167,3 +167,24 @@ TEST(Adapters, ProcedureSourceEndsOnEmptyString) {
 
 }  // namespace
 }  // namespace sinew::interp
+
+namespace sinew::interp {
+namespace {
+
+TEST(Adapters, ProcedureTargetFollowsGhostscriptProtocol) {
+  std::vector<std::pair<std::string, bool>> calls;
+  ProcedureTargetStream s([&](const std::string& data, bool more) {
+    calls.emplace_back(data, more);
+    return size_t{4};
+  });
+  std::string data = "abcdef";
+  EXPECT_TRUE(s.write(reinterpret_cast<const uint8_t*>(data.data()), data.size()));
+  s.close();
+  ASSERT_EQ(calls.size(), 3u);
+  EXPECT_EQ(calls[0], std::make_pair(std::string(), true));
+  EXPECT_EQ(calls[1], std::make_pair(std::string("abcd"), true));
+  EXPECT_EQ(calls[2], std::make_pair(std::string("ef"), false));
+}
+
+}  // namespace
+}  // namespace sinew::interp

@@ -1,0 +1,214 @@
+// The filter operator (PLRM 3.8.4 and 8.2 "filter") and eexec. Data sources and targets are
+// files, strings or procedures; a procedure is run to completion in a nested, bounded execution
+// of the interpreter each time its filter needs data (or has data to hand over).
+#include "interp/dict.h"
+#include "interp/filters.h"
+#include "interp/interpreter.h"
+#include "operators/internal.h"
+#include "operators/operators.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+
+namespace {
+
+// Procedures feeding filters that feed procedures... deeper than this is limitcheck.
+constexpr int kMaxProcedureNesting = 8;
+int procedureNesting = 0;
+
+// Runs `proc` to completion; false if it was stopped (by an error inside it) or the job ended.
+bool runNested(Interpreter& I, const Object& proc) {
+  if (procedureNesting >= kMaxProcedureNesting) throwError(ErrorCode::limitcheck);
+  struct Depth {
+    Depth() { ++procedureNesting; }
+    ~Depth() { --procedureNesting; }
+  } depthGuard;
+  size_t depth = I.execStack().size();
+  I.pushExec(I.operatorObject("%stopped_push"));
+  I.pushExec(proc);
+  I.run(depth);
+  if (I.quitRequested || I.count() == 0 || I.operand(0).type != Type::Boolean) return false;
+  bool stopped = I.operand(0).boolean;
+  I.pop();
+  return !stopped;
+}
+
+// The string a procedure left on the operand stack.
+Object popString(Interpreter& I) {
+  if (I.count() == 0) throwError(ErrorCode::stackunderflow);
+  Object s = I.operand(0);
+  if (s.type != Type::String) throwError(ErrorCode::typecheck);
+  I.pop();
+  return s;
+}
+
+std::shared_ptr<Stream> procedureSource(Interpreter& I, const Object& proc) {
+  return std::make_shared<ProcedureSourceStream>([&I, proc](std::string& out) {
+    if (!runNested(I, proc)) throwError(ErrorCode::ioerror);
+    out = std::string(stringView(popString(I)));
+    return true;
+  });
+}
+
+std::shared_ptr<Stream> procedureTarget(Interpreter& I, const Object& proc) {
+  return std::make_shared<ProcedureTargetStream>([&I, proc](const std::string& data, bool more) -> size_t {
+    I.push(I.vm.newString(data));
+    I.push(Object::makeBool(more));
+    if (!runNested(I, proc)) throwError(ErrorCode::ioerror);
+    return popString(I).size;
+  });
+}
+
+Stream& streamOf(const Object& f) { return *static_cast<FileStore*>(f.external)->stream; }
+
+// The stream a decoder reads: a file's, a copy of a string, or a procedure's results.
+std::shared_ptr<Stream> sourceStream(Interpreter& I, const Object& src) {
+  if (src.type == Type::File) {
+    if (src.access() >= Access::ExecuteOnly) throwError(ErrorCode::invalidaccess);
+    return static_cast<FileStore*>(src.external)->stream;
+  }
+  if (src.type == Type::String) {
+    checkReadable(src);
+    auto v = stringView(src);
+    return std::make_shared<MemoryStream>(std::vector<uint8_t>(v.begin(), v.end()));
+  }
+  if (src.isProcedure()) return procedureSource(I, src);
+  throwError(ErrorCode::typecheck);
+}
+
+std::shared_ptr<Stream> targetStream(Interpreter& I, const Object& dst) {
+  if (dst.type == Type::File) {
+    if (dst.access() != Access::Unlimited) throwError(ErrorCode::invalidaccess);
+    if (!streamOf(dst).canWrite()) throwError(ErrorCode::ioerror);
+    return static_cast<FileStore*>(dst.external)->stream;
+  }
+  if (dst.type == Type::String) {
+    checkWritable(dst);
+    return std::make_shared<StringTargetStream>(stringData(dst), dst.size);
+  }
+  if (dst.isProcedure()) return procedureTarget(I, dst);
+  throwError(ErrorCode::typecheck);
+}
+
+// Reads the entries of a filter's parameter dictionary that sinew's filters use.
+void readParams(Interpreter& I, const Object& dict, FilterParams& p) {
+  checkReadable(dict);
+  auto find = [&](const char* key) { return dictFindName(dict.dict, I.vm.names.intern(key)); };
+  auto integer = [&](const char* key, auto& field) {
+    if (const Object* v = find(key)) {
+      if (v->type != Type::Integer) throwError(ErrorCode::typecheck);
+      if (v->integer < INT32_MIN || v->integer > INT32_MAX) throwError(ErrorCode::rangecheck);
+      field = static_cast<std::remove_reference_t<decltype(field)>>(v->integer);
+    }
+  };
+  auto boolean = [&](const char* key, bool& field) {
+    if (const Object* v = find(key)) {
+      if (v->type != Type::Boolean) throwError(ErrorCode::typecheck);
+      field = v->boolean;
+    }
+  };
+  integer("Predictor", p.predictor);
+  integer("Colors", p.colors);
+  integer("BitsPerComponent", p.bitsPerComponent);
+  integer("Columns", p.columns);
+  integer("EarlyChange", p.earlyChange);
+  integer("EODCount", p.eodCount);
+  integer("RecordSize", p.recordSize);
+  int64_t seed = p.eexecKey;
+  integer("seed", seed);
+  p.eexecKey = static_cast<uint16_t>(seed);
+  boolean("CloseSource", p.closeSource);
+  boolean("CloseTarget", p.closeTarget);
+  if (const Object* v = find("EODString")) {
+    if (v->type != Type::String) throwError(ErrorCode::typecheck);
+    p.eodString = std::string(stringView(*v));
+  }
+}
+
+// Reads the parameters between the data source or target and the filter name; returns how many
+// operands they take.
+size_t filterParams(Interpreter& I, std::string_view name, FilterParams& p) {
+  size_t n = 0;
+  if (name == "SubFileDecode" && I.operand(1).type != Type::Dictionary) {
+    Object& eod = I.stringOperand(1);
+    checkReadable(eod);
+    p.eodString = std::string(stringView(eod));
+    p.eodCount = I.integerOperand(2);
+    n = 2;
+  } else if ((name == "RunLengthEncode" || name == "eexecDecode") && I.operand(1).type == Type::Integer) {
+    int64_t v = I.integerOperand(1);
+    if (name == "RunLengthEncode") p.recordSize = v;
+    else p.eexecKey = static_cast<uint16_t>(v);
+    n = 1;
+  }
+  if (I.operand(1 + n).type == Type::Dictionary) {
+    readParams(I, I.operand(1 + n), p);
+    ++n;
+  }
+  return n;
+}
+
+Object makeFilterFile(Interpreter& I, std::shared_ptr<Stream> stream, const Object& reference) {
+  Object f = I.newFileObject(std::move(stream));
+  static_cast<FileStore*>(f.external)->references.push_back(reference);
+  return f;
+}
+
+// source|target [params] /Name filter file
+void opFilter(Interpreter& I) {
+  Object& nameObj = I.operand(0);
+  if (nameObj.type == Type::String) throwError(ErrorCode::undefined);  // Ghostscript looks it up
+  if (nameObj.type != Type::Name) throwError(ErrorCode::typecheck);
+  std::string name(I.vm.names.text(nameObj.name));
+  bool decode = isDecodeFilter(name);
+  if (!decode && !isEncodeFilter(name)) throwError(ErrorCode::undefined);
+  FilterParams p;
+  size_t n = filterParams(I, name, p);
+  Object end = I.operand(1 + n);
+  // A procedure target belongs to this filter alone, and hears of its closing (Ghostscript
+  // calls it with false then).
+  if (!decode && end.isProcedure()) p.closeTarget = true;
+  if (end.type != Type::File && end.type != Type::String && !end.isProcedure()) {
+    I.pop();  // as Ghostscript's filter procedures, which have consumed the name by then
+    throwError(ErrorCode::typecheck);
+  }
+  std::shared_ptr<Stream> s = decode ? makeDecodeFilter(name, sourceStream(I, end), p)
+                                     : makeEncodeFilter(name, targetStream(I, end), p);
+  Object f = makeFilterFile(I, std::move(s), end);
+  if (decode) f.setAccess(Access::ReadOnly);
+  I.pop(2 + n);
+  I.push(f);
+}
+
+// Ends the encrypted part run by eexec: systemdict comes off the dictionary stack if it is still
+// on top (as Ghostscript and Adobe interpreters do).
+void opEexecEnd(Interpreter& I) {
+  auto& ds = I.dictStack();
+  if (ds.size() > I.permanentDicts() && ds.back().dict == I.systemdict.dict) I.endDict();
+}
+
+// file|string eexec -
+void opEexec(Interpreter& I) {
+  Object src = I.operand(0);
+  if (src.type != Type::File && src.type != Type::String) throwError(ErrorCode::typecheck);
+  FilterParams p;
+  Object f = makeFilterFile(I, makeDecodeFilter("eexecDecode", sourceStream(I, src), p), src);
+  f.setExecutable(true);
+  I.beginDict(I.systemdict);
+  I.pop();
+  I.pushExec(I.operatorObject("%eexec_end"));
+  I.pushExec(f);
+}
+
+const OperatorDef kFilterOperators[] = {
+    {"filter", opFilter},
+    {"eexec", opEexec},
+    {"%eexec_end", opEexecEnd},
+};
+
+}  // namespace
+
+void registerFilterOperators(Interpreter& I) { I.registerOperators(kFilterOperators); }
+
+}  // namespace sinew::operators
