@@ -126,24 +126,24 @@ void readParams(Interpreter& I, const Object& dict, FilterParams& p) {
   }
 }
 
-// Reads the parameters between the data source or target and the filter name; returns how many
+// Reads the parameters above the data source or target (the name is gone); returns how many
 // operands they take.
 size_t filterParams(Interpreter& I, std::string_view name, FilterParams& p) {
   size_t n = 0;
-  if (name == "SubFileDecode" && I.operand(1).type != Type::Dictionary) {
-    Object& eod = I.stringOperand(1);
+  if (name == "SubFileDecode" && I.operand(0).type != Type::Dictionary) {
+    Object& eod = I.stringOperand(0);
     checkReadable(eod);
     p.eodString = std::string(stringView(eod));
-    p.eodCount = I.integerOperand(2);
+    p.eodCount = I.integerOperand(1);
     n = 2;
-  } else if ((name == "RunLengthEncode" || name == "eexecDecode") && I.operand(1).type == Type::Integer) {
-    int64_t v = I.integerOperand(1);
+  } else if ((name == "RunLengthEncode" || name == "eexecDecode") && I.operand(0).type == Type::Integer) {
+    int64_t v = I.integerOperand(0);
     if (name == "RunLengthEncode") p.recordSize = v;
     else p.eexecKey = static_cast<uint16_t>(v);
     n = 1;
   }
-  if (I.operand(1 + n).type == Type::Dictionary) {
-    readParams(I, I.operand(1 + n), p);
+  if (I.operand(n).type == Type::Dictionary) {
+    readParams(I, I.operand(n), p);
     ++n;
   }
   return n;
@@ -163,21 +163,20 @@ void opFilter(Interpreter& I) {
   std::string name(I.vm.names.text(nameObj.name));
   bool decode = isDecodeFilter(name);
   if (!decode && !isEncodeFilter(name)) throwError(ErrorCode::undefined);
+  // From here on the name is consumed, as by Ghostscript's filter procedures: errors in the
+  // parameters or the source leave the stack without it.
+  I.pop();
   FilterParams p;
   size_t n = filterParams(I, name, p);
-  Object end = I.operand(1 + n);
+  Object end = I.operand(n);
   // A procedure target belongs to this filter alone, and hears of its closing (Ghostscript
   // calls it with false then).
   if (!decode && end.isProcedure()) p.closeTarget = true;
-  if (end.type != Type::File && end.type != Type::String && !end.isProcedure()) {
-    I.pop();  // as Ghostscript's filter procedures, which have consumed the name by then
-    throwError(ErrorCode::typecheck);
-  }
   std::shared_ptr<Stream> s = decode ? makeDecodeFilter(name, sourceStream(I, end), p)
                                      : makeEncodeFilter(name, targetStream(I, end), p);
   Object f = makeFilterFile(I, std::move(s), end);
   if (decode) f.setAccess(Access::ReadOnly);
-  I.pop(2 + n);
+  I.pop(1 + n);
   I.push(f);
 }
 
