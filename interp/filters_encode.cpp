@@ -195,8 +195,8 @@ void EncodeStream::close() {
   finish(out_);
   closed_ = true;
   deliver();
-  target_->flush();
   if (closeTarget_) target_->close();
+  else target_->flush();
 }
 
 bool isEncodeFilter(std::string_view name) {
