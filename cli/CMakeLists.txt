@@ -1,2 +1,14 @@
-add_executable(sinew main.cpp)
+add_executable(sinew main.cpp executive.cpp)
 target_link_libraries(sinew PRIVATE sinew_operators)
+# Line editing and history for the interactive executive.
+find_library(EDIT_LIBRARY edit)
+find_path(EDIT_INCLUDE_DIR editline/readline.h)
+if(EDIT_LIBRARY AND EDIT_INCLUDE_DIR)
+  target_compile_definitions(sinew PRIVATE SINEW_HAVE_LIBEDIT)
+  target_include_directories(sinew PRIVATE ${EDIT_INCLUDE_DIR})
+  target_link_libraries(sinew PRIVATE ${EDIT_LIBRARY})
+endif()
+
+add_test(NAME cli.executive_prompts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/executive_test.sh $<TARGET_FILE:sinew>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "cli/executive.h"
 #include "interp/interpreter.h"
 #include "operators/operators.h"
 
@@ -16,12 +17,14 @@ struct Options {
   std::vector<std::string> files;
   bool quiet = false;
   bool safer = true;
+  bool interactive = false;  // --interactive: the executive even without a terminal
 };
 
 void usage(FILE* f) {
   std::fputs("usage: sinew [options] [FILE ...]\n"
              "  -q             quiet\n"
              "  -dSAFER        restrict file access (default); -dNOSAFER opens the file system\n"
+             "  --interactive  the interactive executive even when stdin is not a terminal\n"
              "  -h, --help     this text; --version\n", f);
 }
 
@@ -35,6 +38,7 @@ int main(int argc, char** argv) {
     else if (a == "-dSAFER") opt.safer = true;
     else if (a == "-dNOSAFER") opt.safer = false;
     else if (a == "-dBATCH" || a == "-dNOPAUSE") {}
+    else if (a == "--interactive") opt.interactive = true;
     else if (a == "-h" || a == "--help") { usage(stdout); return 0; }
     else if (a == "--version") { std::puts("sinew 0.1.0"); return 0; }
     else if (a == "-") opt.files.push_back(a);
@@ -50,6 +54,8 @@ int main(int argc, char** argv) {
   for (const auto& f : opt.files)
     if (f != "-") I.filePolicy.allowRead(f);
 
+  if (opt.files.empty() && (opt.interactive || isatty(STDIN_FILENO)))
+    return cli::runExecutive(I, {opt.quiet, isatty(STDIN_FILENO) != 0});
   if (opt.files.empty()) opt.files.push_back("-");
   for (const auto& name : opt.files) {
     interp::Object program;
