@@ -139,8 +139,15 @@ void opFile(Interpreter& I) {
 void opClosefile(Interpreter& I) {
   Object& f = I.operandOfType(0, Type::File);
   // The standard files are shared by every file object naming them: closing flushes them.
-  if (isStandardFile(I, f)) streamOf(f).flush();
-  else streamOf(f).close();
+  Stream& s = streamOf(f);
+  if (isStandardFile(I, f)) {
+    s.flush();
+  } else {
+    bool writing = s.canWrite();
+    s.close();
+    // An encoder whose target refused the last of its data (a string too short, say).
+    if (writing && s.failed()) throwError(ErrorCode::ioerror);
+  }
   I.pop();
 }
 

@@ -17,6 +17,18 @@ namespace {
 constexpr int kMaxProcedureNesting = 8;
 int procedureNesting = 0;
 
+// After a procedure was stopped: the error it met (recorded in $error), to be raised again by
+// the filter that ran it; ioerror for a plain stop.
+[[noreturn]] void raiseNestedError(Interpreter& I) {
+  const Object* name = dictFindName(I.dollarError.dict, I.names.errorname);
+  if (name && name->type == Type::Name) {
+    std::string_view text = I.vm.names.text(name->name);
+    for (size_t i = 0; i < std::size(kErrorNames); ++i)
+      if (kErrorNames[i] == text) throwError(static_cast<ErrorCode>(i));
+  }
+  throwError(ErrorCode::ioerror);
+}
+
 // Runs `proc` to completion; false if it was stopped (by an error inside it) or the job ended.
 bool runNested(Interpreter& I, const Object& proc) {
   if (procedureNesting >= kMaxProcedureNesting) throwError(ErrorCode::limitcheck);
@@ -45,7 +57,7 @@ Object popString(Interpreter& I) {
 
 std::shared_ptr<Stream> procedureSource(Interpreter& I, const Object& proc) {
   return std::make_shared<ProcedureSourceStream>([&I, proc](std::string& out) {
-    if (!runNested(I, proc)) throwError(ErrorCode::ioerror);
+    if (!runNested(I, proc)) raiseNestedError(I);
     out = std::string(stringView(popString(I)));
     return true;
   });
@@ -55,7 +67,7 @@ std::shared_ptr<Stream> procedureTarget(Interpreter& I, const Object& proc) {
   return std::make_shared<ProcedureTargetStream>([&I, proc](const std::string& data, bool more) -> size_t {
     I.push(I.vm.newString(data));
     I.push(Object::makeBool(more));
-    if (!runNested(I, proc)) throwError(ErrorCode::ioerror);
+    if (!runNested(I, proc)) raiseNestedError(I);
     return popString(I).size;
   });
 }
