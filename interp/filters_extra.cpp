@@ -120,8 +120,8 @@ namespace {
 
 // ---- SubFileDecode --------------------------------------------------------------------------------
 
-// Passes its source through up to an end marker, reading exactly the bytes it passes (plus the
-// marker). With an EODString, as Ghostscript: EODCount 0 ends before the first occurrence of the
+// Passes its source through up to an end marker. Like Ghostscript's, it reads ahead (up to a
+// buffer, or the marker) as soon as it is first read. With an EODString, as Ghostscript: EODCount 0 ends before the first occurrence of the
 // string; a count n > 0 ends right after the n-th occurrence. Without one, EODCount bytes pass
 // (0: all of the source).
 class SubFileDecode final : public DecodeStream {
@@ -132,14 +132,16 @@ class SubFileDecode final : public DecodeStream {
  protected:
   bool produce(std::vector<uint8_t>& out) override {
     if (marker_.empty()) {
-      if (remaining_ == 0 && limited_) return false;
-      int c = source_->read();
-      if (c < 0) return false;
-      out.push_back(static_cast<uint8_t>(c));
-      if (limited_ && --remaining_ == 0) return false;
+      while (out.size() < kChunk) {
+        if (remaining_ == 0 && limited_) return false;
+        int c = source_->read();
+        if (c < 0) return false;
+        out.push_back(static_cast<uint8_t>(c));
+        if (limited_) --remaining_;
+      }
       return true;
     }
-    while (out.empty()) {
+    while (out.size() < kChunk) {
       int c = source_->read();
       if (c < 0) {
         out.insert(out.end(), held_.begin(), held_.end());
