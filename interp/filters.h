@@ -3,10 +3,11 @@
 // streams by the operator layer (see ProcedureSourceStream, ProcedureTargetStream and
 // StringTargetStream below).
 //
-// Decoders produce data in chunks (DecodeStream::produce) except eexecDecode and SubFileDecode,
-// which take exactly the bytes they consume from their source, so that after the filter reaches
-// its end (or is closed) the source is positioned right after the encoded data - Type 1 fonts
-// rely on that to read the clear text after their encrypted part.
+// Decoders produce data in chunks (DecodeStream::produce). eexecDecode takes exactly the bytes it
+// decrypts from its source, so that once the encrypted part is closed the source goes on right
+// after it - Type 1 fonts rely on that to read the clear text after their encrypted part.
+// SubFileDecode reads ahead up to its end marker, as Ghostscript's does. FlateDecode reads its
+// source in blocks: bytes after the end of the compressed data are consumed too.
 #pragma once
 
 #include <functional>

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 
 namespace sinew::interp {
@@ -184,6 +185,83 @@ TEST(Adapters, ProcedureTargetFollowsGhostscriptProtocol) {
   EXPECT_EQ(calls[0], std::make_pair(std::string(), true));
   EXPECT_EQ(calls[1], std::make_pair(std::string("abcd"), true));
   EXPECT_EQ(calls[2], std::make_pair(std::string("ef"), false));
+}
+
+}  // namespace
+}  // namespace sinew::interp
+
+namespace sinew::interp {
+namespace {
+
+// Arbitrary bytes never crash or hang a decoder, whatever the parameters.
+TEST(Decoders, SurviveArbitraryInput) {
+  uint32_t seed = 12345;
+  auto next = [&] { seed = seed * 1103515245u + 12345u; return seed >> 16; };
+  const char* names[] = {"ASCIIHexDecode", "ASCII85Decode", "RunLengthDecode", "FlateDecode",
+                         "LZWDecode", "SubFileDecode", "eexecDecode"};
+  size_t total = 0;
+  for (int round = 0; round < 300; ++round) {
+    std::vector<uint8_t> in(next() % 300);
+    for (auto& b : in) b = static_cast<uint8_t>(next());
+    FilterParams p;
+    p.predictor = (round % 3 == 0) ? 10 + static_cast<int>(next() % 6) : (round % 3 == 1 ? 2 : 1);
+    p.colors = 1 + static_cast<int>(next() % 4);
+    p.bitsPerComponent = 1 << (next() % 5);
+    p.columns = 1 + static_cast<int>(next() % 50);
+    p.earlyChange = static_cast<int>(next() % 2);
+    p.eodCount = next() % 4;
+    p.eodString = next() % 2 ? "" : std::string(1 + next() % 3, static_cast<char>(next()));
+    for (const char* name : names) {
+      std::vector<uint8_t> out;
+      decodeAll(name, in, out, p);
+      total += out.size();
+    }
+  }
+  EXPECT_GT(total, 0u);
+}
+
+TEST(Decoders, LzwRoundTripOfLongRun) {
+  // 9- to 12-bit codes and a table reset: decode what a simple LZW encoder made (EarlyChange 1).
+  std::string data;
+  uint32_t seed = 7;
+  for (int i = 0; i < 60000; ++i) {
+    seed = seed * 1103515245u + 12345u;
+    data += static_cast<char>('a' + (seed >> 16) % 6);
+  }
+  int resets = 0;
+  std::vector<uint8_t> codes;
+  uint32_t bits = 0;
+  int count = 0, width = 9;
+  auto emit = [&](int code) {
+    bits = (bits << width) | static_cast<uint32_t>(code);
+    count += width;
+    while (count >= 8) { codes.push_back(static_cast<uint8_t>(bits >> (count - 8))); count -= 8; }
+  };
+  std::map<std::string, int> table;
+  auto reset = [&] { table.clear(); for (int i = 0; i < 256; ++i) table[std::string(1, static_cast<char>(i))] = i; width = 9; };
+  reset();
+  emit(256);
+  int nextCode = 258;
+  std::string w;
+  for (char c : data) {
+    std::string wc = w + c;
+    if (table.count(wc)) { w = wc; continue; }
+    emit(table[w]);
+    table[wc] = nextCode++;
+    // The decoder learns each entry one code later, hence the switch one code "early" here.
+    if (nextCode >= 2048) width = 12;
+    else if (nextCode >= 1024) width = 11;
+    else if (nextCode >= 512) width = 10;
+    if (nextCode >= 4000) { emit(256); reset(); nextCode = 258; ++resets; }
+    w = std::string(1, c);
+  }
+  emit(table[w]);
+  emit(257);
+  if (count > 0) codes.push_back(static_cast<uint8_t>(bits << (8 - count)));
+  std::vector<uint8_t> out;
+  ASSERT_GT(resets, 0);
+  ASSERT_TRUE(decodeAll("LZWDecode", codes, out));
+  EXPECT_EQ(text(out), data);
 }
 
 }  // namespace
