@@ -78,6 +78,7 @@ std::shared_ptr<Stream> editedInput(Interpreter& I, bool statement) {
     if (text.size() == before || !statement || isCompleteStatement(text)) break;
   }
   if (text.empty()) throwError(ErrorCode::undefinedfilename);
+  if (!statement && text.back() == '\n') text.pop_back();  // as Ghostscript's %lineedit
   return std::make_shared<MemoryStream>(std::vector<uint8_t>(text.begin(), text.end()), "%lineedit");
 }
 
