@@ -1,7 +1,8 @@
 // Which files a document may open. By default (SAFER) a program reads only the files named on
 // the command line and sinew's own resource folders, writes nothing, and reaches no device
 // (%pipe%, %os%, ...), pipe (|cmd) or environment. No operator can loosen this from inside
-// PostScript: only the command line (-dNOSAFER) does.
+// PostScript: only the command line (-dNOSAFER) does. Without SAFER plain paths are opened,
+// written, deleted, renamed and enumerated; devices and pipes stay closed even then.
 #pragma once
 
 #include <string>
@@ -17,8 +18,9 @@ class FilePolicy {
   void allowRead(const std::string& path);
   void allowReadDirectory(const std::string& dir);
 
-  // Resolved paths, or empty if refused. `refusedAsMissing` tells the caller whether to report
-  // undefinedfilename (the file does not exist) rather than invalidfileaccess.
+  // Resolved paths, or empty if refused. `refusedAsMissing` tells the caller the file does not
+  // exist: without SAFER that is undefinedfilename; under SAFER every refusal is
+  // invalidfileaccess, as in Ghostscript, so a document cannot probe which files exist.
   std::string resolveForRead(const std::string& name, bool& refusedAsMissing) const;
   std::string resolveForWrite(const std::string& name) const;
   bool mayDelete(const std::string& name) const { return !safer_ && isPlainPath(name); }
