@@ -153,7 +153,13 @@ class FlateDecode final : public DecodeStream {
       int rc = inflate(&zs_, Z_NO_FLUSH);
       size_t got = sizeof buf - zs_.avail_out;
       predictor_.feed(buf, got, out);
-      if (rc == Z_STREAM_END) return predictor_.finish(out), false;
+      if (rc == Z_STREAM_END) {
+        // Give back what was read past the compressed data, where the source can seek (a disk
+        // file or a string): the program may go on reading it.
+        if (zs_.avail_in > 0) source_->seek(source_->position() - zs_.avail_in);
+        predictor_.finish(out);
+        return false;
+      }
       if (rc != Z_OK && rc != Z_BUF_ERROR) return fail();
       if (!out.empty()) return true;
     }

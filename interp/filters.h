@@ -7,7 +7,8 @@
 // decrypts from its source, so that once the encrypted part is closed the source goes on right
 // after it - Type 1 fonts rely on that to read the clear text after their encrypted part.
 // SubFileDecode reads ahead up to its end marker, as Ghostscript's does. FlateDecode reads its
-// source in blocks: bytes after the end of the compressed data are consumed too.
+// source in blocks and gives back what it read past the compressed data where the source can
+// seek (disk files, strings); from other sources those bytes are consumed.
 #pragma once
 
 #include <functional>
