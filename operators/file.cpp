@@ -378,7 +378,13 @@ void opFilenameforallMark(Interpreter&) {}
 
 void opFilenameforallNext(Interpreter& I) {
   auto& es = I.execStack();
+  // The operator can be reached from PostScript (execstack copies it out): check its frame.
+  const Object mark = I.operatorObject("%filenameforall_mark");
+  if (es.size() < kEnumerationFrame) throwError(ErrorCode::invalidaccess);
   Object* frame = es.data() + es.size() - kEnumerationFrame;
+  if (frame[0].type != Type::Operator || frame[0].op != mark.op || frame[1].type != Type::Array ||
+      frame[2].type != Type::Integer || frame[4].type != Type::String)
+    throwError(ErrorCode::invalidaccess);
   Object& names = frame[1];
   Object& index = frame[2];
   if (index.integer >= names.size) {

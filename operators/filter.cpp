@@ -15,7 +15,7 @@ namespace {
 
 // Procedures feeding filters that feed procedures... deeper than this is limitcheck.
 constexpr int kMaxProcedureNesting = 8;
-int procedureNesting = 0;
+thread_local int procedureNesting = 0;
 
 // After a procedure was stopped: the error it met (recorded in $error), to be raised again by
 // the filter that ran it; ioerror for a plain stop.
