@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
     } else opt.files.push_back(a);
   }
 
+  // As Ghostscript: standard output is buffered even on a terminal (it is flushed by flush,
+  // at the end and before each prompt), while standard error is written at once.
+  std::setvbuf(stdout, nullptr, _IOFBF, 1 << 16);
   interp::Interpreter I;
   operators::registerAllOperators(I);
   I.filePolicy.setSafer(opt.safer);
