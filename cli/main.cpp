@@ -11,6 +11,7 @@
 #include "cli/options.h"
 #include "cli/output.h"
 #include "interp/dict.h"
+#include "cli/executive.h"
 #include "interp/interpreter.h"
 #include "interp/scanner.h"
 #include "operators/font.h"
@@ -91,6 +92,9 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // As Ghostscript: standard output is buffered even on a terminal (it is flushed by flush,
+  // at the end and before each prompt), while standard error is written at once.
+  std::setvbuf(stdout, nullptr, _IOFBF, 1 << 16);
   interp::Interpreter I;
   operators::registerAllOperators(I);
   I.filePolicy.setSafer(opt.safer);
@@ -108,6 +112,15 @@ int main(int argc, char** argv) {
   configureDevice(graphics, opt);
   graphics.pageSink = [&](const graphics::Page& page) { output->pageShown(page); };
 
+  if (opt.files.empty() && (opt.interactive || isatty(STDIN_FILENO))) {
+    int status = cli::runExecutive(I, {opt.quiet, isatty(STDIN_FILENO) != 0});
+    std::string writeError = output->finish();
+    if (!writeError.empty()) {
+      std::fprintf(stderr, "sinew: %s\n", writeError.c_str());
+      return 2;
+    }
+    return status;
+  }
   if (opt.files.empty()) opt.files.push_back("-");
   for (const auto& name : opt.files) {
     interp::Object program;

@@ -88,6 +88,7 @@ void printUsage() {
       "  -dSAFER (default) / -dNOSAFER file access policy\n"
       "  -dTextAlphaBits=N -dGraphicsAlphaBits=N   1 turns antialiasing off\n"
       "  --blend encoded|linear       blend edges in sRGB values (default) or linear light\n"
+      "  --interactive                the interactive executive even when stdin is not a terminal\n"
       "  --draft                      draw skeletal strokes as their deformed reference rectangles\n"
       "  --fps N                      frame rate of an animated GIF (default 12)\n"
       "  --threads N                  rendering threads (default: all cores)\n"

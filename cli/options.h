@@ -26,6 +26,7 @@ struct Options {
   double maxMemoryMB = 2048;
   unsigned long long maxOperations = 0;
   double timeoutSeconds = 0;
+  bool interactive = false;  // --interactive: the executive even without a terminal
   bool help = false, version = false;
   // -dNAME[=token] and -sNAME=string, defined in systemdict as Ghostscript does.
   struct Definition {

@@ -5,6 +5,7 @@ add_library(sinew_operators
   dictionary.cpp
   errors.cpp
   file.cpp
+  filter.cpp
   font.cpp
   generic.cpp
   graphics_state.cpp

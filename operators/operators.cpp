@@ -17,6 +17,7 @@ void registerAllOperators(Interpreter& I) {
   registerTypeOperators(I);
   registerVmOperators(I);
   registerFileOperators(I);
+  registerFilterOperators(I);
   registerMiscOperators(I);
   registerGraphicsStateOperators(I);  // first of the graphics families: installs the GraphicsContext
   registerMatrixOperators(I);
