@@ -122,6 +122,7 @@ std::optional<Options> parseOptions(int argc, char** argv, std::string& error) {
       else if (v == "encoded") o.linearBlend = false;
       else { error = "--blend takes encoded or linear"; return std::nullopt; }
     } else if (a == "--draft") o.draft = true;
+    else if (a == "--interactive") o.interactive = true;
     else if (a == "--fps" || a == "--threads" || a == "--max-ops") {
       if (!next(v) || !parseInt(v, n) || n < 0 || (a == "--fps" && (n < 1 || n > 100))) {
         error = "bad value for " + a;
