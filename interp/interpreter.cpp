@@ -51,6 +51,8 @@ Interpreter::Interpreter() {
   def("errordict", errordict);
   def("$error", dollarError);
   def("statusdict", statusdict);
+  // PostScript programs cannot change systemdict (the C++ side still fills it with dictPut).
+  systemdict.dict->access = Access::ReadOnly;
 
   registerOperator("%stopped_push", opStoppedPush, MarkerKind::Stopped);
   registerOperator("%run_barrier", opRunBarrier, MarkerKind::Barrier);
