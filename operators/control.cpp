@@ -2,6 +2,7 @@
 // marker, its state and a continuation operator on the execution stack; the continuation runs
 // when the body has finished and schedules the next iteration (Ghostscript's
 // %for_pos_int_continue and friends).
+#include <algorithm>
 #include <cmath>
 
 #include "interp/dict.h"
@@ -71,7 +72,16 @@ void opFor(Interpreter& I) {
   Object limit = I.operand(1), incr = I.operand(2), init = I.operand(3);
   if (!limit.isNumber() || !incr.isNumber() || !init.isNumber()) throwError(ErrorCode::typecheck);
   I.pop(4);
-  if (init.type == Type::Integer && incr.type == Type::Integer && limit.type == Type::Integer) {
+  // Ghostscript runs no iterations at all with a zero increment.
+  if (incr.number() == 0) return;
+  // The control variable is an integer when the initial value and the increment are (PLRM);
+  // a real limit then bounds it as the nearest integer inside the range.
+  if (init.type == Type::Integer && incr.type == Type::Integer) {
+    if (limit.type == Type::Real) {
+      double bound = incr.integer > 0 ? std::floor(limit.real) : std::ceil(limit.real);
+      bound = std::clamp(bound, -9.2e18, 9.2e18);
+      limit = Object::makeInt(static_cast<int64_t>(bound));
+    }
     pushLoop(I, {init, incr, limit, proc}, loopOps.forInt);
   } else {
     pushLoop(I, {Object::makeReal(static_cast<float>(init.number())),
