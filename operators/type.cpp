@@ -64,10 +64,13 @@ void restrictAccess(Interpreter& I, Access a) {
   if (!hasAccess(o)) throwError(ErrorCode::typecheck);
   if (o.type == Type::Dictionary) {
     if (a == Access::ExecuteOnly) throwError(ErrorCode::typecheck);
+    if (o.dict->access > a) throwError(ErrorCode::invalidaccess);  // access only ever shrinks
     if (o.dict->access < a) {
       I.vm.noteChange(o.dict);
       o.dict->access = a;
     }
+  } else if (o.access() > a) {
+    throwError(ErrorCode::invalidaccess);
   } else if (o.access() < a) {
     o.setAccess(a);
   }
@@ -158,8 +161,10 @@ void opCvs(Interpreter& I) {
 void opCvrs(Interpreter& I) {
   Object dest = I.stringOperand(0);
   int64_t radix = I.integerOperand(1);
-  double value = I.numberOperand(2);
   if (radix < 2 || radix > 36) throwError(ErrorCode::rangecheck);
+  // Ghostscript reports a value that is not a number as out of range, not as the wrong type.
+  if (!I.operand(2).isNumber()) throwError(ErrorCode::rangecheck);
+  double value = I.numberOperand(2);
   Object& num = I.operand(2);
   std::string text;
   if (radix == 10) {
