@@ -10,7 +10,7 @@ namespace sinew::interp {
 #define SINEW_PS_ERRORS(X)                                                                 \
   X(configurationerror) X(dictfull) X(dictstackoverflow) X(dictstackunderflow)             \
   X(execstackoverflow) X(interrupt) X(invalidaccess) X(invalidexit) X(invalidfileaccess)   \
-  X(invalidfont) X(invalidrestore) X(ioerror) X(limitcheck) X(nocurrentpoint) X(rangecheck) \
+  X(invalidcontext) X(invalidfont) X(invalidid) X(invalidrestore) X(ioerror) X(limitcheck) X(nocurrentpoint) X(rangecheck) \
   X(stackoverflow) X(stackunderflow) X(syntaxerror) X(timeout) X(typecheck) X(undefined)    \
   X(undefinedfilename) X(undefinedresource) X(undefinedresult) X(unmatchedmark)            \
   X(unregistered) X(VMerror)

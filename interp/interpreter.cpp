@@ -37,10 +37,12 @@ Interpreter::Interpreter() {
   vm.setGlobalMode(true);
   systemdict = vm.newDict(1000);
   globaldict = vm.newDict(100);
+  vm.setGlobalMode(false);
+  // As in Ghostscript, errordict, $error and statusdict are in local VM: a program may put local
+  // procedures into errordict, and save/restore covers them.
   errordict = vm.newDict(40);
   dollarError = vm.newDict(20);
   statusdict = vm.newDict(50);
-  vm.setGlobalMode(false);
   userdict = vm.newDict(200);
   dstack_ = {systemdict, globaldict, userdict};
 
