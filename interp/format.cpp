@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "interp/interpreter.h"
@@ -60,6 +61,11 @@ std::string formatRealForCvs(float v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", static_cast<double>(v));
+  // Ghostscript picks %g's style from the exponent before rounding: 999999.9 is 1000000.0, not
+  // the 1e+06 that rounding to six digits makes of it.
+  double magnitude = std::fabs(static_cast<double>(v));
+  if (magnitude >= 1e5 && magnitude < 1e6 && std::strchr(buf, 'e'))
+    std::snprintf(buf, sizeof buf, "%.0f", static_cast<double>(v));
   return withPoint(buf);
 }
 

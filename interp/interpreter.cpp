@@ -292,6 +292,7 @@ bool Interpreter::stepFileOrString(Object& top) {
   Object token;
   ScannerContext ctx{vm, [this](NameId id) -> std::optional<Object> {
                        const Object* v = lookupName(id);
+                       if (!v) command_ = Object::makeName(id, true);  // reported as the name, as gs
                        return v ? std::optional<Object>(*v) : std::nullopt;
                      }, budgets.maxProcedureNesting, packing};
   Object source = top;
@@ -528,8 +529,11 @@ void Interpreter::reportError(Stream& out) {
     const Object* v = dictFindName(e, k);
     return v ? *v : Object();
   };
-  std::string text = "Error: " + syntaxText(*this, get(names.errorname)) + " in " +
-                     syntaxForm(*this, get(names.command));
+  Object command = get(names.command);
+  // A scanner error in a file being run: Ghostscript's report names no command but this.
+  std::string commandText =
+      command.type == Type::File ? "/----nostringval----" : syntaxForm(*this, command);
+  std::string text = "Error: " + syntaxText(*this, get(names.errorname)) + " in " + commandText;
   Object info = get(names.errorinfo);
   if (info.type != Type::Null) text += "\nAdditional information: " + syntaxForm(*this, info);
   text += "\nOperand stack:\n";
@@ -539,8 +543,12 @@ void Interpreter::reportError(Stream& out) {
       const Object& o = ostack.array->elements[ostack.offset + i];
       text += "   ";
       if (o.type == Type::Dictionary) {
-        text += "--dict:" + std::to_string(o.dict->count) + "/" + std::to_string(o.dict->maxLength) +
-                (o.dict->access != Access::Unlimited ? "(ro)" : "") + (o.dict->global ? "(G)" : "(L)") + "--";
+        // As gs_init.ps prints a dictionary: no sizes when it cannot be read.
+        text += "--dict:";
+        if (o.dict->access < Access::ExecuteOnly)
+          text += std::to_string(o.dict->count) + "/" + std::to_string(o.dict->maxLength) +
+                  (o.dict->access != Access::Unlimited ? "(ro)" : "");
+        text += o.dict->global ? "(G)--" : "(L)--";
       } else if (o.type == Type::String) {
         text += syntaxForm(*this, o);
       } else {

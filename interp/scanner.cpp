@@ -30,14 +30,11 @@ bool parseRadix(std::string_view text, size_t hash, Object& out) {
   for (size_t i = hash + 1; i < text.size(); ++i) {
     int d = digitValue(static_cast<unsigned char>(text[i]));
     if (d >= base) return false;
-    uint64_t next = value * base + d;
-    if (next / base != value) return false;  // overflow: not a number, so a name (as Ghostscript)
-    value = next;
+    if (value > (UINT64_MAX - d) / base) throwError(ErrorCode::limitcheck);  // as Ghostscript
+    value = value * base + d;
   }
-  // Radix numbers denote bit patterns of 32 bits when they fit (16#FFFFFFFF is -1), as in
-  // Ghostscript; wider values stay 64-bit.
-  if (value <= 0xFFFFFFFFu) out = Object::makeInt(static_cast<int32_t>(static_cast<uint32_t>(value)));
-  else out = Object::makeInt(static_cast<int64_t>(value));
+  // A radix number is a 64-bit pattern: 16#FFFFFFFF is 4294967295, 16#FFFFFFFFFFFFFFFF is -1.
+  out = Object::makeInt(static_cast<int64_t>(value));
   return true;
 }
 
