@@ -479,6 +479,11 @@ void Interpreter::signalError(ErrorCode code, const Object& command) {
     ostack_.clear();
     ostack_.push_back(saved);
   } else if (code == ErrorCode::execstackoverflow) {
+    // As Ghostscript, the handler finds a copy of the execution stack on the operand stack.
+    Object copy = vm.newArray(estack_.size());
+    std::copy(estack_.begin(), estack_.end(), copy.array->elements.begin());
+    if (ostack_.size() >= budgets.maxOperandStack) ostack_.resize(budgets.maxOperandStack - 1);
+    ostack_.push_back(copy);
     // Give the handler room: drop the most recent half of the execution stack above the last
     // stopped context, as the handler will unwind to it anyway.
     size_t keep = estack_.size() / 2;
