@@ -8,3 +8,4 @@ add_library(sinew_interp
   vm.cpp
 )
 target_include_directories(sinew_interp PUBLIC ${PROJECT_SOURCE_DIR})
+add_subdirectory(tests)
