@@ -268,11 +268,15 @@ void opExecstack(Interpreter& I) {
 // - quit -
 void opQuit(Interpreter& I) { I.requestQuit(0); }
 
+// - start -   the job's entry point; sinew always runs in batch mode, where it ends the job as
+// Ghostscript's does.
+void opStart(Interpreter& I) { I.requestQuit(0); }
+
 const OperatorDef kControlOperators[] = {
     {"exec", opExec},     {"if", opIf},         {"ifelse", opIfelse}, {"for", opFor},
     {"repeat", opRepeat}, {"loop", opLoop},     {"forall", opForall}, {"exit", opExit},
     {"stop", opStop},     {"stopped", opStopped}, {"countexecstack", opCountexecstack},
-    {"execstack", opExecstack}, {"quit", opQuit},
+    {"execstack", opExecstack}, {"quit", opQuit}, {"start", opStart},
 };
 
 }  // namespace

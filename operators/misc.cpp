@@ -1,4 +1,5 @@
 // Miscellaneous operators (PLRM 8.1 "Miscellaneous Operators").
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 
@@ -67,7 +68,98 @@ void opUsertime(Interpreter& I) {
 // - null null is a value in systemdict; these accept settings that have no effect here.
 void opPopOne(Interpreter& I) { I.need(1); I.pop(); }
 
+// ---- User objects (PLRM 3.7.6): the array UserObjects in userdict, indexed by small integers.
+
+constexpr int64_t kMaxUserObjectIndex = 65535;
+
+Object* userObjects(Interpreter& I) {
+  return dictFind(I.userdict.dict, I.vm.name("UserObjects"));
+}
+
+// index any defineuserobject -
+void opDefineuserobject(Interpreter& I) {
+  int64_t index = I.integerOperand(1);
+  if (index < 0) throwError(ErrorCode::rangecheck);
+  if (index > kMaxUserObjectIndex) throwError(ErrorCode::limitcheck);
+  Object value = I.operand(0);
+  Object* existing = userObjects(I);
+  Object table;
+  if (existing && existing->type == Type::Array && existing->size > index) {
+    table = *existing;
+  } else {
+    // Grow (geometrically, so defining objects one by one stays linear) into a new local array.
+    size_t oldSize = existing && existing->type == Type::Array ? existing->size : 0;
+    size_t size = std::max<size_t>({static_cast<size_t>(index) + 1, oldSize * 2, 10});
+    Vm::GlobalScope local(I.vm, false);
+    table = I.vm.newArray(size);
+    if (oldSize) std::copy(arrayData(*existing), arrayData(*existing) + oldSize, arrayData(table));
+    dictPut(I.vm, I.userdict.dict, I.vm.name("UserObjects"), table);
+  }
+  checkStoreVm(table, value);
+  I.vm.noteChange(table.array);
+  arrayData(table)[index] = value;
+  I.pop(2);
+}
+
+// The user object at the index operand: undefined without a table, rangecheck outside it.
+Object& userObject(Interpreter& I) {
+  int64_t index = I.integerOperand(0);
+  Object* table = userObjects(I);
+  if (!table || table->type != Type::Array) throwError(ErrorCode::undefined);
+  if (index < 0 || index >= table->size) throwError(ErrorCode::rangecheck);
+  I.vm.noteChange(table->array);
+  return arrayData(*table)[index];
+}
+
+// index execuserobject -
+void opExecuseruserobject(Interpreter& I) {
+  Object value = userObject(I);
+  I.pop();
+  I.execute(value);
+}
+
+// index undefineuserobject -
+void opUndefineuserobject(Interpreter& I) {
+  userObject(I) = Object::makeNull();
+  I.pop();
+}
+
+// ---- User parameters: the interpreter's stack limits.
+
+// - currentuserparams dict
+void opCurrentuserparams(Interpreter& I) {
+  Object d = I.vm.newDict(4);
+  auto put = [&](const char* key, size_t v) {
+    dictPut(I.vm, d.dict, I.vm.name(key), Object::makeInt(static_cast<int64_t>(v)));
+  };
+  put("MaxOpStack", I.budgets.maxOperandStack);
+  put("MaxExecStack", I.budgets.maxExecStack);
+  put("MaxDictStack", I.budgets.maxDictStack);
+  I.push(d);
+}
+
+// dict setuserparams -   a limit may be lowered (not below what is in use), never raised past the
+// budget sinew was started with; unknown keys are ignored, as PLRM allows.
+void opSetuserparams(Interpreter& I) {
+  Object d = I.dictOperand(0);
+  checkReadable(d);
+  auto apply = [&](const char* key, size_t& limit, size_t inUse) {
+    const Object* v = dictFindName(d.dict, I.vm.names.intern(key));
+    if (!v) return;
+    if (v->type != Type::Integer) throwError(ErrorCode::typecheck);
+    if (v->integer < 1) throwError(ErrorCode::rangecheck);
+    limit = std::clamp(static_cast<size_t>(v->integer), std::min(limit, inUse + 1), limit);
+  };
+  I.pop();
+  apply("MaxOpStack", I.budgets.maxOperandStack, I.count());
+  apply("MaxExecStack", I.budgets.maxExecStack, I.execStack().size());
+  apply("MaxDictStack", I.budgets.maxDictStack, I.dictStack().size());
+}
+
 const OperatorDef kMiscOperators[] = {
+    {"defineuserobject", opDefineuserobject}, {"execuserobject", opExecuseruserobject},
+    {"undefineuserobject", opUndefineuserobject}, {"currentuserparams", opCurrentuserparams},
+    {"setuserparams", opSetuserparams},
     {"bind", opBind},         {"version", opVersion},       {"product", opProduct},
     {"revision", opRevision}, {"serialnumber", opSerialnumber}, {"languagelevel", opLanguagelevel},
     {"realtime", opRealtime}, {"usertime", opUsertime},     {"echo", opPopOne},
@@ -78,6 +170,8 @@ const OperatorDef kMiscOperators[] = {
 void registerMiscOperators(Interpreter& I) {
   I.registerOperators(kMiscOperators);
   dictPut(I.vm, I.systemdict.dict, I.vm.name("null"), Object());
+  // Used by many programs although no standard defines it; Ghostscript puts it in userdict.
+  dictPut(I.vm, I.userdict.dict, I.vm.name("=string"), I.vm.newString(256));
 }
 
 }  // namespace sinew::operators

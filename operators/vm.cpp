@@ -1,4 +1,5 @@
 // VM operators (PLRM 8.1 "Virtual Memory Operators"): save and restore, allocation mode.
+#include "interp/dict.h"
 #include "interp/interpreter.h"
 #include "operators/internal.h"
 #include "operators/operators.h"
@@ -77,14 +78,20 @@ void opSetvmthreshold(Interpreter& I) {
   I.pop();
 }
 
+// The Display PostScript names for global VM: setshared, currentshared, scheck and shareddict
+// are setglobal, currentglobal, gcheck and globaldict, as in Ghostscript.
 const OperatorDef kVmOperators[] = {
     {"save", opSave},           {"restore", opRestore},   {"vmstatus", opVmstatus},
     {"setglobal", opSetglobal}, {"currentglobal", opCurrentglobal}, {"gcheck", opGcheck},
     {"vmreclaim", opVmreclaim}, {"setvmthreshold", opSetvmthreshold},
+    {"setshared", opSetglobal}, {"currentshared", opCurrentglobal}, {"scheck", opGcheck},
 };
 
 }  // namespace
 
-void registerVmOperators(Interpreter& I) { I.registerOperators(kVmOperators); }
+void registerVmOperators(Interpreter& I) {
+  I.registerOperators(kVmOperators);
+  dictPut(I.vm, I.systemdict.dict, I.vm.name("shareddict"), I.globaldict);
+}
 
 }  // namespace sinew::operators
