@@ -30,7 +30,12 @@ void opErrorHandler(Interpreter& I) {
   put(I.names.command, command);
   const Object* record = dictFindName(e, I.names.recordstacks);
   if (!record || record->type != Type::Boolean || record->boolean) {
-    put(I.names.ostack, snapshot(I, I.operandStack()));
+    std::vector<Object> operands = I.operandStack();
+    // Ghostscript's restore is a procedure that begins `dup //restore`: its errors are recorded
+    // with the operand twice.
+    if (command.type == Type::Operator && I.operatorEntry(command.op).name == "restore" && !operands.empty())
+      operands.push_back(operands.back());
+    put(I.names.ostack, snapshot(I, operands));
     put(I.names.estack, snapshot(I, I.execStack()));
     put(I.names.dstack, snapshot(I, I.dictStack()));
   }

@@ -149,6 +149,9 @@ void opPutinterval(Interpreter& I) {
   Object& src = I.operand(0);
   int64_t index = I.integerOperand(1);
   Object& dst = I.operand(2);
+  // Ghostscript checks the index against the destination before it looks at the source.
+  if ((dst.type == Type::String || dst.isArrayLike()) && (index < 0 || index > dst.size))
+    throwError(ErrorCode::rangecheck);
   if (dst.type == Type::String) {
     if (src.type != Type::String) throwError(ErrorCode::typecheck);
   } else if (dst.type == Type::Array) {
