@@ -25,7 +25,7 @@ bool parseRadix(std::string_view text, size_t hash, Object& out) {
     base = base * 10 + (text[i] - '0');
     if (base > 36) return false;
   }
-  if (base < 2 || hash + 1 >= text.size()) return false;
+  if (base < 2) return false;  // no digits after the # is zero, as in Ghostscript
   uint64_t value = 0;
   for (size_t i = hash + 1; i < text.size(); ++i) {
     int d = digitValue(static_cast<unsigned char>(text[i]));
