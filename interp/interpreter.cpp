@@ -37,10 +37,12 @@ Interpreter::Interpreter() {
   vm.setGlobalMode(true);
   systemdict = vm.newDict(1000);
   globaldict = vm.newDict(100);
+  vm.setGlobalMode(false);
+  // As in Ghostscript, errordict, $error and statusdict are in local VM: a program may put local
+  // procedures into errordict, and save/restore covers them.
   errordict = vm.newDict(40);
   dollarError = vm.newDict(20);
   statusdict = vm.newDict(50);
-  vm.setGlobalMode(false);
   userdict = vm.newDict(200);
   dstack_ = {systemdict, globaldict, userdict};
 
@@ -51,6 +53,8 @@ Interpreter::Interpreter() {
   def("errordict", errordict);
   def("$error", dollarError);
   def("statusdict", statusdict);
+  // PostScript programs cannot change systemdict (the C++ side still fills it with dictPut).
+  systemdict.dict->access = Access::ReadOnly;
 
   registerOperator("%stopped_push", opStoppedPush, MarkerKind::Stopped);
   registerOperator("%run_barrier", opRunBarrier, MarkerKind::Barrier);
@@ -288,6 +292,7 @@ bool Interpreter::stepFileOrString(Object& top) {
   Object token;
   ScannerContext ctx{vm, [this](NameId id) -> std::optional<Object> {
                        const Object* v = lookupName(id);
+                       if (!v) command_ = Object::makeName(id, true);  // reported as the name, as gs
                        return v ? std::optional<Object>(*v) : std::nullopt;
                      }, budgets.maxProcedureNesting, packing};
   Object source = top;
@@ -474,6 +479,11 @@ void Interpreter::signalError(ErrorCode code, const Object& command) {
     ostack_.clear();
     ostack_.push_back(saved);
   } else if (code == ErrorCode::execstackoverflow) {
+    // As Ghostscript, the handler finds a copy of the execution stack on the operand stack.
+    Object copy = vm.newArray(estack_.size());
+    std::copy(estack_.begin(), estack_.end(), copy.array->elements.begin());
+    if (ostack_.size() >= budgets.maxOperandStack) ostack_.resize(budgets.maxOperandStack - 1);
+    ostack_.push_back(copy);
     // Give the handler room: drop the most recent half of the execution stack above the last
     // stopped context, as the handler will unwind to it anyway.
     size_t keep = estack_.size() / 2;
@@ -524,8 +534,11 @@ void Interpreter::reportError(Stream& out) {
     const Object* v = dictFindName(e, k);
     return v ? *v : Object();
   };
-  std::string text = "Error: " + syntaxText(*this, get(names.errorname)) + " in " +
-                     syntaxForm(*this, get(names.command));
+  Object command = get(names.command);
+  // A scanner error in a file being run: Ghostscript's report names no command but this.
+  std::string commandText =
+      command.type == Type::File ? "/----nostringval----" : syntaxForm(*this, command);
+  std::string text = "Error: " + syntaxText(*this, get(names.errorname)) + " in " + commandText;
   Object info = get(names.errorinfo);
   if (info.type != Type::Null) text += "\nAdditional information: " + syntaxForm(*this, info);
   text += "\nOperand stack:\n";
@@ -535,8 +548,12 @@ void Interpreter::reportError(Stream& out) {
       const Object& o = ostack.array->elements[ostack.offset + i];
       text += "   ";
       if (o.type == Type::Dictionary) {
-        text += "--dict:" + std::to_string(o.dict->count) + "/" + std::to_string(o.dict->maxLength) +
-                (o.dict->access != Access::Unlimited ? "(ro)" : "") + (o.dict->global ? "(G)" : "(L)") + "--";
+        // As gs_init.ps prints a dictionary: no sizes when it cannot be read.
+        text += "--dict:";
+        if (o.dict->access < Access::ExecuteOnly)
+          text += std::to_string(o.dict->count) + "/" + std::to_string(o.dict->maxLength) +
+                  (o.dict->access != Access::Unlimited ? "(ro)" : "");
+        text += o.dict->global ? "(G)--" : "(L)--";
       } else if (o.type == Type::String) {
         text += syntaxForm(*this, o);
       } else {

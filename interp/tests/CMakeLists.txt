@@ -1,4 +1,7 @@
+add_executable(sinew_interp_tests scanner_test.cpp dict_test.cpp vm_test.cpp)
+target_link_libraries(sinew_interp_tests PRIVATE sinew_interp GTest::gtest_main)
 include(GoogleTest)
+gtest_discover_tests(sinew_interp_tests)
 add_executable(sinew_filters_tests filters_test.cpp)
 target_link_libraries(sinew_filters_tests PRIVATE sinew_interp GTest::gtest_main)
 gtest_discover_tests(sinew_filters_tests)
