@@ -55,29 +55,73 @@ std::string escapedString(std::string_view bytes) {
 
 }  // namespace
 
+// %.{precision}g as Ghostscript's own formatter does it: digits are rounded half up on the exact
+// binary value (12.59765625 gives 12.5976563, where C's printf rounds the tie to even), and a
+// value that only reaches 10^precision by rounding stays in fixed style (999999.9 prints as
+// 1000000.0, not 1e+06), while small values follow C (9.99999975e-05 prints as 0.0001).
+std::string formatLikeGhostscript(double v, int precision) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%.80e", std::fabs(v));
+  std::string digits(1, buf[0]);
+  const char* p = buf + 2;
+  while (*p && *p != 'e') digits.push_back(*p++);
+  int exponent = std::atoi(p + 1);
+  bool tooLarge = exponent >= precision;
+  std::string d = digits.substr(0, precision);
+  if (digits[precision] >= '5') {
+    int i = precision - 1;
+    while (i >= 0 && d[i] == '9') d[i--] = '0';
+    if (i >= 0) {
+      ++d[i];
+    } else {
+      d.insert(d.begin(), '1');
+      d.pop_back();
+      ++exponent;
+    }
+  }
+  bool exponential = tooLarge || exponent < -4;
+  std::string out = v < 0 ? "-" : "";
+  auto stripZeros = [](std::string& frac) {
+    while (!frac.empty() && frac.back() == '0') frac.pop_back();
+  };
+  if (exponential) {
+    std::string frac = d.substr(1);
+    stripZeros(frac);
+    out += d[0];
+    if (!frac.empty()) out += "." + frac;
+    char e[16];
+    std::snprintf(e, sizeof e, "e%c%02d", exponent < 0 ? '-' : '+', std::abs(exponent));
+    return out + e;
+  }
+  std::string integer, frac;
+  if (exponent >= 0) {
+    if (static_cast<int>(d.size()) < exponent + 1) d.append(exponent + 1 - d.size(), '0');
+    integer = d.substr(0, exponent + 1);
+    frac = d.substr(exponent + 1);
+  } else {
+    integer = "0";
+    frac = std::string(-exponent - 1, '0') + d;
+  }
+  stripZeros(frac);
+  out += integer;
+  if (!frac.empty()) out += "." + frac;
+  return out;
+}
+
 std::string formatRealForCvs(float v) {
   if (v == 0) v = 0;  // Ghostscript prints negative zero as 0.0
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", static_cast<double>(v));
-  // Ghostscript picks %g's style from the exponent before rounding: 999999.9 is 1000000.0, not
-  // the 1e+06 that rounding to six digits makes of it.
-  double magnitude = std::fabs(static_cast<double>(v));
-  if (magnitude >= 1e5 && magnitude < 1e6 && std::strchr(buf, 'e'))
-    std::snprintf(buf, sizeof buf, "%.0f", static_cast<double>(v));
-  return withPoint(buf);
+  return withPoint(formatLikeGhostscript(v, 6));
 }
 
 std::string formatRealForPrint(float v) {
   if (v == 0) v = 0;
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", static_cast<double>(v));
-  if (static_cast<float>(std::strtod(buf, nullptr)) != v)
-    std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
-  return withPoint(buf);
+  std::string text = formatLikeGhostscript(v, 6);
+  if (static_cast<float>(std::strtod(text.c_str(), nullptr)) != v) text = formatLikeGhostscript(v, 9);
+  return withPoint(text);
 }
 
 std::string cvsText(const Interpreter& interp, const Object& o) {

@@ -11,6 +11,8 @@ namespace sinew::interp {
 
 class Interpreter;
 
+// %.{precision}g as Ghostscript formats it (see format.cpp).
+std::string formatLikeGhostscript(double v, int precision);
 // %g, as Ghostscript's cvs formats reals ("1.0" keeps its point).
 std::string formatRealForCvs(float v);
 // The shortest of %g and %.9g that reads back as the same single-precision value.
