@@ -19,6 +19,9 @@ endif()
 
 enable_testing()
 find_package(GTest REQUIRED)
+# Test discovery runs when the tests run, not at build time: loading OpenImageIO on a busy
+# machine can take longer than discovery's default 5 s.
+set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
 find_package(Threads REQUIRED)
 
 # One library per folder; each lists only the layers below it, so the build enforces the

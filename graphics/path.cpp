@@ -36,6 +36,12 @@ void Path::close() {
 }
 
 void Path::append(const Path& other) {
+  // A moveto of ours followed by other's leading moveto collapses, as consecutive movetos do.
+  if (!verbs_.empty() && verbs_.back() == Verb::Move && !other.verbs_.empty() &&
+      other.verbs_.front() == Verb::Move) {
+    verbs_.pop_back();
+    points_.pop_back();
+  }
   verbs_.insert(verbs_.end(), other.verbs_.begin(), other.verbs_.end());
   points_.insert(points_.end(), other.points_.begin(), other.points_.end());
   if (!other.empty()) {

@@ -21,8 +21,16 @@ GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
 constexpr double kMaxDeviceCoordinate = 1e15;
 constexpr size_t kMaxPathPoints = 20000000;
 
+// Device coordinates are kept at single precision, as Ghostscript keeps them, so that
+// currentpoint and friends print the same digits.
+// (g++ 12 at -O2 folds a double -> float -> double round trip away; the volatile keeps it.)
+Point singlePrecision(Point p) {
+  volatile float x = static_cast<float>(p.x), y = static_cast<float>(p.y);
+  return {static_cast<double>(x), static_cast<double>(y)};
+}
+
 Point toDevice(Interpreter& I, Point user) {
-  Point d = G(I).gs.ctm.apply(user);
+  Point d = singlePrecision(G(I).gs.ctm.apply(user));
   if (!std::isfinite(d.x) || !std::isfinite(d.y)) throwError(ErrorCode::undefinedresult);
   if (std::fabs(d.x) > kMaxDeviceCoordinate || std::fabs(d.y) > kMaxDeviceCoordinate)
     throwError(ErrorCode::limitcheck);
@@ -64,7 +72,7 @@ void opRmoveto(Interpreter& I) {
   Point delta = pointOperand(I, 0);
   auto& g = G(I);
   if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
-  Point d = g.gs.path.currentPoint() + g.gs.ctm.applyDelta(delta);
+  Point d = singlePrecision(g.gs.path.currentPoint() + g.gs.ctm.applyDelta(delta));
   if (!std::isfinite(d.x) || !std::isfinite(d.y)) throwError(ErrorCode::undefinedresult);
   g.gs.path.moveTo(d);
   I.pop(2);
@@ -85,7 +93,7 @@ void opRlineto(Interpreter& I) {
   Point delta = pointOperand(I, 0);
   auto& g = G(I);
   if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
-  Point d = g.gs.path.currentPoint() + g.gs.ctm.applyDelta(delta);
+  Point d = singlePrecision(g.gs.path.currentPoint() + g.gs.ctm.applyDelta(delta));
   if (!std::isfinite(d.x) || !std::isfinite(d.y)) throwError(ErrorCode::undefinedresult);
   checkPathSize(I);
   g.gs.path.lineTo(d);
@@ -110,7 +118,8 @@ void opRcurveto(Interpreter& I) {
   if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
   Point c = g.gs.path.currentPoint();
   const Matrix& m = g.gs.ctm;
-  Point d1 = c + m.applyDelta(p1), d2 = c + m.applyDelta(p2), d3 = c + m.applyDelta(p3);
+  Point d1 = singlePrecision(c + m.applyDelta(p1)), d2 = singlePrecision(c + m.applyDelta(p2)),
+        d3 = singlePrecision(c + m.applyDelta(p3));
   for (Point p : {d1, d2, d3})
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) throwError(ErrorCode::undefinedresult);
   checkPathSize(I);
@@ -167,7 +176,17 @@ void opReversepath(Interpreter& I) {
 void opPathbbox(Interpreter& I) {
   auto& g = G(I);
   Point mn, mx;
-  if (!g.gs.path.bounds(mn, mx)) throwError(ErrorCode::nocurrentpoint);
+  if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
+  // As Ghostscript, a trailing moveto does not count (unless it is all there is).
+  const auto& verbs = g.gs.path.verbs();
+  const auto& points = g.gs.path.points();
+  size_t n = points.size();
+  if (verbs.size() > 1 && verbs.back() == Verb::Move) --n;
+  mn = mx = points[0];
+  for (size_t i = 0; i < n; ++i) {
+    mn.x = std::min(mn.x, points[i].x); mn.y = std::min(mn.y, points[i].y);
+    mx.x = std::max(mx.x, points[i].x); mx.y = std::max(mx.y, points[i].y);
+  }
   auto inv = g.gs.ctm.inverted();
   if (!inv) throwError(ErrorCode::undefinedresult);
   Point corners[4] = {inv->apply(mn), inv->apply({mx.x, mn.y}), inv->apply(mx), inv->apply({mn.x, mx.y})};

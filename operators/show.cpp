@@ -273,6 +273,8 @@ void opShowContinue(Interpreter& I) {
   if (job.inType3) {
     endType3Glyph(I, job);
     advance(I, job, job.type3Width);
+  } else if (job.mode == ShowMode::Kshow && G(I).gs.path.hasCurrentPoint()) {
+    job.cursor = G(I).gs.path.currentPoint();  // the procedure may have moved it
   }
   runShow(I, jobObject);
 }
