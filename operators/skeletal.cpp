@@ -155,6 +155,10 @@ ErrorCode definitionErrorCode(sk::DefinitionError e) {
 }
 
 void finishDefinition(Interpreter& I, DefinitionJob& job) {
+  // The name stops being "in progress" before any check can fail: after a refused definition,
+  // setstroke of a name that was never defined must be undefined.
+  auto& names = S(I).definitionsInProgress;
+  if (!names.empty()) names.pop_back();
   auto& def = job.definition;
   const Object& d = job.dict;
   bool hasBackbone = dictKey(I, d, "Backbone") != nullptr;
@@ -168,8 +172,6 @@ void finishDefinition(Interpreter& I, DefinitionJob& job) {
   }
   sk::DefinitionError e = def.validate();
   if (e != sk::DefinitionError::None) throwError(definitionErrorCode(e));
-  auto& names = S(I).definitionsInProgress;
-  if (!names.empty()) names.pop_back();
   e = S(I).library.define(job.name, std::move(def));
   if (e != sk::DefinitionError::None) throwError(definitionErrorCode(e));
 }
