@@ -23,7 +23,7 @@ add_executable(sinew_fonts_tests
 )
 target_link_libraries(sinew_fonts_tests PRIVATE sinew_fonts GTest::gtest_main)
 include(GoogleTest)
-gtest_discover_tests(sinew_fonts_tests)
+gtest_discover_tests(sinew_fonts_tests DISCOVERY_TIMEOUT 300)
 
 # Configure with -DCMAKE_CXX_COMPILER=clang++-14 -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON.
 if(SINEW_FUZZ)

@@ -20,4 +20,4 @@ add_executable(sinew_graphics_tests
 )
 target_link_libraries(sinew_graphics_tests PRIVATE sinew_graphics GTest::gtest_main)
 include(GoogleTest)
-gtest_discover_tests(sinew_graphics_tests)
+gtest_discover_tests(sinew_graphics_tests DISCOVERY_TIMEOUT 300)

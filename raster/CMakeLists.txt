@@ -27,4 +27,4 @@ add_executable(sinew_raster_tests
 target_link_libraries(sinew_raster_tests PRIVATE sinew_raster OpenImageIO::OpenImageIO GTest::gtest_main)
 include(GoogleTest)
 # Loading OpenImageIO's libraries takes seconds on a busy machine; do not fail the build on it.
-gtest_discover_tests(sinew_raster_tests DISCOVERY_TIMEOUT 120)
+gtest_discover_tests(sinew_raster_tests DISCOVERY_TIMEOUT 300)

@@ -22,4 +22,4 @@ add_executable(sinew_skeletal_tests
 target_link_libraries(sinew_skeletal_tests PRIVATE sinew_skeletal GTest::gtest_main)
 target_include_directories(sinew_skeletal_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 include(GoogleTest)
-gtest_discover_tests(sinew_skeletal_tests)
+gtest_discover_tests(sinew_skeletal_tests DISCOVERY_TIMEOUT 300)

@@ -17,4 +17,4 @@ add_executable(sinew_vector_tests
 target_link_libraries(sinew_vector_tests PRIVATE sinew_vector OpenImageIO::OpenImageIO ZLIB::ZLIB GTest::gtest_main)
 
 include(GoogleTest)
-gtest_discover_tests(sinew_vector_tests)
+gtest_discover_tests(sinew_vector_tests DISCOVERY_TIMEOUT 300)
