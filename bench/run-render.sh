@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Rendering the shared corpus to PNG under sinew and Ghostscript at several resolutions:
 # whole-process time (hyperfine), the sinew/gs ratio, and peak resident memory (/usr/bin/time).
+# The memory runs come first and warm the caches, so hyperfine does no warm-up of its own.
 # The corpus is read in place; bench/text_page.ps is added at the end. Failures are reported in the table, not hidden.
 # Usage: bench/run-render.sh [path/to/sinew] [runs] [dpi...]
 set -uo pipefail
@@ -29,7 +30,7 @@ for file in "$corpus"/*.ps "$corpus"/*.eps "$here"/text_page.ps; do
     status=ok
     [[ $s_rc == 0 ]] || status="SINEW FAILED rc=$s_rc: $s_err"
     [[ $g_rc == 0 ]] || status="$status; gs failed rc=$g_rc"
-    if ! hyperfine -N -i --warmup 1 --runs "$runs" --export-json "$out/t.json" \
+    if ! hyperfine -N -i --warmup 0 --runs "$runs" --export-json "$out/t.json" \
         "$(sinew_render "$dpi" "$file")" "$(gs_render "$dpi" "$file")" >/dev/null 2>&1; then
       printf '%-13s %4s %s\n' "$name" "$dpi" "hyperfine failed; $status"; continue
     fi
