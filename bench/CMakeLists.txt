@@ -7,8 +7,8 @@ if(NOT benchmark_FOUND)
 endif()
 
 add_executable(sinew_fill_rate_bench fill_rate.cpp)
-target_link_libraries(sinew_fill_rate_bench PRIVATE sinew_raster sinew_graphics benchmark::benchmark)
+target_link_libraries(sinew_fill_rate_bench PRIVATE sinew_raster sinew_graphics benchmark::benchmark_main)
 
 add_executable(sinew_skeletal_bench skeletal_bench.cpp)
 target_link_libraries(sinew_skeletal_bench PRIVATE sinew_skeletal sinew_raster sinew_graphics
-  benchmark::benchmark)
+  benchmark::benchmark_main)

@@ -2,6 +2,8 @@
 // raster::renderPage, on one thread and on all cores. Reports items/s and covered pixels/s
 // (the sum of the shapes' exact areas), to set against the memory bandwidth limit: at about
 // 40 GB/s per core, reading and writing 4-byte RGBA pixels bounds a blend at ~5 Gpixel/s.
+// Rates are per second of process CPU time (all threads), so a loaded machine, where wall time
+// includes waiting for a core, still gives comparable numbers; the Time column is wall time.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -111,7 +113,7 @@ void BM_EmptyPage(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_EmptyPage)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EmptyPage)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK(BM_SmallPaths)
     ->ArgNames({"items", "threads", "shapes"})
     ->Args({20000, 1, 0})
@@ -119,4 +121,4 @@ BENCHMARK(BM_SmallPaths)
     ->Args({20000, 1, 1})
     ->Args({20000, 1, 2})
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+    ->MeasureProcessCPUTime();

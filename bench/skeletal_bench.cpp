@@ -115,6 +115,6 @@ void BM_OutputPathsFilled(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ApplyStroke)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SkeletalStrokeRendered)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_OutputPathsFilled)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ApplyStroke)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_SkeletalStrokeRendered)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_OutputPathsFilled)->ArgName("threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
