@@ -12,3 +12,11 @@ endif()
 add_test(NAME cli.executive_prompts
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/executive_test.sh $<TARGET_FILE:sinew>
                  ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+
+# The image module sits beside the executable in the build tree, where sinew looks first.
+set_target_properties(sinew_imageio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(sinew sinew_imageio)
+include(GNUInstallDirs)
+install(TARGETS sinew sinew_imageio
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${SINEW_MODULE_INSTALL_DIR})

@@ -1,12 +1,11 @@
 #include "raster/compare.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
+#include "raster/imageio_module.h"
 #include "raster/transfer.h"
 
 namespace sinew::raster {
@@ -58,31 +57,18 @@ void storePixel(const float* p, int channels, bool linear, uint8_t* out) {
 }  // namespace
 
 std::optional<Image> readImage(const std::string& path) {
-  std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
-  if (!input) {
-    OIIO::geterror();  // clear the message OpenImageIO keeps for this thread
-    return std::nullopt;
-  }
-  const OIIO::ImageSpec& spec = input->spec();
-  const int channels = spec.nchannels;
-  if (spec.width <= 0 || spec.height <= 0 || channels <= 0 ||
-      static_cast<long long>(spec.width) * spec.height > (1LL << 28)) {
-    return std::nullopt;
-  }
-  std::vector<float> samples(static_cast<size_t>(spec.width) * spec.height * channels);
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, samples.data())) {
-    return std::nullopt;
-  }
-  // Float formats hold linear light; integer formats hold encoded values.
-  const bool linear =
-      spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT;
+  std::string error;
+  const imageio::Functions* module = imageio::functions(error);
+  if (!module) return std::nullopt;
+  std::optional<imageio::DecodedImage> decoded = module->decode(path);
+  if (!decoded) return std::nullopt;
+  const int channels = decoded->channels;
   Image image;
-  image.allocate(spec.width, spec.height);
-  const double perInch = spec.get_string_attribute("ResolutionUnit") == "cm" ? 2.54 : 1.0;
-  image.xResolution = spec.get_float_attribute("XResolution", 72) * perInch;
-  image.yResolution = spec.get_float_attribute("YResolution", 72) * perInch;
-  for (size_t i = 0, n = static_cast<size_t>(spec.width) * spec.height; i < n; ++i) {
-    storePixel(samples.data() + i * channels, std::min(channels, 4), linear,
+  image.allocate(decoded->width, decoded->height);
+  image.xResolution = decoded->xResolution;
+  image.yResolution = decoded->yResolution;
+  for (size_t i = 0, n = static_cast<size_t>(decoded->width) * decoded->height; i < n; ++i) {
+    storePixel(decoded->samples.data() + i * channels, std::min(channels, 4), decoded->linear,
                image.pixels.data() + i * 4);
   }
   return image;

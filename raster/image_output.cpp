@@ -1,6 +1,5 @@
 #include "raster/image_output.h"
 
-#include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,16 +9,12 @@
 #include <filesystem>
 #include <vector>
 
+#include "raster/imageio_module.h"
 #include "raster/transfer.h"
 
 namespace sinew::raster {
 
 namespace {
-
-constexpr const char* kFixedDateTime = "1980:01:01 00:00:00";
-// Rec. 709 / sRGB primaries and D65 white: red x y, green x y, blue x y, white x y.
-constexpr float kRec709Chromaticities[8] = {0.64f, 0.33f, 0.30f,   0.60f,
-                                            0.15f, 0.06f, 0.3127f, 0.3290f};
 
 std::string lowercase(std::string_view text) {
   std::string out(text);
@@ -35,16 +30,6 @@ int channelCount(ChannelLayout layout) {
     case ChannelLayout::RGBA: return 4;
   }
   return 3;
-}
-
-const char* oiioFormatName(FileType type) {
-  switch (type) {
-    case FileType::PNG: return "png";
-    case FileType::TIFF: return "tiff";
-    case FileType::JPEG: return "jpeg";
-    case FileType::EXR: return "openexr";
-  }
-  return "png";
 }
 
 // IEEE half from a float, rounding to nearest even; for the finite values EXR output needs.
@@ -138,40 +123,23 @@ std::string temporaryPathFor(const std::string& path) {
 }
 
 std::string writeSamples(const std::string& path, const OutputFormat& format, int width, int height,
-                         double xResolution, double yResolution, OIIO::TypeDesc sampleType,
+                         double xResolution, double yResolution, imageio::SampleType sampleType,
                          const void* samples) {
-  const int channels = channelCount(format.channels);
-  OIIO::ImageSpec spec(width, height, channels, sampleType);
-  if (format.channels == ChannelLayout::RGBA) spec.alpha_channel = 3;
-  spec.attribute("XResolution", static_cast<float>(xResolution));
-  spec.attribute("YResolution", static_cast<float>(yResolution));
-  spec.attribute("ResolutionUnit", "inch");
-  spec.attribute("DateTime", kFixedDateTime);
-  spec.attribute("Software", "sinew");
-  switch (format.type) {
-    case FileType::PNG: spec.attribute("png:compressionLevel", 1); break;
-    case FileType::TIFF: spec.attribute("compression", "zip"); break;
-    case FileType::JPEG: spec.attribute("CompressionQuality", 92); break;
-    case FileType::EXR:
-      spec.attribute("compression", "zip");
-      spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8),
-                     kRec709Chromaticities);
-      break;
-  }
-
-  std::unique_ptr<OIIO::ImageOutput> output =
-      OIIO::ImageOutput::create(oiioFormatName(format.type));
-  if (!output)
-    return "cannot write " + std::string(oiioFormatName(format.type)) +
-           " files: " + OIIO::geterror();
-  const std::string temporary = temporaryPathFor(path);
   std::string error;
-  if (!output->open(temporary, spec)) {
-    error = output->geterror();
-  } else {
-    if (!output->write_image(sampleType, samples)) error = output->geterror();
-    if (!output->close() && error.empty()) error = output->geterror();
-  }
+  const imageio::Functions* module = imageio::functions(error);
+  if (!module) return path + ": " + error;
+  const std::string temporary = temporaryPathFor(path);
+  imageio::EncodeRequest request;
+  request.path = &temporary;
+  request.format = format;
+  request.width = width;
+  request.height = height;
+  request.channels = channelCount(format.channels);
+  request.xResolution = xResolution;
+  request.yResolution = yResolution;
+  request.sampleType = sampleType;
+  request.samples = samples;
+  error = module->encode(request);
   std::error_code ec;
   if (error.empty()) {
     std::filesystem::rename(temporary, path, ec);
@@ -198,16 +166,16 @@ std::string writeAny(const BasicImage<In>& image, const std::string& path,
   if (format.type == FileType::EXR) {
     std::vector<uint16_t> samples = linearHalfSamples(image, format.channels);
     return writeSamples(path, format, image.width, image.height, image.xResolution,
-                        image.yResolution, OIIO::TypeDesc::HALF, samples.data());
+                        image.yResolution, imageio::SampleType::Half, samples.data());
   }
   if (format.bitsPerChannel == 16) {
     std::vector<uint16_t> samples = integerSamples<uint16_t>(image, format.channels);
     return writeSamples(path, format, image.width, image.height, image.xResolution,
-                        image.yResolution, OIIO::TypeDesc::UINT16, samples.data());
+                        image.yResolution, imageio::SampleType::UInt16, samples.data());
   }
   std::vector<uint8_t> samples = integerSamples<uint8_t>(image, format.channels);
   return writeSamples(path, format, image.width, image.height, image.xResolution, image.yResolution,
-                      OIIO::TypeDesc::UINT8, samples.data());
+                      imageio::SampleType::UInt8, samples.data());
 }
 
 }  // namespace

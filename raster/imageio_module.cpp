@@ -1,0 +1,107 @@
+// libsinew_imageio.so: the only code that calls OpenImageIO (see imageio_module.h).
+#include "raster/imageio_module.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <memory>
+
+namespace sinew::raster::imageio {
+
+namespace {
+
+constexpr const char* kFixedDateTime = "1980:01:01 00:00:00";
+// Rec. 709 / sRGB primaries and D65 white: red x y, green x y, blue x y, white x y.
+constexpr float kRec709Chromaticities[8] = {0.64f, 0.33f, 0.30f,   0.60f,
+                                            0.15f, 0.06f, 0.3127f, 0.3290f};
+
+const char* oiioFormatName(FileType type) {
+  switch (type) {
+    case FileType::PNG: return "png";
+    case FileType::TIFF: return "tiff";
+    case FileType::JPEG: return "jpeg";
+    case FileType::EXR: return "openexr";
+  }
+  return "png";
+}
+
+OIIO::TypeDesc oiioType(SampleType type) {
+  switch (type) {
+    case SampleType::UInt8: return OIIO::TypeDesc::UINT8;
+    case SampleType::UInt16: return OIIO::TypeDesc::UINT16;
+    case SampleType::Half: return OIIO::TypeDesc::HALF;
+  }
+  return OIIO::TypeDesc::UINT8;
+}
+
+OIIO::ImageSpec specFor(const EncodeRequest& request) {
+  OIIO::ImageSpec spec(request.width, request.height, request.channels,
+                       oiioType(request.sampleType));
+  if (request.format.channels == ChannelLayout::RGBA) spec.alpha_channel = 3;
+  spec.attribute("XResolution", static_cast<float>(request.xResolution));
+  spec.attribute("YResolution", static_cast<float>(request.yResolution));
+  spec.attribute("ResolutionUnit", "inch");
+  spec.attribute("DateTime", kFixedDateTime);
+  spec.attribute("Software", "sinew");
+  switch (request.format.type) {
+    case FileType::PNG: spec.attribute("png:compressionLevel", 1); break;
+    case FileType::TIFF: spec.attribute("compression", "zip"); break;
+    case FileType::JPEG: spec.attribute("CompressionQuality", 92); break;
+    case FileType::EXR:
+      spec.attribute("compression", "zip");
+      spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8),
+                     kRec709Chromaticities);
+      break;
+  }
+  return spec;
+}
+
+std::string encode(const EncodeRequest& request) {
+  const char* formatName = oiioFormatName(request.format.type);
+  std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(formatName);
+  if (!output) return "cannot write " + std::string(formatName) + " files: " + OIIO::geterror();
+  if (!output->open(*request.path, specFor(request))) return output->geterror();
+  std::string error;
+  if (!output->write_image(oiioType(request.sampleType), request.samples)) {
+    error = output->geterror();
+  }
+  if (!output->close() && error.empty()) error = output->geterror();
+  return error;
+}
+
+std::optional<DecodedImage> decode(const std::string& path) {
+  std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
+  if (!input) {
+    OIIO::geterror();  // clear the message OpenImageIO keeps for this thread
+    return std::nullopt;
+  }
+  const OIIO::ImageSpec& spec = input->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
+      static_cast<long long>(spec.width) * spec.height > (1LL << 28)) {
+    return std::nullopt;
+  }
+  DecodedImage image;
+  image.width = spec.width;
+  image.height = spec.height;
+  image.channels = spec.nchannels;
+  image.linear =
+      spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT;
+  const double perInch = spec.get_string_attribute("ResolutionUnit") == "cm" ? 2.54 : 1.0;
+  image.xResolution = spec.get_float_attribute("XResolution", 72) * perInch;
+  image.yResolution = spec.get_float_attribute("YResolution", 72) * perInch;
+  image.samples.resize(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.samples.data())) {
+    return std::nullopt;
+  }
+  return image;
+}
+
+constexpr Functions kFunctions{kAbiVersion, encode, decode};
+
+}  // namespace
+
+}  // namespace sinew::raster::imageio
+
+extern "C" __attribute__((visibility("default"))) const sinew::raster::imageio::Functions*
+sinew_imageio_functions() {
+  return &sinew::raster::imageio::kFunctions;
+}

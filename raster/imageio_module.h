@@ -1,0 +1,51 @@
+// The boundary between sinew_raster and the OpenImageIO module (libsinew_imageio.so).
+// OpenImageIO pulls in some 250 shared libraries; linking it into sinew cost every run a third
+// of a second in the dynamic linker. So only the module links it, and sinew_raster loads the
+// module on the first image read or write (imageio_loader.cpp). Both sides are built together by
+// the same compiler, so C++ types may cross; kAbiVersion guards against a stale module.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "raster/image_output.h"
+
+namespace sinew::raster::imageio {
+
+inline constexpr int kAbiVersion = 1;
+
+enum class SampleType { UInt8, UInt16, Half };
+
+// Interleaved samples, top row first, to be written as one file of `format.type`.
+struct EncodeRequest {
+  const std::string* path = nullptr;
+  OutputFormat format;
+  int width = 0, height = 0, channels = 0;
+  double xResolution = 72, yResolution = 72;  // pixels per inch
+  SampleType sampleType = SampleType::UInt8;
+  const void* samples = nullptr;
+};
+
+// A file's pixels as floats, as OpenImageIO hands them over (premultiplied when there is alpha).
+struct DecodedImage {
+  int width = 0, height = 0, channels = 0;
+  bool linear = false;  // float formats hold linear light, integer formats encoded values
+  double xResolution = 72, yResolution = 72;  // pixels per inch
+  std::vector<float> samples;
+};
+
+struct Functions {
+  int abiVersion;
+  // Returns an empty string on success, else OpenImageIO's message.
+  std::string (*encode)(const EncodeRequest& request);
+  std::optional<DecodedImage> (*decode)(const std::string& path);
+};
+
+// The loaded module's table, or nullptr with `error` saying why it could not be loaded.
+const Functions* functions(std::string& error);
+
+}  // namespace sinew::raster::imageio
+
+// The module's one exported entry point, looked up with dlsym.
+extern "C" const sinew::raster::imageio::Functions* sinew_imageio_functions();
