@@ -20,3 +20,4 @@ include(GNUInstallDirs)
 install(TARGETS sinew sinew_imageio
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         LIBRARY DESTINATION ${SINEW_MODULE_INSTALL_DIR})
+add_test(NAME cli.image_module COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/image_module_test.sh $<TARGET_FILE:sinew>)
