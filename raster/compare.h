@@ -15,6 +15,7 @@ double psnr(const Image& a, const Image& b);
 
 // Reads any file OpenImageIO can (PNG, TIFF, JPEG, EXR, ...) as 8-bit RGBA, premultiplied,
 // sRGB-encoded. Gray becomes RGB, missing alpha is opaque; EXR's linear light is encoded.
+// nullopt when the file cannot be read or the image module cannot be loaded.
 std::optional<Image> readImage(const std::string& path);
 
 }  // namespace sinew::raster

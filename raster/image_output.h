@@ -1,4 +1,5 @@
 // Writing rendered pages to image files through OpenImageIO: PNG, TIFF, JPEG, OpenEXR.
+// OpenImageIO lives in a module loaded on the first write (raster/imageio_module.h).
 #pragma once
 
 #include <optional>
@@ -29,7 +30,7 @@ std::optional<OutputFormat> formatForDevice(std::string_view device);
 
 // Writes the image whole or not at all: to a temporary file in the same directory, renamed over
 // `path` when complete. Returns an empty string on success, else what went wrong (the temporary
-// file is removed). Alpha is dropped by compositing over white when the format has none; EXR
+// file is removed), which includes the image module failing to load. Alpha is dropped by compositing over white when the format has none; EXR
 // holds linear light, premultiplied, with Rec. 709 primaries. Files carry the image's resolution
 // and a fixed date, so the same image always gives the same bytes.
 std::string writeImage(const Image& image, const std::string& path, const OutputFormat& format);
