@@ -11,13 +11,14 @@ include(GNUInstallDirs)
 # at every start; sinew_raster dlopens it on the first image read or write (imageio_module.h).
 # The objects are also linked straight into test programs, which then need no module file.
 add_library(sinew_imageio_objects OBJECT imageio_module.cpp)
-set_target_properties(sinew_imageio_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The module exports only its entry point, sinew_imageio_functions.
+set_target_properties(sinew_imageio_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(sinew_imageio_objects PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sinew_imageio_objects PUBLIC OpenImageIO::OpenImageIO)
 
 add_library(sinew_imageio MODULE)
 target_link_libraries(sinew_imageio PRIVATE sinew_imageio_objects)
-set_target_properties(sinew_imageio PROPERTIES CXX_VISIBILITY_PRESET hidden)
 
 set(SINEW_MODULE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/sinew" CACHE INTERNAL "Where the image module is installed")
 file(RELATIVE_PATH _imageio_from_bindir "${CMAKE_INSTALL_FULL_BINDIR}"
