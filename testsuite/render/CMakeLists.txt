@@ -1,0 +1,73 @@
+# Rendering conformance: sinew's pages against Ghostscript's, its banded and threaded renderings
+# against each other, and its vector output read back by other programs. Tests that need a
+# program that is not installed exit 77 and are reported as skipped.
+find_program(GHOSTSCRIPT gs)
+set(render_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(SINEW_CORPUS_DIR /work/shared/corpus/ps CACHE PATH "Folder of the PostScript test corpus")
+
+# Corpus files that do not reach the bar yet, at any resolution: their tests are named
+# render.known_failure.* and marked WILL_FAIL, so that reaching the bar shows up as a failure
+# that asks for the file to be moved back to the ordinary list.
+set(SINEW_KNOWN_BELOW_BAR alphabet waterfal)
+set(SINEW_CORPUS_MIN_PSNR 28)
+
+function(sinew_skippable_test name)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endfunction()
+
+file(GLOB corpus_files ${SINEW_CORPUS_DIR}/*.ps ${SINEW_CORPUS_DIR}/*.eps)
+foreach(file IN LISTS corpus_files)
+  get_filename_component(stem ${file} NAME_WE)
+  list(FIND SINEW_KNOWN_BELOW_BAR ${stem} known)
+  foreach(dpi 150 300)
+    if(known EQUAL -1)
+      set(name render.corpus.${stem}.${dpi}dpi)
+    else()
+      set(name render.known_failure.${stem}.${dpi}dpi)
+    endif()
+    sinew_skippable_test(${name} ${render_dir}/compare_with_gs.sh $<TARGET_FILE:sinew>
+                         $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${file} ${dpi} ${SINEW_CORPUS_MIN_PSNR})
+    if(NOT known EQUAL -1)
+      set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+    endif()
+  endforeach()
+endforeach()
+
+# Feature pages at 72 dpi against Ghostscript. A page NAME.ps with a NAME.gs.ps beside it is
+# sinew-only (skeletal strokes): Ghostscript draws the equivalent plain PostScript instead.
+file(GLOB golden_files ${render_dir}/golden/*.ps)
+list(FILTER golden_files EXCLUDE REGEX "\\.gs\\.ps$")
+foreach(file IN LISTS golden_files)
+  get_filename_component(stem ${file} NAME_WE)
+  set(gs_file ${render_dir}/golden/${stem}.gs.ps)
+  if(NOT EXISTS ${gs_file})
+    set(gs_file ${file})
+  endif()
+  sinew_skippable_test(render.golden.${stem} ${render_dir}/compare_with_gs.sh $<TARGET_FILE:sinew>
+                       $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${file} 72 30 ${gs_file})
+endforeach()
+
+# PDF, SVG and EPS output read back by pdftoppm, rsvg-convert and Ghostscript.
+foreach(stem tiger golfer snowflak colorcir escher)
+  file(GLOB file ${SINEW_CORPUS_DIR}/${stem}.*ps)
+  if(NOT file)
+    continue()
+  endif()
+  foreach(format pdf svg eps)
+    sinew_skippable_test(render.vector.${format}.${stem} ${render_dir}/vector_roundtrip.sh
+                         $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_psnr> ${format} ${file} 150 30)
+  endforeach()
+endforeach()
+
+# Banded and unbanded, one thread and two: the same bytes.
+add_executable(sinew_render_bands render_bands.cpp)
+target_link_libraries(sinew_render_bands PRIVATE sinew_operators sinew_raster)
+foreach(stem tiger escher)
+  file(GLOB file ${SINEW_CORPUS_DIR}/${stem}.*ps)
+  if(file)
+    sinew_skippable_test(render.bands.${stem} $<TARGET_FILE:sinew_render_bands> ${file} 150)
+  endif()
+endforeach()
+sinew_skippable_test(render.bands.golden_images $<TARGET_FILE:sinew_render_bands>
+                     ${render_dir}/golden/images.ps 150)

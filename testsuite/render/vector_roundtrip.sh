@@ -1,0 +1,37 @@
+#!/bin/sh
+# vector_roundtrip.sh SINEW PSNR FORMAT FILE DPI MIN
+# Writes FILE as FORMAT (pdf, svg or eps), reads it back with a third-party renderer (pdftoppm,
+# rsvg-convert, Ghostscript) and fails unless it matches sinew's own raster at DPI to MIN dB.
+# Exits 77 (skipped) when that renderer is not installed.
+sinew=$1 psnr=$2 format=$3 file=$4 dpi=$5 min=$6
+case $format in
+  pdf) reader=pdftoppm ;;
+  svg) reader=rsvg-convert ;;
+  eps) reader=gs ;;
+  *) echo "unknown format $format"; exit 1 ;;
+esac
+if ! command -v $reader >/dev/null 2>&1; then
+  echo "$reader not found: skipped"
+  exit 77
+fi
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/sinew-vector.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT
+"$sinew" -q -r"$dpi" -o "$tmp/raster.png" "$file" </dev/null >/dev/null 2>&1
+"$sinew" -q -o "$tmp/out.$format" "$file" </dev/null >/dev/null 2>&1
+if [ ! -s "$tmp/raster.png" ] || [ ! -s "$tmp/out.$format" ]; then
+  echo "sinew wrote no output for $file"
+  exit 1
+fi
+case $format in
+  pdf) pdftoppm -r "$dpi" -png -singlefile "$tmp/out.pdf" "$tmp/read" ;;
+  svg) rsvg-convert -d "$dpi" -p "$dpi" -b white -o "$tmp/read.png" "$tmp/out.svg" ;;
+  eps) gs -q -dSAFER -dBATCH -dNOPAUSE -sDEVICE=png16m -r"$dpi" -dGraphicsAlphaBits=4 -dTextAlphaBits=4 \
+         -dEPSCrop -sOutputFile="$tmp/read.png" "$tmp/out.eps" >/dev/null 2>&1 ;;
+esac
+if [ ! -s "$tmp/read.png" ]; then
+  echo "$reader could not read sinew's $format output"
+  exit 1
+fi
+value=$("$psnr" "$tmp/raster.png" "$tmp/read.png") || exit 1
+echo "$(basename "$file") as $format at $dpi dpi: PSNR $value dB (needed $min)"
+awk -v v="$value" -v m="$min" 'BEGIN { exit !(v >= m) }'
