@@ -49,6 +49,8 @@ foreach(file IN LISTS golden_files)
 endforeach()
 
 # PDF, SVG and EPS output read back by pdftoppm, rsvg-convert and Ghostscript.
+add_executable(sinew_common_psnr common_psnr.cpp)
+target_link_libraries(sinew_common_psnr PRIVATE sinew_raster)
 foreach(stem tiger golfer snowflak colorcir escher)
   file(GLOB file ${SINEW_CORPUS_DIR}/${stem}.*ps)
   if(NOT file)
@@ -56,7 +58,7 @@ foreach(stem tiger golfer snowflak colorcir escher)
   endif()
   foreach(format pdf svg eps)
     sinew_skippable_test(render.vector.${format}.${stem} ${render_dir}/vector_roundtrip.sh
-                         $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_psnr> ${format} ${file} 150 30)
+                         $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> ${format} ${file} 150 30)
   endforeach()
 endforeach()
 
