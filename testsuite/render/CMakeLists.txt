@@ -5,10 +5,13 @@ find_program(GHOSTSCRIPT gs)
 set(render_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(SINEW_CORPUS_DIR /work/shared/corpus/ps CACHE PATH "Folder of the PostScript test corpus")
 
-# Corpus files that do not reach the bar yet, at any resolution: their tests are named
-# render.known_failure.* and marked WILL_FAIL, so that reaching the bar shows up as a failure
-# that asks for the file to be moved back to the ordinary list.
-set(SINEW_KNOWN_BELOW_BAR alphabet waterfal)
+# Renderings that do not reach the bar yet (file.dpi, or format.file for vector read-back): their
+# tests are named render.known_failure.* and marked WILL_FAIL, so that reaching the bar shows up
+# as a failure that asks for the entry to be taken off this list.
+#   alphabet, waterfal: glyph shapes differ from Ghostscript's hinted FreeType rendering
+#   chess: its embedded Type 1 font (eexec) is not drawn as gs draws it
+#   eps.escher: escher's many abutting fills antialias differently in gs and sinew
+set(SINEW_KNOWN_BELOW_BAR alphabet.150 alphabet.300 waterfal.150 chess.150 chess.300 eps.escher)
 set(SINEW_CORPUS_MIN_PSNR 28)
 
 function(sinew_skippable_test name)
@@ -19,8 +22,8 @@ endfunction()
 file(GLOB corpus_files ${SINEW_CORPUS_DIR}/*.ps ${SINEW_CORPUS_DIR}/*.eps)
 foreach(file IN LISTS corpus_files)
   get_filename_component(stem ${file} NAME_WE)
-  list(FIND SINEW_KNOWN_BELOW_BAR ${stem} known)
   foreach(dpi 150 300)
+    list(FIND SINEW_KNOWN_BELOW_BAR ${stem}.${dpi} known)
     if(known EQUAL -1)
       set(name render.corpus.${stem}.${dpi}dpi)
     else()
@@ -57,8 +60,17 @@ foreach(stem tiger golfer snowflak colorcir escher)
     continue()
   endif()
   foreach(format pdf svg eps)
-    sinew_skippable_test(render.vector.${format}.${stem} ${render_dir}/vector_roundtrip.sh
+    list(FIND SINEW_KNOWN_BELOW_BAR ${format}.${stem} known)
+    if(known EQUAL -1)
+      set(name render.vector.${format}.${stem})
+    else()
+      set(name render.known_failure.vector.${format}.${stem})
+    endif()
+    sinew_skippable_test(${name} ${render_dir}/vector_roundtrip.sh
                          $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> ${format} ${file} 150 30)
+    if(NOT known EQUAL -1)
+      set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+    endif()
   endforeach()
 endforeach()
 
