@@ -1,5 +1,6 @@
 add_library(sinew_operators
   array.cpp
+  cmyk_color.cpp
   control.cpp
   device.cpp
   dictionary.cpp

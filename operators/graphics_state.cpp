@@ -147,11 +147,8 @@ Color toDeviceRgb(const PaintColor& c) {
   switch (c.family) {
     case ColorSpaceFamily::DeviceRGB:
       return {clamp01(c.components[0]), clamp01(c.components[1]), clamp01(c.components[2])};
-    case ColorSpaceFamily::DeviceCMYK: {
-      float k = c.components[3];
-      return {1 - std::min(1.0f, clamp01(c.components[0]) + k), 1 - std::min(1.0f, clamp01(c.components[1]) + k),
-              1 - std::min(1.0f, clamp01(c.components[2]) + k)};
-    }
+    case ColorSpaceFamily::DeviceCMYK:
+      return cmykToDeviceRgb(c.components[0], c.components[1], c.components[2], c.components[3]);
     case ColorSpaceFamily::Separation: {
       float g = 1 - clamp01(c.components[0]);
       return {g, g, g};

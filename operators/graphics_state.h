@@ -118,6 +118,8 @@ GraphicsContext& graphicsOf(interp::Interpreter& I);
 
 // Converters shared by the graphics families.
 Color toDeviceRgb(const PaintColor& c);
+// DeviceCMYK as Ghostscript paints it on an RGB device (through its default CMYK profile).
+Color cmykToDeviceRgb(float c, float m, float y, float k);
 // Reads a 6-element numeric array operand into a Matrix (typecheck/rangecheck as PostScript).
 Matrix matrixFromArray(const interp::Object& array);
 void storeMatrix(interp::Interpreter& I, const interp::Object& array, const Matrix& m);
