@@ -392,6 +392,15 @@ double currentGrayLevel(const GState& s) {
   }
 }
 
+// The RGB that currentrgbcolor reports. For CMYK it is PLRM's 1 - min(1, c + k), as in gs,
+// although gs paints CMYK through its ICC profile (deviceColor holds what is painted).
+Color reportedRgb(const GState& s) {
+  if (s.color.family != ColorSpaceFamily::DeviceCMYK) return s.deviceColor;
+  const float* v = s.color.components;
+  auto channel = [&](int i) { return 1 - std::min(1.0f, std::clamp(v[i], 0.0f, 1.0f) + v[3]); };
+  return {channel(0), channel(1), channel(2)};
+}
+
 void opCurrentgray(Interpreter& I) { I.push(realObject(currentGrayLevel(G(I).gs))); }
 
 void opCurrentrgbcolor(Interpreter& I) {
@@ -404,14 +413,14 @@ void opCurrentrgbcolor(Interpreter& I) {
     for (int i = 0; i < 3; ++i) I.push(realObject(g.gs.color.components[0]));
     return;
   }
-  Color c = g.gs.deviceColor;
+  Color c = reportedRgb(g.gs);
   I.push(realObject(c.r));
   I.push(realObject(c.g));
   I.push(realObject(c.b));
 }
 
 void opCurrenthsbcolor(Interpreter& I) {
-  Color c = G(I).gs.deviceColor;
+  Color c = reportedRgb(G(I).gs);
   double hsb[3];
   rgbToHsb(c.r, c.g, c.b, hsb);
   for (double v : hsb) I.push(realObject(v));
