@@ -1,0 +1,35 @@
+#!/bin/sh
+# Runs every libFuzzer target for SECONDS (default 60) each, one after the other, seeded from
+# the test suite and the shared corpus (read in place; new inputs go to a scratch directory).
+# Builds build-fuzz first if needed. Exits non-zero as soon as a target finds a crash.
+set -eu
+seconds=${1:-60}
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${SINEW_FUZZ_BUILD:-$root/build-fuzz}
+work=${SINEW_FUZZ_WORK:-$build/fuzz-work}
+corpus_ps=${SINEW_CORPUS_PS:-/work/shared/corpus/ps}
+
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
+        -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+fi
+ninja -C "$build" -j1 sinew_scanner_fuzzer sinew_interpreter_fuzzer sinew_skeletal_fuzzer
+
+ps_seeds="$root/testsuite/ops $root/testsuite/conformance $root/testsuite/security $root/testsuite/hostile"
+[ -d "$corpus_ps" ] && ps_seeds="$ps_seeds $corpus_ps"
+
+run() {
+  name=$1; shift
+  mkdir -p "$work/$name/corpus" "$work/$name/artifacts"
+  echo "== $name: $seconds s"
+  # -close_fd_mask=1: the programs' own output (error reports, print) is not wanted here.
+  "$build/fuzz/sinew_${name}_fuzzer" "$work/$name/corpus" "$@" \
+      -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=2048 \
+      -close_fd_mask=1 -artifact_prefix="$work/$name/artifacts/" -print_final_stats=1
+}
+
+# shellcheck disable=SC2086
+run scanner $ps_seeds
+# shellcheck disable=SC2086
+run interpreter $ps_seeds
+run skeletal
