@@ -92,7 +92,8 @@ void printUsage() {
       "  --draft                      draw skeletal strokes as their deformed reference rectangles\n"
       "  --fps N                      frame rate of an animated GIF (default 12)\n"
       "  --threads N                  rendering threads (default: all cores)\n"
-      "  --max-memory MB, --max-ops N, --timeout S   resource budgets\n"
+      "  --max-memory MB, --max-ops N, --timeout S   resource budgets (defaults 2048 MB,\n"
+      "                               2e9 operations, 600 s; 0 ops or 0 s: unlimited)\n"
       "  -h, --help; --version");
 }
 
@@ -132,7 +133,7 @@ std::optional<Options> parseOptions(int argc, char** argv, std::string& error) {
       else if (a == "--threads") o.threads = static_cast<int>(std::min<long long>(n, 256));
       else o.maxOperations = static_cast<unsigned long long>(n);
     } else if (a == "--max-memory" || a == "--timeout") {
-      if (!next(v) || !parseNumber(v, num) || !(num > 0)) {
+      if (!next(v) || !parseNumber(v, num) || !(num > 0 || (a == "--timeout" && num == 0))) {
         error = "bad value for " + a;
         return std::nullopt;
       }

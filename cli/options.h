@@ -23,9 +23,12 @@ struct Options {
   bool draft = false;
   int fps = 12;
   int threads = 0;
+  // Safe defaults for untrusted documents: every job ends. A runaway loop runs about 2e9
+  // operations (tens of seconds) before limitcheck; 0 turns the operation budget or the
+  // timeout off.
   double maxMemoryMB = 2048;
-  unsigned long long maxOperations = 0;
-  double timeoutSeconds = 0;
+  unsigned long long maxOperations = 2'000'000'000;
+  double timeoutSeconds = 600;
   bool interactive = false;  // --interactive: the executive even without a terminal
   bool help = false, version = false;
   // -dNAME[=token] and -sNAME=string, defined in systemdict as Ghostscript does.

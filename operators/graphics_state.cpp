@@ -15,7 +15,7 @@ using namespace interp;
 
 // ---- GraphicsContext ---------------------------------------------------------------------------
 
-GraphicsContext::GraphicsContext(Interpreter& I) {
+GraphicsContext::GraphicsContext(Interpreter& I) : vm_(I.vm) {
   gs.colorSpace = I.vm.name("DeviceGray");
   resetPage();
   initGraphics();
@@ -31,6 +31,7 @@ Matrix GraphicsContext::defaultMatrix() const {
 
 void GraphicsContext::resetPage() {
   page = graphics::Page();
+  pageBytes_ = 0;
   page.xResolution = device.xResolution;
   page.yResolution = device.yResolution;
   page.widthPixels = device.widthPixels > 0 ? device.widthPixels
@@ -77,12 +78,33 @@ graphics::ClipId GraphicsContext::clipIdForPage() {
   return pageClips_.at(chain);
 }
 
+namespace {
+
+size_t pathBytes(const Path& path) {
+  return path.points().size() * sizeof(Point) + path.verbs().size() * sizeof(graphics::Verb);
+}
+
+}  // namespace
+
+void GraphicsContext::checkMemory(size_t extra) const {
+  vm_.checkBudget(pageBytes_ + extra);
+}
+
+void GraphicsContext::checkRoomToSave() const {
+  size_t saved = pathBytes(gs.path);
+  for (const GState& s : stack) saved += pathBytes(s.path);
+  checkMemory(saved);
+}
+
 void GraphicsContext::fillPathWithColor(const Path& devicePath, graphics::FillRule rule, Color color) {
   if (devicePath.empty()) return;
   if (capture) {
     capture->fill(devicePath, rule, color);
     return;
   }
+  size_t bytes = sizeof(graphics::DisplayItem) + pathBytes(devicePath);
+  checkMemory(bytes);
+  pageBytes_ += bytes;
   graphics::FillItem item;
   item.path = devicePath;
   item.rule = rule;
@@ -97,6 +119,9 @@ void GraphicsContext::fillPath(const Path& devicePath, graphics::FillRule rule) 
 
 void GraphicsContext::addImage(graphics::ImageItem item) {
   if (capture) return;  // images are not part of skeletal stroke flesh (docs/skeletal.md)
+  size_t bytes = sizeof(graphics::DisplayItem) + item.samples.size();
+  checkMemory(bytes);
+  pageBytes_ += bytes;
   item.clip = clipIdForPage();
   page.items.emplace_back(std::move(item));
 }
@@ -224,6 +249,7 @@ Object realObject(double v) { return Object::makeReal(static_cast<float>(v)); }
 void opGsave(Interpreter& I) {
   auto& g = G(I);
   if (g.stack.size() >= 10000) throwError(ErrorCode::limitcheck);
+  g.checkRoomToSave();
   g.stack.push_back(g.gs);
   g.stack.back().savedBy = nullptr;
 }

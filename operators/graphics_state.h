@@ -102,6 +102,12 @@ class GraphicsContext final : public interp::Extension {
   void addImage(graphics::ImageItem item);
   graphics::ClipId clipIdForPage();
 
+  // Raises VMerror unless `extra` more bytes fit in the memory budget besides the VM, the page's
+  // display list and the paths saved by gsave and save (which live outside the VM).
+  void checkMemory(size_t extra) const;
+  // For gsave and save: room to copy the current state onto the stack.
+  void checkRoomToSave() const;
+
   // The tolerance to flatten at, in device pixels (from setflat).
   double flatnessTolerance() const;
 
@@ -110,6 +116,8 @@ class GraphicsContext final : public interp::Extension {
   void onRestore(interp::SaveStore* save) override;
 
  private:
+  const interp::Vm& vm_;
+  size_t pageBytes_ = 0;  // what the display list holds
   std::unordered_map<const ClipChain*, graphics::ClipId> pageClips_;
   std::vector<std::shared_ptr<const ClipChain>> pageClipOwners_;  // keep interned chains alive
 };

@@ -180,6 +180,7 @@ void startType3Glyph(Interpreter& I, Object jobObject, ShowJob& job) {
   Object buildGlyph = fontEntry(I, job.font, "BuildGlyph") ? *fontEntry(I, job.font, "BuildGlyph") : Object();
   Object buildChar = fontEntry(I, job.font, "BuildChar") ? *fontEntry(I, job.font, "BuildChar") : Object();
   int code = job.mode == ShowMode::Glyphshow ? 0 : job.codes[job.index];
+  g.checkRoomToSave();
   job.savedStackDepth = g.stack.size();
   g.stack.push_back(g.gs);  // gsave
   g.stack.back().savedBy = nullptr;

@@ -1,6 +1,7 @@
 // VM operators (PLRM 8.1 "Virtual Memory Operators"): save and restore, allocation mode.
 #include "interp/dict.h"
 #include "interp/interpreter.h"
+#include "operators/graphics_state.h"
 #include "operators/internal.h"
 #include "operators/operators.h"
 
@@ -13,6 +14,7 @@ namespace {
 // - save save
 void opSave(Interpreter& I) {
   if (I.vm.saveLevel() >= I.budgets.maxSaveNesting) throwError(ErrorCode::limitcheck);
+  graphicsOf(I).checkRoomToSave();
   SaveStore* s = I.vm.save();
   I.forEachExtension([&](Extension& e) { e.onSave(s); });
   Object o;
