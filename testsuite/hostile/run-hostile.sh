@@ -19,10 +19,10 @@ status=$?
 
 fail() { echo "$file: $1"; echo "--- stdout"; head -c 2000 "$out"; echo "--- stderr"; head -c 4000 "$err"; exit 1; }
 [ "$status" -eq 1 ] || fail "exit status $status, expected 1"
-if grep -q -e 'AddressSanitizer' -e 'runtime error' -e 'LeakSanitizer' "$err"; then fail "sanitizer report"; fi
+if grep -aq -e 'AddressSanitizer' -e 'runtime error' -e 'LeakSanitizer' "$err"; then fail "sanitizer report"; fi
 if [ "$expected" = any ]; then
-  grep -q '^Error: /[A-Za-z]* in ' "$out" || fail "no PostScript error reported"
+  grep -aq '^Error: /[A-Za-z]* in ' "$out" || fail "no PostScript error reported"
 else
-  grep -q "^Error: $expected in " "$out" || fail "expected Error: $expected"
+  grep -aq "^Error: $expected in " "$out" || fail "expected Error: $expected"
 fi
-echo "$file: $(grep '^Error:' "$out" | head -n 1)"
+echo "$file: $(grep -a '^Error:' "$out" | head -n 1)"
