@@ -514,8 +514,11 @@ void Interpreter::handleBudgetExhausted(ErrorCode code) {
   if (budgetError_) return;
   budgetError_ = code;
   // Record the error as the default handler would, then end the job: the stacks are cleared so
-  // nothing of the program runs any more.
+  // nothing of the program runs any more. The record needs a little memory even when the budget
+  // is spent (a timeout can come with the VM full), so the limit is lifted while it is written.
   Vm::GlobalScope g(vm, true);
+  size_t memoryLimit = vm.memoryLimit();
+  vm.setMemoryLimit(SIZE_MAX);
   auto put = [&](NameId k, const Object& v) { dictPut(vm, dollarError.dict, Object::makeName(k, false), v); };
   put(names.newerror, Object::makeBool(true));
   put(names.errorname, Object::makeName(vm.names.intern(errorName(code)), false));
@@ -523,6 +526,7 @@ void Interpreter::handleBudgetExhausted(ErrorCode code) {
   Object saved = vm.newArray(std::min<size_t>(ostack_.size(), 10000));
   std::copy(ostack_.end() - saved.size, ostack_.end(), saved.array->elements.begin());
   put(names.ostack, saved);
+  vm.setMemoryLimit(memoryLimit);
   estack_.clear();
   quitRequested = true;
   exitStatus = 1;
