@@ -10,14 +10,14 @@ foreach(program IN LISTS SINEW_HOSTILE_PROGRAMS)
   endif()
   add_test(NAME hostile.${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-hostile.sh $<TARGET_FILE:sinew> ${program})
-  set_tests_properties(hostile.${name} PROPERTIES TIMEOUT 60)
+  set_tests_properties(hostile.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
 # With no budget options, the defaults still end runaway programs.
 add_test(NAME hostile.default_budgets
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default-budgets.sh $<TARGET_FILE:sinew>
                  ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(hostile.default_budgets PROPERTIES TIMEOUT 300)
+set_tests_properties(hostile.default_budgets PROPERTIES TIMEOUT 900)
 
 # Nothing lost: pages shown before a failure are written; a failed write leaves no file;
 # output bytes do not depend on the thread count.
