@@ -23,6 +23,15 @@ void opErrorHandler(Interpreter& I) {
   Object name = I.operand(0), command = I.operand(1);
   I.pop(2);
   Vm::GlobalScope local(I.vm, false);
+  // Recording the error must not fail for want of memory (a VMerror is being handled): the
+  // limit is lifted for the few small arrays it takes.
+  size_t limit = I.vm.memoryLimit();
+  I.vm.setMemoryLimit(SIZE_MAX);
+  struct RestoreLimit {
+    Vm& vm;
+    size_t limit;
+    ~RestoreLimit() { vm.setMemoryLimit(limit); }
+  } restoreLimit{I.vm, limit};
   DictStore* e = I.dollarError.dict;
   auto put = [&](NameId k, const Object& v) { dictPut(I.vm, e, Object::makeName(k, false), v); };
   put(I.names.newerror, Object::makeBool(true));

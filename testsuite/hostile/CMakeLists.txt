@@ -17,7 +17,7 @@ endforeach()
 add_test(NAME hostile.default_budgets
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default-budgets.sh $<TARGET_FILE:sinew>
                  ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(hostile.default_budgets PROPERTIES TIMEOUT 900)
+set_tests_properties(hostile.default_budgets PROPERTIES TIMEOUT 900 LABELS slow)
 
 # Nothing lost: pages shown before a failure are written; a failed write leaves no file;
 # output bytes do not depend on the thread count.

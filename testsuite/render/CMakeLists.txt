@@ -53,7 +53,7 @@ endforeach()
 
 # PDF, SVG and EPS output read back by pdftoppm, rsvg-convert and Ghostscript.
 add_executable(sinew_common_psnr common_psnr.cpp)
-target_link_libraries(sinew_common_psnr PRIVATE sinew_raster)
+target_link_libraries(sinew_common_psnr PRIVATE sinew_raster sinew_imageio_objects)
 foreach(stem tiger golfer snowflak colorcir escher)
   file(GLOB file ${SINEW_CORPUS_DIR}/${stem}.*ps)
   if(NOT file)
@@ -76,7 +76,7 @@ endforeach()
 
 # Banded and unbanded, one thread and two: the same bytes.
 add_executable(sinew_render_bands render_bands.cpp)
-target_link_libraries(sinew_render_bands PRIVATE sinew_operators sinew_raster)
+target_link_libraries(sinew_render_bands PRIVATE sinew_operators sinew_raster sinew_imageio_objects)
 foreach(stem tiger escher)
   file(GLOB file ${SINEW_CORPUS_DIR}/${stem}.*ps)
   if(file)
