@@ -167,8 +167,8 @@ std::vector<Skeleton> Skeleton::fromPath(const Path& path, const SkeletonOptions
 }
 
 // A corner between `in` and `out`. The lateral lines of both segments meet on the bisector of
-// the corner; on the inner side (with /Avoid) always, on the outer side when the joint is a
-// mitre within the limit. Otherwise the outer side keeps the plain normals and the wedge
+// the corner; on the inner side with /Avoid, on the outer side (with /Avoid or /Allow) when the
+// joint is a mitre within the limit. Otherwise the outer side keeps the plain normals and the wedge
 // between them is filled by the joint.
 void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& options) {
   if (options.style == StrokeStyle::Ribbon) return;  // one fixed lateral axis needs no joints
@@ -189,7 +189,10 @@ void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& option
   }
   bool mitreWithinLimit =
       options.join == Join::Miter && std::cos(turn / 2) * options.miterLimit >= 1;
-  if (options.overlap == Overlap::Avoid && mitreWithinLimit) {
+  // The outer side never folds, so a mitre is made by the map whatever /Overlap says; a
+  // wedge swept round the corner would paint the whole mitre with whatever flesh lies on
+  // the corner's lateral line, however thin it is along the path.
+  if (mitreWithinLimit) {
     in.tiltEnd[outer] = -halfTan;
     out.tiltStart[outer] = halfTan;
     return;

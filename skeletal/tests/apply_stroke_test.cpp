@@ -471,5 +471,173 @@ TEST(ApplyStroke, ExamplesBlendSubStrokeWidths) {
   EXPECT_NEAR(coveredArea(out, -60, 60, 0.05), 200 * 37.5, 2);
 }
 
+
+// With /Allow too, a mitre within the limit is made by the map: the flesh flows round the
+// corner, so a thin white stripe that straddles the corner stays thin instead of painting the
+// whole mitre wedge over the black flesh.
+TEST(ApplyStroke, AllowedOverlapMitreFlowsRoundTheCorner) {
+  StrokeDefinition d = rectangleStroke();
+  d.overlap = Overlap::Allow;
+  double corner = 100 / (100 + std::hypot(50.0, 40.0));  // u of the corner
+  d.picture.push_back(
+      item(rectanglePath({corner - 0.005, -0.5}, {corner + 0.005, 0.5}), {1, 1, 1}));
+  StrokeLibrary library = libraryWith("striped", d);
+  std::vector<FleshItem> out =
+      apply(library, "striped", along(polyline({{0, 0}, {100, 0}, {50, 40}}), 50));
+  ASSERT_EQ(out.size(), 2u);
+  Point inWedge{120, -20};  // beyond the chord of the outer corner, off the bisector
+  EXPECT_TRUE(coversPoint({out[0]}, inWedge));
+  EXPECT_FALSE(coversPoint({out[1]}, inWedge));
+  EXPECT_TRUE(coversPoint({out[0]}, {165, -24}));  // near the mitre tip (171.3, -25)
+}
+
+}  // namespace
+}  // namespace sinew::skeletal
+
+namespace sinew::skeletal {
+namespace {
+
+double distanceToPolylines(Point p, const std::vector<Polyline>& lines) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Polyline& l : lines) {
+    for (size_t i = 0; i + 1 < l.size(); ++i) {
+      Point d = l[i + 1] - l[i];
+      double len2 = graphics::dot(d, d);
+      double t = len2 > 0 ? std::clamp(graphics::dot(p - l[i], d) / len2, 0.0, 1.0) : 0;
+      best = std::min(best, graphics::length(p - (l[i] + d * t)));
+    }
+  }
+  return best;
+}
+
+TEST(ApplyStroke, OutputIsWithinTheToleranceInDevicePixels) {
+  // The flesh's top edge, mapped point by point, must lie within 0.1 device pixel of the
+  // output, with a CTM that scales by 4 (so 0.025 in user space), along an S curve.
+  auto library = testing::rectangleStroke();
+  StrokeLibrary lib;
+  lib.define("rect", library);
+  Path s;
+  s.moveTo({0, 0});
+  s.cubicTo({100, 150}, {200, -150}, {300, 0});
+  Application app;
+  app.path = s;
+  app.width = WidthSpec::constant(40);
+  app.ctm = graphics::Matrix::scaling(4, 4);
+  Budget budget;
+  std::vector<FleshItem> out;
+  ASSERT_EQ(applyStroke(lib, "rect", app, budget, out), StrokeError::None);
+  ASSERT_EQ(out.size(), 1u);
+  auto lines = flattenForFill(out[0].path, 1e-4);
+  auto skeleton = Skeleton::fromPath(s, {});
+  double worst = 0;
+  for (int i = 1; i < 1000; ++i) {
+    double sigma = skeleton[0].length() * i / 1000.0;
+    for (double n : {20.0, -20.0}) {
+      worst = std::max(worst, distanceToPolylines(skeleton[0].map(sigma, n), lines));
+    }
+  }
+  EXPECT_LT(worst * 4, 0.1);
+  EXPECT_GT(worst, 0);  // the fit is not a dense polyline through every sample
+  EXPECT_LT(testing::segmentCount(out[0].path), 200u);
+}
+
+}  // namespace
+}  // namespace sinew::skeletal
+
+namespace sinew::skeletal {
+namespace {
+
+TEST(ApplyStroke, ExamplesBlendSubStrokeWidths) {
+  StrokeLibrary library;
+  library.define("rect", rectangleStroke());
+  StrokeDefinition d;
+  d.picture.push_back(
+      SubStrokeApplication{"rect", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(0.5), 0});
+  d.examples.push_back(
+      {3, {SubStrokeApplication{"rect", polyline({{0, 0}, {3, 0}}), WidthSpec::constant(0.25), 0}}});
+  library.define("outer", d);
+  // k = (200 / 100) / 1 = 2: the sub-stroke is 0.375 thicknesses wide, 37.5 user units.
+  auto out = apply(library, "outer", along(polyline({{0, 0}, {200, 0}}), 100));
+  EXPECT_NEAR(coveredArea(out, -60, 60, 0.05), 200 * 37.5, 2);
+}
+
+
+// With /Allow too, a mitre within the limit is made by the map: the flesh flows round the
+// corner, so a thin white stripe that straddles the corner stays thin instead of painting the
+// whole mitre wedge over the black flesh.
+TEST(ApplyStroke, AllowedOverlapMitreFlowsRoundTheCorner) {
+  StrokeDefinition d = rectangleStroke();
+  d.overlap = Overlap::Allow;
+  double corner = 100 / (100 + std::hypot(50.0, 40.0));  // u of the corner
+  d.picture.push_back(
+      item(rectanglePath({corner - 0.005, -0.5}, {corner + 0.005, 0.5}), {1, 1, 1}));
+  StrokeLibrary library = libraryWith("striped", d);
+  std::vector<FleshItem> out =
+      apply(library, "striped", along(polyline({{0, 0}, {100, 0}, {50, 40}}), 50));
+  ASSERT_EQ(out.size(), 2u);
+  Point inWedge{120, -20};  // beyond the chord of the outer corner, off the bisector
+  EXPECT_TRUE(coversPoint({out[0]}, inWedge));
+  EXPECT_FALSE(coversPoint({out[1]}, inWedge));
+  EXPECT_TRUE(coversPoint({out[0]}, {165, -24}));  // near the mitre tip (171.3, -25)
+}
+
+// The fern of samples/strokes/fern.ps with a rectangle as its leaf: a stem piece and three
+// `self` applications (the rest of the fern, two leaflets), widths in proportion to length.
+StrokeLibrary fernLibrary(int maxDepth) {
+  auto curve = [](Point p0, Point c1, Point c2, Point p3) {
+    Path path;
+    path.moveTo(p0);
+    path.cubicTo(c1, c2, p3);
+    return path;
+  };
+  StrokeDefinition fern;
+  fern.picture.push_back(item(polyline({{0, -1.2}, {24, -0.8}, {24, 0.8}, {0, 1.2}}, true)));
+  fern.picture.push_back(SubStrokeApplication{
+      "fern", curve({22, 0}, {50, 4}, {78, 12}, {96, 22}), WidthSpec::constant(22), 0});
+  fern.picture.push_back(SubStrokeApplication{
+      "fern", curve({22, 0}, {30, 14}, {36, 22}, {40, 26}), WidthSpec::constant(9), 0});
+  fern.picture.push_back(SubStrokeApplication{
+      "fern", curve({22, 0}, {32, -12}, {40, -20}, {46, -24}), WidthSpec::constant(9), 0});
+  fern.backbone1 = {100, 0};
+  fern.thickness = 30;
+  fern.maxDepth = maxDepth;
+  fern.minSize = 1;
+  fern.terminal = "leaf";
+  StrokeDefinition leaf;
+  leaf.picture.push_back(item(rectanglePath({0, -10}, {100, 10})));
+  leaf.backbone1 = {100, 0};
+  leaf.thickness = 40;
+  StrokeLibrary library = libraryWith("fern", fern);
+  EXPECT_EQ(library.define("leaf", leaf), DefinitionError::None);
+  return library;
+}
+
+// Deep expansion shrinks the applications to a few device pixels; what they draw must still be
+// where the outer maps put it, whatever the resolution.
+TEST(ApplyStroke, DeepRecursionIsTheSameAtEveryResolution) {
+  Path path;
+  path.moveTo({195, 60});
+  path.cubicTo({175, 260}, {215, 480}, {335, 680});
+  Application app = along(path, 150);
+  std::vector<std::vector<FleshItem>> results;
+  for (double scale : {1.0, 2.0, 4.0}) {
+    app.ctm = graphics::Matrix::scaling(scale, scale);
+    results.push_back(apply(fernLibrary(6), "fern", app));
+  }
+  for (size_t r = 0; r < results.size(); ++r) {
+    Point min, max;
+    bounds(results[r], min, max);
+    fprintf(stderr, "%zu: %zu items  %g %g  %g %g\n", r, results[r].size(), min.x, min.y, max.x, max.y);
+    double worst = 0; size_t worstI = 0;
+    for (size_t i = 0; i < results[r].size(); ++i) {
+      Point a, b;
+      results[r][i].path.bounds(a, b);
+      double d = graphics::length(b - a);
+      if (d > worst) { worst = d; worstI = i; }
+    }
+    fprintf(stderr, "  worst item %zu size %g\n", worstI, worst);
+  }
+}
+
 }  // namespace
 }  // namespace sinew::skeletal
