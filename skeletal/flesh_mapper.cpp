@@ -15,6 +15,9 @@ using graphics::leftNormal;
 
 constexpr int kMaxSubdivision = 24;  // halvings of one flesh segment
 constexpr double kLineSamples[3] = {0.25, 0.5, 0.75};
+// Across a change of piece, a gap under this fraction of the tolerance is bridged by starting
+// the next piece where the last one ended (the bisection leaves gaps of about 1e-3).
+constexpr double kChordGap = 0.05;
 
 bool finitePoint(Point p) {
   return std::isfinite(p.x) && std::isfinite(p.y);
@@ -132,11 +135,14 @@ bool FleshFitter::fit(const Curve& curve, double t0, double t1, Point q0, Point 
     // at lo and the right one starts at hi.
     // Across a round or bevel corner the map jumps over the joint's wedge: the flesh edge
     // crosses it as a chord, and the joint adds what lies beyond the chord.
+    // Only a real chord is drawn: a gap of the bisection's size would become a segment of a
+    // few hundredths of a pixel, pointing anywhere, and a nested sub-stroke applied along this
+    // path would turn its corners with the mitre of a U-turn.
     Point leftEnd = mapped(curve, lo);
     if (!fitSmooth(curve, t0, lo, q0, leftEnd, depth, out)) return false;
     t0 = hi;
     q0 = mapped(curve, hi);
-    if (deviceDistance(leftEnd, q0) > tolerance_ * 1e-3) out.lineTo(q0);
+    if (deviceDistance(leftEnd, q0) > tolerance_ * kChordGap) out.lineTo(q0);
   }
   return fitSmooth(curve, t0, t1, q0, q1, depth, out);
 }

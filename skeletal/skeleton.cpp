@@ -45,6 +45,15 @@ Point firstDirection(std::initializer_list<Point> candidates, double scale) {
   return {1, 0};
 }
 
+// How fast the map folds with the offset: its Jacobian is 1 - n fold. Lateral lines whose tilt
+// converges never get past the point where a straight segment's would meet, however the
+// curvature bends them the other way: with the tilt of a near U-turn (up to kMaxTilt) that
+// bend would throw the flesh thousands of widths along the tangent.
+double foldRate(double curvature, double tilt, double tiltRate, double n) {
+  double curved = curvature * (1 + tilt * tilt) - tiltRate;
+  return n * curved >= n * -tiltRate ? curved : -tiltRate;
+}
+
 }  // namespace
 
 // Accumulates the segments of one subpath, then turns them into a Skeleton.
@@ -278,7 +287,7 @@ Point Skeleton::map(double sigma, double n) const {
   double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
   // The map's Jacobian is 1 - n (curvature (1 + tilt^2) - tiltRate): where it would turn
   // negative the flesh would fold, so the offset stops at the centre of curvature.
-  double fold = f.curvature * (1 + tilt * tilt) - tiltRate;
+  double fold = foldRate(f.curvature, tilt, tiltRate, n);
   if (n * fold > 1) n = 1 / fold;
   return f.point + (leftNormal(f.tangent) + f.tangent * tilt) * n;
 }
@@ -293,7 +302,7 @@ double Skeleton::lateralConvergence(double sigma, double n) const {
   double r = local / s.length;
   double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * r;
   double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
-  double fold = frameAt(s, local).curvature * (1 + tilt * tilt) - tiltRate;
+  double fold = foldRate(frameAt(s, local).curvature, tilt, tiltRate, n);
   return std::max(0.0, 1 - n * fold);
 }
 

@@ -471,97 +471,6 @@ TEST(ApplyStroke, ExamplesBlendSubStrokeWidths) {
   EXPECT_NEAR(coveredArea(out, -60, 60, 0.05), 200 * 37.5, 2);
 }
 
-
-// With /Allow too, a mitre within the limit is made by the map: the flesh flows round the
-// corner, so a thin white stripe that straddles the corner stays thin instead of painting the
-// whole mitre wedge over the black flesh.
-TEST(ApplyStroke, AllowedOverlapMitreFlowsRoundTheCorner) {
-  StrokeDefinition d = rectangleStroke();
-  d.overlap = Overlap::Allow;
-  double corner = 100 / (100 + std::hypot(50.0, 40.0));  // u of the corner
-  d.picture.push_back(
-      item(rectanglePath({corner - 0.005, -0.5}, {corner + 0.005, 0.5}), {1, 1, 1}));
-  StrokeLibrary library = libraryWith("striped", d);
-  std::vector<FleshItem> out =
-      apply(library, "striped", along(polyline({{0, 0}, {100, 0}, {50, 40}}), 50));
-  ASSERT_EQ(out.size(), 2u);
-  Point inWedge{120, -20};  // beyond the chord of the outer corner, off the bisector
-  EXPECT_TRUE(coversPoint({out[0]}, inWedge));
-  EXPECT_FALSE(coversPoint({out[1]}, inWedge));
-  EXPECT_TRUE(coversPoint({out[0]}, {165, -24}));  // near the mitre tip (171.3, -25)
-}
-
-}  // namespace
-}  // namespace sinew::skeletal
-
-namespace sinew::skeletal {
-namespace {
-
-double distanceToPolylines(Point p, const std::vector<Polyline>& lines) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const Polyline& l : lines) {
-    for (size_t i = 0; i + 1 < l.size(); ++i) {
-      Point d = l[i + 1] - l[i];
-      double len2 = graphics::dot(d, d);
-      double t = len2 > 0 ? std::clamp(graphics::dot(p - l[i], d) / len2, 0.0, 1.0) : 0;
-      best = std::min(best, graphics::length(p - (l[i] + d * t)));
-    }
-  }
-  return best;
-}
-
-TEST(ApplyStroke, OutputIsWithinTheToleranceInDevicePixels) {
-  // The flesh's top edge, mapped point by point, must lie within 0.1 device pixel of the
-  // output, with a CTM that scales by 4 (so 0.025 in user space), along an S curve.
-  auto library = testing::rectangleStroke();
-  StrokeLibrary lib;
-  lib.define("rect", library);
-  Path s;
-  s.moveTo({0, 0});
-  s.cubicTo({100, 150}, {200, -150}, {300, 0});
-  Application app;
-  app.path = s;
-  app.width = WidthSpec::constant(40);
-  app.ctm = graphics::Matrix::scaling(4, 4);
-  Budget budget;
-  std::vector<FleshItem> out;
-  ASSERT_EQ(applyStroke(lib, "rect", app, budget, out), StrokeError::None);
-  ASSERT_EQ(out.size(), 1u);
-  auto lines = flattenForFill(out[0].path, 1e-4);
-  auto skeleton = Skeleton::fromPath(s, {});
-  double worst = 0;
-  for (int i = 1; i < 1000; ++i) {
-    double sigma = skeleton[0].length() * i / 1000.0;
-    for (double n : {20.0, -20.0}) {
-      worst = std::max(worst, distanceToPolylines(skeleton[0].map(sigma, n), lines));
-    }
-  }
-  EXPECT_LT(worst * 4, 0.1);
-  EXPECT_GT(worst, 0);  // the fit is not a dense polyline through every sample
-  EXPECT_LT(testing::segmentCount(out[0].path), 200u);
-}
-
-}  // namespace
-}  // namespace sinew::skeletal
-
-namespace sinew::skeletal {
-namespace {
-
-TEST(ApplyStroke, ExamplesBlendSubStrokeWidths) {
-  StrokeLibrary library;
-  library.define("rect", rectangleStroke());
-  StrokeDefinition d;
-  d.picture.push_back(
-      SubStrokeApplication{"rect", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(0.5), 0});
-  d.examples.push_back(
-      {3, {SubStrokeApplication{"rect", polyline({{0, 0}, {3, 0}}), WidthSpec::constant(0.25), 0}}});
-  library.define("outer", d);
-  // k = (200 / 100) / 1 = 2: the sub-stroke is 0.375 thicknesses wide, 37.5 user units.
-  auto out = apply(library, "outer", along(polyline({{0, 0}, {200, 0}}), 100));
-  EXPECT_NEAR(coveredArea(out, -60, 60, 0.05), 200 * 37.5, 2);
-}
-
-
 // With /Allow too, a mitre within the limit is made by the map: the flesh flows round the
 // corner, so a thin white stripe that straddles the corner stays thin instead of painting the
 // whole mitre wedge over the black flesh.
@@ -624,18 +533,19 @@ TEST(ApplyStroke, DeepRecursionIsTheSameAtEveryResolution) {
     app.ctm = graphics::Matrix::scaling(scale, scale);
     results.push_back(apply(fernLibrary(6), "fern", app));
   }
-  for (size_t r = 0; r < results.size(); ++r) {
+  Point min0, max0;
+  bounds(results[0], min0, max0);
+  EXPECT_GT(min0.x, 30);  // the fern's own box: the stem starts at y = 60
+  EXPECT_GT(min0.y, 55);
+  EXPECT_LT(max0.x, 290);
+  EXPECT_LT(max0.y, 620);
+  for (size_t r = 1; r < results.size(); ++r) {
     Point min, max;
     bounds(results[r], min, max);
-    fprintf(stderr, "%zu: %zu items  %g %g  %g %g\n", r, results[r].size(), min.x, min.y, max.x, max.y);
-    double worst = 0; size_t worstI = 0;
-    for (size_t i = 0; i < results[r].size(); ++i) {
-      Point a, b;
-      results[r][i].path.bounds(a, b);
-      double d = graphics::length(b - a);
-      if (d > worst) { worst = d; worstI = i; }
-    }
-    fprintf(stderr, "  worst item %zu size %g\n", worstI, worst);
+    EXPECT_NEAR(min.x, min0.x, 2) << r;
+    EXPECT_NEAR(min.y, min0.y, 2) << r;
+    EXPECT_NEAR(max.x, max0.x, 2) << r;
+    EXPECT_NEAR(max.y, max0.y, 2) << r;
   }
 }
 
