@@ -45,6 +45,15 @@ Point firstDirection(std::initializer_list<Point> candidates, double scale) {
   return {1, 0};
 }
 
+// How fast the map folds with the offset: its Jacobian is 1 - n fold. Lateral lines whose tilt
+// converges never get past the point where a straight segment's would meet, however the
+// curvature bends them the other way: with the tilt of a near U-turn (up to kMaxTilt) that
+// bend would throw the flesh thousands of widths along the tangent.
+double foldRate(double curvature, double tilt, double tiltRate, double n) {
+  double curved = curvature * (1 + tilt * tilt) - tiltRate;
+  return n * curved >= n * -tiltRate ? curved : -tiltRate;
+}
+
 }  // namespace
 
 // Accumulates the segments of one subpath, then turns them into a Skeleton.
@@ -167,8 +176,8 @@ std::vector<Skeleton> Skeleton::fromPath(const Path& path, const SkeletonOptions
 }
 
 // A corner between `in` and `out`. The lateral lines of both segments meet on the bisector of
-// the corner; on the inner side (with /Avoid) always, on the outer side when the joint is a
-// mitre within the limit. Otherwise the outer side keeps the plain normals and the wedge
+// the corner; on the inner side with /Avoid, on the outer side (with /Avoid or /Allow) when the
+// joint is a mitre within the limit. Otherwise the outer side keeps the plain normals and the wedge
 // between them is filled by the joint.
 void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& options) {
   if (options.style == StrokeStyle::Ribbon) return;  // one fixed lateral axis needs no joints
@@ -189,7 +198,10 @@ void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& option
   }
   bool mitreWithinLimit =
       options.join == Join::Miter && std::cos(turn / 2) * options.miterLimit >= 1;
-  if (options.overlap == Overlap::Avoid && mitreWithinLimit) {
+  // The outer side never folds, so a mitre is made by the map whatever /Overlap says; a
+  // wedge swept round the corner would paint the whole mitre with whatever flesh lies on
+  // the corner's lateral line, however thin it is along the path.
+  if (mitreWithinLimit) {
     in.tiltEnd[outer] = -halfTan;
     out.tiltStart[outer] = halfTan;
     return;
@@ -275,7 +287,7 @@ Point Skeleton::map(double sigma, double n) const {
   double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
   // The map's Jacobian is 1 - n (curvature (1 + tilt^2) - tiltRate): where it would turn
   // negative the flesh would fold, so the offset stops at the centre of curvature.
-  double fold = f.curvature * (1 + tilt * tilt) - tiltRate;
+  double fold = foldRate(f.curvature, tilt, tiltRate, n);
   if (n * fold > 1) n = 1 / fold;
   return f.point + (leftNormal(f.tangent) + f.tangent * tilt) * n;
 }
@@ -290,7 +302,7 @@ double Skeleton::lateralConvergence(double sigma, double n) const {
   double r = local / s.length;
   double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * r;
   double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
-  double fold = frameAt(s, local).curvature * (1 + tilt * tilt) - tiltRate;
+  double fold = foldRate(frameAt(s, local).curvature, tilt, tiltRate, n);
   return std::max(0.0, 1 - n * fold);
 }
 

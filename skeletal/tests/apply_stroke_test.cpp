@@ -471,5 +471,83 @@ TEST(ApplyStroke, ExamplesBlendSubStrokeWidths) {
   EXPECT_NEAR(coveredArea(out, -60, 60, 0.05), 200 * 37.5, 2);
 }
 
+// With /Allow too, a mitre within the limit is made by the map: the flesh flows round the
+// corner, so a thin white stripe that straddles the corner stays thin instead of painting the
+// whole mitre wedge over the black flesh.
+TEST(ApplyStroke, AllowedOverlapMitreFlowsRoundTheCorner) {
+  StrokeDefinition d = rectangleStroke();
+  d.overlap = Overlap::Allow;
+  double corner = 100 / (100 + std::hypot(50.0, 40.0));  // u of the corner
+  d.picture.push_back(
+      item(rectanglePath({corner - 0.005, -0.5}, {corner + 0.005, 0.5}), {1, 1, 1}));
+  StrokeLibrary library = libraryWith("striped", d);
+  std::vector<FleshItem> out =
+      apply(library, "striped", along(polyline({{0, 0}, {100, 0}, {50, 40}}), 50));
+  ASSERT_EQ(out.size(), 2u);
+  Point inWedge{120, -20};  // beyond the chord of the outer corner, off the bisector
+  EXPECT_TRUE(coversPoint({out[0]}, inWedge));
+  EXPECT_FALSE(coversPoint({out[1]}, inWedge));
+  EXPECT_TRUE(coversPoint({out[0]}, {165, -24}));  // near the mitre tip (171.3, -25)
+}
+
+// The fern of samples/strokes/fern.ps with a rectangle as its leaf: a stem piece and three
+// `self` applications (the rest of the fern, two leaflets), widths in proportion to length.
+StrokeLibrary fernLibrary(int maxDepth) {
+  auto curve = [](Point p0, Point c1, Point c2, Point p3) {
+    Path path;
+    path.moveTo(p0);
+    path.cubicTo(c1, c2, p3);
+    return path;
+  };
+  StrokeDefinition fern;
+  fern.picture.push_back(item(polyline({{0, -1.2}, {24, -0.8}, {24, 0.8}, {0, 1.2}}, true)));
+  fern.picture.push_back(SubStrokeApplication{
+      "fern", curve({22, 0}, {50, 4}, {78, 12}, {96, 22}), WidthSpec::constant(22), 0});
+  fern.picture.push_back(SubStrokeApplication{
+      "fern", curve({22, 0}, {30, 14}, {36, 22}, {40, 26}), WidthSpec::constant(9), 0});
+  fern.picture.push_back(SubStrokeApplication{
+      "fern", curve({22, 0}, {32, -12}, {40, -20}, {46, -24}), WidthSpec::constant(9), 0});
+  fern.backbone1 = {100, 0};
+  fern.thickness = 30;
+  fern.maxDepth = maxDepth;
+  fern.minSize = 1;
+  fern.terminal = "leaf";
+  StrokeDefinition leaf;
+  leaf.picture.push_back(item(rectanglePath({0, -10}, {100, 10})));
+  leaf.backbone1 = {100, 0};
+  leaf.thickness = 40;
+  StrokeLibrary library = libraryWith("fern", fern);
+  EXPECT_EQ(library.define("leaf", leaf), DefinitionError::None);
+  return library;
+}
+
+// Deep expansion shrinks the applications to a few device pixels; what they draw must still be
+// where the outer maps put it, whatever the resolution.
+TEST(ApplyStroke, DeepRecursionIsTheSameAtEveryResolution) {
+  Path path;
+  path.moveTo({195, 60});
+  path.cubicTo({175, 260}, {215, 480}, {335, 680});
+  Application app = along(path, 150);
+  std::vector<std::vector<FleshItem>> results;
+  for (double scale : {1.0, 2.0, 4.0}) {
+    app.ctm = graphics::Matrix::scaling(scale, scale);
+    results.push_back(apply(fernLibrary(6), "fern", app));
+  }
+  Point min0, max0;
+  bounds(results[0], min0, max0);
+  EXPECT_GT(min0.x, 30);  // the fern's own box: the stem starts at y = 60
+  EXPECT_GT(min0.y, 55);
+  EXPECT_LT(max0.x, 290);
+  EXPECT_LT(max0.y, 620);
+  for (size_t r = 1; r < results.size(); ++r) {
+    Point min, max;
+    bounds(results[r], min, max);
+    EXPECT_NEAR(min.x, min0.x, 2) << r;
+    EXPECT_NEAR(min.y, min0.y, 2) << r;
+    EXPECT_NEAR(max.x, max0.x, 2) << r;
+    EXPECT_NEAR(max.y, max0.y, 2) << r;
+  }
+}
+
 }  // namespace
 }  // namespace sinew::skeletal
