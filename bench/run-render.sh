@@ -10,7 +10,7 @@ sinew=${1:-$here/../build/cli/sinew}
 runs=${2:-2}
 shift 2 2>/dev/null || shift $#
 dpis=("$@"); [[ ${#dpis[@]} -gt 0 ]] || dpis=(300 600)
-corpus=${CORPUS:-/work/shared/corpus/ps}
+corpus=${CORPUS:-$(cd "$(dirname "$0")/../.." && pwd)/shared/corpus/ps}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 

@@ -7,7 +7,7 @@ seconds=${1:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${SINEW_FUZZ_BUILD:-$root/build-fuzz}
 work=${SINEW_FUZZ_WORK:-$build/fuzz-work}
-corpus_ps=${SINEW_CORPUS_PS:-/work/shared/corpus/ps}
+corpus_ps=${SINEW_CORPUS_PS:-$(cd "$(dirname "$0")/../.." && pwd)/shared/corpus/ps}
 
 if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \

@@ -1,6 +1,6 @@
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 # Debian's imported target names /usr/include/opencv4, which does not exist; CMake refuses
-# a missing include directory, so drop it (see /work/shared/debian-notes.md).
+# a missing include directory, so drop it (see ../shared/debian-notes.md).
 get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
 list(FILTER _oiio_includes EXCLUDE REGEX "/usr/include/opencv4")
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_includes}")

@@ -3,7 +3,12 @@
 # program that is not installed exit 77 and are reported as skipped.
 find_program(GHOSTSCRIPT gs)
 set(render_dir ${CMAKE_CURRENT_SOURCE_DIR})
-set(SINEW_CORPUS_DIR /work/shared/corpus/ps CACHE PATH "Folder of the PostScript test corpus")
+# The corpus lives in shared/, beside the checkout (../shared/corpus/ps).
+get_filename_component(_sinew_default_corpus ${PROJECT_SOURCE_DIR}/../shared/corpus/ps ABSOLUTE)
+if(NOT EXISTS ${_sinew_default_corpus})
+  set(_sinew_default_corpus /work/shared/corpus/ps)
+endif()
+set(SINEW_CORPUS_DIR ${_sinew_default_corpus} CACHE PATH "Folder of the PostScript test corpus")
 
 # Renderings that do not reach the bar yet (file.dpi, or format.file for vector read-back): their
 # tests are named render.known_failure.* and marked WILL_FAIL, so that reaching the bar shows up
