@@ -13,7 +13,7 @@ if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
         -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 fi
-ninja -C "$build" -j1 sinew_scanner_fuzzer sinew_interpreter_fuzzer sinew_skeletal_fuzzer
+ninja -C "$build" -j"${SINEW_FUZZ_JOBS:-1}" sinew_scanner_fuzzer sinew_interpreter_fuzzer sinew_skeletal_fuzzer
 
 ps_seeds="$root/testsuite/ops $root/testsuite/conformance $root/testsuite/security $root/testsuite/hostile"
 [ -d "$corpus_ps" ] && ps_seeds="$ps_seeds $corpus_ps"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test: the normal build, then the same suite under
-# AddressSanitizer and UndefinedBehaviorSanitizer, then a short run of each fuzzer.
+# AddressSanitizer and UndefinedBehaviorSanitizer, then a short run of each libFuzzer target.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup-debian.sh --test
@@ -14,3 +14,6 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSINEW_SANITIZE=ON >
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE slow
+
+# A short run of each fuzzer (scanner, whole interpreter, skeletal engine) on the seed corpora.
+SINEW_FUZZ_JOBS="$jobs" bash fuzz/run-all.sh 20
