@@ -67,14 +67,19 @@ void opMoveto(Interpreter& I) {
   I.pop(2);
 }
 
-// dx dy rmoveto -
-void opRmoveto(Interpreter& I) {
-  Point delta = pointOperand(I, 0);
+// The device point `delta` (user space) away from the current point: rmoveto, rlineto.
+Point relativeToCurrent(Interpreter& I, Point delta) {
   auto& g = G(I);
   if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
   Point d = singlePrecision(g.gs.path.currentPoint() + g.gs.ctm.applyDelta(delta));
   if (!std::isfinite(d.x) || !std::isfinite(d.y)) throwError(ErrorCode::undefinedresult);
-  g.gs.path.moveTo(d);
+  return d;
+}
+
+// dx dy rmoveto -
+void opRmoveto(Interpreter& I) {
+  Point d = relativeToCurrent(I, pointOperand(I, 0));
+  G(I).gs.path.moveTo(d);
   I.pop(2);
 }
 
@@ -90,13 +95,9 @@ void opLineto(Interpreter& I) {
 
 // dx dy rlineto -
 void opRlineto(Interpreter& I) {
-  Point delta = pointOperand(I, 0);
-  auto& g = G(I);
-  if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
-  Point d = singlePrecision(g.gs.path.currentPoint() + g.gs.ctm.applyDelta(delta));
-  if (!std::isfinite(d.x) || !std::isfinite(d.y)) throwError(ErrorCode::undefinedresult);
+  Point d = relativeToCurrent(I, pointOperand(I, 0));
   checkPathSize(I);
-  g.gs.path.lineTo(d);
+  G(I).gs.path.lineTo(d);
   I.pop(2);
 }
 
