@@ -10,6 +10,7 @@ add_library(sinew_vector
   number_format.cpp
   pdf_writer.cpp
   png_encoder.cpp
+  single_page_writer.cpp
   svg_writer.cpp
   vector_writer.cpp
 )

@@ -1,7 +1,6 @@
 #include "vector/eps_writer.h"
 
 #include <cmath>
-#include <exception>
 
 #include "vector/content_stream.h"
 #include "vector/drawable.h"
@@ -82,40 +81,6 @@ std::string epsDocument(const graphics::Page& page) {
   // none of its own when the file has one.
   out += "restore\nend\nshowpage\n%%Trailer\n%%EOF\n";
   return out;
-}
-
-ErrorMessage EpsWriter::open(const std::string& path) {
-  hasPage_ = false;
-  return file_.open(path);
-}
-
-ErrorMessage EpsWriter::addPage(const graphics::Page& page) {
-  if (!file_.isOpen()) return std::string("EPS writer: no open output file");
-  if (hasPage_) {
-    file_.abandon();
-    return std::string("EPS writer: an EPS file holds one page; put %d in the output name for one file per page");
-  }
-  if (!pageSizePoints(page)) {
-    file_.abandon();
-    return std::string("EPS writer: the page has no area or an invalid resolution");
-  }
-  try {
-    file_.write(epsDocument(page));
-  } catch (const std::exception& e) {
-    file_.abandon();
-    return std::string("EPS writer: ") + e.what();
-  }
-  hasPage_ = true;
-  return std::nullopt;
-}
-
-ErrorMessage EpsWriter::finish() {
-  if (!file_.isOpen()) return std::string("EPS writer: no open output file");
-  if (!hasPage_) {
-    file_.abandon();
-    return std::string("EPS writer: no page to write");
-  }
-  return file_.commit();
 }
 
 }  // namespace sinew::vector

@@ -6,23 +6,17 @@
 
 #include <string>
 
-#include "vector/vector_writer.h"
+#include "vector/single_page_writer.h"
 
 namespace sinew::vector {
 
-class EpsWriter final : public VectorWriter {
- public:
-  ErrorMessage open(const std::string& path) override;
-  // The one page of the file; a second call is an error.
-  ErrorMessage addPage(const graphics::Page& page) override;
-  ErrorMessage finish() override;
-
- private:
-  AtomicFile file_;
-  bool hasPage_ = false;
-};
-
 // The whole EPS file for one page whose size pageSizePoints() accepts.
 std::string epsDocument(const graphics::Page& page);
+
+class EpsWriter final : public SinglePageWriter {
+ protected:
+  const char* formatName() const override { return "EPS"; }
+  std::string document(const graphics::Page& page) const override { return epsDocument(page); }
+};
 
 }  // namespace sinew::vector

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <exception>
 #include <set>
 
 #include "vector/drawable.h"
@@ -249,40 +248,6 @@ std::string svgDocument(const graphics::Page& page) {
   groups.closeAll();
   out += "</svg>\n";
   return out;
-}
-
-ErrorMessage SvgWriter::open(const std::string& path) {
-  hasPage_ = false;
-  return file_.open(path);
-}
-
-ErrorMessage SvgWriter::addPage(const graphics::Page& page) {
-  if (!file_.isOpen()) return std::string("SVG writer: no open output file");
-  if (hasPage_) {
-    file_.abandon();
-    return std::string("SVG writer: an SVG file holds one page; put %d in the output name for one file per page");
-  }
-  if (!pageSizePoints(page)) {
-    file_.abandon();
-    return std::string("SVG writer: the page has no area or an invalid resolution");
-  }
-  try {
-    file_.write(svgDocument(page));
-  } catch (const std::exception& e) {
-    file_.abandon();
-    return std::string("SVG writer: ") + e.what();
-  }
-  hasPage_ = true;
-  return std::nullopt;
-}
-
-ErrorMessage SvgWriter::finish() {
-  if (!file_.isOpen()) return std::string("SVG writer: no open output file");
-  if (!hasPage_) {
-    file_.abandon();
-    return std::string("SVG writer: no page to write");
-  }
-  return file_.commit();
 }
 
 }  // namespace sinew::vector
