@@ -26,7 +26,7 @@ GraphicsContext& graphicsOf(Interpreter& I) { return I.extension<GraphicsContext
 Matrix GraphicsContext::defaultMatrix() const {
   double sx = device.xResolution / 72.0, sy = device.yResolution / 72.0;
   Matrix m{sx, 0, 0, -sy, 0, static_cast<double>(page.heightPixels)};
-  return concat(Matrix::translation(device.originOffset.x, device.originOffset.y), m);
+  return singlePrecisionMatrix(concat(Matrix::translation(device.originOffset.x, device.originOffset.y), m));
 }
 
 void GraphicsContext::resetPage() {

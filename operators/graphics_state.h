@@ -131,6 +131,13 @@ Color cmykToDeviceRgb(float c, float m, float y, float k);
 // Reads a 6-element numeric array operand into a Matrix (typecheck/rangecheck as PostScript).
 Matrix matrixFromArray(const interp::Object& array);
 void storeMatrix(interp::Interpreter& I, const interp::Object& array, const Matrix& m);
+// The matrix at single precision, as Ghostscript holds the CTM (so that its digits print the same).
+Matrix singlePrecisionMatrix(const Matrix& m);
+// A user point in device space in Ghostscript's order of operations (so that it rounds the same).
+Point transformPoint(const Matrix& m, Point user);
+// A device point in user space as Ghostscript maps it back: through the matrix held at single
+// precision, dividing directly when it has no rotation; undefinedresult when it is singular.
+Point inverseTransform(const Matrix& m, Point device);
 // Reads the point operands (x y) at stack positions i+1, i.
 Point pointOperand(interp::Interpreter& I, size_t i);
 

@@ -47,10 +47,63 @@ Object& matrixOperand(Interpreter& I, size_t i) {
 
 bool topIsMatrix(Interpreter& I) { return I.count() > 0 && I.operand(0).isArrayLike(); }
 
-Matrix invertOrError(const Matrix& m) {
-  auto inv = m.inverted();
-  if (!inv) throwError(ErrorCode::undefinedresult);
-  return *inv;
+float toFloat(double v) {
+  volatile float f = static_cast<float>(v);  // g++ -O2 would otherwise keep the double
+  return f;
+}
+
+// The inverse as Ghostscript computes it from a single-precision matrix: products rounded to
+// single precision (so that its results reproduce the Adobe test suite's), and each element
+// rounded as it is stored.
+float singleDeterminant(const Matrix& m) { return toFloat(toFloat(m.a * m.d) - toFloat(m.b * m.c)); }
+
+Matrix psInverse(const Matrix& matrix) {
+  Matrix m = singlePrecisionMatrix(matrix);
+  Matrix r;
+  if (m.b == 0 && m.c == 0) {
+    if (m.a == 0 || m.d == 0) throwError(ErrorCode::undefinedresult);
+    float ia = toFloat(1.0 / m.a), id = toFloat(1.0 / m.d);
+    r = {ia, 0, 0, id, toFloat(-ia * toFloat(m.tx)), toFloat(-id * toFloat(m.ty))};
+    return r;
+  }
+  double det = singleDeterminant(m);
+  if (det == 0 || !std::isfinite(det)) throwError(ErrorCode::undefinedresult);
+  r.a = toFloat(m.d / det);
+  r.b = toFloat(-m.b / det);
+  r.c = toFloat(-m.c / det);
+  r.d = toFloat(m.a / det);
+  r.tx = toFloat((toFloat(m.ty * m.c) - toFloat(m.tx * m.d)) / det);
+  r.ty = toFloat((toFloat(m.tx * m.b) - toFloat(m.ty * m.a)) / det);
+  return r;
+}
+
+// A distance through the matrix, as gs_distance_transform (double arithmetic throughout).
+Point psTransformDelta(const Matrix& m, Point p) {
+  Point r{p.x * m.a, p.y * m.d};
+  if (m.c != 0) r.x += p.y * m.c;
+  if (m.b != 0) r.y += p.x * m.b;
+  return r;
+}
+
+// Inverse mapping of a point (with translation) or a distance, as gs_point_transform_inverse and
+// gs_distance_transform_inverse: an axis-aligned or axis-swapping matrix divides, anything else
+// goes through the inverse matrix (points, and distances in the CTM, whose inverse Ghostscript
+// keeps) or through the determinant (distances in a matrix operand).
+enum class InverseOf { Point, Distance, CtmDistance };
+
+Point inverseMap(const Matrix& matrix, Point p, InverseOf kind) {
+  Matrix m = singlePrecisionMatrix(matrix);
+  double tx = kind == InverseOf::Point ? m.tx : 0, ty = kind == InverseOf::Point ? m.ty : 0;
+  if (m.b == 0 && m.c == 0) {
+    if (m.a == 0 || m.d == 0) throwError(ErrorCode::undefinedresult);
+    return {(p.x - tx) / m.a, (p.y - ty) / m.d};
+  }
+  if (m.a == 0 && m.d == 0) return {(p.y - ty) / m.b, (p.x - tx) / m.c};
+  if (kind == InverseOf::Point) return transformPoint(psInverse(m), p);
+  if (kind == InverseOf::CtmDistance) return psTransformDelta(psInverse(m), p);
+  double det = singleDeterminant(m);
+  if (det == 0 || !std::isfinite(det)) throwError(ErrorCode::undefinedresult);
+  return {(p.x * m.d - p.y * m.c) / det, (p.y * m.a - p.x * m.b) / det};
 }
 
 void checkFinite(const Matrix& m) {
@@ -81,7 +134,7 @@ void opCurrentmatrix(Interpreter& I) { storeMatrix(I, matrixOperand(I, 0), G(I).
 void opSetmatrix(Interpreter& I) {
   Matrix m = matrixFromArray(I.operand(0));
   checkFinite(m);
-  G(I).gs.ctm = m;
+  G(I).gs.ctm = singlePrecisionMatrix(m);
   I.pop();
 }
 
@@ -97,7 +150,7 @@ void transformOrStore(Interpreter& I, const Matrix& m, size_t operands) {
   }
   Matrix ctm = concat(m, G(I).gs.ctm);
   checkFinite(ctm);
-  G(I).gs.ctm = ctm;
+  G(I).gs.ctm = singlePrecisionMatrix(ctm);
   I.pop(operands);
 }
 
@@ -127,7 +180,7 @@ void opConcat(Interpreter& I) {
   Matrix m = matrixFromArray(I.operand(0));
   Matrix ctm = concat(m, G(I).gs.ctm);
   checkFinite(ctm);
-  G(I).gs.ctm = ctm;
+  G(I).gs.ctm = singlePrecisionMatrix(ctm);
   I.pop();
 }
 
@@ -144,7 +197,7 @@ void opConcatmatrix(Interpreter& I) {
 void opInvertmatrix(Interpreter& I) {
   Object dst = matrixOperand(I, 0);
   Matrix m = matrixFromArray(I.operand(1));
-  storeMatrix(I, dst, invertOrError(m));
+  storeMatrix(I, dst, psInverse(m));
   I.pop(2);
   I.push(dst);
 }
@@ -155,19 +208,20 @@ template <PointMap Kind>
 void mapPoint(Interpreter& I) {
   Matrix m;
   size_t at = 0;
-  if (topIsMatrix(I)) {
+  bool ofCtm = !topIsMatrix(I);
+  if (ofCtm) {
+    m = G(I).gs.ctm;
+  } else {
     m = matrixFromArray(I.operand(0));
     at = 1;
-  } else {
-    m = G(I).gs.ctm;
   }
   Point p = pointOperand(I, at);
   Point r;
   switch (Kind) {
-    case PointMap::Transform: r = m.apply(p); break;
-    case PointMap::DTransform: r = m.applyDelta(p); break;
-    case PointMap::ITransform: r = invertOrError(m).apply(p); break;
-    case PointMap::IDTransform: r = invertOrError(m).applyDelta(p); break;
+    case PointMap::Transform: r = transformPoint(singlePrecisionMatrix(m), p); break;
+    case PointMap::DTransform: r = psTransformDelta(singlePrecisionMatrix(m), p); break;
+    case PointMap::ITransform: r = inverseMap(m, p, InverseOf::Point); break;
+    case PointMap::IDTransform: r = inverseMap(m, p, ofCtm ? InverseOf::CtmDistance : InverseOf::Distance); break;
   }
   I.pop(at + 2);
   I.push(realResult(r.x));
@@ -184,6 +238,24 @@ const OperatorDef kMatrixOperators[] = {
 };
 
 }  // namespace
+
+// A point through the matrix in Ghostscript's order of operations: each product rounded to single
+// precision and added to the translation at single precision, then the cross term (skipped when
+// zero) added at double.
+Point transformPoint(const Matrix& m, Point p) {
+  Point r{toFloat(toFloat(p.x * m.a) + toFloat(m.tx)), toFloat(toFloat(p.y * m.d) + toFloat(m.ty))};
+  if (m.c != 0) r.x += toFloat(p.y * m.c);
+  if (m.b != 0) r.y += toFloat(p.x * m.b);
+  return r;
+}
+
+Matrix singlePrecisionMatrix(const Matrix& m) {
+  // (volatile: g++ -O2 would fold the double -> float -> double round trip away)
+  auto f = [](double v) { volatile float x = static_cast<float>(v); return static_cast<double>(x); };
+  return {f(m.a), f(m.b), f(m.c), f(m.d), f(m.tx), f(m.ty)};
+}
+
+Point inverseTransform(const Matrix& m, Point device) { return inverseMap(m, device, InverseOf::Point); }
 
 void registerMatrixOperators(Interpreter& I) { I.registerOperators(kMatrixOperators); }
 

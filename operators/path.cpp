@@ -37,6 +37,12 @@ Point toDevice(Interpreter& I, Point user) {
   return d;
 }
 
+// Ghostscript stores path points in 24.8 fixed point (rounded to 1/256 device pixel), so what
+// pathbbox and pathforall report back carries that quantization; sinew reports the same.
+Point deviceFixedPoint(Point d) {
+  return {std::floor(d.x * 256.0 + 0.5) / 256.0, std::floor(d.y * 256.0 + 0.5) / 256.0};
+}
+
 void checkPathSize(Interpreter& I) {
   if (G(I).gs.path.points().size() >= kMaxPathPoints) throwError(ErrorCode::limitcheck);
 }
@@ -183,14 +189,15 @@ void opPathbbox(Interpreter& I) {
   const auto& points = g.gs.path.points();
   size_t n = points.size();
   if (verbs.size() > 1 && verbs.back() == Verb::Move) --n;
-  mn = mx = points[0];
+  mn = mx = deviceFixedPoint(points[0]);
   for (size_t i = 0; i < n; ++i) {
-    mn.x = std::min(mn.x, points[i].x); mn.y = std::min(mn.y, points[i].y);
-    mx.x = std::max(mx.x, points[i].x); mx.y = std::max(mx.y, points[i].y);
+    Point p = deviceFixedPoint(points[i]);
+    mn.x = std::min(mn.x, p.x); mn.y = std::min(mn.y, p.y);
+    mx.x = std::max(mx.x, p.x); mx.y = std::max(mx.y, p.y);
   }
-  auto inv = g.gs.ctm.inverted();
-  if (!inv) throwError(ErrorCode::undefinedresult);
-  Point corners[4] = {inv->apply(mn), inv->apply({mx.x, mn.y}), inv->apply(mx), inv->apply({mn.x, mx.y})};
+  const Matrix& ctm = g.gs.ctm;
+  Point corners[4] = {inverseTransform(ctm, mn), inverseTransform(ctm, {mn.x, mx.y}),
+                      inverseTransform(ctm, {mx.x, mn.y}), inverseTransform(ctm, mx)};
   Point lo = corners[0], hi = corners[0];
   for (Point c : corners) {
     lo.x = std::min(lo.x, c.x); lo.y = std::min(lo.y, c.y);
@@ -222,11 +229,9 @@ void opPathforallMark(Interpreter&) {}
 void opPathforall(Interpreter& I) {
   for (int i = 0; i < 4; ++i) I.procOperand(i);
   auto& g = G(I);
-  auto inv = g.gs.ctm.inverted();
-  if (!inv) throwError(ErrorCode::undefinedresult);
   auto* state = I.vm.newExternal<PathForallStore>();
   state->verbs = g.gs.path.verbs();
-  for (Point p : g.gs.path.points()) state->points.push_back(inv->apply(p));
+  for (Point p : g.gs.path.points()) state->points.push_back(inverseTransform(g.gs.ctm, deviceFixedPoint(p)));
   for (int i = 0; i < 4; ++i) state->procs[i] = I.operand(3 - i);
   I.pop(4);
   Object s;
