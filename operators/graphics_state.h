@@ -89,6 +89,13 @@ class GraphicsContext final : public interp::Extension {
   // Receives every finished page (showpage, copypage); the command line renders or writes it.
   std::function<void(const graphics::Page&)> pageSink;
   PaintCapture* capture = nullptr;  // non-null while painting is being recorded
+  // While a Type 3 BuildChar runs under charpath, fill and eofill hand their path here and stroke
+  // its path (or, for `true charpath`, its outline), as Ghostscript does; nothing is painted.
+  struct CharpathCollector {
+    Path path;
+    bool strokeOutlines = false;
+  };
+  CharpathCollector* charpath = nullptr;
   int pagesShown = 0;
 
   Matrix defaultMatrix() const;

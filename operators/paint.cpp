@@ -20,7 +20,8 @@ GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
 
 void fillCurrent(Interpreter& I, graphics::FillRule rule) {
   auto& g = G(I);
-  g.fillPath(g.gs.path, rule);
+  if (g.charpath) g.charpath->path.append(g.gs.path);
+  else g.fillPath(g.gs.path, rule);
   g.gs.path.clear();
 }
 
@@ -46,7 +47,8 @@ void opStroke(Interpreter& I) {
     skeletalStrokeHook(I, false);
     return;
   }
-  g.fillPath(strokeOutlineOfCurrentPath(I), graphics::FillRule::NonZero);
+  if (g.charpath) g.charpath->path.append(g.charpath->strokeOutlines ? strokeOutlineOfCurrentPath(I) : g.gs.path);
+  else g.fillPath(strokeOutlineOfCurrentPath(I), graphics::FillRule::NonZero);
   g.gs.path.clear();
 }
 

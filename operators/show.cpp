@@ -40,7 +40,11 @@ struct ShowJob final : ExternalStore {
   Point type3Width;      // glyph space, from setcharwidth / setcachedevice
   size_t savedStackDepth = 0;
   PaintCapture* savedCapture = nullptr;
-  size_t byteSize() const override { return sizeof(*this) + codes.size(); }
+  GraphicsContext::CharpathCollector charpath;  // a Type 3 glyph's path under charpath
+  GraphicsContext::CharpathCollector* savedCharpath = nullptr;
+  size_t byteSize() const override {
+    return sizeof(*this) + codes.size() + charpath.path.points().size() * sizeof(Point);
+  }
   void forEachReference(const std::function<void(const Object&)>& visit) const override {
     visit(font);
     visit(proc);
@@ -188,8 +192,13 @@ void startType3Glyph(Interpreter& I, Object jobObject, ShowJob& job) {
   g.gs.path.clear();
   g.gs.font = job.font;
   job.savedCapture = g.capture;
+  job.savedCharpath = g.charpath;
   if (job.mode == ShowMode::Stringwidth || job.mode == ShowMode::Charpath || job.mode == ShowMode::Cshow)
     g.capture = &discardCapture;
+  if (job.mode == ShowMode::Charpath) {
+    job.charpath.path.clear();
+    g.charpath = &job.charpath;
+  }
   job.inType3 = true;
   job.type3Width = {0, 0};
   type3Jobs().push_back(&job);
@@ -214,6 +223,11 @@ void endType3Glyph(Interpreter& I, ShowJob& job) {
     g.stack.pop_back();
   }
   g.capture = job.savedCapture;
+  g.charpath = job.savedCharpath;
+  if (job.mode == ShowMode::Charpath) {
+    g.gs.path.append(job.charpath.path);
+    job.charpath.path.clear();
+  }
   job.inType3 = false;
   if (!type3Jobs().empty()) type3Jobs().pop_back();
 }
@@ -403,8 +417,10 @@ void opStringwidth(Interpreter& I) { startJob(I, newJob(I, ShowMode::Stringwidth
 
 // string bool charpath -
 void opCharpath(Interpreter& I) {
-  I.booleanOperand(0);
-  startJob(I, newJob(I, ShowMode::Charpath, 1), 2);
+  bool strokeOutlines = I.booleanOperand(0);
+  ShowJob* job = newJob(I, ShowMode::Charpath, 1);
+  job->charpath.strokeOutlines = strokeOutlines;
+  startJob(I, job, 2);
 }
 
 // wx wy setcharwidth -
