@@ -3,6 +3,7 @@ add_library(sinew_graphics
   dash.cpp
   flatten.cpp
   geometry.cpp
+  hit_test.cpp
   measure.cpp
   path.cpp
   path_ops.cpp
@@ -15,6 +16,7 @@ add_executable(sinew_graphics_tests
   tests/arc_test.cpp
   tests/dash_test.cpp
   tests/flatten_test.cpp
+  tests/hit_test_test.cpp
   tests/path_ops_test.cpp
   tests/stroke_test.cpp
 )

@@ -23,6 +23,7 @@ add_library(sinew_operators
   stack.cpp
   string.cpp
   type.cpp
+  user_path.cpp
   vm.cpp
 )
 target_include_directories(sinew_operators PUBLIC ${PROJECT_SOURCE_DIR})

@@ -24,12 +24,16 @@ void opArray(Interpreter& I) {
   I.operand(0) = I.vm.newArray(n);
 }
 
+}  // namespace
+
 size_t countToMark(Interpreter& I) {
   auto& s = I.operandStack();
   for (size_t i = s.size(); i-- > 0;)
     if (s[i].type == Type::Mark) return s.size() - 1 - i;
   throwError(ErrorCode::unmatchedmark);
 }
+
+namespace {
 
 // Gathers the n topmost operands into a new array, replacing them and the mark beneath.
 Object gatherIntoArray(Interpreter& I, size_t n, Type type) {

@@ -249,6 +249,7 @@ void opGsave(Interpreter& I) {
   g.checkRoomToSave();
   g.stack.push_back(g.gs);
   g.stack.back().savedBy = nullptr;
+  g.gs.savedClips.clear();  // cliprestore does not reach past a gsave (PLRM clipsave)
 }
 
 // - grestore -
@@ -657,8 +658,22 @@ void opCurrentundercolorremoval(Interpreter& I) {
 void opSetoverprint(Interpreter& I) { G(I).gs.overprint = I.booleanOperand(0); I.pop(); }
 void opCurrentoverprint(Interpreter& I) { I.push(Object::makeBool(G(I).gs.overprint)); }
 
-// num setsmoothness - (Level 3, accepted)
-void opSetsmoothness(Interpreter& I) { I.numberOperand(0); I.pop(); }
+// num setsmoothness -  /  - currentsmoothness num  (Level 3, kept; sinew draws no shadings by it)
+void opSetsmoothness(Interpreter& I) {
+  G(I).gs.smoothness = std::clamp(I.numberOperand(0), 0.0, 1.0);
+  I.pop();
+}
+void opCurrentsmoothness(Interpreter& I) { I.push(realObject(G(I).gs.smoothness)); }
+
+// - clipsave -  /  - cliprestore -  (Level 3): a stack of clipping paths within the graphics
+// state; cliprestore with nothing saved changes nothing, as in gs.
+void opClipsave(Interpreter& I) { G(I).gs.savedClips.push_back(G(I).gs.clip); }
+void opCliprestore(Interpreter& I) {
+  auto& gs = G(I).gs;
+  if (gs.savedClips.empty()) return;
+  gs.clip = gs.savedClips.back();
+  gs.savedClips.pop_back();
+}
 
 const OperatorDef kGraphicsStateOperators[] = {
     {"gsave", opGsave}, {"grestore", opGrestore}, {"grestoreall", opGrestoreall},
@@ -685,7 +700,8 @@ const OperatorDef kGraphicsStateOperators[] = {
     {"setblackgeneration", opSetblackgeneration}, {"currentblackgeneration", opCurrentblackgeneration},
     {"setundercolorremoval", opSetundercolorremoval}, {"currentundercolorremoval", opCurrentundercolorremoval},
     {"setoverprint", opSetoverprint}, {"currentoverprint", opCurrentoverprint},
-    {"setsmoothness", opSetsmoothness},
+    {"setsmoothness", opSetsmoothness}, {"currentsmoothness", opCurrentsmoothness},
+    {"clipsave", opClipsave}, {"cliprestore", opCliprestore},
 };
 
 }  // namespace

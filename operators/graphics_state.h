@@ -38,6 +38,7 @@ struct GState {
   Matrix ctm;
   Path path;  // device space
   std::shared_ptr<const ClipChain> clip;
+  std::vector<std::shared_ptr<const ClipChain>> savedClips;  // clipsave / cliprestore
   PaintColor color;
   interp::Object colorSpace;  // the operand of setcolorspace (a name or an array)
   Color deviceColor;          // color converted to device RGB
@@ -52,6 +53,7 @@ struct GState {
   interp::Object transfer, screenProc, halftone, blackGeneration, undercolorRemoval;
   double screenFrequency = 60, screenAngle = 45;
   bool overprint = false;
+  double smoothness = 0.02;  // Level 3 shading tolerance, as gs's initial value
   interp::SaveStore* savedBy = nullptr;  // non-null: this entry was pushed by save
 };
 
@@ -145,12 +147,16 @@ Point transformPoint(const Matrix& m, Point user);
 // A device point in user space as Ghostscript maps it back: through the matrix held at single
 // precision, dividing directly when it has no rotation; undefinedresult when it is singular.
 Point inverseTransform(const Matrix& m, Point device);
+// Ghostscript stores path points in 24.8 fixed point (rounded to 1/256 device pixel), so what
+// pathbbox, pathforall and upath report back carries that quantization; sinew reports the same.
+Point deviceFixedPoint(Point device);
 // Reads the point operands (x y) at stack positions i+1, i.
 Point pointOperand(interp::Interpreter& I, size_t i);
 
 void registerGraphicsStateOperators(interp::Interpreter&);
 void registerMatrixOperators(interp::Interpreter&);
 void registerPathOperators(interp::Interpreter&);
+void registerUserPathOperators(interp::Interpreter&);
 void registerPaintOperators(interp::Interpreter&);
 void registerDeviceOperators(interp::Interpreter&);
 

@@ -10,6 +10,9 @@ namespace sinew::operators {
 using interp::Interpreter;
 using interp::Object;
 
+// The number of operands above the topmost mark (unmatchedmark when there is none).
+size_t countToMark(Interpreter& I);
+
 // n copy on operands (the stack form of the polymorphic copy).
 void copyOperandsForCopy(Interpreter& I);
 

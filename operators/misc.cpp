@@ -1,4 +1,5 @@
 // Miscellaneous operators (PLRM 8.1 "Miscellaneous Operators").
+#include <string>
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -156,10 +157,37 @@ void opSetuserparams(Interpreter& I) {
   apply("MaxDictStack", I.budgets.maxDictStack, I.dictStack().size());
 }
 
+// ---- System parameters (PLRM C.3): what a program may read; there are no caches to size.
+
+// - currentsystemparams dict
+void opCurrentsystemparams(Interpreter& I) {
+  Object d = I.vm.newDict(16);
+  auto put = [&](const char* key, Object v) { dictPut(I.vm, d.dict, I.vm.name(key), v); };
+  put("ByteOrder", Object::makeBool(true));  // little-endian, as on the machines sinew runs on
+  put("RealFormat", I.vm.newString("IEEE"));
+  put("Revision", Object::makeInt(100));
+  put("BuildTime", Object::makeInt(0));
+  put("PrinterName", I.vm.newString("sinew"));
+  for (const char* cache : {"FontCache", "FormCache", "PatternCache", "UPathCache", "OutlineCache",
+                            "ScreenStorage", "DisplayList", "SourceList"}) {
+    put(("Max" + std::string(cache)).c_str(), Object::makeInt(0));
+    put(("Cur" + std::string(cache)).c_str(), Object::makeInt(0));
+  }
+  I.push(d);
+}
+
+// dict setsystemparams -   nothing can be changed from a document: the dictionary is checked
+// and its entries ignored (PLRM lets an interpreter ignore parameters it does not have).
+void opSetsystemparams(Interpreter& I) {
+  checkReadable(I.dictOperand(0));
+  I.pop();
+}
+
 const OperatorDef kMiscOperators[] = {
     {"defineuserobject", opDefineuserobject}, {"execuserobject", opExecuseruserobject},
     {"undefineuserobject", opUndefineuserobject}, {"currentuserparams", opCurrentuserparams},
-    {"setuserparams", opSetuserparams},
+    {"setuserparams", opSetuserparams}, {"currentsystemparams", opCurrentsystemparams},
+    {"setsystemparams", opSetsystemparams},
     {"bind", opBind},         {"version", opVersion},       {"product", opProduct},
     {"revision", opRevision}, {"serialnumber", opSerialnumber}, {"languagelevel", opLanguagelevel},
     {"realtime", opRealtime}, {"usertime", opUsertime},     {"echo", opPopOne},

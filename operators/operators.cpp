@@ -22,6 +22,7 @@ void registerAllOperators(Interpreter& I) {
   registerGraphicsStateOperators(I);  // first of the graphics families: installs the GraphicsContext
   registerMatrixOperators(I);
   registerPathOperators(I);
+  registerUserPathOperators(I);
   registerPaintOperators(I);
   registerDeviceOperators(I);
   registerFontOperators(I);

@@ -37,12 +37,6 @@ Point toDevice(Interpreter& I, Point user) {
   return d;
 }
 
-// Ghostscript stores path points in 24.8 fixed point (rounded to 1/256 device pixel), so what
-// pathbbox and pathforall report back carries that quantization; sinew reports the same.
-Point deviceFixedPoint(Point d) {
-  return {std::floor(d.x * 256.0 + 0.5) / 256.0, std::floor(d.y * 256.0 + 0.5) / 256.0};
-}
-
 void checkPathSize(Interpreter& I) {
   if (G(I).gs.path.points().size() >= kMaxPathPoints) throwError(ErrorCode::limitcheck);
 }
@@ -300,6 +294,10 @@ const OperatorDef kPathOperators[] = {
 };
 
 }  // namespace
+
+Point deviceFixedPoint(Point d) {
+  return {std::floor(d.x * 256.0 + 0.5) / 256.0, std::floor(d.y * 256.0 + 0.5) / 256.0};
+}
 
 void registerPathOperators(Interpreter& I) {
   I.registerOperators(kPathOperators);
