@@ -21,3 +21,5 @@ install(TARGETS sinew sinew_imageio
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         LIBRARY DESTINATION ${SINEW_MODULE_INSTALL_DIR})
 add_test(NAME cli.image_module COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/image_module_test.sh $<TARGET_FILE:sinew>)
+add_test(NAME cli.gif_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gif_test.sh $<TARGET_FILE:sinew>)
+set_tests_properties(cli.gif_output PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -78,7 +78,7 @@ void printUsage() {
       "usage: sinew [options] [FILE ...]\n"
       "Runs PostScript programs; skeletal strokes extend stroke (see docs/).\n"
       "  -o PATH, -sOutputFile=PATH   output (.png .exr .tif .jpg .gif .pdf .svg .eps; %d numbers pages)\n"
-      "  -sDEVICE=NAME                format by device name (png16m, pngalpha, png48, pdfwrite, svg, eps2write...)\n"
+      "  -sDEVICE=NAME                format by device name (png16m, pngalpha, png48, gif, pdfwrite, svg, eps2write...)\n"
       "  -r DPI, -rXxY                resolution (default 72)\n"
       "  -gWxH                        page size in device pixels\n"
       "  -sPAPERSIZE=a4|letter|...    page size by name (default a4)\n"
@@ -90,7 +90,7 @@ void printUsage() {
       "  --blend encoded|linear       blend edges in sRGB values (default) or linear light\n"
       "  --interactive                the interactive executive even when stdin is not a terminal\n"
       "  --draft                      draw skeletal strokes as their deformed reference rectangles\n"
-      "  --fps N                      frame rate of an animated GIF (default 12)\n"
+      "  --fps N                      frame rate of an animated GIF, 1 to 50 (default 12)\n"
       "  --threads N                  rendering threads (default: all cores)\n"
       "  --max-memory MB, --max-ops N, --timeout S   resource budgets (defaults 2048 MB,\n"
       "                               2e9 operations, 600 s; 0 ops or 0 s: unlimited)\n"
@@ -124,13 +124,21 @@ std::optional<Options> parseOptions(int argc, char** argv, std::string& error) {
       else { error = "--blend takes encoded or linear"; return std::nullopt; }
     } else if (a == "--draft") o.draft = true;
     else if (a == "--interactive") o.interactive = true;
-    else if (a == "--fps" || a == "--threads" || a == "--max-ops") {
-      if (!next(v) || !parseInt(v, n) || n < 0 || (a == "--fps" && (n < 1 || n > 100))) {
+    else if (a == "--fps") {
+      // GIF delays are whole hundredths of a second, and players show delays under 2/100 s
+      // as 1/10 s: beyond 50 frames per second a GIF would play slower, not faster.
+      if (!next(v)) return std::nullopt;
+      if (!parseInt(v, n) || n < 1 || n > 50) {
+        error = "bad value for --fps: " + v + " (a whole number of frames per second, 1 to 50)";
+        return std::nullopt;
+      }
+      o.fps = static_cast<int>(n);
+    } else if (a == "--threads" || a == "--max-ops") {
+      if (!next(v) || !parseInt(v, n) || n < 0) {
         error = "bad value for " + a;
         return std::nullopt;
       }
-      if (a == "--fps") o.fps = static_cast<int>(n);
-      else if (a == "--threads") o.threads = static_cast<int>(std::min<long long>(n, 256));
+      if (a == "--threads") o.threads = static_cast<int>(std::min<long long>(n, 256));
       else o.maxOperations = static_cast<unsigned long long>(n);
     } else if (a == "--max-memory" || a == "--timeout") {
       if (!next(v) || !parseNumber(v, num) || !(num > 0 || (a == "--timeout" && num == 0))) {

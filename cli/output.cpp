@@ -55,6 +55,24 @@ class RasterOutput final : public PageOutput {
   raster::OutputFormat format_;
 };
 
+// Every page a frame of one animated GIF, written as it is shown; the file is renamed into place
+// at the end, with the frames shown before an error.
+class AnimationOutput final : public PageOutput {
+ public:
+  explicit AnimationOutput(const Options& o) : PageOutput(o), writer_(o.outputFile, o.fps) {}
+
+ protected:
+  std::string writePage(const graphics::Page& page, int pageNumber) override {
+    raster::Image image = raster::renderPage(page, renderOptions(options_));
+    if (image.width == 0) return "cannot render page " + std::to_string(pageNumber);
+    return writer_.addFrame(image);
+  }
+  std::string finishOutput() override { return writer_.finish(); }
+
+ private:
+  raster::AnimationWriter writer_;
+};
+
 // PDF gathers every page in one file; SVG and EPS write one file per page.
 class VectorOutput final : public PageOutput {
  public:
@@ -117,6 +135,7 @@ std::unique_ptr<PageOutput> PageOutput::create(const Options& o, std::string& er
       return nullptr;
     }
   }
+  if (format->type == raster::FileType::GIF) return std::make_unique<AnimationOutput>(o);
   return std::make_unique<RasterOutput>(o, *format);
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include "raster/imageio_module.h"
@@ -160,7 +161,8 @@ std::string writeAny(const BasicImage<In>& image, const std::string& path,
   }
   OutputFormat format = requested;
   if (format.type == FileType::JPEG || format.bitsPerChannel != 16) format.bitsPerChannel = 8;
-  if (format.type == FileType::JPEG && format.channels == ChannelLayout::RGBA) {
+  if ((format.type == FileType::JPEG || format.type == FileType::GIF) &&
+      format.channels != ChannelLayout::RGB) {
     format.channels = ChannelLayout::RGB;
   }
   if (format.type == FileType::EXR) {
@@ -190,6 +192,7 @@ std::optional<OutputFormat> formatForPath(std::string_view path) {
     return OutputFormat{FileType::JPEG, ChannelLayout::RGB, 8};
   }
   if (extension == ".exr") return OutputFormat{FileType::EXR, ChannelLayout::RGBA, 16};
+  if (extension == ".gif") return OutputFormat{FileType::GIF, ChannelLayout::RGB, 8};
   return std::nullopt;
 }
 
@@ -215,6 +218,7 @@ std::optional<OutputFormat> formatForDevice(std::string_view device) {
       {"jpeg", {FileType::JPEG, ChannelLayout::RGB, 8}},
       {"jpeggray", {FileType::JPEG, ChannelLayout::Gray, 8}},
       {"exr", {FileType::EXR, ChannelLayout::RGBA, 16}},
+      {"gif", {FileType::GIF, ChannelLayout::RGB, 8}},
   };
   std::string name = lowercase(device);
   for (const Entry& entry : kDevices) {
@@ -229,6 +233,87 @@ std::string writeImage(const Image& image, const std::string& path, const Output
 
 std::string writeImage(const Image16& image, const std::string& path, const OutputFormat& format) {
   return writeAny(image, path, format);
+}
+
+}  // namespace sinew::raster
+
+namespace sinew::raster {
+
+AnimationWriter::AnimationWriter(std::string path, int framesPerSecond)
+    : path_(std::move(path)), delay_(delayCentiseconds(framesPerSecond)) {}
+
+AnimationWriter::~AnimationWriter() {
+  if (!temporary_.empty()) abandon({});
+}
+
+int AnimationWriter::delayCentiseconds(int framesPerSecond) {
+  if (framesPerSecond < 1) return 100;
+  return std::max(1, static_cast<int>(std::lround(100.0 / framesPerSecond)));
+}
+
+std::string AnimationWriter::abandon(const std::string& error) {
+  encoder_.reset();  // closes the file
+  if (!temporary_.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(temporary_, ec);
+    temporary_.clear();
+  }
+  state_ = State::Failed;
+  return error.empty() ? error : path_ + ": " + error;
+}
+
+std::string AnimationWriter::addFrame(const Image& image) {
+  if (state_ != State::Open) return path_ + ": the animation is closed";
+  if (image.empty() || image.pixels.size() != static_cast<size_t>(image.width) * image.height * 4) {
+    return abandon("nothing to write (empty image)");
+  }
+  if (!encoder_) {
+    std::string error;
+    const imageio::Functions* module = imageio::functions(error);
+    if (!module) return abandon(error);
+    width_ = image.width;
+    height_ = image.height;
+    temporary_ = temporaryPathFor(path_);
+    imageio::AnimationRequest request;
+    request.path = &temporary_;
+    request.width = width_;
+    request.height = height_;
+    request.delayCentiseconds = delay_;
+    encoder_ = module->openAnimation(request, error);
+    if (!encoder_) return abandon(error);
+  }
+  std::vector<uint8_t> samples = integerSamples<uint8_t>(image, ChannelLayout::RGB);
+  if (image.width != width_ || image.height != height_) {
+    std::vector<uint8_t> frame(static_cast<size_t>(width_) * height_ * 3, 255);
+    const size_t rowBytes = static_cast<size_t>(std::min(width_, image.width)) * 3;
+    for (int y = 0; y < std::min(height_, image.height); ++y) {
+      std::memcpy(frame.data() + static_cast<size_t>(y) * width_ * 3,
+                  samples.data() + static_cast<size_t>(y) * image.width * 3, rowBytes);
+    }
+    samples = std::move(frame);
+  }
+  if (std::string error = encoder_->addFrame(samples.data()); !error.empty()) return abandon(error);
+  ++frames_;
+  return {};
+}
+
+std::string AnimationWriter::finish() {
+  if (state_ == State::Failed) return path_ + ": the animation was abandoned after an error";
+  if (state_ == State::Finished || !encoder_) {
+    state_ = State::Finished;
+    return {};
+  }
+  std::string error = encoder_->finish();
+  encoder_.reset();
+  if (error.empty()) {
+    std::error_code ec;
+    std::filesystem::rename(temporary_, path_, ec);
+    if (ec) error = ec.message();
+  }
+  if (!error.empty()) return abandon(error);
+  temporary_.clear();
+  state_ = State::Finished;
+  return {};
 }
 
 }  // namespace sinew::raster

@@ -1,7 +1,9 @@
-// Writing rendered pages to image files through OpenImageIO: PNG, TIFF, JPEG, OpenEXR.
+// Writing rendered pages to image files through OpenImageIO: PNG, TIFF, JPEG, OpenEXR, and
+// animated GIF.
 // OpenImageIO lives in a module loaded on the first write (raster/imageio_module.h).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,7 +12,7 @@
 
 namespace sinew::raster {
 
-enum class FileType { PNG, TIFF, JPEG, EXR };
+enum class FileType { PNG, TIFF, JPEG, EXR, GIF };
 enum class ChannelLayout { Gray, RGB, RGBA };
 
 struct OutputFormat {
@@ -20,11 +22,11 @@ struct OutputFormat {
   friend bool operator==(const OutputFormat&, const OutputFormat&) = default;
 };
 
-// From the file name's extension (.png .exr .tif .tiff .jpg .jpeg, any case); nullopt otherwise.
-// PNG, TIFF and JPEG are 8-bit RGB; EXR is RGBA.
+// From the file name's extension (.png .exr .tif .tiff .jpg .jpeg .gif, any case); nullopt
+// otherwise. PNG, TIFF, JPEG and GIF are 8-bit RGB; EXR is RGBA.
 std::optional<OutputFormat> formatForPath(std::string_view path);
 // From a Ghostscript device name (png16m, pngalpha, png48, pnggray, tiff24nc, tiff48nc,
-// tiffgray, jpeg, jpeggray, ..., and exr). Palette and 1-bit devices get the nearest format
+// tiffgray, jpeg, jpeggray, ..., exr, and gif). Palette and 1-bit devices get the nearest format
 // OpenImageIO writes: png16 and png256 become 8-bit RGB, pngmono 8-bit gray.
 std::optional<OutputFormat> formatForDevice(std::string_view device);
 
@@ -35,5 +37,44 @@ std::optional<OutputFormat> formatForDevice(std::string_view device);
 // and a fixed date, so the same image always gives the same bytes.
 std::string writeImage(const Image& image, const std::string& path, const OutputFormat& format);
 std::string writeImage(const Image16& image, const std::string& path, const OutputFormat& format);
+
+namespace imageio {
+class AnimationEncoder;
+}
+
+// An animated GIF, every frame written as it is added so that only the latest frames are held
+// in memory, to a temporary file in the same directory that finish() renames over `path`: the
+// file is written whole or not at all. GIF stores the time between frames in hundredths of a
+// second, one delay for the whole file, so the frame rate is 100 / delayCentiseconds(fps).
+// Frames are composited over white and quantised by OpenImageIO (a 256-colour palette per frame,
+// dithered); the same frames always give the same bytes.
+class AnimationWriter {
+ public:
+  AnimationWriter(std::string path, int framesPerSecond);
+  ~AnimationWriter();  // unfinished: the temporary file is removed
+  AnimationWriter(const AnimationWriter&) = delete;
+  AnimationWriter& operator=(const AnimationWriter&) = delete;
+
+  // The first frame sets the size of the animation; a later frame of another size is drawn at
+  // the top left of a white frame of that size (cropped where it is larger). Returns an empty
+  // string on success, else what went wrong, after which the animation is abandoned.
+  std::string addFrame(const Image& image);
+  // Closes the file, checks it by reading it back and renames it into place. With no frames,
+  // nothing is written. Returns an empty string on success.
+  std::string finish();
+  int frameCount() const { return frames_; }
+
+  // The delay nearest 1/fps second, in hundredths (8 for 12 fps, which plays at 12.5).
+  static int delayCentiseconds(int framesPerSecond);
+
+ private:
+  std::string abandon(const std::string& error);
+
+  std::string path_, temporary_;
+  int delay_;
+  int width_ = 0, height_ = 0, frames_ = 0;
+  std::unique_ptr<imageio::AnimationEncoder> encoder_;
+  enum class State { Open, Finished, Failed } state_ = State::Open;
+};
 
 }  // namespace sinew::raster

@@ -3,6 +3,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cmath>
 #include <memory>
 
 namespace sinew::raster::imageio {
@@ -20,6 +21,7 @@ const char* oiioFormatName(FileType type) {
     case FileType::TIFF: return "tiff";
     case FileType::JPEG: return "jpeg";
     case FileType::EXR: return "openexr";
+    case FileType::GIF: return "gif";
   }
   return "png";
 }
@@ -51,6 +53,7 @@ OIIO::ImageSpec specFor(const EncodeRequest& request) {
       spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8),
                      kRec709Chromaticities);
       break;
+    case FileType::GIF: break;
   }
   return spec;
 }
@@ -95,7 +98,95 @@ std::optional<DecodedImage> decode(const std::string& path) {
   return image;
 }
 
-constexpr Functions kFunctions{kAbiVersion, encode, decode};
+// OpenImageIO's GIF writer turns FramesPerSecond into a delay of int(100 / fps) hundredths of a
+// second, taken from the first frame for the whole file. A rate a quarter of a centisecond
+// beyond the delay gives that delay whether it truncates or rounds.
+float framesPerSecondFor(int delayCentiseconds) {
+  return 100.0f / (static_cast<float>(delayCentiseconds) + 0.25f);
+}
+
+class GifEncoder final : public AnimationEncoder {
+ public:
+  explicit GifEncoder(const AnimationRequest& request)
+      : path_(*request.path), delay_(request.delayCentiseconds),
+        spec_(request.width, request.height, 3, OIIO::TypeDesc::UINT8) {
+    spec_.attribute("FramesPerSecond", framesPerSecondFor(delay_));
+    spec_.attribute("gif:LoopCount", 0);  // loop for ever
+    spec_.attribute("gif:Interlacing", 0);
+  }
+  ~GifEncoder() override {
+    if (output_) output_->close();
+  }
+
+  std::string create() {
+    output_ = OIIO::ImageOutput::create("gif");
+    if (!output_) return "cannot write gif files: " + OIIO::geterror();
+    if (!output_->supports("appendsubimage")) return "this OpenImageIO cannot append GIF frames";
+    if (!output_->open(path_, spec_)) return failed();  // the first frame, written by addFrame
+    return {};
+  }
+
+  std::string addFrame(const uint8_t* rgb) override {
+    if (!output_) return "the animation is closed";
+    bool opened =
+        frames_ == 0 || output_->open(path_, spec_, OIIO::ImageOutput::AppendSubimage);
+    if (!opened || !output_->write_image(OIIO::TypeDesc::UINT8, rgb)) return failed();
+    ++frames_;
+    return {};
+  }
+
+  std::string finish() override {
+    if (!output_) return "the animation is closed";
+    bool closed = output_->close();
+    output_.reset();
+    if (!closed) return "cannot finish " + path_;
+    return verify();
+  }
+
+ private:
+  std::string failed() {
+    std::string error = output_->geterror();
+    output_->close();
+    output_.reset();
+    return error.empty() ? "cannot write " + path_ : error;
+  }
+
+  // The file read back: as many frames as were written, of the right size and delay.
+  std::string verify() const {
+    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path_);
+    if (!input) {
+      OIIO::geterror();
+      return "the GIF written cannot be read back";
+    }
+    const OIIO::ImageSpec& first = input->spec();
+    if (first.width != spec_.width || first.height != spec_.height) {
+      return "the GIF written has the wrong frame size";
+    }
+    const float rate = first.get_float_attribute("FramesPerSecond", 0.0f);
+    if (std::abs(rate - 100.0f / static_cast<float>(delay_)) > 1e-3f * rate) {
+      return "the GIF written has the wrong frame rate";
+    }
+    bool complete = input->seek_subimage(frames_ - 1, 0) && !input->seek_subimage(frames_, 0);
+    input->geterror();
+    return complete ? std::string() : "the GIF written does not hold every frame";
+  }
+
+  std::string path_;
+  int delay_;
+  OIIO::ImageSpec spec_;
+  std::unique_ptr<OIIO::ImageOutput> output_;
+  int frames_ = 0;
+};
+
+std::unique_ptr<AnimationEncoder> openAnimation(const AnimationRequest& request,
+                                                std::string& error) {
+  auto encoder = std::make_unique<GifEncoder>(request);
+  error = encoder->create();
+  if (!error.empty()) return nullptr;
+  return encoder;
+}
+
+constexpr Functions kFunctions{kAbiVersion, encode, decode, openAnimation};
 
 }  // namespace
 

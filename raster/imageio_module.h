@@ -5,6 +5,8 @@
 // the same compiler, so C++ types may cross; kAbiVersion guards against a stale module.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,7 +15,7 @@
 
 namespace sinew::raster::imageio {
 
-inline constexpr int kAbiVersion = 1;
+inline constexpr int kAbiVersion = 2;
 
 enum class SampleType { UInt8, UInt16, Half };
 
@@ -35,11 +37,32 @@ struct DecodedImage {
   std::vector<float> samples;
 };
 
+// An animated GIF written one frame at a time, so that OpenImageIO holds only the frame being
+// written and the one before it, never the whole animation.
+struct AnimationRequest {
+  const std::string* path = nullptr;
+  int width = 0, height = 0;  // every frame's size
+  int delayCentiseconds = 8;  // GIF holds one delay per file, in hundredths of a second
+};
+
+class AnimationEncoder {
+ public:
+  virtual ~AnimationEncoder() = default;
+  // Interleaved 8-bit RGB, width * height * 3 samples, top row first. Empty string on success.
+  virtual std::string addFrame(const uint8_t* rgb) = 0;
+  // Closes the file and reads it back to check that every frame is there (GIF writing does not
+  // report failed writes, a full disk for one). Empty string on success.
+  virtual std::string finish() = 0;
+};
+
 struct Functions {
   int abiVersion;
   // Returns an empty string on success, else OpenImageIO's message.
   std::string (*encode)(const EncodeRequest& request);
   std::optional<DecodedImage> (*decode)(const std::string& path);
+  // Creates the file; nullptr with `error` set when it cannot be.
+  std::unique_ptr<AnimationEncoder> (*openAnimation)(const AnimationRequest& request,
+                                                     std::string& error);
 };
 
 // The loaded module's table, or nullptr with `error` saying why it could not be loaded.

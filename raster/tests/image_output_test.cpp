@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <thread>
+#include <vector>
 
 #include "raster/compare.h"
 
@@ -58,6 +60,7 @@ TEST(OutputFormat, ChosenFromExtension) {
   EXPECT_EQ(formatForPath("x.jpeg")->type, FileType::JPEG);
   EXPECT_EQ(formatForPath("x.JPG")->type, FileType::JPEG);
   EXPECT_EQ(formatForPath("x.exr")->channels, ChannelLayout::RGBA);
+  EXPECT_EQ(formatForPath("x.GIF"), (OutputFormat{FileType::GIF, ChannelLayout::RGB, 8}));
   EXPECT_FALSE(formatForPath("x.pdf"));
   EXPECT_FALSE(formatForPath("png"));
 }
@@ -72,6 +75,7 @@ TEST(OutputFormat, ChosenFromDeviceName) {
   EXPECT_EQ(formatForDevice("tiffgray")->channels, ChannelLayout::Gray);
   EXPECT_EQ(formatForDevice("jpeg")->type, FileType::JPEG);
   EXPECT_EQ(formatForDevice("exr")->type, FileType::EXR);
+  EXPECT_EQ(formatForDevice("gif")->type, FileType::GIF);
   EXPECT_FALSE(formatForDevice("pdfwrite"));
   EXPECT_FALSE(formatForDevice("x11"));
 }
@@ -225,6 +229,132 @@ TEST_F(ImageOutputTest, ExistingFileIsReplacedWhole) {
   std::ofstream(file("old.png")) << "not a png";
   ASSERT_EQ(writeImage(testCard(), file("old.png"), *formatForPath("old.png")), "");
   EXPECT_TRUE(readImage(file("old.png")));
+}
+
+// A frame of an animation: a gradient background with a square that moves with `frame`.
+Image animationFrame(int frame, int width = 64, int height = 48) {
+  Image image;
+  image.allocate(width, height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      uint8_t* p = image.row(y) + x * 4;
+      const bool square = x >= 8 + frame * 6 && x < 24 + frame * 6 && y >= 10 && y < 30;
+      p[0] = square ? 200 : static_cast<uint8_t>(x * 4);
+      p[1] = square ? 30 : static_cast<uint8_t>(y * 5);
+      p[2] = square ? 40 : 160;
+      p[3] = 255;
+    }
+  }
+  return image;
+}
+
+// Every frame of a GIF, read in order through OpenImageIO (reading a frame out of order does
+// not compose it over the ones before in OpenImageIO 2.4), with the file's frame rate.
+struct GifFrames {
+  std::vector<Image> frames;
+  float framesPerSecond = 0;
+};
+GifFrames readGif(const std::string& path) {
+  GifFrames result;
+  std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
+  if (!input) return result;
+  result.framesPerSecond = input->spec().get_float_attribute("FramesPerSecond", 0.0f);
+  for (int n = 0; input->seek_subimage(n, 0); ++n) {
+    const OIIO::ImageSpec& spec = input->spec();
+    std::vector<uint8_t> samples(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+    if (!input->read_image(n, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, samples.data())) break;
+    Image frame;
+    frame.allocate(spec.width, spec.height);
+    for (size_t i = 0; i < static_cast<size_t>(spec.width) * spec.height; ++i) {
+      for (int c = 0; c < 3; ++c) frame.pixels[i * 4 + c] = samples[i * spec.nchannels + c];
+      frame.pixels[i * 4 + 3] = 255;
+    }
+    result.frames.push_back(std::move(frame));
+  }
+  return result;
+}
+
+TEST(AnimationWriter, DelayIsTheNearestWholeCentisecond) {
+  EXPECT_EQ(AnimationWriter::delayCentiseconds(12), 8);
+  EXPECT_EQ(AnimationWriter::delayCentiseconds(1), 100);
+  EXPECT_EQ(AnimationWriter::delayCentiseconds(25), 4);
+  EXPECT_EQ(AnimationWriter::delayCentiseconds(30), 3);
+  EXPECT_EQ(AnimationWriter::delayCentiseconds(50), 2);
+}
+
+TEST_F(ImageOutputTest, GifHoldsEveryFrameAtItsRate) {
+  AnimationWriter writer(file("a.gif"), 12);
+  for (int frame = 0; frame < 5; ++frame) ASSERT_EQ(writer.addFrame(animationFrame(frame)), "");
+  EXPECT_FALSE(fs::exists(directory_ / "a.gif"));  // only once finished
+  ASSERT_EQ(writer.finish(), "");
+  GifFrames back = readGif(file("a.gif"));
+  ASSERT_EQ(back.frames.size(), 5u);
+  EXPECT_FLOAT_EQ(back.framesPerSecond, 12.5f);  // 8/100 s a frame
+  for (int frame = 0; frame < 5; ++frame) {
+    EXPECT_EQ(back.frames[frame].width, 64);
+    EXPECT_EQ(back.frames[frame].height, 48);
+    EXPECT_GT(psnr(back.frames[frame], animationFrame(frame)), 30) << frame;
+  }
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(directory_)) ++entries;
+  EXPECT_EQ(entries, 1);  // no temporary file left
+}
+
+TEST_F(ImageOutputTest, GifOfTheSameFramesIsTheSameBytes) {
+  for (const char* name : {"1.gif", "2.gif"}) {
+    AnimationWriter writer(file(name), 25);
+    for (int frame = 0; frame < 3; ++frame) ASSERT_EQ(writer.addFrame(animationFrame(frame)), "");
+    ASSERT_EQ(writer.finish(), "");
+  }
+  EXPECT_FALSE(fileBytes(file("1.gif")).empty());
+  EXPECT_EQ(fileBytes(file("1.gif")), fileBytes(file("2.gif")));
+  EXPECT_FLOAT_EQ(readGif(file("1.gif")).framesPerSecond, 25.0f);
+}
+
+TEST_F(ImageOutputTest, GifFrameOfAnotherSizeIsPaddedOrCropped) {
+  AnimationWriter writer(file("s.gif"), 12);
+  ASSERT_EQ(writer.addFrame(animationFrame(0)), "");
+  ASSERT_EQ(writer.addFrame(animationFrame(1, 32, 60)), "");
+  ASSERT_EQ(writer.finish(), "");
+  GifFrames back = readGif(file("s.gif"));
+  ASSERT_EQ(back.frames.size(), 2u);
+  const Image& second = back.frames[1];
+  EXPECT_EQ(second.width, 64);
+  EXPECT_EQ(second.height, 48);
+  const uint8_t* outside = second.pixel(50, 20);  // right of the 32-wide frame: white
+  EXPECT_GT(outside[0] + outside[1] + outside[2], 3 * 245);
+  const uint8_t* square = second.pixel(20, 20);   // inside the square
+  EXPECT_NEAR(square[0], 200, 16);
+  EXPECT_NEAR(square[1], 30, 16);
+}
+
+TEST_F(ImageOutputTest, GifFailureOrNoFrameLeavesNothingBehind) {
+  {
+    AnimationWriter none(file("none.gif"), 12);
+    EXPECT_EQ(none.finish(), "");
+  }
+  {
+    AnimationWriter missing(file("missing/dir/x.gif"), 12);
+    EXPECT_NE(missing.addFrame(animationFrame(0)), "");
+    EXPECT_NE(missing.addFrame(animationFrame(1)), "");
+    EXPECT_NE(missing.finish(), "");
+  }
+  {
+    fs::create_directories(directory_ / "taken.gif" / "inside");
+    AnimationWriter taken(file("taken.gif"), 12);
+    ASSERT_EQ(taken.addFrame(animationFrame(0)), "");
+    EXPECT_NE(taken.finish(), "");  // the rename fails
+  }
+  {
+    AnimationWriter abandoned(file("abandoned.gif"), 12);
+    ASSERT_EQ(abandoned.addFrame(animationFrame(0)), "");
+  }  // destroyed unfinished
+  int entries = 0;
+  for (const auto& entry : fs::directory_iterator(directory_)) {
+    ++entries;
+    EXPECT_EQ(entry.path().filename(), "taken.gif");
+  }
+  EXPECT_EQ(entries, 1);
 }
 
 TEST(Compare, PsnrOfKnownDifferences) {
