@@ -30,6 +30,18 @@ constexpr const char* kProlog =
     "end\n"
     "%%EndProlog\n";
 
+// Every shape in the file, strokes included, is a fill of its exact outline, drawn by sinew with
+// the exact area it covers. Ghostscript widens each fill (its "fill adjustment", half a pixel by
+// default, the PostScript any-part-of-pixel rule), and keeps doing so when it antialiases, where
+// the coverage already counts every part of a pixel: thin outlines then read back too thick
+// (escher's black borders: 29 dB from sinew's raster instead of 42). So where that Ghostscript
+// extension exists and Ghostscript antialiases, ask for no widening. Without antialiasing the
+// widening stays, since it is what keeps thin lines from breaking up. Inside the page's save, so
+// it does not outlive the file when the file is imported.
+constexpr const char* kExactFillsWhenAntialiased =
+    "/.setfilladjust2 where { pop currentpagedevice /GraphicsAlphaBits 2 copy known\n"
+    "  { get 1 gt { 0 0 .setfilladjust2 } if } { pop pop } ifelse } if\n";
+
 std::string header(const PageSizePoints& size) {
   std::string out = "%!PS-Adobe-3.0 EPSF-3.0\n";
   out += "%%BoundingBox: 0 0 " + formatNumber(std::ceil(size.width), 0) + ' ' +
@@ -66,6 +78,7 @@ std::string epsDocument(const graphics::Page& page) {
   std::string out = header(*pageSizePoints(page));
   out += kProlog;
   out += "%%Page: 1 1\nSinewDict begin\nsave\n";
+  out += kExactFillsWhenAntialiased;
   const DrawableItems drawable(page);
   ContentStreamBuilder content(drawable, kPostScriptOperators);
   for (const graphics::DisplayItem& item : page.items) {

@@ -15,8 +15,7 @@ set(SINEW_CORPUS_DIR ${_sinew_default_corpus} CACHE PATH "Folder of the PostScri
 # as a failure that asks for the entry to be taken off this list.
 #   alphabet, waterfal: glyph shapes differ from Ghostscript's hinted FreeType rendering
 #   chess (150 dpi): 26 dB; the rest of the difference (hatching, glyph edges) is not analysed yet
-#   eps.escher: escher's many abutting fills antialias differently in gs and sinew
-set(SINEW_KNOWN_BELOW_BAR alphabet.150 alphabet.300 waterfal.150 chess.150 eps.escher)
+set(SINEW_KNOWN_BELOW_BAR alphabet.150 alphabet.300 waterfal.150 chess.150)
 set(SINEW_CORPUS_MIN_PSNR 28)
 
 function(sinew_skippable_test name)

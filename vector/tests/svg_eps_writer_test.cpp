@@ -87,6 +87,20 @@ TEST(EpsWriter, UsesTheShortProceduresAndBalancesItsGsaves) {
   EXPECT_EQ(countOf(eps, "gsave"), countOf(eps, "grestore"));
 }
 
+// Ghostscript would widen every fill by its fill adjustment even when antialiasing, thickening
+// thin outlines (render.vector.eps.* measure the effect); the request for none is guarded so that
+// other interpreters skip it, and made inside the page's save so that it ends with the file.
+TEST(EpsWriter, AsksGhostscriptForExactFillsOnlyWhenItAntialiases) {
+  const std::string eps = epsDocument(testing::rectanglesPage());
+  const size_t request = eps.find("/.setfilladjust2 where { pop currentpagedevice /GraphicsAlphaBits");
+  ASSERT_NE(request, std::string::npos);
+  EXPECT_NE(eps.find("{ get 1 gt { 0 0 .setfilladjust2 } if } { pop pop } ifelse } if\n", request),
+            std::string::npos);
+  EXPECT_LT(eps.find("%%Page: 1 1\nSinewDict begin\nsave\n"), request);
+  EXPECT_LT(request, eps.find(" m\n"));
+  EXPECT_LT(request, eps.rfind("restore\nend\nshowpage\n"));
+}
+
 TEST(EpsWriter, ImageDataIsAscii85OnShortLinesThatNeverLookLikeComments) {
   graphics::Page page = testing::imagesPage();
   graphics::ImageItem big;
