@@ -4,6 +4,7 @@ add_library(sinew_fonts
   encodings.cpp
   font_file.cpp
   font_map.cpp
+  glyph_placement.cpp
   type1_charstring.cpp
   type1_decrypt.cpp
 )
@@ -14,6 +15,7 @@ add_executable(sinew_fonts_tests
   tests/encodings_test.cpp
   tests/font_file_test.cpp
   tests/font_map_test.cpp
+  tests/glyph_placement_test.cpp
   tests/metrics_test.cpp
   tests/type1_charstring_test.cpp
   tests/type1_decrypt_test.cpp

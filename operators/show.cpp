@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fonts/encodings.h"
+#include "fonts/glyph_placement.h"
 #include "fonts/type1.h"
 #include "interp/dict.h"
 #include "operators/font_internal.h"
@@ -127,6 +128,16 @@ Matrix glyphToDevice(Interpreter& I, const ShowJob& job) {
   ctm.tx = job.cursor.x;
   ctm.ty = job.cursor.y;
   return concat(fontMatrixOf(I, job.font), ctm);
+}
+
+// A font glyph's outline on the device, placed as Ghostscript places it (fonts/glyph_placement.h).
+// Inside a skeletal stroke's capture, device space is the capture's own, so the matrix is exact.
+Path placeGlyph(Interpreter& I, const ShowJob& job, const Path& glyph) {
+  auto& g = G(I);
+  Matrix m = glyphToDevice(I, job);
+  if (g.capture && g.capture != &discardCapture) return glyph.transformed(m);
+  fonts::GlyphPlacement placement(m, g.device.xResolution, g.device.yResolution);
+  return placement.place(glyph, job.cursor);
 }
 
 bool movesCursor(ShowMode m) { return m != ShowMode::Stringwidth && m != ShowMode::Cshow; }
@@ -257,9 +268,9 @@ void runShow(Interpreter& I, Object jobObject) {
       return;
     }
     if (job.mode == ShowMode::Charpath) {
-      g.gs.path.append(glyph.path.transformed(glyphToDevice(I, job)));
+      g.gs.path.append(placeGlyph(I, job, glyph.path));
     } else if (job.mode != ShowMode::Stringwidth) {
-      g.fillPath(glyph.path.transformed(glyphToDevice(I, job)), graphics::FillRule::NonZero);
+      g.fillPath(placeGlyph(I, job, glyph.path), graphics::FillRule::NonZero);
     }
     advance(I, job, glyph.advance);
   }
