@@ -131,13 +131,17 @@ Matrix glyphToDevice(Interpreter& I, const ShowJob& job) {
 }
 
 // A font glyph's outline on the device, placed as Ghostscript places it (fonts/glyph_placement.h).
-// Inside a skeletal stroke's capture, device space is the capture's own, so the matrix is exact.
-Path placeGlyph(Interpreter& I, const ShowJob& job, const Path& glyph) {
+// A painted glyph goes through gs's character cache, which rounds its origin to the pixel grid
+// (show_origin_setup in base/gxchar.c); charpath keeps the exact origin. Inside a skeletal
+// stroke's capture, device space is the capture's own, so the matrix is exact.
+Path placeGlyph(Interpreter& I, const ShowJob& job, const Path& glyph, bool painted) {
   auto& g = G(I);
   Matrix m = glyphToDevice(I, job);
   if (g.capture && g.capture != &discardCapture) return glyph.transformed(m);
   fonts::GlyphPlacement placement(m, g.device.xResolution, g.device.yResolution);
-  return placement.place(glyph, job.cursor);
+  Point origin = job.cursor;
+  if (painted) origin = {std::floor(origin.x + 0.5), std::floor(origin.y + 0.5)};
+  return placement.place(glyph, origin);
 }
 
 bool movesCursor(ShowMode m) { return m != ShowMode::Stringwidth && m != ShowMode::Cshow; }
@@ -268,9 +272,9 @@ void runShow(Interpreter& I, Object jobObject) {
       return;
     }
     if (job.mode == ShowMode::Charpath) {
-      g.gs.path.append(placeGlyph(I, job, glyph.path));
+      g.gs.path.append(placeGlyph(I, job, glyph.path, false));
     } else if (job.mode != ShowMode::Stringwidth) {
-      g.fillPath(placeGlyph(I, job, glyph.path), graphics::FillRule::NonZero);
+      g.fillPath(placeGlyph(I, job, glyph.path, true), graphics::FillRule::NonZero);
     }
     advance(I, job, glyph.advance);
   }

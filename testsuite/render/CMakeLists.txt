@@ -13,10 +13,8 @@ set(SINEW_CORPUS_DIR ${_sinew_default_corpus} CACHE PATH "Folder of the PostScri
 # Renderings that do not reach the bar yet (file.dpi, or format.file for vector read-back): their
 # tests are named render.known_failure.* and marked WILL_FAIL, so that reaching the bar shows up
 # as a failure that asks for the entry to be taken off this list.
-#   alphabet, waterfal (150 dpi): gs paints glyphs through its character cache, with the origin
-#     rounded to the pixel grid and coverage quantised (docs/fonts.md); sinew does not yet
 #   eps.escher: escher's many abutting fills antialias differently in gs and sinew
-set(SINEW_KNOWN_BELOW_BAR alphabet.150 waterfal.150 eps.escher)
+set(SINEW_KNOWN_BELOW_BAR eps.escher)
 set(SINEW_CORPUS_MIN_PSNR 28)
 
 function(sinew_skippable_test name)
