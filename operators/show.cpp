@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fonts/encodings.h"
+#include "fonts/glyph_placement.h"
 #include "fonts/type1.h"
 #include "interp/dict.h"
 #include "operators/font_internal.h"
@@ -131,6 +132,20 @@ Matrix glyphToDevice(Interpreter& I, const ShowJob& job) {
   ctm.tx = job.cursor.x;
   ctm.ty = job.cursor.y;
   return concat(fontMatrixOf(I, job.font), ctm);
+}
+
+// A font glyph's outline on the device, placed as Ghostscript places it (fonts/glyph_placement.h).
+// A painted glyph goes through gs's character cache, which rounds its origin to the pixel grid
+// (show_origin_setup in base/gxchar.c); charpath keeps the exact origin. Inside a skeletal
+// stroke's capture, device space is the capture's own, so the matrix is exact.
+Path placeGlyph(Interpreter& I, const ShowJob& job, const Path& glyph, bool painted) {
+  auto& g = G(I);
+  Matrix m = glyphToDevice(I, job);
+  if (g.capture && g.capture != &discardCapture) return glyph.transformed(m);
+  fonts::GlyphPlacement placement(m, g.device.xResolution, g.device.yResolution);
+  Point origin = job.cursor;
+  if (painted) origin = {std::floor(origin.x + 0.5), std::floor(origin.y + 0.5)};
+  return placement.place(glyph, origin);
 }
 
 bool movesCursor(ShowMode m) { return m != ShowMode::Stringwidth && m != ShowMode::Cshow; }
@@ -271,9 +286,9 @@ void runShow(Interpreter& I, Object jobObject) {
       return;
     }
     if (job.mode == ShowMode::Charpath) {
-      g.gs.path.append(glyph.path.transformed(glyphToDevice(I, job)));
+      g.gs.path.append(placeGlyph(I, job, glyph.path, false));
     } else if (job.mode != ShowMode::Stringwidth) {
-      g.fillPath(glyph.path.transformed(glyphToDevice(I, job)), graphics::FillRule::NonZero);
+      g.fillPath(placeGlyph(I, job, glyph.path, true), graphics::FillRule::NonZero);
     }
     advance(I, job, glyph.advance);
   }

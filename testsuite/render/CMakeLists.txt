@@ -13,9 +13,8 @@ set(SINEW_CORPUS_DIR ${_sinew_default_corpus} CACHE PATH "Folder of the PostScri
 # Renderings that do not reach the bar yet (file.dpi, or format.file for vector read-back): their
 # tests are named render.known_failure.* and marked WILL_FAIL, so that reaching the bar shows up
 # as a failure that asks for the entry to be taken off this list.
-#   alphabet, waterfal: glyph shapes differ from Ghostscript's hinted FreeType rendering
-#   chess (150 dpi): 26 dB; the rest of the difference (hatching, glyph edges) is not analysed yet
-set(SINEW_KNOWN_BELOW_BAR alphabet.150 alphabet.300 waterfal.150 chess.150)
+# None at present (text: docs/fonts.md; escher EPS read-back: vector/eps_writer.cpp).
+set(SINEW_KNOWN_BELOW_BAR)
 set(SINEW_CORPUS_MIN_PSNR 28)
 
 function(sinew_skippable_test name)
