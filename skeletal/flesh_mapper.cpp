@@ -172,8 +172,17 @@ bool FleshFitter::fitSmooth(const Curve& curve, double t0, double t1, Point q0, 
   for (int i = 0; i < 3 && cubicFits; ++i) {
     cubicFits = deviceDistance(bezier(q0, c1, c2, q1, kLineSamples[i]), samples[i]) <= tolerance_;
   }
-  if (cubicFits || depth >= kMaxSubdivision) {
+  if (cubicFits) {
     out.cubicTo(c1, c2, q1);
+    return true;
+  }
+  if (depth >= kMaxSubdivision) {
+    // Halved this far, the piece is a steep stretch of the map (a lateral axis tilted almost
+    // along the tangent, near a U-turn), where the difference quotients above are noise: a
+    // cubic from them can reach thousands of units away. The polyline through the mapped
+    // samples stays on the mapped curve.
+    for (const Point& sample : samples) out.lineTo(sample);
+    out.lineTo(q1);
     return true;
   }
   double middle = t0 + span * 0.5;

@@ -521,32 +521,58 @@ StrokeLibrary fernLibrary(int maxDepth) {
   return library;
 }
 
+// The fern (MaxDepth 6) along one cubic, once per CTM scale (sx, sy).
+std::vector<std::vector<FleshItem>> fernAtScales(Point p0, Point c1, Point c2, Point p3, double width,
+                                                 const std::vector<std::pair<double, double>>& scales) {
+  Path path;
+  path.moveTo(p0);
+  path.cubicTo(c1, c2, p3);
+  Application app = along(path, width);
+  std::vector<std::vector<FleshItem>> results;
+  for (auto [sx, sy] : scales) {
+    app.ctm = graphics::Matrix::scaling(sx, sy);
+    results.push_back(apply(fernLibrary(6), "fern", app));
+  }
+  return results;
+}
+
+// Every result's bounding box within `margin` of the first one's.
+void expectSameBounds(const std::vector<std::vector<FleshItem>>& results, double margin) {
+  Point min0, max0;
+  bounds(results[0], min0, max0);
+  for (size_t r = 1; r < results.size(); ++r) {
+    Point min, max;
+    bounds(results[r], min, max);
+    EXPECT_NEAR(min.x, min0.x, margin) << r;
+    EXPECT_NEAR(min.y, min0.y, margin) << r;
+    EXPECT_NEAR(max.x, max0.x, margin) << r;
+    EXPECT_NEAR(max.y, max0.y, margin) << r;
+  }
+}
+
 // Deep expansion shrinks the applications to a few device pixels; what they draw must still be
 // where the outer maps put it, whatever the resolution.
 TEST(ApplyStroke, DeepRecursionIsTheSameAtEveryResolution) {
-  Path path;
-  path.moveTo({195, 60});
-  path.cubicTo({175, 260}, {215, 480}, {335, 680});
-  Application app = along(path, 150);
-  std::vector<std::vector<FleshItem>> results;
-  for (double scale : {1.0, 2.0, 4.0}) {
-    app.ctm = graphics::Matrix::scaling(scale, scale);
-    results.push_back(apply(fernLibrary(6), "fern", app));
-  }
+  auto results = fernAtScales({195, 60}, {175, 260}, {215, 480}, {335, 680}, 150,
+                              {{1, 1}, {2, 2}, {4, 4}});
   Point min0, max0;
   bounds(results[0], min0, max0);
   EXPECT_GT(min0.x, 30);  // the fern's own box: the stem starts at y = 60
   EXPECT_GT(min0.y, 55);
   EXPECT_LT(max0.x, 290);
   EXPECT_LT(max0.y, 620);
-  for (size_t r = 1; r < results.size(); ++r) {
-    Point min, max;
-    bounds(results[r], min, max);
-    EXPECT_NEAR(min.x, min0.x, 2) << r;
-    EXPECT_NEAR(min.y, min0.y, 2) << r;
-    EXPECT_NEAR(max.x, max0.x, 2) << r;
-    EXPECT_NEAR(max.y, max0.y, 2) << r;
-  }
+  expectSameBounds(results, 2);
+}
+
+// Regression: with the stem at x = 245 and width 135, at CTM scales 4 4 and 1 4 a flesh edge
+// at the start of a steep piece of the map (a sub-stroke's lateral axis tilted almost along its
+// tangent) was halved down to the subdivision cap, and the cubic made there from noisy
+// difference quotients reached 2000 units off the fern. Higher resolutions expand a few more
+// levels before /MinSize stops them, hence the 3-unit margin.
+TEST(ApplyStroke, DeepRecursionAtFourTimesTheCtmScaleStaysOnTheFern) {
+  auto results = fernAtScales({245, 60}, {235, 250}, {275, 460}, {375, 650}, 135,
+                              {{1, 1}, {4, 1}, {4, 4}, {1, 4}, {2, 2}});
+  expectSameBounds(results, 3);
 }
 
 }  // namespace
