@@ -90,7 +90,9 @@ sk::WidthSpec widthFromObject(Interpreter& I, const Object& w) {
 // procedure, then each /Anchors region given as a path procedure.
 struct DefinitionJob final : ExternalStore {
   std::string name;
+  Object nameOperand;  // the operands and the operator, given back if the definition is refused
   Object dict;
+  Object command;
   sk::StrokeDefinition definition;
   std::vector<std::pair<double, Object>> examples;        // k, procedure
   std::vector<std::pair<Object, Point>> anchorProcedures;  // region procedure, origin
@@ -102,6 +104,8 @@ struct DefinitionJob final : ExternalStore {
   size_t byteSize() const override { return sizeof(*this); }
   void forEachReference(const std::function<void(const Object&)>& visit) const override {
     visit(dict);
+    visit(nameOperand);
+    visit(command);
     for (auto& e : examples) visit(e.second);
     for (auto& a : anchorProcedures) visit(a.first);
   }
@@ -196,7 +200,15 @@ void opDefinitionContinue(Interpreter& I) {
     runPhase(I, jobObject);
     return;
   }
-  finishDefinition(I, job);
+  try {
+    finishDefinition(I, job);
+  } catch (const PsError& e) {
+    // Refused once the procedures have run: as for any operator, the error finds the operands
+    // back on the stack and names defstroke, not this continuation.
+    I.push(job.nameOperand);
+    I.push(job.dict);
+    I.signalError(e.code, job.command);
+  }
 }
 
 // When stop unwinds through a definition: the capture ends and the outer state comes back.
@@ -298,7 +310,9 @@ void opDefstroke(Interpreter& I) {
   if (!picture->isProcedure()) throwError(ErrorCode::typecheck);
   auto* job = I.vm.newExternal<DefinitionJob>();
   job->name = name;
+  job->nameOperand = I.operand(1);
   job->dict = d;
+  job->command = I.currentCommand();
   readOptions(I, *job);
   I.pop(2);
   S(I).definitionsInProgress.push_back(name);

@@ -67,6 +67,13 @@ double deviceScale(const graphics::Matrix& m) {
   return std::sqrt(std::fabs(m.determinant()));
 }
 
+// The most a user-space length can grow on its way to the device (the larger singular value).
+double maxStretch(const graphics::Matrix& m) {
+  double sum = m.a * m.a + m.b * m.b + m.c * m.c + m.d * m.d;
+  double det = m.determinant();
+  return std::sqrt(0.5 * (sum + std::sqrt(std::max(0.0, sum * sum - 4 * det * det))));
+}
+
 bool hasSelfApplication(const Picture& picture, const std::string& name) {
   return std::any_of(picture.begin(), picture.end(), [&](const PictureElement& e) {
     const auto* sub = std::get_if<SubStrokeApplication>(&e);
@@ -157,6 +164,9 @@ StrokeError Applier::apply(const Request& request, std::vector<FleshItem>& out) 
   }
   SkeletonOptions options{application_.join, application_.miterLimit, definition->overlap,
                           definition->style, request.shearDegrees};
+  // A tenth of the tolerance on the device: far below what shows, far above rounding.
+  double stretch = maxStretch(request.toDevice);
+  if (stretch > 0 && std::isfinite(stretch)) options.negligibleLength = 0.1 * tolerance_ / stretch;
   std::vector<Skeleton> skeletons = Skeleton::fromPath(request.path, options);
   if (skeletons.empty()) return StrokeError::None;
 

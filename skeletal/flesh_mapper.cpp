@@ -229,9 +229,10 @@ std::vector<Interval> crossSection(const std::vector<Polyline>& uvLines, double 
 }
 
 // The part of a joint at radius r beyond the chord between the two normals (the flesh itself
-// already spans the chord), with the given orientation (+1 counter-clockwise).
+// already spans the chord), with the given orientation (+1 counter-clockwise). At the closing
+// corner of a closed subpath, the whole sector from the corner point.
 void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientation) {
-  if (wedge.shape == Join::Bevel) return;
+  if (wedge.shape == Join::Bevel && !wedge.closing) return;
   Point nIn = leftNormal(wedge.inTangent) * wedge.outerSide;
   Point nOut = leftNormal(wedge.outTangent) * wedge.outerSide;
   double turn = std::atan2(cross(nIn, nOut), dot(nIn, nOut));
@@ -239,8 +240,15 @@ void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientatio
   bool forward = (turn > 0) == (orientation > 0);
   Point from = forward ? nIn : nOut, to = forward ? nOut : nIn;
   double sweep = forward ? turn : -turn;
-  out.moveTo(wedge.at + from * r);
-  if (wedge.shape == Join::Miter) {
+  if (wedge.closing) {
+    out.moveTo(wedge.at);
+    out.lineTo(wedge.at + from * r);
+  } else {
+    out.moveTo(wedge.at + from * r);
+  }
+  if (wedge.shape == Join::Bevel) {
+    out.lineTo(wedge.at + to * r);
+  } else if (wedge.shape == Join::Miter) {
     out.lineTo(wedge.at + (from + to) * (r / (1 + dot(from, to))));
     out.lineTo(wedge.at + to * r);
   } else {

@@ -13,6 +13,7 @@ using graphics::leftNormal;
 
 constexpr int kArcSamples = 48;   // chords per cubic in its arc-length table
 constexpr double kMaxTilt = 1e8;  // tan of a half-turn that is all but a U-turn
+constexpr double kNearUTurn = 175 * M_PI / 180;  // turns sharper than this: no convergence
 
 Point bezierPoint(Point p0, Point c1, Point c2, Point p3, double t) {
   double s = 1 - t;
@@ -67,12 +68,17 @@ class SkeletonBuilder {
     finite_ = finitePoint(start);
   }
 
+  // A segment too short to matter (shorter than options.negligibleLength, or lost in the
+  // coordinates' rounding) is dropped and the next one starts where the last kept one ended:
+  // its direction is noise (a moveto rounded apart from the arc it starts), and a joint
+  // with it would be a near U-turn.
   void line(Point to) {
     finite_ = finite_ && finitePoint(to);
     Point from = current_;
-    current_ = to;
     double length = graphics::length(to - from);
-    if (!finite_ || !(length > negligible(from, to)) || !std::isfinite(length)) return;
+    if (finite_ && !(length > negligible(from, to))) return;
+    current_ = to;
+    if (!finite_ || !std::isfinite(length)) return;
     Skeleton::Segment s;
     s.p0 = from;
     s.p3 = to;
@@ -88,8 +94,10 @@ class SkeletonBuilder {
     s.c2 = c2;
     s.p3 = to;
     s.cubic = true;
-    current_ = to;
-    if (!finite_) return;
+    if (!finite_) {
+      current_ = to;
+      return;
+    }
     s.arcLength.resize(kArcSamples + 1);
     Point previous = s.p0;
     for (int j = 1; j <= kArcSamples; ++j) {
@@ -98,7 +106,9 @@ class SkeletonBuilder {
       previous = p;
     }
     s.length = s.arcLength.back();
-    if (!(s.length > negligible(s.p0, to)) || !std::isfinite(s.length)) return;
+    if (!(s.length > negligible(s.p0, to))) return;
+    current_ = to;
+    if (!std::isfinite(s.length)) return;
     segments_.push_back(std::move(s));
   }
 
@@ -120,6 +130,7 @@ class SkeletonBuilder {
     if (closed && segs.size() > 1) skeleton.addJoint(segs.back(), segs.front(), options_);
     if (closed && !skeleton.wedges_.empty() && skeleton.wedges_.back().sigma == 0) {
       skeleton.wedges_.back().sigma = total;  // the closing corner is reached at the end
+      skeleton.wedges_.back().closing = true;
     }
     skeleton.style_ = options_.style;
     double radians = options_.shearDegrees * M_PI / 180.0;
@@ -133,8 +144,9 @@ class SkeletonBuilder {
   Point start() const { return start_; }
 
  private:
-  static double negligible(Point a, Point b) {
-    return 1e-12 * (std::fabs(a.x) + std::fabs(a.y) + std::fabs(b.x) + std::fabs(b.y));
+  double negligible(Point a, Point b) const {
+    return std::max(options_.negligibleLength,
+                    1e-12 * (std::fabs(a.x) + std::fabs(a.y) + std::fabs(b.x) + std::fabs(b.y)));
   }
 
   SkeletonOptions options_;
@@ -192,7 +204,11 @@ void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& option
   double halfTan = std::clamp(std::tan(turn / 2), -kMaxTilt, kMaxTilt);
   int inner = turn > 0 ? 0 : 1;
   int outer = 1 - inner;
-  if (options.overlap == Overlap::Avoid) {
+  // Past a near U-turn the bisectors meet within a small fraction of the segments' length
+  // of the corner: converging there would squeeze the whole inner half of the flesh into a
+  // point (and on a curve throw it along the tangent), so the inner side folds as with /Allow.
+  bool nearUTurn = std::fabs(turn) > kNearUTurn;
+  if (options.overlap == Overlap::Avoid && !nearUTurn) {
     in.tiltEnd[inner] = -halfTan;
     out.tiltStart[inner] = halfTan;
   }

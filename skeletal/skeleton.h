@@ -18,6 +18,7 @@ struct SkeletonOptions {
   Overlap overlap = Overlap::Avoid;
   StrokeStyle style = StrokeStyle::Normal;
   double shearDegrees = 0;
+  double negligibleLength = 0;  // segments no longer than this (user space) are dropped
 };
 
 // A corner of the subpath where the flesh's outer side leaves a wedge to fill: the wedge runs
@@ -28,6 +29,9 @@ struct JointWedge {
   double sigma = 0;             // arc length of the corner
   double outerSide = 1;         // +1: the outer side is the left (n > 0), -1: the right
   Join shape = Join::Round;     // Miter only when the mitre is within the limit
+  // The closing corner of a closed subpath: the flesh ends there and starts again, so no flesh
+  // spans the chord between the two normals and the joint fills the whole sector.
+  bool closing = false;
 };
 
 class Skeleton {

@@ -1,0 +1,38 @@
+# Skeletal strokes against plain PostScript: each NAME.ps applies a skeletal stroke, NAME.gs.ps
+# paints what the contract says it must (mostly stroke with butt caps, or the polygons of a width
+# profile or a shear), rendered by Ghostscript; the two pages must agree to within MIN dB at
+# 150 dpi. Skipped (77) without Ghostscript. operators.ps checks the operators' state and errors.
+find_program(GHOSTSCRIPT gs)
+set(skeletal_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(SINEW_SKELETAL_MIN_PSNR 33)
+
+# Pages that do not reach the bar yet; marked WILL_FAIL so that reaching it asks to be listed off.
+#   curves: a joint's tilt on a curved segment moves the flesh off the parallel curve (a crescent
+#           along the curve next to a sharp corner), where stroke follows the offset exactly
+set(SINEW_SKELETAL_KNOWN_BELOW_BAR curves)
+
+file(GLOB skeletal_pages ${skeletal_dir}/*.ps)
+list(FILTER skeletal_pages EXCLUDE REGEX "\\.gs\\.ps$")
+list(FILTER skeletal_pages EXCLUDE REGEX "/operators\\.ps$")
+foreach(file IN LISTS skeletal_pages)
+  get_filename_component(stem ${file} NAME_WE)
+  list(FIND SINEW_SKELETAL_KNOWN_BELOW_BAR ${stem} known)
+  if(known EQUAL -1)
+    set(name skeletal.equivalence.${stem})
+  else()
+    set(name skeletal.known_failure.${stem})
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${PROJECT_SOURCE_DIR}/testsuite/render/compare_with_gs.sh $<TARGET_FILE:sinew>
+                   $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${file} 150 ${SINEW_SKELETAL_MIN_PSNR}
+                   ${skeletal_dir}/${stem}.gs.ps)
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  if(NOT known EQUAL -1)
+    set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+  endif()
+endforeach()
+
+add_test(NAME skeletal.operators
+         COMMAND $<TARGET_FILE:sinew> -q -dNOSAFER harness.ps skeletal/operators.ps
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/testsuite)
+set_tests_properties(skeletal.operators PROPERTIES TIMEOUT 120)
