@@ -172,8 +172,17 @@ bool FleshFitter::fitSmooth(const Curve& curve, double t0, double t1, Point q0, 
   for (int i = 0; i < 3 && cubicFits; ++i) {
     cubicFits = deviceDistance(bezier(q0, c1, c2, q1, kLineSamples[i]), samples[i]) <= tolerance_;
   }
-  if (cubicFits || depth >= kMaxSubdivision) {
+  if (cubicFits) {
     out.cubicTo(c1, c2, q1);
+    return true;
+  }
+  if (depth >= kMaxSubdivision) {
+    // Halved this far, the piece is a steep stretch of the map (a lateral axis tilted almost
+    // along the tangent, near a U-turn), where the difference quotients above are noise: a
+    // cubic from them can reach thousands of units away. The polyline through the mapped
+    // samples stays on the mapped curve.
+    for (const Point& sample : samples) out.lineTo(sample);
+    out.lineTo(q1);
     return true;
   }
   double middle = t0 + span * 0.5;
@@ -220,9 +229,10 @@ std::vector<Interval> crossSection(const std::vector<Polyline>& uvLines, double 
 }
 
 // The part of a joint at radius r beyond the chord between the two normals (the flesh itself
-// already spans the chord), with the given orientation (+1 counter-clockwise).
+// already spans the chord), with the given orientation (+1 counter-clockwise). At the closing
+// corner of a closed subpath, the whole sector from the corner point.
 void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientation) {
-  if (wedge.shape == Join::Bevel) return;
+  if (wedge.shape == Join::Bevel && !wedge.closing) return;
   Point nIn = leftNormal(wedge.inTangent) * wedge.outerSide;
   Point nOut = leftNormal(wedge.outTangent) * wedge.outerSide;
   double turn = std::atan2(cross(nIn, nOut), dot(nIn, nOut));
@@ -230,8 +240,15 @@ void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientatio
   bool forward = (turn > 0) == (orientation > 0);
   Point from = forward ? nIn : nOut, to = forward ? nOut : nIn;
   double sweep = forward ? turn : -turn;
-  out.moveTo(wedge.at + from * r);
-  if (wedge.shape == Join::Miter) {
+  if (wedge.closing) {
+    out.moveTo(wedge.at);
+    out.lineTo(wedge.at + from * r);
+  } else {
+    out.moveTo(wedge.at + from * r);
+  }
+  if (wedge.shape == Join::Bevel) {
+    out.lineTo(wedge.at + to * r);
+  } else if (wedge.shape == Join::Miter) {
     out.lineTo(wedge.at + (from + to) * (r / (1 + dot(from, to))));
     out.lineTo(wedge.at + to * r);
   } else {
