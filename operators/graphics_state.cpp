@@ -504,19 +504,131 @@ ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) 
   throwError(ErrorCode::undefined);
 }
 
+// The entry an Indexed colour value selects: rounded, then clamped to 0..hival.
+int64_t indexedIndex(const Object& space, double value) {
+  int64_t hival = space.isArrayLike() && space.size >= 3 && arrayData(space)[2].type == Type::Integer
+                      ? arrayData(space)[2].integer : 0;
+  double rounded = std::floor(value + 0.5);
+  return rounded < 0 ? 0 : rounded > static_cast<double>(hival) ? hival : static_cast<int64_t>(rounded);
+}
+
+// Looks up an Indexed colour: base components from the lookup table.
+void indexedColor(Interpreter& I, const Object& space, double index, PaintColor& out) {
+  if (!space.isArrayLike() || space.size < 4) throwError(ErrorCode::rangecheck);
+  int baseN;
+  ColorSpaceFamily base = familyOf(I, arrayData(space)[1], baseN);
+  const Object& hival = arrayData(space)[2];
+  const Object& lookup = arrayData(space)[3];
+  if (hival.type != Type::Integer || lookup.type != Type::String) throwError(ErrorCode::typecheck);
+  int64_t i = indexedIndex(space, index);
+  out.family = base;
+  out.count = baseN;
+  for (int k = 0; k < baseN; ++k) {
+    size_t pos = static_cast<size_t>(i) * baseN + k;
+    out.components[k] = pos < lookup.size ? stringData(lookup)[pos] / 255.0f : 0;
+  }
+}
+
+// Separation and DeviceN colours, and Indexed colours whose lookup is a procedure, come from a
+// PostScript procedure. It runs on the execution stack with the components as operands;
+// %color_converted then takes its results in the alternate (or base) space.
+Object colorConvertedOperator;
+
+// The tint transform or lookup procedure of `space`, or null when its colours need none.
+Object colorProcedure(Interpreter&, const Object& space, ColorSpaceFamily family) {
+  if (!space.isArrayLike()) return Object();
+  const Object* e = arrayData(space);
+  if (family == ColorSpaceFamily::Separation) {
+    if (space.size < 4) throwError(ErrorCode::rangecheck);
+    if (!e[3].isProcedure()) throwError(ErrorCode::typecheck);
+    return e[3];
+  }
+  if (family == ColorSpaceFamily::Indexed && space.size >= 4 && e[3].isProcedure()) return e[3];
+  return Object();
+}
+
+// The number of components of a Separation (1) or DeviceN (one per colorant name) space.
+int separationComponents(const Object& space) {
+  if (!space.isArrayLike() || space.size < 2) return 1;
+  const Object& names = arrayData(space)[1];
+  if (!names.isArrayLike()) return 1;  // Separation: a single colorant name
+  if (names.size < 1) throwError(ErrorCode::rangecheck);
+  // PaintColor holds four components; DeviceN pages with more colorants are beyond this device.
+  if (names.size > 4) throwError(ErrorCode::limitcheck);
+  return static_cast<int>(names.size);
+}
+
+// (an Indexed lookup procedure gets its index as an integer)
+void startColorProcedure(Interpreter& I, const Object& proc, const float* components, int n, bool index = false) {
+  for (int i = 0; i < n; ++i)
+    I.push(index ? Object::makeInt(static_cast<int64_t>(components[i])) : realObject(components[i]));
+  I.pushExec(colorConvertedOperator);
+  I.pushExec(proc);
+}
+
+// bool %initial_color_done -   (the exec stack holds the operand count to return to)
+Object initialColorDoneOperator;
+
+void opInitialColorDone(Interpreter& I) {
+  bool failed = I.booleanOperand(0);
+  I.pop();
+  auto& es = I.execStack();
+  size_t depth = static_cast<size_t>(es.back().integer);
+  es.pop_back();
+  if (!failed) return;
+  if (I.count() > depth) I.pop(I.count() - depth);
+  G(I).gs.deviceColor = {0, 0, 0};
+}
+
+// alt1 ... altm %color_converted -   (the procedure's results become the device colour)
+void opColorConverted(Interpreter& I) {
+  auto& g = G(I);
+  const Object& space = g.gs.colorSpace;
+  if (!space.isArrayLike() || space.size < 3) throwError(ErrorCode::rangecheck);
+  bool indexed = g.gs.color.family == ColorSpaceFamily::Indexed;
+  int m;
+  ColorSpaceFamily target = familyOf(I, arrayData(space)[indexed ? 1 : 2], m);
+  if (target == ColorSpaceFamily::Indexed || target == ColorSpaceFamily::Separation ||
+      target == ColorSpaceFamily::Pattern)
+    throwError(ErrorCode::rangecheck);
+  PaintColor converted;
+  converted.family = target;
+  converted.count = m;
+  for (int i = 0; i < m; ++i) converted.components[i] = static_cast<float>(I.numberOperand(m - 1 - i));
+  I.pop(m);
+  g.gs.deviceColor = toDeviceRgb(converted);
+}
+
 // array|name setcolorspace -
 void opSetcolorspace(Interpreter& I) {
   Object space = I.operand(0);
   int n;
   ColorSpaceFamily family = familyOf(I, space, n);
   auto& g = G(I);
+  Object tintProc = colorProcedure(I, space, family);
+  if (family == ColorSpaceFamily::Separation) n = separationComponents(space);
   g.gs.colorSpace = space;
   g.gs.color = PaintColor();
   g.gs.color.family = family;
   g.gs.color.count = n;
   if (family == ColorSpaceFamily::DeviceCMYK) g.gs.color.components[3] = 1;  // initial: black
+  if (family == ColorSpaceFamily::Separation)
+    for (int i = 0; i < n; ++i) g.gs.color.components[i] = 1;  // initial: full tint
   g.setDeviceColorFromPaint();
+  if (family == ColorSpaceFamily::Indexed && tintProc.type == Type::Null) {
+    PaintColor entry;
+    indexedColor(I, space, 0, entry);
+    g.gs.deviceColor = toDeviceRgb(entry);
+  }
   I.pop();
+  if (tintProc.type != Type::Null) {
+    // The initial colour's procedure runs as if under stopped: a procedure that fails here
+    // leaves black and a clean operand stack, and the error shows when the page sets a colour.
+    I.pushExec(Object::makeInt(static_cast<int64_t>(I.count())));
+    I.pushExec(initialColorDoneOperator);
+    I.pushExec(I.operatorObject("%stopped_push"));
+    startColorProcedure(I, tintProc, g.gs.color.components, n, family == ColorSpaceFamily::Indexed);
+  }
 }
 
 void opCurrentcolorspace(Interpreter& I) {
@@ -529,28 +641,10 @@ void opCurrentcolorspace(Interpreter& I) {
   I.push(space);
 }
 
-// Looks up an Indexed colour: base components from the lookup table.
-void indexedColor(Interpreter& I, const Object& space, double index, PaintColor& out) {
-  if (!space.isArrayLike() || space.size < 4) throwError(ErrorCode::rangecheck);
-  int baseN;
-  ColorSpaceFamily base = familyOf(I, arrayData(space)[1], baseN);
-  const Object& hival = arrayData(space)[2];
-  const Object& lookup = arrayData(space)[3];
-  if (hival.type != Type::Integer || lookup.type != Type::String) throwError(ErrorCode::typecheck);
-  int i = std::clamp(static_cast<int>(index), 0, static_cast<int>(hival.integer));
-  out.family = base;
-  out.count = baseN;
-  for (int k = 0; k < baseN; ++k) {
-    size_t pos = static_cast<size_t>(i) * baseN + k;
-    out.components[k] = pos < lookup.size ? stringData(lookup)[pos] / 255.0f : 0;
-  }
-}
-
 // comp1 ... compn setcolor -
 void opSetcolor(Interpreter& I) {
   auto& g = G(I);
-  int n = g.gs.color.family == ColorSpaceFamily::Indexed || g.gs.color.family == ColorSpaceFamily::Separation
-              ? 1 : g.gs.color.count;
+  int n = g.gs.color.family == ColorSpaceFamily::Indexed ? 1 : g.gs.color.count;
   if (g.gs.color.family == ColorSpaceFamily::Pattern) {
     // A pattern is painted as its average colour would be: here, mid gray (patterns are not tiled).
     I.need(1);
@@ -561,6 +655,13 @@ void opSetcolor(Interpreter& I) {
   float v[4];
   for (int i = 0; i < n; ++i) v[i] = static_cast<float>(I.numberOperand(n - 1 - i));
   I.pop(n);
+  if (Object proc = colorProcedure(I, g.gs.colorSpace, g.gs.color.family); proc.type != Type::Null) {
+    for (int i = 0; i < n; ++i) g.gs.color.components[i] = v[i];
+    if (g.gs.color.family == ColorSpaceFamily::Indexed)
+      v[0] = static_cast<float>(indexedIndex(g.gs.colorSpace, v[0]));
+    startColorProcedure(I, proc, v, n, g.gs.color.family == ColorSpaceFamily::Indexed);
+    return;
+  }
   if (g.gs.color.family == ColorSpaceFamily::Indexed) {
     PaintColor pc;
     indexedColor(I, g.gs.colorSpace, v[0], pc);
@@ -574,9 +675,11 @@ void opSetcolor(Interpreter& I) {
 
 void opCurrentcolor(Interpreter& I) {
   auto& g = G(I);
-  int n = g.gs.color.family == ColorSpaceFamily::Indexed || g.gs.color.family == ColorSpaceFamily::Separation
-              ? 1 : g.gs.color.count;
-  for (int i = 0; i < n; ++i) I.push(realObject(g.gs.color.components[i]));
+  if (g.gs.color.family == ColorSpaceFamily::Indexed) {  // the index, rounded into range, as gs
+    I.push(Object::makeInt(indexedIndex(g.gs.colorSpace, g.gs.color.components[0])));
+    return;
+  }
+  for (int i = 0; i < g.gs.color.count; ++i) I.push(realObject(g.gs.color.components[i]));
 }
 
 // ---- device-dependent parameters: accepted, no effect on continuous-tone output ----
@@ -709,6 +812,8 @@ const OperatorDef kGraphicsStateOperators[] = {
 void registerGraphicsStateOperators(Interpreter& I) {
   I.addExtension(typeid(GraphicsContext), std::make_unique<GraphicsContext>(I));
   I.registerOperators(kGraphicsStateOperators);
+  colorConvertedOperator = Object::makeOperator(I.registerOperator("%color_converted", opColorConverted));
+  initialColorDoneOperator = Object::makeOperator(I.registerOperator("%initial_color_done", opInitialColorDone));
 }
 
 }  // namespace sinew::operators
