@@ -5,6 +5,7 @@
 
 #include "raster/image_output.h"
 #include "raster/render.h"
+#include "raster/render_to_file.h"
 #include "vector/vector_writer.h"
 
 namespace sinew::cli {
@@ -27,7 +28,7 @@ class DiscardOutput final : public PageOutput {
 
  protected:
   std::string writePage(const graphics::Page& page, int) override {
-    raster::renderPage(page, renderOptions(options_));
+    raster::renderBands(page, renderOptions(options_), [](const raster::Image&, int) { return true; });
     return {};
   }
 };
@@ -40,15 +41,10 @@ class RasterOutput final : public PageOutput {
   std::string writePage(const graphics::Page& page, int pageNumber) override {
     raster::RenderOptions r = renderOptions(options_);
     r.transparentBackground = format_.channels == raster::ChannelLayout::RGBA;
-    std::string path = pathForPage(pageNumber);
-    if (format_.bitsPerChannel > 8 || format_.type == raster::FileType::EXR) {
-      raster::Image16 image = raster::renderPage16(page, r);
-      if (image.width == 0) return "cannot render page " + std::to_string(pageNumber);
-      return raster::writeImage(image, path, format_);
-    }
-    raster::Image image = raster::renderPage(page, r);
-    if (image.width == 0) return "cannot render page " + std::to_string(pageNumber);
-    return raster::writeImage(image, path, format_);
+    raster::RenderToFileResult result =
+        raster::renderToFile(page, r, pathForPage(pageNumber), format_);
+    if (!result.rendered) return "cannot render page " + std::to_string(pageNumber);
+    return result.error;
   }
 
  private:

@@ -32,6 +32,7 @@ add_library(sinew_raster
   clip_masks.cpp
   render.cpp
   image_output.cpp
+  render_to_file.cpp
   compare.cpp
 )
 target_include_directories(sinew_raster PUBLIC ${PROJECT_SOURCE_DIR})

@@ -53,7 +53,7 @@ void BandCanvas::copyTo(Image& out, BlendSpace space) const {
   const TransferTables& tables = transferTables();
   for (int y = 0; y < height_; ++y) {
     const uint16_t* src = pixels_.data() + static_cast<size_t>(y) * width_ * 4;
-    uint8_t* dst = out.row(top_ + y);
+    uint8_t* dst = out.row(y);
     for (int x = 0; x < width_; ++x, src += 4, dst += 4) {
       uint16_t alpha = src[3];
       dst[3] = static_cast<uint8_t>((alpha * 255u + 32767) / 65535);
@@ -74,7 +74,7 @@ void BandCanvas::copyTo(Image16& out, BlendSpace space) const {
   const TransferTables& tables = transferTables();
   for (int y = 0; y < height_; ++y) {
     const uint16_t* src = pixels_.data() + static_cast<size_t>(y) * width_ * 4;
-    uint16_t* dst = out.row(top_ + y);
+    uint16_t* dst = out.row(y);
     if (space == BlendSpace::Encoded) {
       std::copy(src, src + static_cast<size_t>(width_) * 4, dst);
       continue;

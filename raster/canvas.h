@@ -33,7 +33,8 @@ class BandCanvas {
     blendInto(pixelAt(x, y), color, coverage);
   }
 
-  // Stores the band's rows into `out` (same width), converting from the blend space.
+  // Stores the band's rows into `out`, which must have the band's width and height, converting
+  // from the blend space.
   void copyTo(Image& out, BlendSpace space) const;
   void copyTo(Image16& out, BlendSpace space) const;
 

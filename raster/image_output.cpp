@@ -16,6 +16,11 @@ namespace sinew::raster {
 
 namespace {
 
+template <typename Sample>
+size_t count(const BasicImage<Sample>& image) {
+  return static_cast<size_t>(image.width) * image.height * BasicImage<Sample>::kChannels;
+}
+
 std::string lowercase(std::string_view text) {
   std::string out(text);
   std::transform(out.begin(), out.end(), out.begin(),
@@ -56,47 +61,60 @@ uint16_t halfFromFloat(float value) {
   return static_cast<uint16_t>(sign | half);
 }
 
-// The samples of `image` as the file will hold them, in `Out` units (uint8_t or uint16_t).
+// The same nonnegative value as std::lround, without a libm call per sample.
+inline long roundNonNegative(double v) {
+  long whole = static_cast<long>(v);
+  return whole + (v - static_cast<double>(whole) >= 0.5);
+}
+
+// One sample from In units (uint8_t or uint16_t) to Out units, rounded to nearest: exact
+// integer forms of lround(v * Out::max / In::max) (v / 257 never lies near a half).
 template <typename Out, typename In>
-std::vector<Out> integerSamples(const BasicImage<In>& image, ChannelLayout layout) {
-  const int channels = channelCount(layout);
-  const double scale = static_cast<double>(BasicImage<Out>::kMaxValue) / BasicImage<In>::kMaxValue;
-  const uint32_t maxIn = BasicImage<In>::kMaxValue;
-  std::vector<Out> out(static_cast<size_t>(image.width) * image.height * channels);
-  const double maxOut = BasicImage<Out>::kMaxValue;
-  auto convert = [&](double v) {
-    return static_cast<Out>(std::lround(std::min(v * scale, maxOut)));
-  };
-  Out* dst = out.data();
-  for (size_t i = 0; i < image.pixels.size(); i += 4, dst += channels) {
-    const In* p = image.pixels.data() + i;
-    if (layout == ChannelLayout::RGBA) {
-      for (int c = 0; c < 4; ++c) dst[c] = convert(p[c]);
-      continue;
-    }
-    // Premultiplied over white: colour plus the uncovered part of the white.
-    uint32_t white = maxIn - p[3];
-    double r = p[0] + white, g = p[1] + white, b = p[2] + white;
-    if (layout == ChannelLayout::RGB) {
-      dst[0] = convert(r);
-      dst[1] = convert(g);
-      dst[2] = convert(b);
-    } else {
-      dst[0] = convert(0.30 * r + 0.59 * g + 0.11 * b);  // Ghostscript's luminance weights
-    }
+inline Out scaleSample(uint32_t v) {
+  if constexpr (sizeof(Out) == sizeof(In)) {
+    return static_cast<Out>(v);
+  } else if constexpr (sizeof(Out) > sizeof(In)) {
+    return static_cast<Out>(v * 257);
+  } else {
+    return static_cast<Out>((v + 128) / 257);
   }
-  return out;
+}
+
+// `count` premultiplied RGBA pixels as the file will hold them, in `Out` units.
+template <typename Out, typename In>
+void integerSamples(const In* src, size_t count, ChannelLayout layout, Out* dst) {
+  const uint32_t maxIn = BasicImage<In>::kMaxValue;
+  if (layout == ChannelLayout::RGBA) {
+    for (size_t i = 0; i < count * 4; ++i) dst[i] = scaleSample<Out, In>(src[i]);
+    return;
+  }
+  if (layout == ChannelLayout::RGB) {
+    // Premultiplied over white: colour plus the uncovered part of the white.
+    for (size_t i = 0; i < count; ++i, src += 4, dst += 3) {
+      const uint32_t white = maxIn - src[3];
+      for (int c = 0; c < 3; ++c) {
+        dst[c] = scaleSample<Out, In>(std::min<uint32_t>(src[c] + white, maxIn));
+      }
+    }
+    return;
+  }
+  const double scale = static_cast<double>(BasicImage<Out>::kMaxValue) / maxIn;
+  const double maxOut = BasicImage<Out>::kMaxValue;
+  for (size_t i = 0; i < count; ++i, src += 4, ++dst) {
+    const uint32_t white = maxIn - src[3];
+    const double r = src[0] + white, g = src[1] + white, b = src[2] + white;
+    const double gray = 0.30 * r + 0.59 * g + 0.11 * b;  // Ghostscript's luminance weights
+    *dst = static_cast<Out>(roundNonNegative(std::min(gray * scale, maxOut)));
+  }
 }
 
 // Linear-light, premultiplied half floats for EXR.
 template <typename In>
-std::vector<uint16_t> linearHalfSamples(const BasicImage<In>& image, ChannelLayout layout) {
+void linearHalfSamples(const In* src, size_t count, ChannelLayout layout, uint16_t* dst) {
   const int channels = channelCount(layout);
   const float maxIn = BasicImage<In>::kMaxValue;
-  std::vector<uint16_t> out(static_cast<size_t>(image.width) * image.height * channels);
-  uint16_t* dst = out.data();
-  for (size_t i = 0; i < image.pixels.size(); i += 4, dst += channels) {
-    const In* p = image.pixels.data() + i;
+  for (size_t i = 0; i < count; ++i, dst += channels) {
+    const In* p = src + i * 4;
     float alpha = p[3] / maxIn;
     float rgb[3];
     for (int c = 0; c < 3; ++c) {
@@ -111,7 +129,6 @@ std::vector<uint16_t> linearHalfSamples(const BasicImage<In>& image, ChannelLayo
     for (int c = 0; c < 3; ++c) dst[c] = halfFromFloat(rgb[c]);
     if (layout == ChannelLayout::RGBA) dst[3] = halfFromFloat(alpha);
   }
-  return out;
 }
 
 std::string temporaryPathFor(const std::string& path) {
@@ -122,60 +139,36 @@ std::string temporaryPathFor(const std::string& path) {
   return (target.parent_path() / name).string();
 }
 
-std::string writeSamples(const std::string& path, const OutputFormat& format, int width, int height,
-                         double xResolution, double yResolution, imageio::SampleType sampleType,
-                         const void* samples) {
-  std::string error;
-  const imageio::Functions* module = imageio::functions(error);
-  if (!module) return path + ": " + error;
-  const std::string temporary = temporaryPathFor(path);
-  imageio::EncodeRequest request;
-  request.path = &temporary;
-  request.format = format;
-  request.width = width;
-  request.height = height;
-  request.channels = channelCount(format.channels);
-  request.xResolution = xResolution;
-  request.yResolution = yResolution;
-  request.sampleType = sampleType;
-  request.samples = samples;
-  error = module->encode(request);
-  std::error_code ec;
-  if (error.empty()) {
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) error = ec.message();
-  }
-  if (!error.empty()) {
-    std::filesystem::remove(temporary, ec);
-    return path + ": " + error;
-  }
-  return {};
-}
-
-template <typename In>
-std::string writeAny(const BasicImage<In>& image, const std::string& path,
-                     const OutputFormat& requested) {
-  if (image.empty() || image.pixels.size() != static_cast<size_t>(image.width) * image.height * 4) {
-    return path + ": nothing to write (empty image)";
-  }
+// What is really written: JPEG is 8-bit RGB or gray, depths other than 16 are 8.
+OutputFormat effectiveFormat(const OutputFormat& requested) {
   OutputFormat format = requested;
   if (format.type == FileType::JPEG || format.bitsPerChannel != 16) format.bitsPerChannel = 8;
   if (format.type == FileType::JPEG && format.channels == ChannelLayout::RGBA) {
     format.channels = ChannelLayout::RGB;
   }
-  if (format.type == FileType::EXR) {
-    std::vector<uint16_t> samples = linearHalfSamples(image, format.channels);
-    return writeSamples(path, format, image.width, image.height, image.xResolution,
-                        image.yResolution, imageio::SampleType::Half, samples.data());
+  return format;
+}
+
+imageio::SampleType sampleTypeFor(const OutputFormat& format) {
+  if (format.type == FileType::EXR) return imageio::SampleType::Half;
+  return format.bitsPerChannel == 16 ? imageio::SampleType::UInt16 : imageio::SampleType::UInt8;
+}
+
+// Rows handed to writeImage's writer at a time, so its conversion buffer stays small.
+constexpr int kWriteImageRows = 64;
+
+template <typename In>
+std::string writeAny(const BasicImage<In>& image, const std::string& path,
+                     const OutputFormat& format) {
+  if (image.empty() || image.pixels.size() != static_cast<size_t>(image.width) * image.height * 4) {
+    return path + ": nothing to write (empty image)";
   }
-  if (format.bitsPerChannel == 16) {
-    std::vector<uint16_t> samples = integerSamples<uint16_t>(image, format.channels);
-    return writeSamples(path, format, image.width, image.height, image.xResolution,
-                        image.yResolution, imageio::SampleType::UInt16, samples.data());
+  ImageFileWriter writer(path, format, image.width, image.height, image.xResolution,
+                         image.yResolution);
+  for (int top = 0; top < image.height && writer.error().empty(); top += kWriteImageRows) {
+    writer.write(image.row(top), std::min(kWriteImageRows, image.height - top));
   }
-  std::vector<uint8_t> samples = integerSamples<uint8_t>(image, format.channels);
-  return writeSamples(path, format, image.width, image.height, image.xResolution, image.yResolution,
-                      imageio::SampleType::UInt8, samples.data());
+  return writer.finish();
 }
 
 }  // namespace
@@ -221,6 +214,123 @@ std::optional<OutputFormat> formatForDevice(std::string_view device) {
     if (name == entry.name) return entry.format;
   }
   return std::nullopt;
+}
+
+struct ImageFileWriter::Encoder {
+  const imageio::Functions* module = nullptr;
+  void* output = nullptr;
+
+  ~Encoder() {
+    if (output) module->closeOutput(output);
+  }
+  std::string close() {
+    void* open = output;
+    output = nullptr;
+    return module->closeOutput(open);
+  }
+};
+
+ImageFileWriter::ImageFileWriter(const std::string& path, const OutputFormat& format, int width,
+                                 int height, double xResolution, double yResolution)
+    : path_(path), format_(effectiveFormat(format)), width_(width), height_(height) {
+  if (width <= 0 || height <= 0) {
+    fail("nothing to write (empty image)");
+    return;
+  }
+  std::string error;
+  const imageio::Functions* module = imageio::functions(error);
+  if (!module) {
+    fail(error);
+    return;
+  }
+  temporary_ = temporaryPathFor(path);
+  imageio::EncodeRequest request;
+  request.path = &temporary_;
+  request.format = format_;
+  request.width = width;
+  request.height = height;
+  request.channels = channelCount(format_.channels);
+  request.xResolution = xResolution;
+  request.yResolution = yResolution;
+  request.sampleType = sampleTypeFor(format_);
+  auto encoder = std::make_unique<Encoder>();
+  encoder->module = module;
+  encoder->output = module->openOutput(request, error);
+  if (!encoder->output) {
+    fail(error);
+    return;
+  }
+  encoder_ = std::move(encoder);
+}
+
+ImageFileWriter::~ImageFileWriter() {
+  encoder_.reset();
+  if (!temporary_.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(temporary_, ec);
+  }
+}
+
+std::string ImageFileWriter::fail(const std::string& message) {
+  if (error_.empty()) error_ = path_ + ": " + message;
+  return error_;
+}
+
+template <typename In>
+std::string ImageFileWriter::writeRows(const In* pixels, int rows) {
+  if (!error_.empty()) return error_;
+  if (rows <= 0) return {};
+  if (rows > height_ - rowsWritten_) return fail("more rows than the image has");
+  const size_t count = static_cast<size_t>(width_) * rows;
+  const int channels = channelCount(format_.channels);
+  const imageio::SampleType type = sampleTypeFor(format_);
+  const size_t sampleBytes = type == imageio::SampleType::UInt8 ? 1 : 2;
+  buffer_.resize(count * channels * sampleBytes);
+  if (type == imageio::SampleType::Half) {
+    linearHalfSamples(pixels, count, format_.channels, reinterpret_cast<uint16_t*>(buffer_.data()));
+  } else if (type == imageio::SampleType::UInt16) {
+    integerSamples(pixels, count, format_.channels, reinterpret_cast<uint16_t*>(buffer_.data()));
+  } else {
+    integerSamples(pixels, count, format_.channels, buffer_.data());
+  }
+  std::string error = encoder_->module->writeRows(encoder_->output, rows, buffer_.data());
+  if (!error.empty()) return fail(error);
+  rowsWritten_ += rows;
+  return {};
+}
+
+std::string ImageFileWriter::write(const Image& rows) {
+  if (rows.width != width_ || rows.pixels.size() != count(rows)) {
+    return fail("rows of the wrong size");
+  }
+  return writeRows(rows.pixels.data(), rows.height);
+}
+
+std::string ImageFileWriter::write(const Image16& rows) {
+  if (rows.width != width_ || rows.pixels.size() != count(rows)) {
+    return fail("rows of the wrong size");
+  }
+  return writeRows(rows.pixels.data(), rows.height);
+}
+
+std::string ImageFileWriter::write(const uint8_t* pixels, int rows) {
+  return writeRows(pixels, rows);
+}
+
+std::string ImageFileWriter::write(const uint16_t* pixels, int rows) {
+  return writeRows(pixels, rows);
+}
+
+std::string ImageFileWriter::finish() {
+  if (!error_.empty()) return error_;
+  if (rowsWritten_ != height_) return fail("the image is incomplete");
+  std::string error = encoder_->close();
+  if (!error.empty()) return fail(error);
+  std::error_code ec;
+  std::filesystem::rename(temporary_, path_, ec);
+  if (ec) return fail(ec.message());
+  temporary_.clear();
+  return {};
 }
 
 std::string writeImage(const Image& image, const std::string& path, const OutputFormat& format) {

@@ -2,9 +2,11 @@
 // OpenImageIO lives in a module loaded on the first write (raster/imageio_module.h).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "raster/image.h"
 
@@ -35,5 +37,41 @@ std::optional<OutputFormat> formatForDevice(std::string_view device);
 // and a fixed date, so the same image always gives the same bytes.
 std::string writeImage(const Image& image, const std::string& path, const OutputFormat& format);
 std::string writeImage(const Image16& image, const std::string& path, const OutputFormat& format);
+
+// The same file written as it is rendered, a band of rows at a time (top first), so the page is
+// never held whole: the bytes are those writeImage gives for the whole image. Nothing appears
+// at `path` until finish() succeeds; a writer destroyed before that removes its temporary file.
+class ImageFileWriter {
+ public:
+  ImageFileWriter(const std::string& path, const OutputFormat& format, int width, int height,
+                  double xResolution, double yResolution);
+  ~ImageFileWriter();
+  ImageFileWriter(const ImageFileWriter&) = delete;
+  ImageFileWriter& operator=(const ImageFileWriter&) = delete;
+
+  // The next rows; `rows.width` must be the image's. After a failure every call returns the
+  // first error (prefixed with the path), as does error().
+  std::string write(const Image& rows);
+  std::string write(const Image16& rows);
+  // The same for `rows` rows of premultiplied RGBA samples, `width` pixels each.
+  std::string write(const uint8_t* pixels, int rows);
+  std::string write(const uint16_t* pixels, int rows);
+  // Closes the file and renames it over the path once every row has been written.
+  std::string finish();
+  const std::string& error() const { return error_; }
+
+  struct Encoder;  // the file format's side (imageio module), in image_output.cpp
+
+ private:
+  template <typename In>
+  std::string writeRows(const In* pixels, int rows);
+  std::string fail(const std::string& message);
+
+  std::string path_, temporary_, error_;
+  OutputFormat format_;
+  int width_ = 0, height_ = 0, rowsWritten_ = 0;
+  std::unique_ptr<Encoder> encoder_;
+  std::vector<uint8_t> buffer_;  // one band's samples in the file's layout
+};
 
 }  // namespace sinew::raster

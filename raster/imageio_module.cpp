@@ -43,7 +43,13 @@ OIIO::ImageSpec specFor(const EncodeRequest& request) {
   spec.attribute("DateTime", kFixedDateTime);
   spec.attribute("Software", "sinew");
   switch (request.format.type) {
-    case FileType::PNG: spec.attribute("png:compressionLevel", 1); break;
+    case FileType::PNG:
+      // Fast: zlib level 1 and no row filter. libpng's adaptive filtering tries all five
+      // filters on every row, which took three quarters of the encoding time, and on rendered
+      // pages (flat areas, sharp edges) the files come out about as small without it.
+      spec.attribute("png:compressionLevel", 1);
+      spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
+      break;
     case FileType::TIFF: spec.attribute("compression", "zip"); break;
     case FileType::JPEG: spec.attribute("CompressionQuality", 92); break;
     case FileType::EXR:
@@ -66,6 +72,46 @@ std::string encode(const EncodeRequest& request) {
   }
   if (!output->close() && error.empty()) error = output->geterror();
   return error;
+}
+
+struct StreamingOutput {
+  std::unique_ptr<OIIO::ImageOutput> output;
+  OIIO::TypeDesc type;
+  int nextRow = 0;
+};
+
+void* openOutput(const EncodeRequest& request, std::string& error) {
+  const char* formatName = oiioFormatName(request.format.type);
+  auto stream = std::make_unique<StreamingOutput>();
+  stream->output = OIIO::ImageOutput::create(formatName);
+  if (!stream->output) {
+    error = "cannot write " + std::string(formatName) + " files: " + OIIO::geterror();
+    return nullptr;
+  }
+  if (!stream->output->open(*request.path, specFor(request))) {
+    error = stream->output->geterror();
+    return nullptr;
+  }
+  stream->type = oiioType(request.sampleType);
+  return stream.release();
+}
+
+std::string writeRows(void* handle, int rows, const void* samples) {
+  auto* stream = static_cast<StreamingOutput*>(handle);
+  int first = stream->nextRow;
+  stream->nextRow += rows;
+  if (!stream->output->write_scanlines(first, first + rows, 0, stream->type, samples)) {
+    std::string error = stream->output->geterror();
+    return error.empty() ? "cannot write rows" : error;
+  }
+  return {};
+}
+
+std::string closeOutput(void* handle) {
+  std::unique_ptr<StreamingOutput> stream(static_cast<StreamingOutput*>(handle));
+  if (stream->output->close()) return {};
+  std::string error = stream->output->geterror();
+  return error.empty() ? "cannot close the file" : error;
 }
 
 std::optional<DecodedImage> decode(const std::string& path) {
@@ -95,7 +141,7 @@ std::optional<DecodedImage> decode(const std::string& path) {
   return image;
 }
 
-constexpr Functions kFunctions{kAbiVersion, encode, decode};
+constexpr Functions kFunctions{kAbiVersion, encode, decode, openOutput, writeRows, closeOutput};
 
 }  // namespace
 

@@ -13,11 +13,12 @@
 
 namespace sinew::raster::imageio {
 
-inline constexpr int kAbiVersion = 1;
+inline constexpr int kAbiVersion = 2;
 
 enum class SampleType { UInt8, UInt16, Half };
 
-// Interleaved samples, top row first, to be written as one file of `format.type`.
+// Interleaved samples, top row first, to be written as one file of `format.type`. For an
+// output opened with openOutput, `samples` is not used: rows are given to writeRows.
 struct EncodeRequest {
   const std::string* path = nullptr;
   OutputFormat format;
@@ -40,6 +41,12 @@ struct Functions {
   // Returns an empty string on success, else OpenImageIO's message.
   std::string (*encode)(const EncodeRequest& request);
   std::optional<DecodedImage> (*decode)(const std::string& path);
+  // The same file written a few rows at a time, so no whole-page copy is needed: openOutput
+  // returns a handle (nullptr with `error` set), writeRows takes the next `rows` rows in order,
+  // closeOutput finishes the file and frees the handle (call it after a failure too).
+  void* (*openOutput)(const EncodeRequest& request, std::string& error);
+  std::string (*writeRows)(void* output, int rows, const void* samples);
+  std::string (*closeOutput)(void* output);
 };
 
 // The loaded module's table, or nullptr with `error` saying why it could not be loaded.

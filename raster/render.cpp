@@ -1,9 +1,10 @@
 #include "raster/render.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
+#include <mutex>
 #include <system_error>
 #include <thread>
 #include <variant>
@@ -224,18 +225,96 @@ int chooseBandHeight(int width, int height, int threads, int requested) {
   return std::clamp(std::min(cacheRows, shareRows), std::min(16, height), height);
 }
 
-template <typename ImageType>
-ImageType renderPageAs(const Page& page, const RenderOptions& options) {
-  ImageType out;
+}  // namespace
+
+bool canRender(const Page& page) {
   const int width = page.widthPixels, height = page.heightPixels;
-  if (width <= 0 || height <= 0 || width > kMaxPageDimension || height > kMaxPageDimension ||
-      static_cast<long long>(width) * height > kMaxPagePixels || page.clips.empty()) {
-    return out;
+  return width > 0 && height > 0 && width <= kMaxPageDimension && height <= kMaxPageDimension &&
+         static_cast<long long>(width) * height <= kMaxPagePixels && !page.clips.empty();
+}
+
+namespace {
+
+// Bands are rendered in any order by the pool but must reach the sink in page order. A finished
+// band waits in one of `window` slots until the bands above it have been delivered; a thread
+// takes a new band only when a slot will be free for it, which bounds the memory held. Whichever
+// thread finds the next band ready delivers it (and any ready after it) while the others go on
+// rendering, so with 2 threads the file encoder runs beside the rasterizer.
+template <typename ImageType>
+class OrderedBands {
+ public:
+  OrderedBands(int bands, int window) : bands_(bands), window_(window), slots_(window) {}
+
+  // The next band to render, or -1 when there is none (all taken, or a failure).
+  int take() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return failed_ || next_ >= bands_ || next_ < delivered_ + window_; });
+    if (failed_ || next_ >= bands_) return -1;
+    return next_++;
   }
+  // A buffer for a band, reused from bands already delivered when there is one.
+  ImageType spare() {
+    std::lock_guard lock(mutex_);
+    if (spares_.empty()) return {};
+    ImageType image = std::move(spares_.back());
+    spares_.pop_back();
+    return image;
+  }
+  // Hands band `index` over; delivers it now if it is next and no other thread is delivering.
+  template <typename Sink>
+  void finish(int index, ImageType image, int bandHeight, const Sink& sink) {
+    std::unique_lock lock(mutex_);
+    slots_[index % window_] = Slot{std::move(image), true};
+    if (delivering_) return;
+    delivering_ = true;
+    while (!failed_ && delivered_ < bands_ && slots_[delivered_ % window_].ready) {
+      Slot& slot = slots_[delivered_ % window_];
+      ImageType band = std::move(slot.image);
+      slot.ready = false;
+      const int top = delivered_ * bandHeight;
+      lock.unlock();
+      bool ok = false;
+      try {
+        ok = sink(static_cast<const ImageType&>(band), top);
+      } catch (const std::exception&) {
+      }
+      lock.lock();
+      spares_.push_back(std::move(band));
+      ++delivered_;
+      if (!ok) failed_ = true;
+      changed_.notify_all();
+    }
+    delivering_ = false;
+  }
+  void fail() {
+    std::lock_guard lock(mutex_);
+    failed_ = true;
+    changed_.notify_all();
+  }
+  bool complete() {
+    std::lock_guard lock(mutex_);
+    return !failed_ && delivered_ == bands_;
+  }
+
+ private:
+  struct Slot {
+    ImageType image;
+    bool ready = false;
+  };
+  const int bands_, window_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  int next_ = 0, delivered_ = 0;
+  bool delivering_ = false, failed_ = false;
+  std::vector<Slot> slots_;
+  std::vector<ImageType> spares_;
+};
+
+template <typename ImageType, typename Sink>
+bool renderBandsAs(const Page& page, const RenderOptions& options, const Sink& sink) {
+  if (!canRender(page)) return false;
+  const int width = page.widthPixels, height = page.heightPixels;
   try {
-    out.allocate(width, height);
-    out.xResolution = page.xResolution;
-    out.yResolution = page.yResolution;
     const PreparedPage prepared = preparePage(page, options);
     int threads = options.threads > 0 ? options.threads
                                       : static_cast<int>(std::thread::hardware_concurrency());
@@ -243,21 +322,25 @@ ImageType renderPageAs(const Page& page, const RenderOptions& options) {
     const int bandHeight = chooseBandHeight(width, height, threads, options.bandHeight);
     const int bands = (height + bandHeight - 1) / bandHeight;
     threads = std::min(threads, bands);
+    OrderedBands<ImageType> ordered(bands, 2 * threads);
 
-    std::atomic<int> nextBand{0};
-    std::atomic<bool> failed{false};
     auto work = [&] {
       try {
         BandWorker worker;
-        while (!failed) {
-          int band = nextBand.fetch_add(1);
-          if (band >= bands) break;
+        for (int band; (band = ordered.take()) >= 0;) {
           int top = band * bandHeight, bottom = std::min(height, top + bandHeight);
           renderBand(prepared, top, bottom, worker);
-          worker.canvas.copyTo(out, prepared.space);
+          ImageType rows = ordered.spare();
+          rows.width = width;
+          rows.height = bottom - top;
+          rows.xResolution = page.xResolution;
+          rows.yResolution = page.yResolution;
+          rows.pixels.resize(static_cast<size_t>(width) * rows.height * ImageType::kChannels);
+          worker.canvas.copyTo(rows, prepared.space);
+          ordered.finish(band, std::move(rows), bandHeight, sink);
         }
       } catch (const std::exception&) {
-        failed = true;
+        ordered.fail();
       }
     };
     std::vector<std::thread> pool;
@@ -270,10 +353,28 @@ ImageType renderPageAs(const Page& page, const RenderOptions& options) {
     }
     work();
     for (std::thread& thread : pool) thread.join();
-    if (failed) return ImageType{};
+    return ordered.complete();
+  } catch (const std::bad_alloc&) {
+    return false;
+  }
+}
+
+template <typename ImageType>
+ImageType renderPageAs(const Page& page, const RenderOptions& options) {
+  ImageType out;
+  if (!canRender(page)) return out;
+  try {
+    out.allocate(page.widthPixels, page.heightPixels);
   } catch (const std::bad_alloc&) {
     return ImageType{};
   }
+  out.xResolution = page.xResolution;
+  out.yResolution = page.yResolution;
+  auto store = [&](const ImageType& band, int top) {
+    std::copy(band.pixels.begin(), band.pixels.end(), out.row(top));
+    return true;
+  };
+  if (!renderBandsAs<ImageType>(page, options, store)) return ImageType{};
   return out;
 }
 
@@ -285,6 +386,14 @@ Image renderPage(const Page& page, const RenderOptions& options) {
 
 Image16 renderPage16(const Page& page, const RenderOptions& options) {
   return renderPageAs<Image16>(page, options);
+}
+
+bool renderBands(const Page& page, const RenderOptions& options, const BandSink& sink) {
+  return renderBandsAs<Image>(page, options, sink);
+}
+
+bool renderBands16(const Page& page, const RenderOptions& options, const BandSink16& sink) {
+  return renderBandsAs<Image16>(page, options, sink);
 }
 
 }  // namespace sinew::raster

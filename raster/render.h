@@ -1,6 +1,8 @@
 // Rendering a display-list page to pixels, in bands on a pool of threads.
 #pragma once
 
+#include <functional>
+
 #include "graphics/display_list.h"
 #include "raster/image.h"
 
@@ -22,10 +24,24 @@ struct RenderOptions {
 // the whole page would exceed this many pixels.
 inline constexpr long long kMaxPagePixels = 1LL << 28;
 
+// Whether the page's size is one renderPage accepts (see kMaxPagePixels).
+bool canRender(const graphics::Page& page);
+
 // Paints every item of page.items in order, each under its clip. Returns an empty image for a
 // page that cannot be rendered (bad size, out of memory).
 Image renderPage(const graphics::Page& page, const RenderOptions& options = {});
 // The same at 16 bits per channel, for 16-bit PNG/TIFF and EXR output.
 Image16 renderPage16(const graphics::Page& page, const RenderOptions& options = {});
+
+// Renders the page without holding all of it: each finished band (whole rows, `band.height` of
+// them from page row `top`) is handed to `sink` in order from the top, one call at a time, on
+// whichever rendering thread finished it; the band is valid only during the call. At most a
+// few bands per thread are held at once. Returns false, having stopped, when the page cannot
+// be rendered or the sink returns false; the bytes of every band are those renderPage gives.
+using BandSink = std::function<bool(const Image& band, int top)>;
+using BandSink16 = std::function<bool(const Image16& band, int top)>;
+bool renderBands(const graphics::Page& page, const RenderOptions& options, const BandSink& sink);
+bool renderBands16(const graphics::Page& page, const RenderOptions& options,
+                   const BandSink16& sink);
 
 }  // namespace sinew::raster
