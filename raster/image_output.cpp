@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "raster/imageio_module.h"
+#include "raster/png_encoder.h"
 #include "raster/transfer.h"
 
 namespace sinew::raster {
@@ -216,19 +217,75 @@ std::optional<OutputFormat> formatForDevice(std::string_view device) {
   return std::nullopt;
 }
 
+// Where the converted rows go: libpng for PNG, the OpenImageIO module for the rest.
 struct ImageFileWriter::Encoder {
-  const imageio::Functions* module = nullptr;
-  void* output = nullptr;
-
-  ~Encoder() {
-    if (output) module->closeOutput(output);
-  }
-  std::string close() {
-    void* open = output;
-    output = nullptr;
-    return module->closeOutput(open);
-  }
+  virtual ~Encoder() = default;
+  virtual std::string writeRows(int rows, const void* samples) = 0;
+  virtual std::string close() = 0;
 };
+
+namespace {
+
+class PngFileEncoder final : public ImageFileWriter::Encoder {
+ public:
+  explicit PngFileEncoder(std::unique_ptr<PngEncoder> png) : png_(std::move(png)) {}
+  std::string writeRows(int rows, const void* samples) override {
+    return png_->writeRows(rows, samples);
+  }
+  std::string close() override { return png_->close(); }
+
+ private:
+  std::unique_ptr<PngEncoder> png_;
+};
+
+class ModuleEncoder final : public ImageFileWriter::Encoder {
+ public:
+  ModuleEncoder(const imageio::Functions* module, void* output) : module_(module), output_(output) {}
+  ~ModuleEncoder() override {
+    if (output_) module_->closeOutput(output_);
+  }
+  std::string writeRows(int rows, const void* samples) override {
+    return module_->writeRows(output_, rows, samples);
+  }
+  std::string close() override {
+    void* open = output_;
+    output_ = nullptr;
+    return module_->closeOutput(open);
+  }
+
+ private:
+  const imageio::Functions* module_;
+  void* output_;
+};
+
+std::unique_ptr<ImageFileWriter::Encoder> openEncoder(const std::string& temporary,
+                                                      const OutputFormat& format, int width,
+                                                      int height, double xResolution,
+                                                      double yResolution, std::string& error) {
+  if (format.type == FileType::PNG) {
+    PngSettings settings{width, height, channelCount(format.channels), format.bitsPerChannel,
+                         xResolution, yResolution};
+    std::unique_ptr<PngEncoder> png = PngEncoder::open(temporary, settings, error);
+    if (!png) return nullptr;
+    return std::make_unique<PngFileEncoder>(std::move(png));
+  }
+  const imageio::Functions* module = imageio::functions(error);
+  if (!module) return nullptr;
+  imageio::EncodeRequest request;
+  request.path = &temporary;
+  request.format = format;
+  request.width = width;
+  request.height = height;
+  request.channels = channelCount(format.channels);
+  request.xResolution = xResolution;
+  request.yResolution = yResolution;
+  request.sampleType = sampleTypeFor(format);
+  void* output = module->openOutput(request, error);
+  if (!output) return nullptr;
+  return std::make_unique<ModuleEncoder>(module, output);
+}
+
+}  // namespace
 
 ImageFileWriter::ImageFileWriter(const std::string& path, const OutputFormat& format, int width,
                                  int height, double xResolution, double yResolution)
@@ -237,30 +294,10 @@ ImageFileWriter::ImageFileWriter(const std::string& path, const OutputFormat& fo
     fail("nothing to write (empty image)");
     return;
   }
-  std::string error;
-  const imageio::Functions* module = imageio::functions(error);
-  if (!module) {
-    fail(error);
-    return;
-  }
   temporary_ = temporaryPathFor(path);
-  imageio::EncodeRequest request;
-  request.path = &temporary_;
-  request.format = format_;
-  request.width = width;
-  request.height = height;
-  request.channels = channelCount(format_.channels);
-  request.xResolution = xResolution;
-  request.yResolution = yResolution;
-  request.sampleType = sampleTypeFor(format_);
-  auto encoder = std::make_unique<Encoder>();
-  encoder->module = module;
-  encoder->output = module->openOutput(request, error);
-  if (!encoder->output) {
-    fail(error);
-    return;
-  }
-  encoder_ = std::move(encoder);
+  std::string error;
+  encoder_ = openEncoder(temporary_, format_, width, height, xResolution, yResolution, error);
+  if (!encoder_) fail(error);
 }
 
 ImageFileWriter::~ImageFileWriter() {
@@ -293,7 +330,7 @@ std::string ImageFileWriter::writeRows(const In* pixels, int rows) {
   } else {
     integerSamples(pixels, count, format_.channels, buffer_.data());
   }
-  std::string error = encoder_->module->writeRows(encoder_->output, rows, buffer_.data());
+  std::string error = encoder_->writeRows(rows, buffer_.data());
   if (!error.empty()) return fail(error);
   rowsWritten_ += rows;
   return {};

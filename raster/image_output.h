@@ -1,5 +1,6 @@
-// Writing rendered pages to image files through OpenImageIO: PNG, TIFF, JPEG, OpenEXR.
-// OpenImageIO lives in a module loaded on the first write (raster/imageio_module.h).
+// Writing rendered pages to image files: PNG through libpng (raster/png_encoder.h), TIFF, JPEG
+// and OpenEXR through OpenImageIO, which lives in a module loaded on the first such write
+// (raster/imageio_module.h).
 #pragma once
 
 #include <memory>

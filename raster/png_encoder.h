@@ -1,0 +1,44 @@
+// PNG files written with libpng directly. OpenImageIO can write them too, but loading it (some
+// 250 shared libraries) cost each run 0.7 s of CPU and 120 MB of memory, more than rendering a
+// page at 300 dpi; PNG is the common case, so it goes straight to libpng, which with zlib is two
+// small libraries linked into sinew. The file is the one OpenImageIO 2.4 writes for
+// the same spec, byte for byte: the same chunks (oFFs, pHYs, tIME, tEXt Software), zlib level 1,
+// no row filter, alpha un-premultiplied as OpenImageIO does it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sinew::raster {
+
+struct PngSettings {
+  int width = 0, height = 0;
+  int channels = 3;   // 1 gray, 3 RGB, 4 RGBA (premultiplied samples in, straight alpha out)
+  int bitDepth = 8;   // 8 or 16 (16-bit samples in native byte order)
+  double xResolution = 72, yResolution = 72;  // pixels per inch
+};
+
+class PngEncoder {
+ public:
+  // Creates `path` and writes the header; nullptr with `error` set when that fails.
+  static std::unique_ptr<PngEncoder> open(const std::string& path, const PngSettings& settings,
+                                          std::string& error);
+  ~PngEncoder();
+  PngEncoder(const PngEncoder&) = delete;
+  PngEncoder& operator=(const PngEncoder&) = delete;
+
+  // The next `rows` rows of interleaved samples; returns an error or empty.
+  std::string writeRows(int rows, const void* samples);
+  // Writes the end of the file and closes it.
+  std::string close();
+
+  struct State;  // libpng's structures and the error message (png_encoder.cpp)
+
+ private:
+  explicit PngEncoder(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace sinew::raster
