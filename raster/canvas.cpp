@@ -32,9 +32,14 @@ void BandCanvas::reset(int width, int top, int height, Pixel16 background) {
   width_ = width;
   top_ = top;
   height_ = height;
-  pixels_.resize(static_cast<size_t>(width) * height * 4);
-  for (size_t i = 0; i < pixels_.size(); i += 4) {
+  const size_t rowSamples = static_cast<size_t>(width) * 4;
+  pixels_.resize(rowSamples * height);
+  if (pixels_.empty()) return;
+  for (size_t i = 0; i < rowSamples; i += 4) {
     std::copy(background.begin(), background.end(), pixels_.begin() + i);
+  }
+  for (int y = 1; y < height; ++y) {
+    std::copy_n(pixels_.begin(), rowSamples, pixels_.begin() + y * rowSamples);
   }
 }
 
@@ -54,13 +59,19 @@ void BandCanvas::copyTo(Image& out, BlendSpace space) const {
   for (int y = 0; y < height_; ++y) {
     const uint16_t* src = pixels_.data() + static_cast<size_t>(y) * width_ * 4;
     uint8_t* dst = out.row(y);
+    if (space == BlendSpace::Encoded) {
+      // One flat loop over the samples, which the compiler vectorizes.
+      const size_t samples = static_cast<size_t>(width_) * 4;
+      for (size_t i = 0; i < samples; ++i) {
+        dst[i] = static_cast<uint8_t>((src[i] * 255u + 32767) / 65535);
+      }
+      continue;
+    }
     for (int x = 0; x < width_; ++x, src += 4, dst += 4) {
       uint16_t alpha = src[3];
       dst[3] = static_cast<uint8_t>((alpha * 255u + 32767) / 65535);
       for (int c = 0; c < 3; ++c) {
-        if (space == BlendSpace::Encoded) {
-          dst[c] = static_cast<uint8_t>((src[c] * 255u + 32767) / 65535);
-        } else if (alpha == 65535) {
+        if (alpha == 65535) {
           dst[c] = tables.encoded8FromLinear16[src[c]];
         } else {
           dst[c] = static_cast<uint8_t>(std::lround(encodePremultiplied(src[c], alpha) / 257));

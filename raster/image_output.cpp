@@ -92,10 +92,11 @@ void integerSamples(const In* src, size_t count, ChannelLayout layout, Out* dst)
   if (layout == ChannelLayout::RGB) {
     // Premultiplied over white: colour plus the uncovered part of the white.
     for (size_t i = 0; i < count; ++i, src += 4, dst += 3) {
-      const uint32_t white = maxIn - src[3];
-      for (int c = 0; c < 3; ++c) {
-        dst[c] = scaleSample<Out, In>(std::min<uint32_t>(src[c] + white, maxIn));
-      }
+      // Loaded first: dst may be bytes, which could alias src as far as the compiler knows.
+      const uint32_t r = src[0], g = src[1], b = src[2], white = maxIn - src[3];
+      dst[0] = scaleSample<Out, In>(std::min(r + white, maxIn));
+      dst[1] = scaleSample<Out, In>(std::min(g + white, maxIn));
+      dst[2] = scaleSample<Out, In>(std::min(b + white, maxIn));
     }
     return;
   }

@@ -259,8 +259,17 @@ Rasterizer::SweepRegion Rasterizer::beginSweep() {
   if (region_.empty()) return region_;
   // Slot 0 collects every cell left of cellBegin; slot s holds cell cellBegin - 1 + s.
   slotCount_ = static_cast<size_t>(region_.cellEnd - region_.cellBegin) + 1;
-  cells_.assign(slotCount_ * static_cast<size_t>(chunkRows()), 0);
-  coverage_.assign(slotCount_ - 1, 0);
+  // resolveRow zeroes every cell it reads, so a finished sweep leaves cells_ all zero and the
+  // next one need not clear it (clearing per path cost as much as the sweep for large paths).
+  // Only a sweep cut short by an exception leaves it dirty.
+  const size_t cellCount = slotCount_ * static_cast<size_t>(chunkRows());
+  if (!cellsClean_) {
+    cells_.assign(cellCount, 0);
+  } else if (cells_.size() < cellCount) {
+    cells_.resize(cellCount, 0);
+  }
+  cellsClean_ = false;
+  if (coverage_.size() < slotCount_ - 1) coverage_.resize(slotCount_ - 1);  // written before read
   std::sort(edges_.begin(), edges_.end(), [](const Edge& a, const Edge& b) { return a.y0 < b.y0; });
   activeEdges_.clear();
   nextEdge_ = 0;

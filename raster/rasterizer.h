@@ -90,6 +90,7 @@ class Rasterizer {
       0;  // cells per chunk row: one for everything left of the region, then one per pixel
   int chunkBegin_ = 0;
   std::vector<int64_t> cells_;  // chunk rows x slots: signed area/cover deltas
+  bool cellsClean_ = false;     // every cell is zero (true between completed sweeps)
   std::vector<RowExtent> rowExtents_;
   std::vector<size_t> activeEdges_;
   size_t nextEdge_ = 0;
@@ -109,6 +110,7 @@ void Rasterizer::sweep(graphics::FillRule rule, bool antialias, RowSink&& sink) 
       if (count > 0) sink(y, x, count, coverage_.data() + (x - region.cellBegin));
     }
   }
+  cellsClean_ = true;
 }
 
 }  // namespace sinew::raster
