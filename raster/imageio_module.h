@@ -15,11 +15,12 @@
 
 namespace sinew::raster::imageio {
 
-inline constexpr int kAbiVersion = 2;
+inline constexpr int kAbiVersion = 3;
 
 enum class SampleType { UInt8, UInt16, Half };
 
-// Interleaved samples, top row first, to be written as one file of `format.type`.
+// Interleaved samples, top row first, to be written as one file of `format.type`. For an
+// output opened with openOutput, `samples` is not used: rows are given to writeRows.
 struct EncodeRequest {
   const std::string* path = nullptr;
   OutputFormat format;
@@ -63,6 +64,12 @@ struct Functions {
   // Creates the file; nullptr with `error` set when it cannot be.
   std::unique_ptr<AnimationEncoder> (*openAnimation)(const AnimationRequest& request,
                                                      std::string& error);
+  // The same file written a few rows at a time, so no whole-page copy is needed: openOutput
+  // returns a handle (nullptr with `error` set), writeRows takes the next `rows` rows in order,
+  // closeOutput finishes the file and frees the handle (call it after a failure too).
+  void* (*openOutput)(const EncodeRequest& request, std::string& error);
+  std::string (*writeRows)(void* output, int rows, const void* samples);
+  std::string (*closeOutput)(void* output);
 };
 
 // The loaded module's table, or nullptr with `error` saying why it could not be loaded.
