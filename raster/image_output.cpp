@@ -430,7 +430,9 @@ std::string AnimationWriter::addFrame(const Image& image) {
     encoder_ = module->openAnimation(request, error);
     if (!encoder_) return abandon(error);
   }
-  std::vector<uint8_t> samples = integerSamples<uint8_t>(image, ChannelLayout::RGB);
+  const size_t pixelCount = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
+  std::vector<uint8_t> samples(pixelCount * 3);
+  integerSamples(image.pixels.data(), pixelCount, ChannelLayout::RGB, samples.data());
   if (image.width != width_ || image.height != height_) {
     std::vector<uint8_t> frame(static_cast<size_t>(width_) * height_ * 3, 255);
     const size_t rowBytes = static_cast<size_t>(std::min(width_, image.width)) * 3;
