@@ -17,6 +17,7 @@ add_library(sinew_operators
   operators.cpp
   paint.cpp
   path.cpp
+  pattern.cpp
   relational.cpp
   show.cpp
   skeletal.cpp

@@ -114,6 +114,10 @@ void GraphicsContext::fillPathWithColor(const Path& devicePath, graphics::FillRu
 }
 
 void GraphicsContext::fillPath(const Path& devicePath, graphics::FillRule rule) {
+  if (gs.color.family == ColorSpaceFamily::Pattern) {
+    paintWithPattern(*this, devicePath, rule);
+    return;
+  }
   fillPathWithColor(devicePath, rule, gs.deviceColor);
 }
 
@@ -129,7 +133,7 @@ void GraphicsContext::addImage(graphics::ImageItem item) {
 namespace {
 
 void markState(const GState& s, const std::function<void(const Object&)>& mark) {
-  for (const Object* o : {&s.colorSpace, &s.font, &s.skeletalStroke, &s.skeletalWidth, &s.transfer,
+  for (const Object* o : {&s.colorSpace, &s.pattern, &s.font, &s.skeletalStroke, &s.skeletalWidth, &s.transfer,
                           &s.screenProc, &s.halftone, &s.blackGeneration, &s.undercolorRemoval})
     mark(*o);
 }
@@ -280,6 +284,8 @@ void opGrestoreall(Interpreter& I) {
 // - initgraphics -
 void opInitgraphics(Interpreter& I) { G(I).initGraphics(); }
 
+}  // namespace
+
 Object newGStateObject(Interpreter& I, const GState& s) {
   auto* store = I.vm.newExternal<GStateStore>();
   store->state = s;
@@ -289,6 +295,8 @@ Object newGStateObject(Interpreter& I, const GState& s) {
   o.external = store;
   return o;
 }
+
+namespace {
 
 // - gstate gstate
 void opGstate(Interpreter& I) { I.push(newGStateObject(I, G(I).gs)); }
@@ -408,6 +416,8 @@ void opSethsbcolor(Interpreter& I) {
 double currentGrayLevel(const GState& s) {
   const PaintColor& c = s.color;
   switch (c.family) {
+    case ColorSpaceFamily::Pattern:
+      return 0;  // as Ghostscript
     case ColorSpaceFamily::DeviceRGB:
       return 0.3 * c.components[0] + 0.59 * c.components[1] + 0.11 * c.components[2];
     case ColorSpaceFamily::DeviceCMYK:
@@ -421,6 +431,7 @@ double currentGrayLevel(const GState& s) {
 // The RGB that currentrgbcolor reports. For CMYK it is PLRM's 1 - min(1, c + k), as in gs,
 // although gs paints CMYK through its ICC profile (deviceColor holds what is painted).
 Color reportedRgb(const GState& s) {
+  if (s.color.family == ColorSpaceFamily::Pattern) return {0, 0, 0};  // as Ghostscript
   if (s.color.family != ColorSpaceFamily::DeviceCMYK) return s.deviceColor;
   const float* v = s.color.components;
   auto channel = [&](int i) { return 1 - std::min(1.0f, std::clamp(v[i], 0.0f, 1.0f) + v[3]); };
@@ -471,8 +482,11 @@ void opCurrentcmykcolor(Interpreter& I) {
   I.push(realObject(k));
 }
 
-// Number of components and family of a colour space operand (name or array).
-ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) {
+}  // namespace
+
+// Number of components and family of a colour space operand (name or array). For a Pattern
+// space, the components are those of its underlying space (0 without one).
+ColorSpaceFamily colorSpaceFamily(Interpreter& I, const Object& space, int& components) {
   Object name = space;
   if (space.isArrayLike()) {
     if (space.size == 0) throwError(ErrorCode::rangecheck);
@@ -486,7 +500,15 @@ ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) 
   if (n == "DeviceCMYK" || n == "CMYK") { components = 4; return ColorSpaceFamily::DeviceCMYK; }
   if (n == "Indexed" || n == "I") return ColorSpaceFamily::Indexed;
   if (n == "Separation" || n == "DeviceN") return ColorSpaceFamily::Separation;
-  if (n == "Pattern") return ColorSpaceFamily::Pattern;
+  if (n == "Pattern") {
+    components = 0;
+    if (space.isArrayLike() && space.size > 1) {
+      const Object& base = arrayData(space)[1];
+      if (base.type != Type::Name && !base.isArrayLike()) throwError(ErrorCode::typecheck);
+      if (colorSpaceFamily(I, base, components) == ColorSpaceFamily::Pattern) throwError(ErrorCode::rangecheck);
+    }
+    return ColorSpaceFamily::Pattern;
+  }
   if (n == "CIEBasedABC" || n == "Lab") { components = 3; return ColorSpaceFamily::DeviceRGB; }
   if (n == "CIEBasedA") return ColorSpaceFamily::DeviceGray;
   if (n == "ICCBased" && space.isArrayLike() && space.size > 1) {
@@ -503,6 +525,12 @@ ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) 
   throwError(ErrorCode::undefined);
 }
 
+namespace {
+
+ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) {
+  return colorSpaceFamily(I, space, components);
+}
+
 // array|name setcolorspace -
 void opSetcolorspace(Interpreter& I) {
   Object space = I.operand(0);
@@ -510,6 +538,7 @@ void opSetcolorspace(Interpreter& I) {
   ColorSpaceFamily family = familyOf(I, space, n);
   auto& g = G(I);
   g.gs.colorSpace = space;
+  g.gs.pattern = Object();
   g.gs.color = PaintColor();
   g.gs.color.family = family;
   g.gs.color.count = n;
@@ -551,10 +580,7 @@ void opSetcolor(Interpreter& I) {
   int n = g.gs.color.family == ColorSpaceFamily::Indexed || g.gs.color.family == ColorSpaceFamily::Separation
               ? 1 : g.gs.color.count;
   if (g.gs.color.family == ColorSpaceFamily::Pattern) {
-    // A pattern is painted as its average colour would be: here, mid gray (patterns are not tiled).
-    I.need(1);
-    I.pop();
-    g.gs.deviceColor = {0.5f, 0.5f, 0.5f};
+    setPatternColor(I);
     return;
   }
   float v[4];
@@ -573,6 +599,10 @@ void opSetcolor(Interpreter& I) {
 
 void opCurrentcolor(Interpreter& I) {
   auto& g = G(I);
+  if (g.gs.color.family == ColorSpaceFamily::Pattern) {
+    pushPatternColor(I);
+    return;
+  }
   int n = g.gs.color.family == ColorSpaceFamily::Indexed || g.gs.color.family == ColorSpaceFamily::Separation
               ? 1 : g.gs.color.count;
   for (int i = 0; i < n; ++i) I.push(realObject(g.gs.color.components[i]));

@@ -40,6 +40,7 @@ struct GState {
   std::shared_ptr<const ClipChain> clip;
   PaintColor color;
   interp::Object colorSpace;  // the operand of setcolorspace (a name or an array)
+  interp::Object pattern;     // in a Pattern space: the pattern setcolor gave (null before)
   Color deviceColor;          // color converted to device RGB
   graphics::StrokeStyle stroke;
   double flatness = 1.0;
@@ -130,6 +131,16 @@ class GraphicsContext final : public interp::Extension {
 };
 
 GraphicsContext& graphicsOf(interp::Interpreter& I);
+// A new gstate object holding a copy of `s`.
+interp::Object newGStateObject(interp::Interpreter& I, const GState& s);
+
+// Patterns (operators/pattern.cpp). fillPath hands a path to paintWithPattern when the current
+// colour is a pattern; setcolor and currentcolor in a Pattern space call the other two.
+void paintWithPattern(GraphicsContext& g, const Path& devicePath, graphics::FillRule rule);
+void setPatternColor(interp::Interpreter& I);    // comp1 ... compn pattern setcolor
+void pushPatternColor(interp::Interpreter& I);   // currentcolor in a Pattern space
+// The family and number of components of a colour space operand (a name or an array).
+ColorSpaceFamily colorSpaceFamily(interp::Interpreter& I, const interp::Object& space, int& components);
 
 // Converters shared by the graphics families.
 Color toDeviceRgb(const PaintColor& c);
@@ -153,5 +164,6 @@ void registerMatrixOperators(interp::Interpreter&);
 void registerPathOperators(interp::Interpreter&);
 void registerPaintOperators(interp::Interpreter&);
 void registerDeviceOperators(interp::Interpreter&);
+void registerPatternOperators(interp::Interpreter&);
 
 }  // namespace sinew::operators

@@ -24,6 +24,7 @@ void registerAllOperators(Interpreter& I) {
   registerPathOperators(I);
   registerPaintOperators(I);
   registerDeviceOperators(I);
+  registerPatternOperators(I);
   registerFontOperators(I);
   registerSkeletalOperators(I);
   registerErrorOperators(I);  // last: errordict procedures refer to operators defined above
