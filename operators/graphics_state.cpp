@@ -114,6 +114,10 @@ void GraphicsContext::fillPathWithColor(const Path& devicePath, graphics::FillRu
 }
 
 void GraphicsContext::fillPath(const Path& devicePath, graphics::FillRule rule) {
+  if (gs.color.family == ColorSpaceFamily::Pattern) {
+    paintWithPattern(*this, devicePath, rule);
+    return;
+  }
   fillPathWithColor(devicePath, rule, gs.deviceColor);
 }
 
@@ -129,7 +133,7 @@ void GraphicsContext::addImage(graphics::ImageItem item) {
 namespace {
 
 void markState(const GState& s, const std::function<void(const Object&)>& mark) {
-  for (const Object* o : {&s.colorSpace, &s.font, &s.skeletalStroke, &s.skeletalWidth, &s.transfer,
+  for (const Object* o : {&s.colorSpace, &s.pattern, &s.font, &s.skeletalStroke, &s.skeletalWidth, &s.transfer,
                           &s.screenProc, &s.halftone, &s.blackGeneration, &s.undercolorRemoval})
     mark(*o);
 }
@@ -281,6 +285,8 @@ void opGrestoreall(Interpreter& I) {
 // - initgraphics -
 void opInitgraphics(Interpreter& I) { G(I).initGraphics(); }
 
+}  // namespace
+
 Object newGStateObject(Interpreter& I, const GState& s) {
   auto* store = I.vm.newExternal<GStateStore>();
   store->state = s;
@@ -290,6 +296,8 @@ Object newGStateObject(Interpreter& I, const GState& s) {
   o.external = store;
   return o;
 }
+
+namespace {
 
 // - gstate gstate
 void opGstate(Interpreter& I) { I.push(newGStateObject(I, G(I).gs)); }
@@ -409,6 +417,8 @@ void opSethsbcolor(Interpreter& I) {
 double currentGrayLevel(const GState& s) {
   const PaintColor& c = s.color;
   switch (c.family) {
+    case ColorSpaceFamily::Pattern:
+      return 0;  // as Ghostscript
     case ColorSpaceFamily::DeviceRGB:
       return 0.3 * c.components[0] + 0.59 * c.components[1] + 0.11 * c.components[2];
     case ColorSpaceFamily::DeviceCMYK:
@@ -422,6 +432,7 @@ double currentGrayLevel(const GState& s) {
 // The RGB that currentrgbcolor reports. For CMYK it is PLRM's 1 - min(1, c + k), as in gs,
 // although gs paints CMYK through its ICC profile (deviceColor holds what is painted).
 Color reportedRgb(const GState& s) {
+  if (s.color.family == ColorSpaceFamily::Pattern) return {0, 0, 0};  // as Ghostscript
   if (s.color.family != ColorSpaceFamily::DeviceCMYK) return s.deviceColor;
   const float* v = s.color.components;
   auto channel = [&](int i) { return 1 - std::min(1.0f, std::clamp(v[i], 0.0f, 1.0f) + v[3]); };
@@ -472,8 +483,11 @@ void opCurrentcmykcolor(Interpreter& I) {
   I.push(realObject(k));
 }
 
-// Number of components and family of a colour space operand (name or array).
-ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) {
+}  // namespace
+
+// Number of components and family of a colour space operand (name or array). For a Pattern
+// space, the components are those of its underlying space (0 without one).
+ColorSpaceFamily colorSpaceFamily(Interpreter& I, const Object& space, int& components) {
   Object name = space;
   if (space.isArrayLike()) {
     if (space.size == 0) throwError(ErrorCode::rangecheck);
@@ -487,7 +501,15 @@ ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) 
   if (n == "DeviceCMYK" || n == "CMYK") { components = 4; return ColorSpaceFamily::DeviceCMYK; }
   if (n == "Indexed" || n == "I") return ColorSpaceFamily::Indexed;
   if (n == "Separation" || n == "DeviceN") return ColorSpaceFamily::Separation;
-  if (n == "Pattern") return ColorSpaceFamily::Pattern;
+  if (n == "Pattern") {
+    components = 0;
+    if (space.isArrayLike() && space.size > 1) {
+      const Object& base = arrayData(space)[1];
+      if (base.type != Type::Name && !base.isArrayLike()) throwError(ErrorCode::typecheck);
+      if (colorSpaceFamily(I, base, components) == ColorSpaceFamily::Pattern) throwError(ErrorCode::rangecheck);
+    }
+    return ColorSpaceFamily::Pattern;
+  }
   if (n == "CIEBasedABC" || n == "Lab") { components = 3; return ColorSpaceFamily::DeviceRGB; }
   if (n == "CIEBasedA") return ColorSpaceFamily::DeviceGray;
   if (n == "ICCBased" && space.isArrayLike() && space.size > 1) {
@@ -502,6 +524,12 @@ ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) 
     }
   }
   throwError(ErrorCode::undefined);
+}
+
+namespace {
+
+ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) {
+  return colorSpaceFamily(I, space, components);
 }
 
 // The entry an Indexed colour value selects: rounded, then clamped to 0..hival.
@@ -608,6 +636,7 @@ void opSetcolorspace(Interpreter& I) {
   Object tintProc = colorProcedure(I, space, family);
   if (family == ColorSpaceFamily::Separation) n = separationComponents(space);
   g.gs.colorSpace = space;
+  g.gs.pattern = Object();
   g.gs.color = PaintColor();
   g.gs.color.family = family;
   g.gs.color.count = n;
@@ -646,10 +675,7 @@ void opSetcolor(Interpreter& I) {
   auto& g = G(I);
   int n = g.gs.color.family == ColorSpaceFamily::Indexed ? 1 : g.gs.color.count;
   if (g.gs.color.family == ColorSpaceFamily::Pattern) {
-    // A pattern is painted as its average colour would be: here, mid gray (patterns are not tiled).
-    I.need(1);
-    I.pop();
-    g.gs.deviceColor = {0.5f, 0.5f, 0.5f};
+    setPatternColor(I);
     return;
   }
   float v[4];
@@ -675,6 +701,10 @@ void opSetcolor(Interpreter& I) {
 
 void opCurrentcolor(Interpreter& I) {
   auto& g = G(I);
+  if (g.gs.color.family == ColorSpaceFamily::Pattern) {
+    pushPatternColor(I);
+    return;
+  }
   if (g.gs.color.family == ColorSpaceFamily::Indexed) {  // the index, rounded into range, as gs
     I.push(Object::makeInt(indexedIndex(g.gs.colorSpace, g.gs.color.components[0])));
     return;

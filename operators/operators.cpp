@@ -25,6 +25,7 @@ void registerAllOperators(Interpreter& I) {
   registerUserPathOperators(I);
   registerPaintOperators(I);
   registerDeviceOperators(I);
+  registerPatternOperators(I);
   registerFontOperators(I);
   registerSkeletalOperators(I);
   registerErrorOperators(I);  // last: errordict procedures refer to operators defined above
