@@ -133,6 +133,7 @@ class SkeletonBuilder {
       skeleton.wedges_.back().closing = true;
     }
     skeleton.style_ = options_.style;
+    skeleton.followParallelCurves_ = options_.followParallelCurves;
     double radians = options_.shearDegrees * M_PI / 180.0;
     skeleton.shearSin_ = std::sin(radians);
     skeleton.shearCos_ = std::cos(radians);
@@ -297,6 +298,7 @@ Point Skeleton::map(double sigma, double n) const {
   }
   const Segment& s = segments_[segmentAt(sigma)];
   double local = sigma - s.start;
+  if (followParallelCurves_) return slidLateralPoint(s, local, n);
   Frame f = frameAt(s, local);
   double r = local / s.length;
   double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * r;
@@ -320,6 +322,41 @@ double Skeleton::lateralConvergence(double sigma, double n) const {
   double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
   double fold = foldRate(frameAt(s, local).curvature, tilt, tiltRate, n);
   return std::max(0.0, 1 - n * fold);
+}
+
+Skeleton::Frame Skeleton::frameAlong(const Segment& segment, double s) const {
+  double clamped = std::clamp(s, 0.0, segment.length);
+  Frame f = frameAt(segment, clamped);
+  if (clamped != s) {
+    f.point = f.point + f.tangent * (s - clamped);
+    f.curvature = 0;
+  }
+  return f;
+}
+
+// With followParallelCurves the tilt slides the point along the segment's parallel curve at
+// offset n (extended along its end tangents) instead of running it out on a straight tilted
+// line: a flesh line at constant n stays on the offset that stroke draws, on a curve as on a
+// line (where the two are the same), and lateral lines still meet where the end bisectors meet.
+// The Jacobian is (1 - n curvature)(1 + n tiltRate): where either factor would turn negative
+// the flesh would fold, so the offset stops there (at the centre of curvature, or the meeting
+// point of the tilted lines).
+Point Skeleton::slidLateralPoint(const Segment& s, double local, double n) const {
+  int side = n >= 0 ? 0 : 1;
+  double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * (local / s.length);
+  double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
+  double offset = n;
+  if (offset * tiltRate < -1) offset = -1 / tiltRate;
+  // The centre of curvature where the lateral line starts bounds it too: slid off the end of
+  // the segment, the frame is straight and would not.
+  double startCurvature = s.cubic ? frameAt(s, local).curvature : 0;
+  if (offset * startCurvature > 1) offset = 1 / startCurvature;
+  Frame f = frameAlong(s, local + offset * tilt);
+  if (offset * f.curvature > 1) {
+    offset = 1 / f.curvature;
+    f = frameAlong(s, local + offset * tilt);
+  }
+  return f.point + leftNormal(f.tangent) * offset;
 }
 
 int Skeleton::pieceAt(double sigma, double n) const {

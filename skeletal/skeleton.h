@@ -19,6 +19,9 @@ struct SkeletonOptions {
   StrokeStyle style = StrokeStyle::Normal;
   double shearDegrees = 0;
   double negligibleLength = 0;  // segments no longer than this (user space) are dropped
+  // A joint's tilt slides the flesh along the parallel curve rather than out on a straight
+  // lateral line (see Skeleton::slidLateralPoint); off for the paths of sub-strokes.
+  bool followParallelCurves = false;
 };
 
 // A corner of the subpath where the flesh's outer side leaves a wedge to fill: the wedge runs
@@ -71,6 +74,10 @@ class Skeleton {
   };
 
   Frame frameAt(const Segment& segment, double s) const;
+  // frameAt, extended along the end tangents beyond the segment.
+  Frame frameAlong(const Segment& segment, double s) const;
+  // map() with followParallelCurves, on a segment.
+  Point slidLateralPoint(const Segment& segment, double local, double n) const;
   size_t segmentAt(double sigma) const;
   void addJoint(Segment& in, Segment& out, const SkeletonOptions& options);
   // sigma and n after shear: the shear slides the flesh along the path.
@@ -81,6 +88,7 @@ class Skeleton {
   double length_ = 0;
   bool closed_ = false;
   StrokeStyle style_ = StrokeStyle::Normal;
+  bool followParallelCurves_ = false;
   double shearSin_ = 0, shearCos_ = 1;
   Point ribbonAxis_{0, 1};
 };

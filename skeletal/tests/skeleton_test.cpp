@@ -48,6 +48,26 @@ TEST(Skeleton, CubicIsParametrisedByArcLength) {
              0.05);
 }
 
+// Regression (testsuite/skeletal/curves.ps): next to a corner the tilted lateral lines of a
+// curved segment ran straight off the parallel curve, and rectangle flesh painted a crescent
+// outside what stroke paints.
+TEST(Skeleton, FollowingParallelCurvesKeepsTheOffsetNextToACorner) {
+  constexpr double kHandle = 100 * 0.5522847498;
+  Path path;
+  path.moveTo({100, 0});
+  path.cubicTo({100, kHandle}, {kHandle, 100}, {0, 100});
+  path.lineTo({0, 200});  // a right turn: the right side converges, the left makes the mitre
+  SkeletonOptions options;
+  options.followParallelCurves = true;
+  auto s = Skeleton::fromPath(path, options);
+  ASSERT_EQ(s.size(), 1u);
+  double nearCorner = M_PI * 50 - 20;
+  EXPECT_NEAR(graphics::length(s[0].map(nearCorner, 10)), 90, 0.05);
+  EXPECT_NEAR(graphics::length(s[0].map(nearCorner, -10)), 110, 0.05);
+  auto straight = Skeleton::fromPath(path, {});
+  EXPECT_GT(std::fabs(graphics::length(straight[0].map(nearCorner, -10)) - 110), 0.3);
+}
+
 TEST(Skeleton, CornerSidesMeetOnTheBisector) {
   auto s = Skeleton::fromPath(polyline({{0, 0}, {100, 0}, {100, 100}}), {});
   ASSERT_EQ(s.size(), 1u);

@@ -7,11 +7,9 @@ set(skeletal_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(SINEW_SKELETAL_MIN_PSNR 33)
 
 # Pages that do not reach the bar yet; marked WILL_FAIL so that reaching it asks to be listed off.
-#   curves: a joint's tilt on a curved segment moves the flesh off the parallel curve (a crescent
-#           along the curve next to a sharp corner), where stroke follows the offset exactly
 #   ribbon_fold: a /Ribbon flesh that folds back across the nib winds both ways; nonzero leaves
 #           the overlap empty where a nib paints the union
-set(SINEW_SKELETAL_KNOWN_BELOW_BAR curves ribbon_fold)
+set(SINEW_SKELETAL_KNOWN_BELOW_BAR ribbon_fold)
 
 file(GLOB skeletal_pages ${skeletal_dir}/*.ps)
 list(FILTER skeletal_pages EXCLUDE REGEX "\\.gs\\.ps$")
