@@ -63,11 +63,8 @@ endforeach()
 # PDF, SVG and EPS output read back by pdftoppm, rsvg-convert and Ghostscript.
 add_executable(sinew_common_psnr common_psnr.cpp)
 target_link_libraries(sinew_common_psnr PRIVATE sinew_raster sinew_imageio_objects)
-foreach(stem tiger golfer snowflak colorcir escher)
-  file(GLOB file ${SINEW_CORPUS_DIR}/${stem}.*ps)
-  if(NOT file)
-    continue()
-  endif()
+foreach(file IN LISTS corpus_files)
+  get_filename_component(stem ${file} NAME_WE)
   foreach(format pdf svg eps)
     list(FIND SINEW_KNOWN_BELOW_BAR ${format}.${stem} known)
     if(known EQUAL -1)
@@ -80,6 +77,17 @@ foreach(stem tiger golfer snowflak colorcir escher)
     if(NOT known EQUAL -1)
       set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
     endif()
+  endforeach()
+endforeach()
+
+# The samples' first pages the same way (run from the source root, where their library is).
+foreach(stem fig1-letter-s fig4-assortment fig5-joints fig8-fish higher-order recursive anchoring speedlines)
+  foreach(format pdf svg eps)
+    set(name render.vector.${format}.sample.${stem})
+    sinew_skippable_test(${name} ${render_dir}/vector_roundtrip.sh $<TARGET_FILE:sinew>
+                         $<TARGET_FILE:sinew_common_psnr> ${format} samples/${stem}.ps 150 30
+                         -dNOSAFER -dLastPage=1)
+    set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endforeach()
 endforeach()
 

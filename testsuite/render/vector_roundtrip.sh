@@ -1,11 +1,12 @@
 #!/bin/sh
-# vector_roundtrip.sh SINEW PSNR FORMAT FILE DPI MIN
+# vector_roundtrip.sh SINEW PSNR FORMAT FILE DPI MIN [SINEW-FLAGS...]
 # Writes FILE as FORMAT (pdf, svg or eps), reads it back with a third-party renderer (pdftoppm,
 # rsvg-convert, Ghostscript) and fails unless it matches sinew's own raster at DPI to MIN dB.
 # The vector file is made at DPI too: a display list depends on the device resolution (thin
 # lines are at least one device pixel wide), so files made at 72 dpi differ from a 150 dpi raster.
 # Exits 77 (skipped) when that renderer is not installed.
 sinew=$1 psnr=$2 format=$3 file=$4 dpi=$5 min=$6
+shift 6  # what remains is passed to sinew (the samples need -dNOSAFER to run their library)
 case $format in
   pdf) reader=pdftoppm ;;
   svg) reader=rsvg-convert ;;
@@ -18,8 +19,8 @@ if ! command -v $reader >/dev/null 2>&1; then
 fi
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/sinew-vector.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
-"$sinew" -q -r"$dpi" -o "$tmp/raster.png" "$file" </dev/null >/dev/null 2>&1
-"$sinew" -q -r"$dpi" -o "$tmp/out.$format" "$file" </dev/null >/dev/null 2>&1
+"$sinew" -q "$@" -r"$dpi" -o "$tmp/raster.png" "$file" </dev/null >/dev/null 2>&1
+"$sinew" -q "$@" -r"$dpi" -o "$tmp/out.$format" "$file" </dev/null >/dev/null 2>&1
 if [ ! -s "$tmp/raster.png" ] || [ ! -s "$tmp/out.$format" ]; then
   echo "sinew wrote no output for $file"
   exit 1
