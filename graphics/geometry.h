@@ -1,6 +1,7 @@
 // Points and affine matrices in PostScript's convention.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -39,6 +40,17 @@ struct Matrix {
 
   friend bool operator==(const Matrix&, const Matrix&) = default;
 };
+
+// The bounds of the box lo..hi's four corners after `map` (a transform, or an inverse one).
+template <typename Map>
+void mappedBounds(Point lo, Point hi, Map&& map, Point& outLo, Point& outHi) {
+  const Point corners[4] = {map(lo), map(Point{lo.x, hi.y}), map(Point{hi.x, lo.y}), map(hi)};
+  outLo = outHi = corners[0];
+  for (Point c : corners) {
+    outLo = {std::min(outLo.x, c.x), std::min(outLo.y, c.y)};
+    outHi = {std::max(outHi.x, c.x), std::max(outHi.y, c.y)};
+  }
+}
 
 // PostScript's concatmatrix order: the result maps a point through `first`, then `second`.
 Matrix concat(const Matrix& first, const Matrix& second);

@@ -161,6 +161,9 @@ Point inverseTransform(const Matrix& m, Point device);
 // Ghostscript stores path points in 24.8 fixed point (rounded to 1/256 device pixel), so what
 // pathbbox, pathforall and upath report back carries that quantization; sinew reports the same.
 Point deviceFixedPoint(Point device);
+// The user-space box pathbbox reports for the first `pointCount` points of a non-empty device
+// path: the points' 1/256-pixel box, mapped back through the CTM.
+void reportedUserBounds(const Path& path, size_t pointCount, const Matrix& ctm, Point& lo, Point& hi);
 // Reads the point operands (x y) at stack positions i+1, i.
 Point pointOperand(interp::Interpreter& I, size_t i);
 

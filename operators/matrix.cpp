@@ -47,33 +47,28 @@ Object& matrixOperand(Interpreter& I, size_t i) {
 
 bool topIsMatrix(Interpreter& I) { return I.count() > 0 && I.operand(0).isArrayLike(); }
 
-float toFloat(double v) {
-  volatile float f = static_cast<float>(v);  // g++ -O2 would otherwise keep the double
-  return f;
-}
-
 // The inverse as Ghostscript computes it from a single-precision matrix: products rounded to
 // single precision (so that its results reproduce the Adobe test suite's), and each element
 // rounded as it is stored.
-float singleDeterminant(const Matrix& m) { return toFloat(toFloat(m.a * m.d) - toFloat(m.b * m.c)); }
+float singleDeterminant(const Matrix& m) { return toSingle(toSingle(m.a * m.d) - toSingle(m.b * m.c)); }
 
 Matrix psInverse(const Matrix& matrix) {
   Matrix m = singlePrecisionMatrix(matrix);
   Matrix r;
   if (m.b == 0 && m.c == 0) {
     if (m.a == 0 || m.d == 0) throwError(ErrorCode::undefinedresult);
-    float ia = toFloat(1.0 / m.a), id = toFloat(1.0 / m.d);
-    r = {ia, 0, 0, id, toFloat(-ia * toFloat(m.tx)), toFloat(-id * toFloat(m.ty))};
+    float ia = toSingle(1.0 / m.a), id = toSingle(1.0 / m.d);
+    r = {ia, 0, 0, id, toSingle(-ia * toSingle(m.tx)), toSingle(-id * toSingle(m.ty))};
     return r;
   }
   double det = singleDeterminant(m);
   if (det == 0 || !std::isfinite(det)) throwError(ErrorCode::undefinedresult);
-  r.a = toFloat(m.d / det);
-  r.b = toFloat(-m.b / det);
-  r.c = toFloat(-m.c / det);
-  r.d = toFloat(m.a / det);
-  r.tx = toFloat((toFloat(m.ty * m.c) - toFloat(m.tx * m.d)) / det);
-  r.ty = toFloat((toFloat(m.tx * m.b) - toFloat(m.ty * m.a)) / det);
+  r.a = toSingle(m.d / det);
+  r.b = toSingle(-m.b / det);
+  r.c = toSingle(-m.c / det);
+  r.d = toSingle(m.a / det);
+  r.tx = toSingle((toSingle(m.ty * m.c) - toSingle(m.tx * m.d)) / det);
+  r.ty = toSingle((toSingle(m.tx * m.b) - toSingle(m.ty * m.a)) / det);
   return r;
 }
 
@@ -243,16 +238,14 @@ const OperatorDef kMatrixOperators[] = {
 // precision and added to the translation at single precision, then the cross term (skipped when
 // zero) added at double.
 Point transformPoint(const Matrix& m, Point p) {
-  Point r{toFloat(toFloat(p.x * m.a) + toFloat(m.tx)), toFloat(toFloat(p.y * m.d) + toFloat(m.ty))};
-  if (m.c != 0) r.x += toFloat(p.y * m.c);
-  if (m.b != 0) r.y += toFloat(p.x * m.b);
+  Point r{toSingle(toSingle(p.x * m.a) + toSingle(m.tx)), toSingle(toSingle(p.y * m.d) + toSingle(m.ty))};
+  if (m.c != 0) r.x += toSingle(p.y * m.c);
+  if (m.b != 0) r.y += toSingle(p.x * m.b);
   return r;
 }
 
 Matrix singlePrecisionMatrix(const Matrix& m) {
-  // (volatile: g++ -O2 would fold the double -> float -> double round trip away)
-  auto f = [](double v) { volatile float x = static_cast<float>(v); return static_cast<double>(x); };
-  return {f(m.a), f(m.b), f(m.c), f(m.d), f(m.tx), f(m.ty)};
+  return {toSingle(m.a), toSingle(m.b), toSingle(m.c), toSingle(m.d), toSingle(m.tx), toSingle(m.ty)};
 }
 
 Point inverseTransform(const Matrix& m, Point device) { return inverseMap(m, device, InverseOf::Point); }

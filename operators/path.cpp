@@ -23,11 +23,7 @@ constexpr size_t kMaxPathPoints = 20000000;
 
 // Device coordinates are kept at single precision, as Ghostscript keeps them, so that
 // currentpoint and friends print the same digits.
-// (g++ 12 at -O2 folds a double -> float -> double round trip away; the volatile keeps it.)
-Point singlePrecision(Point p) {
-  volatile float x = static_cast<float>(p.x), y = static_cast<float>(p.y);
-  return {static_cast<double>(x), static_cast<double>(y)};
-}
+Point singlePrecision(Point p) { return {toSingle(p.x), toSingle(p.y)}; }
 
 Point toDevice(Interpreter& I, Point user) {
   Point d = singlePrecision(G(I).gs.ctm.apply(user));
@@ -176,27 +172,13 @@ void opReversepath(Interpreter& I) {
 // - pathbbox llx lly urx ury
 void opPathbbox(Interpreter& I) {
   auto& g = G(I);
-  Point mn, mx;
   if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
   // As Ghostscript, a trailing moveto does not count (unless it is all there is).
   const auto& verbs = g.gs.path.verbs();
-  const auto& points = g.gs.path.points();
-  size_t n = points.size();
+  size_t n = g.gs.path.points().size();
   if (verbs.size() > 1 && verbs.back() == Verb::Move) --n;
-  mn = mx = deviceFixedPoint(points[0]);
-  for (size_t i = 0; i < n; ++i) {
-    Point p = deviceFixedPoint(points[i]);
-    mn.x = std::min(mn.x, p.x); mn.y = std::min(mn.y, p.y);
-    mx.x = std::max(mx.x, p.x); mx.y = std::max(mx.y, p.y);
-  }
-  const Matrix& ctm = g.gs.ctm;
-  Point corners[4] = {inverseTransform(ctm, mn), inverseTransform(ctm, {mn.x, mx.y}),
-                      inverseTransform(ctm, {mx.x, mn.y}), inverseTransform(ctm, mx)};
-  Point lo = corners[0], hi = corners[0];
-  for (Point c : corners) {
-    lo.x = std::min(lo.x, c.x); lo.y = std::min(lo.y, c.y);
-    hi.x = std::max(hi.x, c.x); hi.y = std::max(hi.y, c.y);
-  }
+  Point lo, hi;
+  reportedUserBounds(g.gs.path, n, g.gs.ctm, lo, hi);
   I.push(realResult(lo.x));
   I.push(realResult(lo.y));
   I.push(realResult(hi.x));
@@ -297,6 +279,17 @@ const OperatorDef kPathOperators[] = {
 
 Point deviceFixedPoint(Point d) {
   return {std::floor(d.x * 256.0 + 0.5) / 256.0, std::floor(d.y * 256.0 + 0.5) / 256.0};
+}
+
+void reportedUserBounds(const Path& path, size_t pointCount, const Matrix& ctm, Point& lo, Point& hi) {
+  const auto& points = path.points();
+  Point dlo = deviceFixedPoint(points[0]), dhi = dlo;
+  for (size_t i = 0; i < pointCount; ++i) {
+    Point p = deviceFixedPoint(points[i]);
+    dlo = {std::min(dlo.x, p.x), std::min(dlo.y, p.y)};
+    dhi = {std::max(dhi.x, p.x), std::max(dhi.y, p.y)};
+  }
+  graphics::mappedBounds(dlo, dhi, [&](Point d) { return inverseTransform(ctm, d); }, lo, hi);
 }
 
 void registerPathOperators(Interpreter& I) {

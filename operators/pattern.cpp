@@ -327,12 +327,9 @@ void paintWithPattern(GraphicsContext& g, const Path& devicePath, graphics::Fill
   Point lo, hi;
   if (!inverse || !paintedBox(g, devicePath, lo, hi)) return;
   // The painted box in pattern space.
-  Point corners[4] = {inverse->apply(lo), inverse->apply({hi.x, lo.y}), inverse->apply(hi), inverse->apply({lo.x, hi.y})};
-  double u0 = corners[0].x, u1 = u0, v0 = corners[0].y, v1 = v0;
-  for (Point c : corners) {
-    u0 = std::min(u0, c.x); u1 = std::max(u1, c.x);
-    v0 = std::min(v0, c.y); v1 = std::max(v1, c.y);
-  }
+  Point patternLo, patternHi;
+  graphics::mappedBounds(lo, hi, [&](Point d) { return inverse->apply(d); }, patternLo, patternHi);
+  double u0 = patternLo.x, u1 = patternHi.x, v0 = patternLo.y, v1 = patternHi.y;
   int64_t i0, i1, j0, j1;
   if (!cellRange(u0, u1, p->bbox[0], p->bbox[2], p->xStep, i0, i1) ||
       !cellRange(v0, v1, p->bbox[1], p->bbox[3], p->yStep, j0, j1))

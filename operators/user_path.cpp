@@ -79,12 +79,8 @@ class UserPathReader {
     double llx = b[0].number(), lly = b[1].number(), urx = b[2].number(), ury = b[3].number();
     if (llx > urx || lly > ury) throwError(ErrorCode::rangecheck);
     const Matrix& ctm = G(I_).gs.ctm;
-    Point corners[4] = {ctm.apply({llx, lly}), ctm.apply({llx, ury}), ctm.apply({urx, lly}), ctm.apply({urx, ury})};
-    Point lo = corners[0], hi = corners[0];
-    for (Point c : corners) {
-      lo = {std::min(lo.x, c.x), std::min(lo.y, c.y)};
-      hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
-    }
+    Point lo, hi;
+    graphics::mappedBounds({llx, lly}, {urx, ury}, [&](Point p) { return ctm.apply(p); }, lo, hi);
     bounds_ = std::pair{lo, hi};
   }
 
@@ -226,7 +222,8 @@ Path userPathInDevice(Interpreter& I, const Object& userPath) {
   return G(I).gs.path;
 }
 
-bool topIsMatrix(Interpreter& I) {
+// A matrix operand above a user path: six elements, literal, and not an encoded user path.
+bool matrixAboveUserPath(Interpreter& I) {
   return I.count() > 0 && I.operand(0).isArrayLike() && I.operand(0).size == 6 && !isEncodedUserPath(I.operand(0)) &&
          !I.operand(0).isExecutable();
 }
@@ -235,7 +232,7 @@ bool topIsMatrix(Interpreter& I) {
 // the path is built, so it shapes only the pen). Pops the user path and the matrix.
 Path userStrokeOutline(Interpreter& I) {
   std::optional<Matrix> extra;
-  if (topIsMatrix(I)) {
+  if (matrixAboveUserPath(I)) {
     extra = matrixFromArray(I.operand(0));
     I.pop();
   }
@@ -302,21 +299,7 @@ void opUpath(Interpreter& I) {
   user.reserve(points.size());
   for (Point p : points) user.push_back(inverseTransform(g.gs.ctm, deviceFixedPoint(p)));
   Point lo{0, 0}, hi{0, 0};
-  if (!points.empty()) {
-    Point dlo = deviceFixedPoint(points[0]), dhi = dlo;
-    for (Point p : points) {
-      Point q = deviceFixedPoint(p);
-      dlo = {std::min(dlo.x, q.x), std::min(dlo.y, q.y)};
-      dhi = {std::max(dhi.x, q.x), std::max(dhi.y, q.y)};
-    }
-    Point corners[4] = {inverseTransform(g.gs.ctm, dlo), inverseTransform(g.gs.ctm, {dlo.x, dhi.y}),
-                        inverseTransform(g.gs.ctm, {dhi.x, dlo.y}), inverseTransform(g.gs.ctm, dhi)};
-    lo = hi = corners[0];
-    for (Point c : corners) {
-      lo = {std::min(lo.x, c.x), std::min(lo.y, c.y)};
-      hi = {std::max(hi.x, c.x), std::max(hi.y, c.y)};
-    }
-  }
+  if (!points.empty()) reportedUserBounds(g.gs.path, points.size(), g.gs.ctm, lo, hi);
   std::vector<Object> elements;
   auto op = [&](const char* name) {
     Object n = I.vm.name(name);
