@@ -37,4 +37,23 @@ Matrix concat(const Matrix& m, const Matrix& n) {
           m.tx * n.a + m.ty * n.c + n.tx, m.tx * n.b + m.ty * n.d + n.ty};
 }
 
+std::vector<double> quadraticRootsInUnitInterval(double a, double b, double c) {
+  std::vector<double> roots;
+  auto keep = [&](double t) {
+    if (t > 0 && t < 1) roots.push_back(t);
+  };
+  if (a != 0) {
+    double disc = b * b - 4 * a * c;
+    if (disc < 0) return roots;
+    // The root of larger magnitude first, then the other from the product c / a: no cancellation.
+    double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    keep(q / a);
+    if (q != 0 && disc > 0) keep(c / q);
+  } else if (b != 0) {
+    keep(-c / b);
+  }
+  std::sort(roots.begin(), roots.end());
+  return roots;
+}
+
 }  // namespace sinew::graphics

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 namespace sinew::graphics {
 
@@ -51,6 +52,9 @@ void mappedBounds(Point lo, Point hi, Map&& map, Point& outLo, Point& outHi) {
     outHi = {std::max(outHi.x, c.x), std::max(outHi.y, c.y)};
   }
 }
+
+// The roots of a t^2 + b t + c strictly between 0 and 1, in increasing order (a double root once).
+std::vector<double> quadraticRootsInUnitInterval(double a, double b, double c);
 
 // PostScript's concatmatrix order: the result maps a point through `first`, then `second`.
 Matrix concat(const Matrix& first, const Matrix& second);

@@ -12,6 +12,12 @@ namespace sinew::graphics {
 // point is kept as a moveto.
 Path reversePath(const Path& path);
 
+// The part of `path` where dot(normal, p) <= offset, every subpath taken as closed, as a fill
+// takes it. Segments are split where they cross the line; where a subpath runs beyond it, the
+// clipped subpath runs along the line instead, from where it left to where it came back. Filled
+// with either rule, the result covers the part of what `path` covered on the kept side.
+Path clipToHalfPlane(const Path& path, Point normal, double offset);
+
 // x y width height rectfill / rectstroke, PDF re: moveto x y, lineto x+w y, lineto x+w y+h,
 // lineto x y+h, closepath, each point mapped through `ctm`.
 void appendRect(Path& path, const Matrix& ctm, double x, double y, double width, double height);

@@ -230,7 +230,9 @@ StrokeError Applier::paintItem(const FleshItem& item, FleshFitter& fitter, bool 
                                std::vector<FleshItem>& out) {
   FleshItem mapped{Path{}, item.rule,
                    colorize ? colorizeTint(item.color, application_.currentColor) : item.color};
-  if (!fitter.mapPath(item.path, mapped.path) ||
+  bool mappedWhole = item.rule == FillRule::NonZero ? fitter.mapFill(item.path, mapped.path)
+                                                    : fitter.mapPath(item.path, mapped.path);
+  if (!mappedWhole ||
       !fitter.appendJointWedges(item.path, item.rule, mapped.path)) {
     return StrokeError::LimitCheck;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "graphics/path_ops.h"
 #include "skeletal/flatten.h"
 
 namespace sinew::skeletal {
@@ -62,6 +63,43 @@ double Deformation::lateralScale(Point definitionPoint, bool withConvergence) co
   return scale;
 }
 
+std::vector<FoldRun> Deformation::ribbonFolds() const {
+  std::vector<OrientationRun> path = skeleton_.ribbonOrientation();
+  const std::vector<double>& widths = width_.values;
+  bool widthTurns = std::any_of(widths.begin(), widths.end(), [&](double w) {
+    return (w < 0) != (widths.front() < 0);
+  });
+  if (path.empty() && !widthTurns) return {};
+  // The places where each factor of the orientation changes, in u, and the sign after them.
+  std::vector<FoldRun> pathRuns, widthRuns;
+  double length = skeleton_.length();
+  if (path.empty()) path.push_back({length, 1});
+  for (const OrientationRun& run : path) pathRuns.push_back({run.sigmaEnd / length, run.sign});
+  pathRuns.back().uEnd = INFINITY;
+  double spacing = widths.size() > 1 ? 1.0 / static_cast<double>(widths.size() - 1) : 1;
+  for (size_t i = 0; i + 1 < widths.size(); ++i) {
+    double w0 = widths[i], w1 = widths[i + 1];
+    if ((w0 < 0) == (w1 < 0)) continue;
+    widthRuns.push_back({spacing * (static_cast<double>(i) + w0 / (w0 - w1)), w0 < 0 ? -1 : 1});
+  }
+  widthRuns.push_back({INFINITY, widths.back() < 0 ? -1 : 1});
+  std::vector<FoldRun> runs;
+  size_t p = 0, w = 0;
+  while (p < pathRuns.size() && w < widthRuns.size()) {
+    double end = std::min(pathRuns[p].uEnd, widthRuns[w].uEnd);
+    int sign = pathRuns[p].sign * widthRuns[w].sign;
+    if (!runs.empty() && runs.back().sign == sign) {
+      runs.back().uEnd = end;
+    } else {
+      runs.push_back({end, sign});
+    }
+    if (pathRuns[p].uEnd == end) ++p;
+    if (widthRuns[w].uEnd == end) ++w;
+  }
+  if (runs.size() < 2) runs.clear();
+  return runs;
+}
+
 Point FleshFitter::Curve::at(double t) const {
   return cubic ? bezier(p[0], p[1], p[2], p[3], t) : graphics::lerp(p[0], p[3], t);
 }
@@ -107,6 +145,31 @@ bool FleshFitter::mapPath(const Path& definitionPath, Path& out) {
   // Coordinates that overflowed on the way (huge input) are dropped, not painted.
   if (std::all_of(mappedPath.points().begin(), mappedPath.points().end(), finitePoint)) {
     out.append(mappedPath);
+  }
+  return true;
+}
+
+bool FleshFitter::mapFill(const Path& definitionPath, Path& out) {
+  std::vector<FoldRun> folds = deformation_.ribbonFolds();
+  if (folds.empty()) return mapPath(definitionPath, out);
+  // u <= U is the half plane dot(direction, p) <= dot(direction, origin) + U backboneLength.
+  const DefinitionFrame& frame = deformation_.frame();
+  double base = dot(frame.direction, frame.origin);
+  Point back = frame.direction * -1;
+  double uStart = -INFINITY;
+  for (const FoldRun& run : folds) {
+    Path stretch = definitionPath;
+    if (std::isfinite(uStart)) {
+      stretch = graphics::clipToHalfPlane(stretch, back, -(base + uStart * frame.backboneLength));
+    }
+    if (std::isfinite(run.uEnd)) {
+      stretch = graphics::clipToHalfPlane(stretch, frame.direction,
+                                          base + run.uEnd * frame.backboneLength);
+    }
+    uStart = run.uEnd;
+    Path mapped;
+    if (!mapPath(stretch, mapped)) return false;
+    out.append(run.sign < 0 ? graphics::reversePath(mapped) : mapped);
   }
   return true;
 }

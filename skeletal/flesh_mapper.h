@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "graphics/geometry.h"
 #include "graphics/path.h"
@@ -37,6 +38,13 @@ struct DefinitionFrame {
   Point fromUV(Point uv) const;
 };
 
+// A stretch of the definition's u along which the map keeps one orientation: it ends at `uEnd`
+// (the last one runs on for ever, as the first starts at minus infinity).
+struct FoldRun {
+  double uEnd = 0;
+  int sign = 1;
+};
+
 class Deformation {
  public:
   Deformation(const DefinitionFrame& frame, const Skeleton& skeleton, const WidthSpec& width)
@@ -47,6 +55,9 @@ class Deformation {
   // Lateral scale of the map at the point, in user units per definition unit (signed by width).
   double lateralScale(Point definitionPoint, bool withConvergence) const;
   double widthAt(double u) const { return width_.at(u); }
+  // /Ribbon: the stretches of u between the places where the flesh turns over, because the path
+  // turns back across the nib or the width changes sign; empty where it never does.
+  std::vector<FoldRun> ribbonFolds() const;
   const DefinitionFrame& frame() const { return frame_; }
   const Skeleton& skeleton() const { return skeleton_; }
 
@@ -65,6 +76,10 @@ class FleshFitter {
 
   // Appends the mapped path to `out`; false when the budget ran out.
   bool mapPath(const Path& definitionPath, Path& out);
+  // mapPath for a path that is to be filled nonzero: where a /Ribbon map turns the flesh over,
+  // each stretch between the turns is mapped alone and those turned over are reversed, so the
+  // layers that fold over one another wind the same way and paint their union, as a nib would.
+  bool mapFill(const Path& definitionPath, Path& out);
   // Appends the joint wedges the item needs at the skeleton's corners (its cross section at the
   // corner, swept round the outer side); false when the budget ran out.
   bool appendJointWedges(const Path& definitionPath, graphics::FillRule rule, Path& out);

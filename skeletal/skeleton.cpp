@@ -359,6 +359,42 @@ Point Skeleton::slidLateralPoint(const Segment& s, double local, double n) const
   return f.point + leftNormal(f.tangent) * offset;
 }
 
+std::vector<OrientationRun> Skeleton::ribbonOrientation() const {
+  std::vector<OrientationRun> runs;
+  if (style_ != StrokeStyle::Ribbon) return runs;
+  auto add = [&](double sigmaEnd, double orientation) {
+    int sign = orientation > 0 ? 1 : orientation < 0 ? -1 : 0;
+    if (sign == 0 || (!runs.empty() && runs.back().sign == sign)) {
+      if (!runs.empty()) runs.back().sigmaEnd = sigmaEnd;
+      return;
+    }
+    runs.push_back({sigmaEnd, sign});
+  };
+  for (const Segment& s : segments_) {
+    if (!s.cubic) {
+      add(s.start + s.length, cross(s.p3 - s.p0, ribbonAxis_));
+      continue;
+    }
+    // cross(B'(t), axis) / 3 = a (1-t)^2 + 2 b (1-t) t + c t^2: its roots are where the
+    // tangent runs along the axis.
+    double a = cross(s.c1 - s.p0, ribbonAxis_), b = cross(s.c2 - s.c1, ribbonAxis_),
+           c = cross(s.p3 - s.c2, ribbonAxis_);
+    auto at = [&](double t) { return a * (1 - t) * (1 - t) + 2 * b * (1 - t) * t + c * t * t; };
+    std::vector<double> cuts = graphics::quadraticRootsInUnitInterval(a - 2 * b + c, 2 * (b - a), a);
+    cuts.push_back(1);
+    double previous = 0;
+    for (double t : cuts) {
+      double position = t * kArcSamples;
+      size_t j = std::min<size_t>(static_cast<size_t>(position), kArcSamples - 1);
+      double sigma = s.arcLength[j] + (s.arcLength[j + 1] - s.arcLength[j]) * (position - j);
+      add(s.start + sigma, at(0.5 * (previous + t)));
+      previous = t;
+    }
+  }
+  if (runs.size() == 1) runs.clear();  // one orientation all along: nothing folds
+  return runs;
+}
+
 int Skeleton::pieceAt(double sigma, double n) const {
   shear(sigma, n);
   int segment = sigma < 0         ? -1

@@ -37,6 +37,14 @@ struct JointWedge {
   bool closing = false;
 };
 
+// A stretch of the path along which a /Ribbon map keeps one orientation: it ends at arc length
+// `sigmaEnd` (the last one runs on for ever, as the first runs from minus infinity), and `sign`
+// is that of cross(tangent, ribbon axis).
+struct OrientationRun {
+  double sigmaEnd = 0;
+  int sign = 1;
+};
+
 class Skeleton {
  public:
   // One skeleton per subpath with positive length; degenerate and non-finite subpaths are skipped.
@@ -53,6 +61,9 @@ class Skeleton {
   // refitting splits flesh curves where the piece changes.
   int pieceAt(double sigma, double n) const;
   const std::vector<JointWedge>& wedges() const { return wedges_; }
+  // /Ribbon: where the path turns back across the nib the map's orientation changes and the
+  // flesh folds over itself; these are the stretches between such turns. Empty for /Normal.
+  std::vector<OrientationRun> ribbonOrientation() const;
   // How much of a lateral offset stays lateral after the shear (cos of the shear angle).
   double lateralAxisFactor() const { return style_ == StrokeStyle::Ribbon ? 1 : shearCos_; }
 

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "graphics/measure.h"
+
 namespace sinew::graphics {
 namespace {
 
@@ -81,6 +85,72 @@ TEST(AppendRect, FollowsRectfillOrderThroughTheCtm) {
   Path negative;
   appendRect(negative, {}, 10, 10, -5, -5);
   EXPECT_EQ(describe(negative), " m 10,10 l 5,10 l 5,5 l 10,5 h");
+}
+
+// Keeps what lies left of x = c (normal +x, offset c) or beyond, as asked.
+Path clipX(const Path& path, double c, bool keepLeft) {
+  return keepLeft ? clipToHalfPlane(path, {1, 0}, c) : clipToHalfPlane(path, {-1, 0}, -c);
+}
+
+TEST(ClipToHalfPlane, SquareCutInTwoKeepsEachSidesArea) {
+  Path square;
+  appendRect(square, Matrix{}, 0, 0, 10, 10);
+  EXPECT_NEAR(filledArea(clipX(square, 3, true), FillRule::NonZero, 1e-3), 30, 1e-9);
+  EXPECT_NEAR(filledArea(clipX(square, 3, false), FillRule::NonZero, 1e-3), 70, 1e-9);
+  EXPECT_NEAR(filledArea(clipX(square, 20, true), FillRule::NonZero, 1e-3), 100, 1e-9);
+  EXPECT_TRUE(clipX(square, -1, true).empty());
+}
+
+TEST(ClipToHalfPlane, ConcaveOutlineThatLeavesAndComesBack) {
+  // A U open to the top, cut below its arms' tops: both arms keep their lower parts.
+  Path u;
+  u.moveTo({0, 0});
+  u.lineTo({30, 0});
+  u.lineTo({30, 30});
+  u.lineTo({20, 30});
+  u.lineTo({20, 10});
+  u.lineTo({10, 10});
+  u.lineTo({10, 30});
+  u.lineTo({0, 30});
+  u.close();
+  Path lower = clipToHalfPlane(u, {0, 1}, 20);
+  EXPECT_NEAR(filledArea(lower, FillRule::NonZero, 1e-3), 30 * 10 + 2 * 10 * 10, 1e-9);
+  EXPECT_NEAR(filledArea(lower, FillRule::EvenOdd, 1e-3), 30 * 10 + 2 * 10 * 10, 1e-9);
+}
+
+TEST(ClipToHalfPlane, CurvesAreSplitWhereTheyCross) {
+  // A circle of radius 10 as four cubics, cut through its centre and at x = 5.
+  Path circle;
+  constexpr double k = 0.5522847498 * 10;
+  circle.moveTo({10, 0});
+  circle.cubicTo({10, k}, {k, 10}, {0, 10});
+  circle.cubicTo({-k, 10}, {-10, k}, {-10, 0});
+  circle.cubicTo({-10, -k}, {-k, -10}, {0, -10});
+  circle.cubicTo({k, -10}, {10, -k}, {10, 0});
+  circle.close();
+  double whole = filledArea(circle, FillRule::NonZero, 1e-4);
+  double left = filledArea(clipX(circle, 0, true), FillRule::NonZero, 1e-4);
+  double right = filledArea(clipX(circle, 0, false), FillRule::NonZero, 1e-4);
+  EXPECT_NEAR(left, whole / 2, 1e-3);
+  EXPECT_NEAR(right, whole / 2, 1e-3);
+  // The circular segment beyond x = 5: r^2 (theta - sin theta) / 2 with theta = 2 acos(1/2).
+  double theta = 2 * std::acos(0.5);
+  EXPECT_NEAR(filledArea(clipX(circle, 5, false), FillRule::NonZero, 1e-4),
+              100 * (theta - std::sin(theta)) / 2, 0.05);
+  Path cap = clipX(circle, 5, false);
+  int cubics = 0;
+  for (Verb v : cap.verbs()) cubics += v == Verb::Cubic;
+  EXPECT_EQ(cubics, 2);  // the two quarter arcs that cross, each cut once; no polyline
+}
+
+TEST(ClipToHalfPlane, OpenSubpathsAreClippedAsFilled) {
+  Path triangle;  // open: a fill closes it
+  triangle.moveTo({0, 0});
+  triangle.lineTo({10, 0});
+  triangle.lineTo({0, 10});
+  Path clipped = clipX(triangle, 5, true);
+  EXPECT_NEAR(filledArea(clipped, FillRule::NonZero, 1e-3), 50 - 12.5, 1e-9);
+  EXPECT_EQ(clipped.verbs().back(), Verb::Close);
 }
 
 }  // namespace

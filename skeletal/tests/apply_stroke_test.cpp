@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "graphics/measure.h"
 #include "tests/test_support.h"
 
 namespace sinew::skeletal {
@@ -107,6 +108,53 @@ TEST(ApplyStroke, RibbonNarrowsWhereThePathRunsAlongTheNib) {
   EXPECT_NEAR(coveredArea(diagonal, -50, 150, 0.05), l * 20 * std::sqrt(0.5), 2);
   auto vertical = apply(library, "nib", along(polyline({{0, 0}, {0, 100}}), 20));
   EXPECT_NEAR(coveredArea(vertical, -50, 150, 0.05), 0, 1e-9);
+}
+
+TEST(ApplyStroke, RibbonThatTurnsBackAcrossTheNibPaintsTheUnion) {
+  StrokeDefinition d = rectangleStroke();
+  d.style = StrokeStyle::Ribbon;
+  auto library = libraryWith("nib", d);
+  // Right and up, then back left and up: the second leg's nib positions fold over the first's
+  // near the corner, and the layers wind opposite ways.
+  auto out = apply(library, "nib", along(polyline({{0, 0}, {100, 50}, {0, 100}}), 40));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(coversPoint(out, {95, 50}));  // inside both legs' bands
+  EXPECT_TRUE(coversPoint(out, {60, 50}));
+  // What a flat nib paints: the union of the two legs' parallelograms.
+  std::vector<FleshItem> legs;
+  legs.push_back(item(polyline({{0, 20}, {100, 70}, {100, 30}, {0, -20}})));
+  legs.push_back(item(polyline({{100, 70}, {0, 120}, {0, 80}, {100, 30}})));
+  double union_ = coveredArea(legs, -50, 150, 0.05);
+  EXPECT_NEAR(coveredArea(out, -50, 150, 0.05), union_, 2);
+  EXPECT_NEAR(graphics::filledArea(out[0].path, FillRule::NonZero, 0.01), union_, 2);
+}
+
+TEST(ApplyStroke, RibbonAlongACurveThatTurnsBackAcrossTheNibPaintsTheUnion) {
+  StrokeDefinition d = rectangleStroke();
+  d.style = StrokeStyle::Ribbon;
+  auto library = libraryWith("nib", d);
+  Path path;
+  path.moveTo({0, 0});
+  path.cubicTo({250, 0}, {250, 200}, {50, 200});  // its tangent turns vertical at t = 0.527864
+  auto out = apply(library, "nib", along(path, 40));
+  ASSERT_EQ(out.size(), 1u);
+  // The nib's positions along each half, split where the tangent is vertical: the band between
+  // the half moved up and down by 20.
+  auto band = [](Point p0, Point p1, Point p2, Point p3) {
+    Point up{0, 20};
+    Path b;
+    b.moveTo(p0 + up);
+    b.cubicTo(p1 + up, p2 + up, p3 + up);
+    b.lineTo(p3 - up);
+    b.cubicTo(p2 - up, p1 - up, p0 - up);
+    b.close();
+    return item(b);
+  };
+  std::vector<FleshItem> halves;
+  halves.push_back(band({0, 0}, {131.966, 0}, {194.2719, 55.7281}, {194.2719, 108.3506}));
+  halves.push_back(band({194.2719, 108.3506}, {194.2719, 155.4175}, {144.4272, 200}, {50, 200}));
+  double union_ = coveredArea(halves, -50, 250, 0.05);
+  EXPECT_NEAR(coveredArea(out, -50, 250, 0.05), union_, 3);
 }
 
 TEST(ApplyStroke, ColorizeReadsColoursAsTints) {

@@ -7,9 +7,7 @@ set(skeletal_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(SINEW_SKELETAL_MIN_PSNR 33)
 
 # Pages that do not reach the bar yet; marked WILL_FAIL so that reaching it asks to be listed off.
-#   ribbon_fold: a /Ribbon flesh that folds back across the nib winds both ways; nonzero leaves
-#           the overlap empty where a nib paints the union
-set(SINEW_SKELETAL_KNOWN_BELOW_BAR ribbon_fold)
+set(SINEW_SKELETAL_KNOWN_BELOW_BAR)
 
 file(GLOB skeletal_pages ${skeletal_dir}/*.ps)
 list(FILTER skeletal_pages EXCLUDE REGEX "\\.gs\\.ps$")
