@@ -27,8 +27,9 @@
 //      would fold over itself, so the offset stops at the centre of curvature instead: lateral
 //      lines converge there and never cross (nor pass the point where they would meet on a
 //      straight segment, whatever the curvature). Beyond the ends the path is extended along
-//      its end tangents. Shear slides the flesh along the path (sigma += n sin a, n *= cos a),
-//      which keeps corners continuous; /Ribbon replaces D by one fixed direction in user space.
+//      its end tangents. A shear turns D by its angle toward the tangent on a path without
+//      corners; on one with corners it slides the flesh along the path instead (sigma += n sin a,
+//      n *= cos a), which keeps corners continuous; /Ribbon replaces D by one fixed direction.
 //   4. Refitting (flesh_mapper.cpp). Mapping only control points would be wrong: a straight
 //      flesh edge becomes a curve. Each flesh segment is mapped as a curve: it is first split
 //      where the map changes smooth piece (at the path's corners and the centre line), then fitted

@@ -14,6 +14,9 @@ using graphics::leftNormal;
 constexpr int kArcSamples = 48;   // chords per cubic in its arc-length table
 constexpr double kMaxTilt = 1e8;  // tan of a half-turn that is all but a U-turn
 constexpr double kNearUTurn = 175 * M_PI / 180;  // turns sharper than this: no convergence
+// Joints turning less than this (radians) are the rounding between the pieces of one smooth
+// curve (an arc's cubics): a shear treats the path as smooth there.
+constexpr double kSmoothTurn = 1e-4;
 
 Point bezierPoint(Point p0, Point c1, Point c2, Point p3, double t) {
   double s = 1 - t;
@@ -138,6 +141,8 @@ class SkeletonBuilder {
     skeleton.shearSin_ = std::sin(radians);
     skeleton.shearCos_ = std::cos(radians);
     skeleton.ribbonAxis_ = {skeleton.shearSin_, skeleton.shearCos_};
+    skeleton.shearTurnsFrame_ = options_.style == StrokeStyle::Normal &&
+                                skeleton.shearSin_ != 0 && skeleton.sharpestTurn_ < kSmoothTurn;
     out.push_back(std::move(skeleton));
     segments_.clear();
   }
@@ -201,6 +206,7 @@ void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& option
                    ? firstDirection({out.c1 - out.p0, out.c2 - out.p0, out.p3 - out.p0}, scale)
                    : unit(out.p3 - out.p0);
   double turn = std::atan2(cross(dIn, dOut), dot(dIn, dOut));
+  sharpestTurn_ = std::max(sharpestTurn_, std::fabs(turn));
   if (std::fabs(turn) < 1e-9) return;
   double halfTan = std::clamp(std::tan(turn / 2), -kMaxTilt, kMaxTilt);
   int inner = turn > 0 ? 0 : 1;
@@ -274,7 +280,7 @@ size_t Skeleton::segmentAt(double sigma) const {
 }
 
 void Skeleton::shear(double& sigma, double& n) const {
-  if (style_ == StrokeStyle::Ribbon) return;
+  if (style_ == StrokeStyle::Ribbon || shearTurnsFrame_) return;
   sigma += n * shearSin_;
   n *= shearCos_;
 }
@@ -286,6 +292,7 @@ Point Skeleton::map(double sigma, double n) const {
     Frame f = frameAt(s, clamped - s.start);
     return f.point + f.tangent * (sigma - clamped) + ribbonAxis_ * n;
   }
+  if (shearTurnsFrame_) return shearedFramePoint(sigma, n);
   shear(sigma, n);
   int side = n >= 0 ? 0 : 1;
   if (sigma <= 0 || sigma >= length_) {
@@ -310,8 +317,33 @@ Point Skeleton::map(double sigma, double n) const {
   return f.point + (leftNormal(f.tangent) + f.tangent * tilt) * n;
 }
 
+// The point P(sigma) + n (cos a N + sin a T). Its Jacobian is cos a - n curvature: where that
+// would change sign the lateral lines cross (they are tangent to a circle round the centre of
+// curvature, of radius sin a / curvature), so the offset stops where they touch it.
+Point Skeleton::shearedFramePoint(double sigma, double n) const {
+  double clamped = std::clamp(sigma, 0.0, length_);
+  const Segment& s = segments_[segmentAt(clamped)];
+  Frame f = frameAt(s, clamped - s.start);
+  if (clamped != sigma) {
+    f.point = f.point + f.tangent * (sigma - clamped);
+    f.curvature = 0;
+  }
+  if (shearedConvergence(f.curvature, n) < 0) n = shearCos_ / f.curvature;
+  return f.point + (leftNormal(f.tangent) * shearCos_ + f.tangent * shearSin_) * n;
+}
+
+double Skeleton::shearedConvergence(double curvature, double n) const {
+  if (shearCos_ == 0) return curvature == 0 || n == 0 ? 1 : -1;
+  return 1 - n * curvature / shearCos_;
+}
+
 double Skeleton::lateralConvergence(double sigma, double n) const {
   if (style_ == StrokeStyle::Ribbon) return 1;
+  if (shearTurnsFrame_) {
+    if (sigma <= 0 || sigma >= length_) return 1;
+    const Segment& s = segments_[segmentAt(sigma)];
+    return std::max(0.0, shearedConvergence(frameAt(s, sigma - s.start).curvature, n));
+  }
   shear(sigma, n);
   if (sigma <= 0 || sigma >= length_) return 1;
   int side = n >= 0 ? 0 : 1;

@@ -91,8 +91,12 @@ class Skeleton {
   Point slidLateralPoint(const Segment& segment, double local, double n) const;
   size_t segmentAt(double sigma) const;
   void addJoint(Segment& in, Segment& out, const SkeletonOptions& options);
-  // sigma and n after shear: the shear slides the flesh along the path.
+  // sigma and n after shear: on a path with corners the shear slides the flesh along the path.
   void shear(double& sigma, double& n) const;
+  // map() on a smooth path under a shear: the lateral axis is the normal turned by the angle.
+  Point shearedFramePoint(double sigma, double n) const;
+  // The Jacobian of shearedFramePoint relative to a straight application: 1 - n curvature / cos.
+  double shearedConvergence(double curvature, double n) const;
 
   std::vector<Segment> segments_;
   std::vector<JointWedge> wedges_;
@@ -101,6 +105,10 @@ class Skeleton {
   StrokeStyle style_ = StrokeStyle::Normal;
   bool followParallelCurves_ = false;
   double shearSin_ = 0, shearCos_ = 1;
+  // A shear on a path without corners turns the lateral axis in the frame itself, as the
+  // contract says; with corners it slides the flesh along the path (see shear()).
+  bool shearTurnsFrame_ = false;
+  double sharpestTurn_ = 0;  // radians, of the corners between segments
   Point ribbonAxis_{0, 1};
 };
 

@@ -111,6 +111,46 @@ TEST(Skeleton, ShearSlidesTheLateralAxisTowardTheDirectionOfTravel) {
   expectNear(s[0].map(50, 10), {55, 10 * std::cos(M_PI / 6)});
 }
 
+TEST(Skeleton, ShearOnACurveTurnsTheLateralAxisInTheFrame) {
+  // A quarter circle of radius 100 round the origin, counter-clockwise: the left normal points
+  // to the centre. The point at offset n lies R - n cos a along the radius from the centre and
+  // n sin a along the tangent: at a fixed distance from the centre, whatever the arc length.
+  constexpr double kHandle = 100 * 0.5522847498;
+  Path arc;
+  arc.moveTo({100, 0});
+  arc.cubicTo({100, kHandle}, {kHandle, 100}, {0, 100});
+  SkeletonOptions options;
+  options.shearDegrees = 30;
+  auto s = Skeleton::fromPath(arc, options);
+  ASSERT_EQ(s.size(), 1u);
+  double c = std::cos(M_PI / 6), sn = std::sin(M_PI / 6);
+  for (double n : {-20.0, 20.0}) {
+    double radius = std::hypot(100 - n * c, n * sn);
+    for (double sigma : {10.0, 40.0, 70.0}) {
+      EXPECT_NEAR(graphics::length(s[0].map(sigma, n)), radius, 0.05) << sigma << " " << n;
+    }
+  }
+  // At the start the path point is (100, 0), the normal (-1, 0), the tangent (0, 1).
+  expectNear(s[0].map(0, 20), {100 - 20 * c, 20 * sn}, 1e-6);
+  // The lateral lines touch the circle of radius R sin a: no offset goes past where they do.
+  Point deep = s[0].map(40, 500);
+  EXPECT_NEAR(graphics::length(deep), 100 * sn, 0.5);
+}
+
+TEST(Skeleton, ShearOnAPathWithCornersSlidesTheFleshAlongIt) {
+  // Turning the axis in each segment's frame would tear the flesh apart at the corner; sliding
+  // it along the path keeps both segments' flesh meeting on the corner's bisector.
+  SkeletonOptions options;
+  options.shearDegrees = 30;
+  auto s = Skeleton::fromPath(polyline({{0, 0}, {100, 0}, {100, 100}}), options);
+  ASSERT_EQ(s.size(), 1u);
+  for (double n : {-10.0, 10.0}) {
+    expectNear(s[0].map(100 - 1e-9, n), s[0].map(100 + 1e-9, n), 1e-6);
+    double lead = n * std::sin(M_PI / 6);  // where the flesh reaches the corner's bisector
+    expectNear(s[0].map(100 - lead - 1e-9, n), s[0].map(100 - lead + 1e-9, n), 1e-6);
+  }
+}
+
 TEST(Skeleton, RibbonKeepsOneLateralDirection) {
   SkeletonOptions options;
   options.style = StrokeStyle::Ribbon;
