@@ -194,6 +194,37 @@ Path clipToHalfPlane(const Path& path, Point normal, double offset) {
   return out;
 }
 
+double signedArea(const Path& path) {
+  // Green: the area is half the integral of cross(B, B') round each subpath; for a cubic the
+  // integrand has degree 5, so three-point Gauss-Legendre is exact.
+  constexpr double kNodes[3] = {0.5 - 0.3872983346207417, 0.5, 0.5 + 0.3872983346207417};
+  constexpr double kWeights[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
+  double twice = 0;
+  for (const Subpath& subpath : splitSubpaths(path)) {
+    Point current = subpath.start;
+    size_t next = 0;
+    for (Verb verb : subpath.verbs) {
+      if (verb == Verb::Line) {
+        Point to = subpath.points[next++];
+        twice += cross(current, to);
+        current = to;
+        continue;
+      }
+      const Point p[4] = {current, subpath.points[next], subpath.points[next + 1],
+                          subpath.points[next + 2]};
+      next += 3;
+      for (int i = 0; i < 3; ++i) {
+        double t = kNodes[i], u = 1 - t;
+        Point d = (p[1] - p[0]) * (3 * u * u) + (p[2] - p[1]) * (6 * u * t) + (p[3] - p[2]) * (3 * t * t);
+        twice += kWeights[i] * cross(cubicPoint(p, t), d);
+      }
+      current = p[3];
+    }
+    twice += cross(current, subpath.start);
+  }
+  return twice / 2;
+}
+
 Path reversePath(const Path& path) {
   Path out;
   std::vector<Subpath> subpaths = splitSubpaths(path);

@@ -18,6 +18,10 @@ Path reversePath(const Path& path);
 // with either rule, the result covers the part of what `path` covered on the kept side.
 Path clipToHalfPlane(const Path& path, Point normal, double offset);
 
+// The area enclosed by `path`, every subpath taken as closed, positive where it winds
+// counter-clockwise (in a y-up frame): exact for lines and cubics.
+double signedArea(const Path& path);
+
 // x y width height rectfill / rectstroke, PDF re: moveto x y, lineto x+w y, lineto x+w y+h,
 // lineto x y+h, closepath, each point mapped through `ctm`.
 void appendRect(Path& path, const Matrix& ctm, double x, double y, double width, double height);

@@ -54,6 +54,7 @@
 #include <cmath>
 #include <random>
 
+#include "graphics/path_ops.h"
 #include "skeletal/effective_picture.h"
 #include "skeletal/flatten.h"
 
@@ -347,7 +348,13 @@ StrokeError strokeOutline(const StrokeLibrary& library, const std::string& name,
   std::vector<FleshItem> items;
   StrokeError error = applyStroke(library, name, application, budget, items);
   if (error != StrokeError::None) return error;
-  for (const FleshItem& item : items) out.append(item.path);
+  // An item wound clockwise (a picture drawn that way, a flipped width) would cancel the others
+  // where they overlap under nonzero; with every nonzero item counter-clockwise, they add up to
+  // their union. Even-odd items are appended as they are.
+  for (const FleshItem& item : items) {
+    bool clockwise = item.rule == FillRule::NonZero && graphics::signedArea(item.path) < 0;
+    out.append(clockwise ? graphics::reversePath(item.path) : item.path);
+  }
   return StrokeError::None;
 }
 

@@ -150,28 +150,32 @@ bool FleshFitter::mapPath(const Path& definitionPath, Path& out) {
 }
 
 bool FleshFitter::mapFill(const Path& definitionPath, Path& out) {
-  std::vector<FoldRun> folds = deformation_.ribbonFolds();
-  if (folds.empty()) return mapPath(definitionPath, out);
+  if (!folds_) folds_ = deformation_.ribbonFolds();
+  if (folds_->empty()) return mapPath(definitionPath, out);
+  return mapFolds(definitionPath, 0, folds_->size(), out);
+}
+
+// The flesh of folds [first, last) is cut in two at the middle fold's start, and each half goes
+// on alone: every level of the bisection reads the flesh once, so a path that turns back many
+// times costs its flesh times the log of the turns, not times the turns.
+bool FleshFitter::mapFolds(const Path& definitionPath, size_t first, size_t last, Path& out) {
+  if (definitionPath.empty()) return true;
+  if (!budget_.spend(definitionPath.verbs().size())) return false;
+  const std::vector<FoldRun>& folds = *folds_;
+  if (last - first == 1) {
+    Path mapped;
+    if (!mapPath(definitionPath, mapped)) return false;
+    out.append(folds[first].sign < 0 ? graphics::reversePath(mapped) : mapped);
+    return true;
+  }
+  size_t middle = first + (last - first) / 2;
   // u <= U is the half plane dot(direction, p) <= dot(direction, origin) + U backboneLength.
   const DefinitionFrame& frame = deformation_.frame();
-  double base = dot(frame.direction, frame.origin);
-  Point back = frame.direction * -1;
-  double uStart = -INFINITY;
-  for (const FoldRun& run : folds) {
-    Path stretch = definitionPath;
-    if (std::isfinite(uStart)) {
-      stretch = graphics::clipToHalfPlane(stretch, back, -(base + uStart * frame.backboneLength));
-    }
-    if (std::isfinite(run.uEnd)) {
-      stretch = graphics::clipToHalfPlane(stretch, frame.direction,
-                                          base + run.uEnd * frame.backboneLength);
-    }
-    uStart = run.uEnd;
-    Path mapped;
-    if (!mapPath(stretch, mapped)) return false;
-    out.append(run.sign < 0 ? graphics::reversePath(mapped) : mapped);
-  }
-  return true;
+  double cut = dot(frame.direction, frame.origin) + folds[middle - 1].uEnd * frame.backboneLength;
+  return mapFolds(graphics::clipToHalfPlane(definitionPath, frame.direction, cut), first, middle,
+                  out) &&
+         mapFolds(graphics::clipToHalfPlane(definitionPath, frame.direction * -1, -cut), middle,
+                  last, out);
 }
 
 // Splits the curve where the map changes smooth piece (a corner of the path, the centre line),

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "graphics/geometry.h"
@@ -90,6 +91,7 @@ class FleshFitter {
     bool cubic = false;
     Point at(double t) const;
   };
+  bool mapFolds(const Path& definitionPath, size_t first, size_t last, Path& out);
   bool fit(const Curve& curve, double t0, double t1, Point q0, Point q1, int depth, Path& out);
   bool fitSmooth(const Curve& curve, double t0, double t1, Point q0, Point q1, int depth,
                  Path& out);
@@ -100,6 +102,7 @@ class FleshFitter {
   graphics::Matrix toDevice_;
   double tolerance_;
   Budget& budget_;
+  std::optional<std::vector<FoldRun>> folds_;  // the deformation's ribbonFolds, once needed
 };
 
 }  // namespace sinew::skeletal

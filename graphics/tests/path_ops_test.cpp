@@ -92,6 +92,21 @@ Path clipX(const Path& path, double c, bool keepLeft) {
   return keepLeft ? clipToHalfPlane(path, {1, 0}, c) : clipToHalfPlane(path, {-1, 0}, -c);
 }
 
+TEST(SignedArea, CountsOrientationAndCurvesExactly) {
+  Path square;
+  appendRect(square, Matrix{}, 0, 0, 10, 10);
+  EXPECT_DOUBLE_EQ(signedArea(square), 100);
+  EXPECT_DOUBLE_EQ(signedArea(reversePath(square)), -100);
+  // The "D" from (0,0) over (0,30) and (30,30) to (30,0): x = 30 (3t^2 - 2t^3), y = 90 t (1-t),
+  // so its area is the integral of y dx = 16200 t^2 (1-t)^2 dt = 540, wound clockwise.
+  Path d;
+  d.moveTo({0, 0});
+  d.cubicTo({0, 30}, {30, 30}, {30, 0});
+  EXPECT_NEAR(signedArea(d), -540, 1e-9);
+  d.close();
+  EXPECT_NEAR(signedArea(d), -540, 1e-9);
+}
+
 TEST(ClipToHalfPlane, SquareCutInTwoKeepsEachSidesArea) {
   Path square;
   appendRect(square, Matrix{}, 0, 0, 10, 10);

@@ -2,11 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "graphics/measure.h"
+#include "graphics/path_ops.h"
 #include "tests/test_support.h"
 
 namespace sinew::skeletal {
@@ -414,7 +414,8 @@ TEST(ApplyStroke, RandomMethodPlotsTheAttractorDeterministically) {
   EXPECT_LE(max.x, 801);
 }
 
-TEST(ApplyStroke, FiftyThousandVertexFleshAlongACubicTakesMilliseconds) {
+// The bench's workload (bench/skeletal_bench.cpp times it): every flesh vertex is mapped.
+TEST(ApplyStroke, FiftyThousandVertexFleshAlongACubicIsMappedWhole) {
   StrokeDefinition d;
   Path zigzag;
   zigzag.moveTo({0, 0});
@@ -425,14 +426,22 @@ TEST(ApplyStroke, FiftyThousandVertexFleshAlongACubicTakesMilliseconds) {
   Path s;
   s.moveTo({0, 0});
   s.cubicTo({300, 400}, {600, -400}, {900, 0});
-  auto start = std::chrono::steady_clock::now();
   auto out = apply(library, "dense", along(s, 30));
-  double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(out.size(), 1u);
   EXPECT_GE(testing::segmentCount(out[0].path), 50000u);
-  RecordProperty("milliseconds", std::to_string(ms));
-  EXPECT_LT(ms, 2000);  // generous for sanitizer builds; about 50 ms optimised
+}
+
+TEST(StrokeOutline, ItemsWoundEitherWayAddUpToTheirUnion) {
+  // The same band twice, once drawn clockwise: as drawn, nonzero would cancel the overlap.
+  StrokeDefinition d;
+  d.picture.push_back(item(rectanglePath({0, -0.5}, {0.6, 0.5})));
+  d.picture.push_back(item(graphics::reversePath(rectanglePath({0.4, -0.5}, {1, 0.5}))));
+  auto library = libraryWith("two", d);
+  Budget budget;
+  Path outline;
+  ASSERT_EQ(strokeOutline(library, "two", along(polyline({{0, 0}, {100, 0}}), 10), budget, outline),
+            StrokeError::None);
+  EXPECT_NEAR(graphics::filledArea(outline, FillRule::NonZero, 0.01), 100 * 10, 1e-6);
 }
 
 TEST(StrokeOutline, CollectsAllItemsIntoOnePath) {
