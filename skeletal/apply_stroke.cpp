@@ -169,10 +169,14 @@ StrokeError Applier::apply(const Request& request, std::vector<FleshItem>& out) 
   // A tenth of the tolerance on the device: far below what shows, far above rounding.
   double stretch = maxStretch(request.toDevice);
   if (stretch > 0 && std::isfinite(stretch)) options.negligibleLength = 0.1 * tolerance_ / stretch;
-  // Only on the application's own path (and its terminal): the paths of sub-strokes are refits,
-  // cubics down to a fraction of their width with kinks where they were split, on which the
-  // slide runs off into the curvature of a neighbouring sliver (the fern in deep recursion).
-  options.followParallelCurves = &request.path == &application_.path;
+  // On the application's own path (and its terminal) everywhere; the paths of sub-strokes are
+  // refits, often cubics down to a fraction of their width with kinks where they were split, on
+  // which the slide runs off into the curvature of a neighbouring sliver (the fern in deep
+  // recursion), so there only on segments at least as long as the sub-stroke is wide.
+  options.followParallelCurves = true;
+  if (&request.path != &application_.path) {
+    options.parallelCurveMinLength = request.width.maxMagnitude();
+  }
   std::vector<Skeleton> skeletons = Skeleton::fromPath(request.path, options);
   if (skeletons.empty()) return StrokeError::None;
 

@@ -136,7 +136,9 @@ class SkeletonBuilder {
       skeleton.wedges_.back().closing = true;
     }
     skeleton.style_ = options_.style;
-    skeleton.followParallelCurves_ = options_.followParallelCurves;
+    for (auto& s : segs) {
+      s.slides = options_.followParallelCurves && s.length >= options_.parallelCurveMinLength;
+    }
     double radians = options_.shearDegrees * M_PI / 180.0;
     skeleton.shearSin_ = std::sin(radians);
     skeleton.shearCos_ = std::cos(radians);
@@ -305,7 +307,7 @@ Point Skeleton::map(double sigma, double n) const {
   }
   const Segment& s = segments_[segmentAt(sigma)];
   double local = sigma - s.start;
-  if (followParallelCurves_) return slidLateralPoint(s, local, n);
+  if (s.slides) return slidLateralPoint(s, local, n);
   Frame f = frameAt(s, local);
   double r = local / s.length;
   double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * r;

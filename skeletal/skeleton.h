@@ -20,8 +20,9 @@ struct SkeletonOptions {
   double shearDegrees = 0;
   double negligibleLength = 0;  // segments no longer than this (user space) are dropped
   // A joint's tilt slides the flesh along the parallel curve rather than out on a straight
-  // lateral line (see Skeleton::slidLateralPoint); off for the paths of sub-strokes.
+  // lateral line (see Skeleton::slidLateralPoint), on segments at least this long.
   bool followParallelCurves = false;
+  double parallelCurveMinLength = 0;
 };
 
 // A corner of the subpath where the flesh's outer side leaves a wedge to fill: the wedge runs
@@ -72,6 +73,7 @@ class Skeleton {
   struct Segment {
     Point p0, c1, c2, p3;
     bool cubic = false;
+    bool slides = false;  // followParallelCurves on this segment
     double start = 0, length = 0;
     std::vector<double> arcLength;  // cubic: arc length at t = j / kArcSamples
     // Tilt of the lateral axis along the tangent, D = N + tilt T, per side ([0] left, [1] right),
@@ -103,7 +105,6 @@ class Skeleton {
   double length_ = 0;
   bool closed_ = false;
   StrokeStyle style_ = StrokeStyle::Normal;
-  bool followParallelCurves_ = false;
   double shearSin_ = 0, shearCos_ = 1;
   // A shear on a path without corners turns the lateral axis in the frame itself, as the
   // contract says; with corners it slides the flesh along the path (see shear()).
