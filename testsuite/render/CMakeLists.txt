@@ -80,14 +80,20 @@ foreach(file IN LISTS corpus_files)
   endforeach()
 endforeach()
 
-# The samples' first pages the same way (run from the source root, where their library is).
-foreach(stem fig1-letter-s fig4-assortment fig5-joints fig8-fish higher-order recursive anchoring speedlines)
-  foreach(format pdf svg eps)
-    set(name render.vector.${format}.sample.${stem})
-    sinew_skippable_test(${name} ${render_dir}/vector_roundtrip.sh $<TARGET_FILE:sinew>
-                         $<TARGET_FILE:sinew_common_psnr> ${format} samples/${stem}.ps 150 30
-                         -dNOSAFER -dLastPage=1)
-    set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Every page of every sample the same way (run from the source root, where their library is).
+foreach(sample fig1-letter-s:1 fig4-assortment:1 fig5-joints:1 fig8-fish:1 higher-order:2
+               recursive:2 anchoring:1 speedlines:1 examples:1 animation:3)
+  string(REPLACE ":" ";" sample ${sample})
+  list(GET sample 0 stem)
+  list(GET sample 1 pages)
+  foreach(page RANGE 1 ${pages})
+    foreach(format pdf svg eps)
+      set(name render.vector.${format}.sample.${stem}.page${page})
+      sinew_skippable_test(${name} ${render_dir}/vector_roundtrip.sh $<TARGET_FILE:sinew>
+                           $<TARGET_FILE:sinew_common_psnr> ${format} samples/${stem}.ps 150 30
+                           -dNOSAFER -dFirstPage=${page} -dLastPage=${page})
+      set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    endforeach()
   endforeach()
 endforeach()
 
