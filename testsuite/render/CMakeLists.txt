@@ -82,7 +82,7 @@ endforeach()
 
 # Every page of every sample the same way (run from the source root, where their library is).
 foreach(sample fig1-letter-s:1 fig4-assortment:1 fig5-joints:1 fig8-fish:1 higher-order:2
-               recursive:2 anchoring:1 speedlines:1 examples:1 animation:3)
+               recursive:2 anchoring:1 speedlines:1 examples:1 animation:9)
   string(REPLACE ":" ";" sample ${sample})
   list(GET sample 0 stem)
   list(GET sample 1 pages)
