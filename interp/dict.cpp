@@ -120,6 +120,7 @@ void dictPut(Vm& vm, DictStore* d, const Object& key, const Object& value) {
     return;
   }
   vm.noteChange(d);
+  vm.dictionariesChanged();
   if ((d->entries.size() + 1) * 2 > d->index.size()) {
     size_t before = d->byteSize();
     size_t want = std::max<size_t>({size_t(d->maxLength), (d->count + 1) * size_t(2), 4});
@@ -139,6 +140,7 @@ void dictPut(Vm& vm, DictStore* d, const Object& key, const Object& value) {
 bool dictRemove(Vm& vm, DictStore* d, const Object& key) {
   if (!dictFind(d, key)) return false;
   vm.noteChange(d);
+  vm.dictionariesChanged();
   size_t mask = d->index.size() - 1, slot = keyHash(key) & mask;
   for (;;) {
     int32_t i = d->index[slot];
@@ -157,6 +159,7 @@ bool dictRemove(Vm& vm, DictStore* d, const Object& key) {
 
 void dictClear(Vm& vm, DictStore* d) {
   vm.noteChange(d);
+  vm.dictionariesChanged();
   d->entries.clear();
   d->index.assign(d->index.size(), -1);
   d->count = 0;

@@ -138,16 +138,30 @@ Object& Interpreter::procOperand(size_t i) {
 void Interpreter::beginDict(const Object& d) {
   if (dstack_.size() >= budgets.maxDictStack) throwError(ErrorCode::dictstackoverflow);
   dstack_.push_back(d);
+  vm.dictionariesChanged();
 }
 
 void Interpreter::endDict() {
   if (dstack_.size() <= permanentDicts_) throwError(ErrorCode::dictstackunderflow);
   dstack_.pop_back();
+  vm.dictionariesChanged();
+}
+
+void Interpreter::clearDictStack() {
+  dstack_.resize(permanentDicts_);
+  vm.dictionariesChanged();
 }
 
 const Object* Interpreter::lookupName(NameId name) const {
-  for (auto it = dstack_.rbegin(); it != dstack_.rend(); ++it)
-    if (const Object* v = dictFindName(it->dict, name)) return v;
+  CachedLookup& cached = lookupCache_[name & (kLookupCacheSize - 1)];
+  uint64_t epoch = vm.dictionaryEpoch();
+  if (cached.name == name && cached.epoch == epoch) return cached.value;
+  for (auto it = dstack_.rbegin(); it != dstack_.rend(); ++it) {
+    if (const Object* v = dictFindName(it->dict, name)) {
+      cached = {name, epoch, v};
+      return v;
+    }
+  }
   return nullptr;
 }
 
@@ -494,7 +508,7 @@ void Interpreter::signalError(ErrorCode code, const Object& command) {
     estack_.resize(keep);
   } else if (code == ErrorCode::dictstackoverflow) {
     // As Ghostscript: the dictionary stack goes back to its permanent entries.
-    dstack_.resize(permanentDicts_);
+    clearDictStack();
   }
   NameId errorNameId = vm.names.intern(errorName(code));
   const Object* handler = dictFindName(errordict.dict, errorNameId);

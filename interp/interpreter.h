@@ -7,6 +7,7 @@
 // into C++, as Ghostscript does. So the depth of PostScript calls never becomes C++ recursion.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -137,7 +138,8 @@ class Interpreter {
   void unwindToLoop();  // raises invalidexit
 
   // ---- Dictionary stack --------------------------------------------------------------------
-  std::vector<Object>& dictStack() { return dstack_; }
+  const std::vector<Object>& dictStack() const { return dstack_; }
+  void clearDictStack();  // back to the permanent dictionaries
   void beginDict(const Object& d);
   void endDict();
   // Looks a key up through the dictionary stack, top first.
@@ -198,6 +200,16 @@ class Interpreter {
   void handleBudgetExhausted(ErrorCode code);
 
   std::vector<Object> ostack_, estack_, dstack_;
+  // Name lookups through the dictionary stack, direct-mapped by name: a hit under the current
+  // dictionary epoch points at the value where the full lookup found it (values replaced in
+  // place stay seen; anything that can move entries or change the stack starts a new epoch).
+  struct CachedLookup {
+    NameId name = 0;
+    uint64_t epoch = UINT64_MAX;
+    const Object* value = nullptr;
+  };
+  static constexpr size_t kLookupCacheSize = 1024;
+  mutable std::array<CachedLookup, kLookupCacheSize> lookupCache_{};
   std::vector<OperatorEntry> operators_;
   std::unordered_map<std::type_index, std::unique_ptr<Extension>> extensions_;
   std::vector<std::type_index> extensionOrder_;

@@ -118,6 +118,7 @@ void Vm::recordUndo(GcObject* store) {
 }
 
 void Vm::restore(SaveStore* target) {
+  dictionariesChanged();
   while (!saves_.empty()) {
     SaveStore* s = saves_.back();
     for (auto it = s->undo.rbegin(); it != s->undo.rend(); ++it) {

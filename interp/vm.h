@@ -149,6 +149,11 @@ class Vm {
     if (store->savedLevel < saveLevel_ && !store->global) recordUndo(store);
   }
 
+  // Changes whenever a dictionary's entries may have moved (a key added or removed, a restore)
+  // or the dictionary stack changed: name lookups cached under one epoch stay valid until then.
+  uint64_t dictionaryEpoch() const { return dictionaryEpoch_; }
+  void dictionariesChanged() { ++dictionaryEpoch_; }
+
   // save / restore
   uint32_t saveLevel() const { return saveLevel_; }
   SaveStore* save();
@@ -173,6 +178,7 @@ class Vm {
   }
 
  private:
+  uint64_t dictionaryEpoch_ = 0;
   void adopt(GcObject* store);
   void recordUndo(GcObject* store);
   void markObject(const Object& o, std::vector<GcObject*>& work);

@@ -142,7 +142,7 @@ void opDictstack(Interpreter& I) {
 }
 
 // - cleardictstack -
-void opCleardictstack(Interpreter& I) { I.dictStack().resize(I.permanentDicts()); }
+void opCleardictstack(Interpreter& I) { I.clearDictStack(); }
 
 const OperatorDef kDictOperators[] = {
     {"dict", opDict},   {">>", opDictClose},  {"maxlength", opMaxlength}, {"begin", opBegin},
