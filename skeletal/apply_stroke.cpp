@@ -326,6 +326,44 @@ StrokeError Applier::paintAttractor(const Request& request, const StrokeDefiniti
   return StrokeError::None;
 }
 
+// An even-odd path as one that fills the same under nonzero, counter-clockwise overall: each
+// subpath is wound counter-clockwise when it lies inside an even number of the others, clockwise
+// when odd. Exact for subpaths that do not cross one another (outlines with holes, rings); a path
+// of more subpaths than kMaxNestingCheck is left as it is.
+Path evenOddAsNonzero(const Path& path) {
+  constexpr size_t kMaxNestingCheck = 256;
+  std::vector<Path> subpaths;
+  graphics::forEachSegment(path, [&](graphics::Verb verb, const Point* p) {
+    switch (verb) {
+      case graphics::Verb::Move: subpaths.emplace_back().moveTo(p[0]); break;
+      case graphics::Verb::Line: if (!subpaths.empty()) subpaths.back().lineTo(p[0]); break;
+      case graphics::Verb::Cubic:
+        if (!subpaths.empty()) subpaths.back().cubicTo(p[0], p[1], p[2]);
+        break;
+      case graphics::Verb::Close: if (!subpaths.empty()) subpaths.back().close(); break;
+    }
+  });
+  if (subpaths.size() > kMaxNestingCheck) return path;
+  Point min, max;
+  if (!path.bounds(min, max)) return path;
+  double tolerance = std::max(graphics::length(max - min) * 1e-4, 1e-12);
+  std::vector<std::vector<Polyline>> outlines;
+  for (const Path& subpath : subpaths) outlines.push_back(flattenForFill(subpath, tolerance));
+  Path out;
+  for (size_t i = 0; i < subpaths.size(); ++i) {
+    if (outlines[i].empty() || outlines[i].front().empty()) continue;
+    Point probe = outlines[i].front().front();
+    int depth = 0;
+    for (size_t j = 0; j < subpaths.size(); ++j) {
+      if (j != i && windingNumber(outlines[j], probe) != 0) ++depth;
+    }
+    bool counterClockwise = graphics::signedArea(subpaths[i]) >= 0;
+    bool wanted = depth % 2 == 0;
+    out.append(counterClockwise == wanted ? subpaths[i] : graphics::reversePath(subpaths[i]));
+  }
+  return out;
+}
+
 }  // namespace
 
 Color colorizeTint(Color tint, Color current) {
@@ -353,11 +391,14 @@ StrokeError strokeOutline(const StrokeLibrary& library, const std::string& name,
   StrokeError error = applyStroke(library, name, application, budget, items);
   if (error != StrokeError::None) return error;
   // An item wound clockwise (a picture drawn that way, a flipped width) would cancel the others
-  // where they overlap under nonzero; with every nonzero item counter-clockwise, they add up to
-  // their union. Even-odd items are appended as they are.
+  // where they overlap under nonzero; with every item counter-clockwise, they add up to their
+  // union.
   for (const FleshItem& item : items) {
-    bool clockwise = item.rule == FillRule::NonZero && graphics::signedArea(item.path) < 0;
-    out.append(clockwise ? graphics::reversePath(item.path) : item.path);
+    if (item.rule == FillRule::EvenOdd) {
+      out.append(evenOddAsNonzero(item.path));
+    } else {
+      out.append(graphics::signedArea(item.path) < 0 ? graphics::reversePath(item.path) : item.path);
+    }
   }
   return StrokeError::None;
 }

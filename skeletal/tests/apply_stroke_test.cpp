@@ -444,6 +444,22 @@ TEST(StrokeOutline, ItemsWoundEitherWayAddUpToTheirUnion) {
   EXPECT_NEAR(graphics::filledArea(outline, FillRule::NonZero, 0.01), 100 * 10, 1e-6);
 }
 
+TEST(StrokeOutline, EvenOddItemsKeepTheirHolesUnderNonzero) {
+  // A ring as two squares wound the same way, filled even-odd; and a dot inside its hole.
+  StrokeDefinition d;
+  Path ring = rectanglePath({0, -0.5}, {1, 0.5});
+  ring.append(rectanglePath({0.25, -0.25}, {0.75, 0.25}));
+  d.picture.push_back(FleshItem{ring, FillRule::EvenOdd, {}});
+  d.picture.push_back(item(rectanglePath({0.45, -0.05}, {0.55, 0.05})));
+  auto library = libraryWith("ring", d);
+  Budget budget;
+  Path outline;
+  ASSERT_EQ(strokeOutline(library, "ring", along(polyline({{0, 0}, {100, 0}}), 100), budget, outline),
+            StrokeError::None);
+  double ringArea = 100 * 100 - 50 * 50, dot = 10 * 10;
+  EXPECT_NEAR(graphics::filledArea(outline, FillRule::NonZero, 0.01), ringArea + dot, 1e-6);
+}
+
 TEST(StrokeOutline, CollectsAllItemsIntoOnePath) {
   StrokeDefinition d;
   d.picture.push_back(item(rectanglePath({0, -0.5}, {0.5, 0.5})));
