@@ -4,6 +4,7 @@
 // VM, and several objects can share one store (getinterval shares, put is seen by all).
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <cstring>
 
@@ -56,14 +57,18 @@ struct Object {
 
   static Object makeNull() { return Object(); }
   static Object makeInt(int64_t v) { Object o; o.type = Type::Integer; o.integer = v; return o; }
-  static Object makeReal(float v) { Object o; o.type = Type::Real; o.integer = 0; o.real = v; return o; }
-  static Object makeBool(bool v) { Object o; o.type = Type::Boolean; o.boolean = v; return o; }
+  // The payload is always written whole (8 bytes): a narrower store into it, read back soon
+  // after as the whole object is copied, stalls the load until the store retires.
+  static Object makeReal(float v) {
+    Object o; o.type = Type::Real; o.integer = std::bit_cast<uint32_t>(v); return o;
+  }
+  static Object makeBool(bool v) { Object o; o.type = Type::Boolean; o.integer = v ? 1 : 0; return o; }
   static Object makeMark() { Object o; o.type = Type::Mark; return o; }
   static Object makeName(NameId id, bool executable) {
-    Object o; o.type = Type::Name; o.name = id; o.setExecutable(executable); return o;
+    Object o; o.type = Type::Name; o.integer = id; o.setExecutable(executable); return o;
   }
   static Object makeOperator(OperatorId id) {
-    Object o; o.type = Type::Operator; o.op = id; o.setExecutable(true); return o;
+    Object o; o.type = Type::Operator; o.integer = id; o.setExecutable(true); return o;
   }
 
   bool isExecutable() const { return flags & 1; }
@@ -78,5 +83,7 @@ struct Object {
 };
 
 static_assert(sizeof(Object) == 24, "Object should stay small");
+static_assert(std::endian::native == std::endian::little,
+              "the narrow payloads are written as the low bytes of `integer`");
 
 }  // namespace sinew::interp
