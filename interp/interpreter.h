@@ -22,6 +22,7 @@
 #include "interp/errors.h"
 #include "interp/file_policy.h"
 #include "interp/object.h"
+#include "interp/object_stack.h"
 #include "interp/stream.h"
 #include "interp/vm.h"
 
@@ -106,9 +107,9 @@ class Interpreter {
     if (ostack_.size() >= budgets.maxOperandStack) throwError(ErrorCode::stackoverflow);
     ostack_.push_back(o);
   }
-  void pop(size_t n = 1) { ostack_.resize(ostack_.size() - n); }
+  void pop(size_t n = 1) { ostack_.resize(ostack_.size() - n); }  // n <= count()
   Object popObject() { Object o = operand(0); ostack_.pop_back(); return o; }
-  std::vector<Object>& operandStack() { return ostack_; }
+  ObjectStack& operandStack() { return ostack_; }
 
   // Typed operand access: raise typecheck (or stackunderflow) without popping.
   int64_t integerOperand(size_t i);
@@ -121,7 +122,7 @@ class Interpreter {
   Object& procOperand(size_t i);   // executable array or packed array
 
   // ---- Execution stack ---------------------------------------------------------------------
-  std::vector<Object>& execStack() { return estack_; }
+  ObjectStack& execStack() { return estack_; }
   void pushExec(const Object& o) {
     if (estack_.size() >= budgets.maxExecStack) throwError(ErrorCode::execstackoverflow);
     estack_.push_back(o);
@@ -199,7 +200,8 @@ class Interpreter {
   void checkBudgets();
   void handleBudgetExhausted(ErrorCode code);
 
-  std::vector<Object> ostack_, estack_, dstack_;
+  ObjectStack ostack_, estack_;
+  std::vector<Object> dstack_;
   // Name lookups through the dictionary stack, direct-mapped by name: a hit under the current
   // dictionary epoch points at the value where the full lookup found it (values replaced in
   // place stay seen; anything that can move entries or change the stack starts a new epoch).

@@ -74,7 +74,7 @@ void opAload(Interpreter& I) {
   if (I.count() + a.size > I.budgets.maxOperandStack) throwError(ErrorCode::stackoverflow);
   I.pop();
   auto& s = I.operandStack();
-  s.insert(s.end(), arrayData(a), arrayData(a) + a.size);
+  s.append(arrayData(a), arrayData(a) + a.size);
   s.push_back(a);
 }
 

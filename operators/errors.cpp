@@ -1,5 +1,7 @@
 // The error machinery visible to PostScript (PLRM 3.11): errordict's default handlers, $error,
 // handleerror.
+#include <span>
+
 #include "interp/dict.h"
 #include "interp/interpreter.h"
 #include "operators/internal.h"
@@ -11,7 +13,7 @@ using namespace interp;
 
 namespace {
 
-Object snapshot(Interpreter& I, const std::vector<Object>& stack) {
+Object snapshot(Interpreter& I, std::span<const Object> stack) {
   Object a = I.vm.newArray(stack.size());
   std::copy(stack.begin(), stack.end(), a.array->elements.begin());
   return a;
@@ -39,13 +41,13 @@ void opErrorHandler(Interpreter& I) {
   put(I.names.command, command);
   const Object* record = dictFindName(e, I.names.recordstacks);
   if (!record || record->type != Type::Boolean || record->boolean) {
-    std::vector<Object> operands = I.operandStack();
+    std::vector<Object> operands(I.operandStack().begin(), I.operandStack().end());
     // Ghostscript's restore is a procedure that begins `dup //restore`: its errors are recorded
     // with the operand twice.
     if (command.type == Type::Operator && I.operatorEntry(command.op).name == "restore" && !operands.empty())
       operands.push_back(operands.back());
     put(I.names.ostack, snapshot(I, operands));
-    put(I.names.estack, snapshot(I, I.execStack()));
+    put(I.names.estack, snapshot(I, {I.execStack().begin(), I.execStack().end()}));
     put(I.names.dstack, snapshot(I, I.dictStack()));
   }
   if (I.unwindToStopped()) I.push(Object::makeBool(true));

@@ -1,4 +1,6 @@
 // VM operators (PLRM 8.1 "Virtual Memory Operators"): save and restore, allocation mode.
+#include <span>
+
 #include "interp/dict.h"
 #include "interp/interpreter.h"
 #include "operators/graphics_state.h"
@@ -23,7 +25,7 @@ void opSave(Interpreter& I) {
   I.push(o);
 }
 
-bool stackHoldsNewer(Interpreter& I, const std::vector<Object>& stack, const SaveStore* s) {
+bool stackHoldsNewer(Interpreter& I, std::span<const Object> stack, const SaveStore* s) {
   for (const Object& o : stack)
     if (I.vm.createdAfter(o, s)) return true;
   return false;
@@ -37,7 +39,8 @@ void opRestore(Interpreter& I) {
   auto& os = I.operandStack();
   for (size_t i = 0; i + 1 < os.size(); ++i)
     if (I.vm.createdAfter(os[i], s)) throwError(ErrorCode::invalidrestore);
-  if (stackHoldsNewer(I, I.dictStack(), s) || stackHoldsNewer(I, I.execStack(), s))
+  if (stackHoldsNewer(I, I.dictStack(), s) ||
+      stackHoldsNewer(I, {I.execStack().begin(), I.execStack().end()}, s))
     throwError(ErrorCode::invalidrestore);
   I.pop();
   I.vm.restore(s);
