@@ -115,6 +115,44 @@ WidthSpec deferredWidth(const SubStrokeApplication& sub, const Deformation& defo
   return out;
 }
 
+// An even-odd path as one that fills the same under nonzero, counter-clockwise overall: each
+// subpath is wound counter-clockwise when it lies inside an even number of the others, clockwise
+// when odd. Exact for subpaths that do not cross one another (outlines with holes, rings); a path
+// of more subpaths than kMaxNestingCheck is left as it is.
+Path evenOddAsNonzero(const Path& path) {
+  constexpr size_t kMaxNestingCheck = 256;
+  std::vector<Path> subpaths;
+  graphics::forEachSegment(path, [&](graphics::Verb verb, const Point* p) {
+    switch (verb) {
+      case graphics::Verb::Move: subpaths.emplace_back().moveTo(p[0]); break;
+      case graphics::Verb::Line: if (!subpaths.empty()) subpaths.back().lineTo(p[0]); break;
+      case graphics::Verb::Cubic:
+        if (!subpaths.empty()) subpaths.back().cubicTo(p[0], p[1], p[2]);
+        break;
+      case graphics::Verb::Close: if (!subpaths.empty()) subpaths.back().close(); break;
+    }
+  });
+  if (subpaths.size() > kMaxNestingCheck) return path;
+  Point min, max;
+  if (!path.bounds(min, max)) return path;
+  double tolerance = std::max(graphics::length(max - min) * 1e-4, 1e-12);
+  std::vector<std::vector<Polyline>> outlines;
+  for (const Path& subpath : subpaths) outlines.push_back(flattenForFill(subpath, tolerance));
+  Path out;
+  for (size_t i = 0; i < subpaths.size(); ++i) {
+    if (outlines[i].empty() || outlines[i].front().empty()) continue;
+    Point probe = outlines[i].front().front();
+    int depth = 0;
+    for (size_t j = 0; j < subpaths.size(); ++j) {
+      if (j != i && windingNumber(outlines[j], probe) != 0) ++depth;
+    }
+    bool counterClockwise = graphics::signedArea(subpaths[i]) >= 0;
+    bool wanted = depth % 2 == 0;
+    out.append(counterClockwise == wanted ? subpaths[i] : graphics::reversePath(subpaths[i]));
+  }
+  return out;
+}
+
 class Applier {
  public:
   struct Request {
@@ -236,8 +274,15 @@ StrokeError Applier::paintItem(const FleshItem& item, FleshFitter& fitter, bool 
                                std::vector<FleshItem>& out) {
   FleshItem mapped{Path{}, item.rule,
                    colorize ? colorizeTint(item.color, application_.currentColor) : item.color};
-  bool mappedWhole = item.rule == FillRule::NonZero ? fitter.mapFill(item.path, mapped.path)
-                                                    : fitter.mapPath(item.path, mapped.path);
+  // Where a ribbon folds, even-odd would clear the overlap of the layers: such an item is mapped
+  // as its nonzero equivalent, whose folded layers then add up.
+  bool evenOddFolded = item.rule == FillRule::EvenOdd && fitter.turnsFleshOver();
+  Path converted;
+  if (evenOddFolded) converted = evenOddAsNonzero(item.path);
+  const Path& flesh = evenOddFolded ? converted : item.path;
+  if (evenOddFolded) mapped.rule = FillRule::NonZero;
+  bool mappedWhole = mapped.rule == FillRule::NonZero ? fitter.mapFill(flesh, mapped.path)
+                                                      : fitter.mapPath(flesh, mapped.path);
   if (!mappedWhole ||
       !fitter.appendJointWedges(item.path, item.rule, mapped.path)) {
     return StrokeError::LimitCheck;
@@ -324,44 +369,6 @@ StrokeError Applier::paintAttractor(const Request& request, const StrokeDefiniti
   }
   if (!dots.path.empty()) out.push_back(std::move(dots));
   return StrokeError::None;
-}
-
-// An even-odd path as one that fills the same under nonzero, counter-clockwise overall: each
-// subpath is wound counter-clockwise when it lies inside an even number of the others, clockwise
-// when odd. Exact for subpaths that do not cross one another (outlines with holes, rings); a path
-// of more subpaths than kMaxNestingCheck is left as it is.
-Path evenOddAsNonzero(const Path& path) {
-  constexpr size_t kMaxNestingCheck = 256;
-  std::vector<Path> subpaths;
-  graphics::forEachSegment(path, [&](graphics::Verb verb, const Point* p) {
-    switch (verb) {
-      case graphics::Verb::Move: subpaths.emplace_back().moveTo(p[0]); break;
-      case graphics::Verb::Line: if (!subpaths.empty()) subpaths.back().lineTo(p[0]); break;
-      case graphics::Verb::Cubic:
-        if (!subpaths.empty()) subpaths.back().cubicTo(p[0], p[1], p[2]);
-        break;
-      case graphics::Verb::Close: if (!subpaths.empty()) subpaths.back().close(); break;
-    }
-  });
-  if (subpaths.size() > kMaxNestingCheck) return path;
-  Point min, max;
-  if (!path.bounds(min, max)) return path;
-  double tolerance = std::max(graphics::length(max - min) * 1e-4, 1e-12);
-  std::vector<std::vector<Polyline>> outlines;
-  for (const Path& subpath : subpaths) outlines.push_back(flattenForFill(subpath, tolerance));
-  Path out;
-  for (size_t i = 0; i < subpaths.size(); ++i) {
-    if (outlines[i].empty() || outlines[i].front().empty()) continue;
-    Point probe = outlines[i].front().front();
-    int depth = 0;
-    for (size_t j = 0; j < subpaths.size(); ++j) {
-      if (j != i && windingNumber(outlines[j], probe) != 0) ++depth;
-    }
-    bool counterClockwise = graphics::signedArea(subpaths[i]) >= 0;
-    bool wanted = depth % 2 == 0;
-    out.append(counterClockwise == wanted ? subpaths[i] : graphics::reversePath(subpaths[i]));
-  }
-  return out;
 }
 
 }  // namespace

@@ -149,9 +149,13 @@ bool FleshFitter::mapPath(const Path& definitionPath, Path& out) {
   return true;
 }
 
-bool FleshFitter::mapFill(const Path& definitionPath, Path& out) {
+bool FleshFitter::turnsFleshOver() {
   if (!folds_) folds_ = deformation_.ribbonFolds();
-  if (folds_->empty()) return mapPath(definitionPath, out);
+  return !folds_->empty();
+}
+
+bool FleshFitter::mapFill(const Path& definitionPath, Path& out) {
+  if (!turnsFleshOver()) return mapPath(definitionPath, out);
   return mapFolds(definitionPath, 0, folds_->size(), out);
 }
 

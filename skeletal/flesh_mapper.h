@@ -81,6 +81,8 @@ class FleshFitter {
   // each stretch between the turns is mapped alone and those turned over are reversed, so the
   // layers that fold over one another wind the same way and paint their union, as a nib would.
   bool mapFill(const Path& definitionPath, Path& out);
+  // Whether the map turns the flesh over somewhere (see Deformation::ribbonFolds).
+  bool turnsFleshOver();
   // Appends the joint wedges the item needs at the skeleton's corners (its cross section at the
   // corner, swept round the outer side); false when the budget ran out.
   bool appendJointWedges(const Path& definitionPath, graphics::FillRule rule, Path& out);

@@ -127,6 +127,13 @@ TEST(ApplyStroke, RibbonThatTurnsBackAcrossTheNibPaintsTheUnion) {
   double union_ = coveredArea(legs, -50, 150, 0.05);
   EXPECT_NEAR(coveredArea(out, -50, 150, 0.05), union_, 2);
   EXPECT_NEAR(graphics::filledArea(out[0].path, FillRule::NonZero, 0.01), union_, 2);
+  // The same flesh filled even-odd: mapped as its nonzero equivalent, it paints the union too.
+  StrokeDefinition evenOdd = d;
+  std::get<FleshItem>(evenOdd.picture[0]).rule = FillRule::EvenOdd;
+  auto eoOut = apply(libraryWith("nib", evenOdd), "nib", along(polyline({{0, 0}, {100, 50}, {0, 100}}), 40));
+  ASSERT_EQ(eoOut.size(), 1u);
+  EXPECT_EQ(eoOut[0].rule, FillRule::NonZero);
+  EXPECT_NEAR(coveredArea(eoOut, -50, 150, 0.05), union_, 2);
 }
 
 TEST(ApplyStroke, RibbonAlongACurveThatTurnsBackAcrossTheNibPaintsTheUnion) {
