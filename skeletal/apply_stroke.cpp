@@ -194,6 +194,7 @@ class Applier {
 
 StrokeError Applier::apply(const Request& request, std::vector<FleshItem>& out) {
   if (request.nesting > budget_.maxNesting) return StrokeError::LimitCheck;
+  if (!budget_.spend(Budget::kApplicationCost)) return StrokeError::LimitCheck;
   std::shared_ptr<const StrokeDefinition> definition = library_.find(request.name);
   if (!definition) return StrokeError::Undefined;
   if (request.width.values.empty() || !std::isfinite(request.shearDegrees)) {

@@ -16,7 +16,11 @@ namespace sinew::skeletal {
 
 // Caps on the work of one application, shared by everything it expands into.
 struct Budget {
-  size_t maxSegments = 2'000'000;   // output path segments (about 100 MB of path at most)
+  // Work units: output path segments (2M is about 100 MB of path), and kApplicationCost for
+  // each application, so expansions that output little still end (a `self` stroke whose
+  // picture paints nothing recurses until this runs out).
+  size_t maxSegments = 2'000'000;
+  static constexpr size_t kApplicationCost = 32;
   int maxNesting = 64;              // sub-stroke applications inside one another
   size_t maxRandomPoints = 50'000;  // dots of one /Random attractor
   size_t segments = 0;              // used so far
