@@ -194,6 +194,25 @@ Path clipToHalfPlane(const Path& path, Point normal, double offset) {
   return out;
 }
 
+std::vector<Path> subpathsOf(const Path& path) {
+  std::vector<Path> out;
+  for (const Subpath& subpath : splitSubpaths(path)) {
+    Path& p = out.emplace_back();
+    p.moveTo(subpath.start);
+    size_t next = 0;
+    for (Verb verb : subpath.verbs) {
+      if (verb == Verb::Line) {
+        p.lineTo(subpath.points[next++]);
+      } else {
+        p.cubicTo(subpath.points[next], subpath.points[next + 1], subpath.points[next + 2]);
+        next += 3;
+      }
+    }
+    if (subpath.closed) p.close();
+  }
+  return out;
+}
+
 double signedArea(const Path& path) {
   // Green: the area is half the integral of cross(B, B') round each subpath; for a cubic the
   // integrand has degree 5, so three-point Gauss-Legendre is exact.

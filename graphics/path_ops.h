@@ -1,6 +1,8 @@
 // Whole-path transformations and builders that PostScript operators need.
 #pragma once
 
+#include <vector>
+
 #include "graphics/path.h"
 
 namespace sinew::graphics {
@@ -17,6 +19,10 @@ Path reversePath(const Path& path);
 // clipped subpath runs along the line instead, from where it left to where it came back. Filled
 // with either rule, the result covers the part of what `path` covered on the kept side.
 Path clipToHalfPlane(const Path& path, Point normal, double offset);
+
+// Every subpath as a path of its own, in order (a segment after closepath starts a new one at
+// the closed one's start).
+std::vector<Path> subpathsOf(const Path& path);
 
 // The area enclosed by `path`, every subpath taken as closed, positive where it winds
 // counter-clockwise (in a y-up frame): exact for lines and cubics.

@@ -67,6 +67,10 @@ struct Object {
   static Object makeName(NameId id, bool executable) {
     Object o; o.type = Type::Name; o.integer = id; o.setExecutable(executable); return o;
   }
+  // The state of an operator in progress (Type::Internal), for the execution stack.
+  static Object makeInternal(ExternalStore* state) {
+    Object o; o.type = Type::Internal; o.external = state; return o;
+  }
   static Object makeOperator(OperatorId id) {
     Object o; o.type = Type::Operator; o.integer = id; o.setExecutable(true); return o;
   }

@@ -144,6 +144,17 @@ void GStateStore::forEachReference(const std::function<void(const Object&)>& vis
   markState(state, visit);
 }
 
+void GraphicsContext::returnToSavedState(size_t depth, PaintCapture* previousCapture,
+                                         CharpathCollector* previousCharpath) {
+  while (stack.size() > depth + 1) stack.pop_back();
+  if (stack.size() == depth + 1) {
+    gs = std::move(stack.back());
+    stack.pop_back();
+  }
+  capture = previousCapture;
+  charpath = previousCharpath;
+}
+
 void GraphicsContext::markRoots(const std::function<void(const Object&)>& mark) {
   markState(gs, mark);
   for (const GState& s : stack) markState(s, mark);

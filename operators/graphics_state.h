@@ -121,6 +121,12 @@ class GraphicsContext final : public interp::Extension {
   // The tolerance to flatten at, in device pixels (from setflat).
   double flatnessTolerance() const;
 
+  // Back to the state a nested procedure saved on entry (a gsave at stack depth `depth`), with
+  // the capture and charpath collector of before it: what ends a Type 3 glyph or a PaintProc,
+  // dropping any gsaves it left unbalanced.
+  void returnToSavedState(size_t depth, PaintCapture* previousCapture,
+                          CharpathCollector* previousCharpath);
+
   void markRoots(const std::function<void(const interp::Object&)>& mark) override;
   void onSave(interp::SaveStore* save) override;
   void onRestore(interp::SaveStore* save) override;

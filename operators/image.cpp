@@ -214,9 +214,7 @@ void startImage(Interpreter& I, ImageJob* job, size_t operands) {
   job->data.assign(job->multipleSources ? job->components : 1, {});
   for (auto& d : job->data) d.reserve(job->bytesPerSource);
   I.pop(operands);
-  Object o;
-  o.type = Type::Internal;
-  o.external = job;
+  Object o = Object::makeInternal(job);
   runImageJob(I, o, false);
 }
 

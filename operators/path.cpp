@@ -210,9 +210,7 @@ void opPathforall(Interpreter& I) {
   for (Point p : g.gs.path.points()) state->points.push_back(inverseTransform(g.gs.ctm, deviceFixedPoint(p)));
   for (int i = 0; i < 4; ++i) state->procs[i] = I.operand(3 - i);
   I.pop(4);
-  Object s;
-  s.type = Type::Internal;
-  s.external = state;
+  Object s = Object::makeInternal(state);
   I.pushExec(pathforallMark);
   I.pushExec(s);
   I.pushExec(pathforallContinue);

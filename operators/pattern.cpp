@@ -156,9 +156,7 @@ void opMakepattern(Interpreter& I) {
   for (const auto& e : d.dict->entries)
     if (e.live) dictPut(I.vm, result.dict, e.key, e.value);
   Object impl = I.vm.newArray(2);
-  Object instance;
-  instance.type = Type::Internal;
-  instance.external = store;
+  Object instance = Object::makeInternal(store);
   impl.array->elements[0] = instance;
   dictPut(I.vm, result.dict, I.vm.name("Implementation"), impl);
   result.dict->access = Access::ReadOnly;
@@ -198,14 +196,7 @@ Object recordingContinue;
 void endRecording(Interpreter& I, RecordingJob& job) {
   if (!job.active) return;
   job.active = false;
-  auto& g = G(I);
-  while (g.stack.size() > job.stackDepth + 1) g.stack.pop_back();  // unbalanced gsaves
-  if (g.stack.size() == job.stackDepth + 1) {
-    g.gs = std::move(g.stack.back());
-    g.stack.pop_back();
-  }
-  g.capture = job.previousCapture;
-  g.charpath = job.previousCharpath;
+  G(I).returnToSavedState(job.stackDepth, job.previousCapture, job.previousCharpath);
   if (I.count() > job.operandDepth) I.pop(I.count() - job.operandDepth);
 }
 
@@ -254,9 +245,7 @@ void startRecording(Interpreter& I, const Object& pattern, PatternStore& p) {
   job->operandDepth = I.count();
   job->previousCapture = g.capture;
   job->previousCharpath = g.charpath;
-  Object jobObject;
-  jobObject.type = Type::Internal;
-  jobObject.external = job;
+  Object jobObject = Object::makeInternal(job);
   I.pushExec(jobObject);
   I.pushExec(recordingContinue);
   I.pushExec(p.paintProc);
@@ -478,9 +467,7 @@ void opExecform(Interpreter& I) {
   auto* job = I.vm.newExternal<FormJob>();
   job->stackDepth = g.stack.size();
   job->operandDepth = I.count() - 1;
-  Object jobObject;
-  jobObject.type = Type::Internal;
-  jobObject.external = job;
+  Object jobObject = Object::makeInternal(job);
   I.pushExec(jobObject);
   I.pushExec(formContinue);
   I.pushExec(proc);

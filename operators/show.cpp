@@ -232,13 +232,7 @@ void startType3Glyph(Interpreter& I, Object jobObject, ShowJob& job) {
 
 void endType3Glyph(Interpreter& I, ShowJob& job) {
   auto& g = G(I);
-  while (g.stack.size() > job.savedStackDepth + 1) g.stack.pop_back();  // unbalanced gsaves
-  if (g.stack.size() == job.savedStackDepth + 1) {
-    g.gs = std::move(g.stack.back());
-    g.stack.pop_back();
-  }
-  g.capture = job.savedCapture;
-  g.charpath = job.savedCharpath;
+  g.returnToSavedState(job.savedStackDepth, job.savedCapture, job.savedCharpath);
   if (job.mode == ShowMode::Charpath) {
     g.gs.path.append(job.charpath.path);
     job.charpath.path.clear();
@@ -349,9 +343,7 @@ void startJob(Interpreter& I, ShowJob* job, size_t operands) {
   if (fc.showNesting >= kMaxShowNesting) throwError(ErrorCode::limitcheck);
   I.pop(operands);
   ++fc.showNesting;
-  Object o;
-  o.type = Type::Internal;
-  o.external = job;
+  Object o = Object::makeInternal(job);
   runShow(I, o);
 }
 

@@ -316,9 +316,7 @@ void opDefstroke(Interpreter& I) {
   readOptions(I, *job);
   I.pop(2);
   S(I).definitionsInProgress.push_back(name);
-  Object o;
-  o.type = Type::Internal;
-  o.external = job;
+  Object o = Object::makeInternal(job);
   runPhase(I, o);
 }
 
@@ -600,9 +598,7 @@ void opSpeedlines(Interpreter& I) {
   g.gs.path.clear();
   g.capture = &job->recorder;
   job->capturing = true;
-  Object o;
-  o.type = Type::Internal;
-  o.external = job;
+  Object o = Object::makeInternal(job);
   I.pushExec(o);
   I.pushExec(speedLinesContinue);
   I.pushExec(proc);

@@ -121,17 +121,7 @@ WidthSpec deferredWidth(const SubStrokeApplication& sub, const Deformation& defo
 // of more subpaths than kMaxNestingCheck is left as it is.
 Path evenOddAsNonzero(const Path& path) {
   constexpr size_t kMaxNestingCheck = 256;
-  std::vector<Path> subpaths;
-  graphics::forEachSegment(path, [&](graphics::Verb verb, const Point* p) {
-    switch (verb) {
-      case graphics::Verb::Move: subpaths.emplace_back().moveTo(p[0]); break;
-      case graphics::Verb::Line: if (!subpaths.empty()) subpaths.back().lineTo(p[0]); break;
-      case graphics::Verb::Cubic:
-        if (!subpaths.empty()) subpaths.back().cubicTo(p[0], p[1], p[2]);
-        break;
-      case graphics::Verb::Close: if (!subpaths.empty()) subpaths.back().close(); break;
-    }
-  });
+  std::vector<Path> subpaths = graphics::subpathsOf(path);
   if (subpaths.size() > kMaxNestingCheck) return path;
   Point min, max;
   if (!path.bounds(min, max)) return path;

@@ -92,6 +92,23 @@ Path clipX(const Path& path, double c, bool keepLeft) {
   return keepLeft ? clipToHalfPlane(path, {1, 0}, c) : clipToHalfPlane(path, {-1, 0}, -c);
 }
 
+TEST(SubpathsOf, SplitsAtMovetoAndAfterClosepath) {
+  // m 0,0 l 10,0 l 10,10 h l 5,5 m 20,20 c ...: the segment after h starts at 0,0.
+  Path path;
+  path.moveTo({0, 0});
+  path.lineTo({10, 0});
+  path.lineTo({10, 10});
+  path.close();
+  path.lineTo({5, 5});
+  path.moveTo({20, 20});
+  path.cubicTo({30, 30}, {40, 40}, {50, 30});
+  std::vector<Path> parts = subpathsOf(path);
+  ASSERT_EQ(parts.size(), 3u);
+  EXPECT_EQ(describe(parts[0]), " m 0,0 l 10,0 l 10,10 h");
+  EXPECT_EQ(describe(parts[1]), " m 0,0 l 5,5");
+  EXPECT_EQ(describe(parts[2]), " m 20,20 c 30,30 40,40 50,30");
+}
+
 TEST(SignedArea, CountsOrientationAndCurvesExactly) {
   Path square;
   appendRect(square, Matrix{}, 0, 0, 10, 10);
