@@ -18,6 +18,7 @@ add_executable(sinew_graphics_tests
   tests/flatten_test.cpp
   tests/hit_test_test.cpp
   tests/path_ops_test.cpp
+  tests/segment_test.cpp
   tests/stroke_test.cpp
 )
 target_link_libraries(sinew_graphics_tests PRIVATE sinew_graphics GTest::gtest_main)

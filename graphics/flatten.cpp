@@ -7,14 +7,6 @@ namespace sinew::graphics {
 
 namespace {
 
-// Below this a tolerance would only produce the segment cap; it keeps the arithmetic finite.
-constexpr double kMinTolerance = 1e-6;
-
-double sanitizedTolerance(double tolerance) {
-  if (!(tolerance >= kMinTolerance)) return kMinTolerance;  // also catches NaN
-  return tolerance;
-}
-
 Point cubicAt(Point p0, Point p1, Point p2, Point p3, double t) {
   double u = 1 - t;
   double b0 = u * u * u, b1 = 3 * u * u * t, b2 = 3 * u * t * t, b3 = t * t * t;
@@ -36,53 +28,52 @@ double controlPolygonTurn(Point p0, Point p1, Point p2, Point p3) {
 
 }  // namespace
 
-int cubicSegmentCount(Point p0, Point p1, Point p2, Point p3, double tolerance, double offsetDistance) {
-  tolerance = sanitizedTolerance(tolerance);
+int cubicSegmentCount(Point p0, Point p1, Point p2, Point p3, double tolerance, double offsetDistance,
+                      int maxSegments) {
   // Wang: n uniform steps keep the chord within (3/4) * max|second difference| / n^2 of a cubic.
   Point d1 = p0 - p1 * 2 + p2;
   Point d2 = p1 - p2 * 2 + p3;
   double m = std::max(length(d1), length(d2));
   if (!std::isfinite(m)) return 1;
+  if (!(tolerance > 0)) return maxSegments;
   double n = std::ceil(std::sqrt(0.75 * m / tolerance));
   if (offsetDistance > tolerance && std::isfinite(offsetDistance)) {
     double maxTurn = 2 * std::acos(1 - tolerance / offsetDistance);
     n = std::max(n, std::ceil(controlPolygonTurn(p0, p1, p2, p3) / maxTurn));
   }
   if (!(n >= 1)) return 1;
-  if (n >= kMaxSegmentsPerCurve) return kMaxSegmentsPerCurve;
+  if (n >= maxSegments) return maxSegments;
   return static_cast<int>(n);
 }
 
 void flattenCubic(Point p0, Point p1, Point p2, Point p3, double tolerance, std::vector<Point>& out,
-                  double offsetDistance) {
-  int n = cubicSegmentCount(p0, p1, p2, p3, tolerance, offsetDistance);
-  // Evaluating each point directly (not by forward differences) keeps the error from accumulating
-  // over the up to 65536 steps.
+                  double offsetDistance, int maxSegments) {
+  int n = cubicSegmentCount(p0, p1, p2, p3, tolerance, offsetDistance, maxSegments);
   for (int i = 1; i < n; ++i) out.push_back(cubicAt(p0, p1, p2, p3, static_cast<double>(i) / n));
   out.push_back(p3);
 }
 
 Path flattenPath(const Path& path, double tolerance) {
+  tolerance = usableFlatteningTolerance(tolerance);
   Path out;
   std::vector<Point> points;
-  Point current{};
-  forEachSegment(path, [&](Verb verb, const Point* p) {
-    switch (verb) {
-      case Verb::Move: out.moveTo(p[0]); current = p[0]; break;
-      case Verb::Line: out.lineTo(p[0]); current = p[0]; break;
+  for (const Segment& s : segmentsOf(path)) {
+    switch (s.verb) {
+      case Verb::Move: out.moveTo(s.points[0]); break;
+      case Verb::Line: out.lineTo(s.points[0]); break;
       case Verb::Cubic:
         points.clear();
-        flattenCubic(current, p[0], p[1], p[2], tolerance, points);
+        flattenCubic(s.start, s.points[0], s.points[1], s.points[2], tolerance, points);
         for (Point q : points) out.lineTo(q);
-        current = p[2];
         break;
-      case Verb::Close: out.close(); current = out.currentPoint(); break;
+      case Verb::Close: out.close(); break;
     }
-  });
+  }
   return out;
 }
 
 void flattenToContours(const Path& path, double tolerance, std::vector<std::vector<Point>>& contours) {
+  tolerance = usableFlatteningTolerance(tolerance);
   contours.clear();
   std::vector<Point> contour;
   auto finish = [&] {
@@ -91,30 +82,23 @@ void flattenToContours(const Path& path, double tolerance, std::vector<std::vect
     if (contour.size() > 1) contours.push_back(contour);
     contour.clear();
   };
-  Point current{};
-  forEachSegment(path, [&](Verb verb, const Point* p) {
-    switch (verb) {
+  for (const Segment& s : segmentsOf(path)) {
+    switch (s.verb) {
       case Verb::Move:
         finish();
-        contour.push_back(p[0]);
-        current = p[0];
+        contour.push_back(s.points[0]);
         break;
       case Verb::Line:
-        if (contour.empty()) contour.push_back(current);
-        contour.push_back(p[0]);
-        current = p[0];
+        if (contour.empty()) contour.push_back(s.start);
+        contour.push_back(s.points[0]);
         break;
       case Verb::Cubic:
-        if (contour.empty()) contour.push_back(current);
-        flattenCubic(current, p[0], p[1], p[2], tolerance, contour);
-        current = p[2];
+        if (contour.empty()) contour.push_back(s.start);
+        flattenCubic(s.start, s.points[0], s.points[1], s.points[2], tolerance, contour);
         break;
-      case Verb::Close:
-        if (!contour.empty()) current = contour.front();
-        finish();
-        break;
+      case Verb::Close: finish(); break;
     }
-  });
+  }
   finish();
 }
 

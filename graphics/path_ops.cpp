@@ -19,31 +19,21 @@ struct Subpath {
 
 std::vector<Subpath> splitSubpaths(const Path& path) {
   std::vector<Subpath> subpaths;
-  Point current{};
-  forEachSegment(path, [&](Verb verb, const Point* p) {
-    switch (verb) {
-      case Verb::Move:
-        subpaths.push_back(Subpath{p[0], {}, {}, false});
-        current = p[0];
-        break;
+  for (const Segment& s : segmentsOf(path)) {
+    switch (s.verb) {
+      case Verb::Move: subpaths.push_back(Subpath{s.points[0], {}, {}, false}); break;
       case Verb::Line:
-      case Verb::Cubic: {
+      case Verb::Cubic:
         // A segment after closepath starts a new subpath at the closed one's start.
-        if (subpaths.empty() || subpaths.back().closed) subpaths.push_back(Subpath{current, {}, {}, false});
-        int count = verb == Verb::Line ? 1 : 3;
-        subpaths.back().verbs.push_back(verb);
-        subpaths.back().points.insert(subpaths.back().points.end(), p, p + count);
-        current = p[count - 1];
+        if (subpaths.empty() || subpaths.back().closed) subpaths.push_back(Subpath{s.start, {}, {}, false});
+        subpaths.back().verbs.push_back(s.verb);
+        subpaths.back().points.insert(subpaths.back().points.end(), s.points, s.points + pointCount(s.verb));
         break;
-      }
       case Verb::Close:
-        if (!subpaths.empty()) {
-          subpaths.back().closed = true;
-          current = subpaths.back().start;
-        }
+        if (!subpaths.empty()) subpaths.back().closed = true;
         break;
     }
-  });
+  }
   return subpaths;
 }
 

@@ -94,45 +94,42 @@ class PolylineBuilder {
 }  // namespace
 
 std::vector<Polyline> flattenToPolylines(const Path& path, double tolerance, double offsetDistance) {
+  tolerance = usableFlatteningTolerance(tolerance);
   std::vector<Polyline> lines;
   PolylineBuilder builder(lines);
   std::vector<Point> curvePoints;
-  Point current{}, start{};
-  bool open = false;  // whether the builder holds the subpath `current` belongs to
-  auto ensureOpen = [&] {
-    if (!open) builder.start(current);
+  bool open = false;  // whether the builder holds the subpath the walk is in
+  auto ensureOpen = [&](Point start) {
+    if (!open) builder.start(start);
     open = true;
   };
-  forEachSegment(path, [&](Verb verb, const Point* p) {
-    switch (verb) {
+  for (const Segment& s : segmentsOf(path)) {
+    const Point* p = s.points;
+    switch (s.verb) {
       case Verb::Move:
         builder.start(p[0]);
         open = true;
-        current = start = p[0];
         break;
       case Verb::Line:
-        ensureOpen();
+        ensureOpen(s.start);
         builder.markDrawn();
         builder.add(p[0], false);
-        current = p[0];
         break;
       case Verb::Cubic:
-        ensureOpen();
+        ensureOpen(s.start);
         builder.markDrawn();
         curvePoints.clear();
-        flattenCubic(current, p[0], p[1], p[2], tolerance, curvePoints, offsetDistance);
-        builder.addCurve(curvePoints, startTangent(current, p[0], p[1], p[2]),
-                         startTangent(p[2], p[1], p[0], current) * -1);
-        current = p[2];
+        flattenCubic(s.start, p[0], p[1], p[2], tolerance, curvePoints, offsetDistance);
+        builder.addCurve(curvePoints, startTangent(s.start, p[0], p[1], p[2]),
+                         startTangent(p[2], p[1], p[0], s.start) * -1);
         break;
       case Verb::Close:
         if (!open) break;
         builder.close();
         open = false;
-        current = start;
         break;
     }
-  });
+  }
   builder.finish();
   return lines;
 }

@@ -57,6 +57,7 @@
 #include <span>
 
 #include "graphics/dash.h"
+#include "graphics/flatten.h"
 #include "graphics/polyline.h"
 
 namespace sinew::graphics {
@@ -65,7 +66,6 @@ namespace {
 
 constexpr int kMaxArcSegments = 1024;
 constexpr double kMinTangentChordCosine = 0.5;
-constexpr double kMinTolerance = 1e-6;
 
 Point normalized(Point v) {
   double l = length(v);
@@ -368,7 +368,7 @@ Path strokeOutline(const Path& devicePath, const StrokeStyle& style, const Matri
   Path outline;
   std::optional<Matrix> inverse = ctm.inverted();
   if (!inverse) return outline;
-  if (!(tolerance >= kMinTolerance)) tolerance = kMinTolerance;
+  tolerance = usableFlatteningTolerance(tolerance);
   double userTolerance = tolerance / maxScale(ctm);
   if (!(userTolerance > 0) || !std::isfinite(userTolerance)) return outline;
 

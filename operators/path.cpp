@@ -224,7 +224,7 @@ void opPathforallContinue(Interpreter& I) {
     return;
   }
   Verb v = state->verbs[state->nextVerb++];
-  int count = v == Verb::Cubic ? 3 : v == Verb::Close ? 0 : 1;
+  int count = graphics::pointCount(v);
   for (int k = 0; k < count; ++k) {
     Point p = state->points[state->nextPoint++];
     I.push(realResult(p.x));

@@ -312,7 +312,7 @@ void opUpath(Interpreter& I) {
   op("setbbox");
   size_t at = 0;
   for (Verb v : g.gs.path.verbs()) {
-    int count = v == Verb::Cubic ? 3 : v == Verb::Close ? 0 : 1;
+    int count = graphics::pointCount(v);
     for (int k = 0; k < count; ++k, ++at) {
       number(user[at].x);
       number(user[at].y);

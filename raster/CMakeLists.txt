@@ -43,7 +43,6 @@ set_source_files_properties(imageio_loader.cpp PROPERTIES COMPILE_DEFINITIONS
   "SINEW_IMAGEIO_MODULE_NAME=\"$<TARGET_FILE_NAME:sinew_imageio>\";SINEW_IMAGEIO_FROM_BINDIR=\"${_imageio_from_bindir}\";SINEW_IMAGEIO_INSTALL_DIR=\"${CMAKE_INSTALL_PREFIX}/${SINEW_MODULE_INSTALL_DIR}\"")
 
 add_executable(sinew_raster_tests
-  tests/flatten_test.cpp
   tests/rasterizer_test.cpp
   tests/render_test.cpp
   tests/image_output_test.cpp

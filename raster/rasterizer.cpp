@@ -55,7 +55,7 @@
 
 #include <cmath>
 
-#include "raster/internal_flatten.h"
+#include "graphics/flatten.h"
 
 namespace sinew::raster {
 
@@ -72,6 +72,10 @@ constexpr size_t kChunkCells = size_t{1} << 18;
 // Coordinates beyond this are pulled in before clipping so that differences of two coordinates
 // cannot overflow; nothing that close to the page depends on where such a point really was.
 constexpr double kCoordinateLimit = 1e100;
+// More chords than this per curve buy nothing on any page we can render (at 0.1 px they cover a
+// curve whose control polygon bends by millions of pixels), and bound the work one absurd curve
+// can cause.
+constexpr int kMaxChordsPerCurve = 4096;
 
 int64_t toFixed(double v) { return std::llround(v * static_cast<double>(kOne)); }
 
@@ -122,41 +126,33 @@ void Rasterizer::reset(int pageWidth, int pageHeight, IntRect target) {
 }
 
 void Rasterizer::addPath(const graphics::Path& path, double tolerance) {
-  Point start{}, current{};
-  graphics::forEachSegment(path, [&](Verb verb, const Point* p) {
-    switch (verb) {
-      case Verb::Move:
-        moveTo(p[0]);
-        start = current = p[0];
-        break;
+  for (const graphics::Segment& s : graphics::segmentsOf(path)) {
+    const Point* p = s.points;
+    switch (s.verb) {
+      case Verb::Move: moveTo(p[0]); break;
       case Verb::Line:
-        if (!contourOpen_) moveTo(current);
+        if (!contourOpen_) moveTo(s.start);
         lineTo(p[0]);
-        current = p[0];
         break;
       case Verb::Cubic: {
-        if (!contourOpen_) moveTo(current);
-        double minY = std::min({current.y, p[0].y, p[1].y, p[2].y});
-        double maxY = std::max({current.y, p[0].y, p[1].y, p[2].y});
-        double minX = std::min({current.x, p[0].x, p[1].x, p[2].x});
+        if (!contourOpen_) moveTo(s.start);
+        double minY = std::min({s.start.y, p[0].y, p[1].y, p[2].y});
+        double maxY = std::max({s.start.y, p[0].y, p[1].y, p[2].y});
+        double minX = std::min({s.start.x, p[0].x, p[1].x, p[2].x});
         // A curve wholly above, below or right of the target affects none of its pixels through
         // its shape, only through where it ends; its chord, inside the same hull, does as well
         // and costs one edge. This keeps the result independent of the target.
         if (maxY <= target_.y0 || minY >= target_.y1 || minX >= target_.x1 + 1) {
           lineTo(p[2]);
         } else {
-          internal::flattenCubic(current, p[0], p[1], p[2], tolerance,
-                                 [this](Point q) { lineTo(q); });
+          // The contour is open, so its chords go straight onto it.
+          graphics::flattenCubic(s.start, p[0], p[1], p[2], tolerance, contour_, 0, kMaxChordsPerCurve);
         }
-        current = p[2];
         break;
       }
-      case Verb::Close:
-        closeContour();
-        current = start;
-        break;
+      case Verb::Close: closeContour(); break;
     }
-  });
+  }
   closeContour();
 }
 

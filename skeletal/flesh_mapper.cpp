@@ -111,37 +111,31 @@ double FleshFitter::deviceDistance(Point a, Point b) const {
 
 bool FleshFitter::mapPath(const Path& definitionPath, Path& out) {
   Path mappedPath;
-  Point current{0, 0}, start{0, 0};
-  Point mappedCurrent = deformation_.map(current), mappedStart = mappedCurrent;
-  bool ok = true;
-  graphics::forEachSegment(definitionPath, [&](graphics::Verb verb, const Point* p) {
-    if (!ok) return;
+  // The mapped current point and subpath start, kept so that no point is mapped twice.
+  Point mappedCurrent = deformation_.map(Point{0, 0}), mappedStart = mappedCurrent;
+  for (const graphics::Segment& s : graphics::segmentsOf(definitionPath)) {
+    const Point* p = s.points;
     Curve curve;
-    curve.p[0] = current;
-    switch (verb) {
+    switch (s.verb) {
       case graphics::Verb::Move:
-        current = start = p[0];
         mappedCurrent = mappedStart = deformation_.map(p[0]);
         mappedPath.moveTo(mappedCurrent);
-        return;
-      case graphics::Verb::Line: curve.p[3] = p[0]; break;
-      case graphics::Verb::Cubic: curve = Curve{{current, p[0], p[1], p[2]}, true}; break;
-      case graphics::Verb::Close:
-        if (!(current == start)) {
-          curve.p[3] = start;
-          ok = fit(curve, 0, 1, mappedCurrent, mappedStart, 0, mappedPath);
-        }
+        continue;
+      case graphics::Verb::Line: curve = Curve{{s.start, {}, {}, p[0]}, false}; break;
+      case graphics::Verb::Cubic: curve = Curve{{s.start, p[0], p[1], p[2]}, true}; break;
+      case graphics::Verb::Close: {
+        Curve closing{{s.start, {}, {}, s.subpathStart}, false};
+        if (!(s.start == s.subpathStart) && !fit(closing, 0, 1, mappedCurrent, mappedStart, 0, mappedPath))
+          return false;
         mappedPath.close();
-        current = start;
         mappedCurrent = mappedStart;
-        return;
+        continue;
+      }
     }
     Point end = deformation_.map(curve.p[3]);
-    ok = fit(curve, 0, 1, mappedCurrent, end, 0, mappedPath);
-    current = curve.p[3];
+    if (!fit(curve, 0, 1, mappedCurrent, end, 0, mappedPath)) return false;
     mappedCurrent = end;
-  });
-  if (!ok) return false;
+  }
   // Coordinates that overflowed on the way (huge input) are dropped, not painted.
   if (std::all_of(mappedPath.points().begin(), mappedPath.points().end(), finitePoint)) {
     out.append(mappedPath);

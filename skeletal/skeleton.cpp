@@ -149,8 +149,6 @@ class SkeletonBuilder {
     segments_.clear();
   }
 
-  Point start() const { return start_; }
-
  private:
   double negligible(Point a, Point b) const {
     return std::max(options_.negligibleLength,
@@ -167,30 +165,31 @@ std::vector<Skeleton> Skeleton::fromPath(const Path& path, const SkeletonOptions
   std::vector<Skeleton> out;
   SkeletonBuilder builder(options);
   bool open = false;
-  graphics::forEachSegment(path, [&](graphics::Verb verb, const Point* p) {
-    switch (verb) {
+  for (const graphics::Segment& s : graphics::segmentsOf(path)) {
+    const Point* p = s.points;
+    switch (s.verb) {
       case graphics::Verb::Move:
         if (open) builder.finish(false, out);
         builder.begin(p[0]);
         open = true;
         break;
       case graphics::Verb::Line:
-        if (!open) builder.begin({0, 0});
+        if (!open) builder.begin(s.start);
         open = true;
         builder.line(p[0]);
         break;
       case graphics::Verb::Cubic:
-        if (!open) builder.begin({0, 0});
+        if (!open) builder.begin(s.start);
         open = true;
         builder.cubic(p[0], p[1], p[2]);
         break;
       case graphics::Verb::Close:
         if (!open) break;
         builder.finish(true, out);
-        builder.begin(builder.start());  // a segment after closepath starts at the same point
+        builder.begin(s.subpathStart);  // a segment after closepath starts at the same point
         break;
     }
-  });
+  }
   if (open) builder.finish(false, out);
   return out;
 }

@@ -26,13 +26,9 @@ Point bezier(const Point p[4], double t) {
 // The first `fraction` of a path of cubics, by arc length (measured on chords).
 Path cutByLength(const Path& curve, double fraction) {
   std::vector<std::array<Point, 4>> cubics;
-  Point current = curve.points().empty() ? Point{} : curve.points().front();
-  graphics::forEachSegment(curve, [&](graphics::Verb verb, const Point* p) {
-    if (verb == graphics::Verb::Move) current = p[0];
-    if (verb != graphics::Verb::Cubic) return;
-    cubics.push_back({current, p[0], p[1], p[2]});
-    current = p[2];
-  });
+  for (const graphics::Segment& s : graphics::segmentsOf(curve)) {
+    if (s.verb == graphics::Verb::Cubic) cubics.push_back({s.start, s.points[0], s.points[1], s.points[2]});
+  }
   std::vector<double> lengths;
   double total = 0;
   for (const auto& c : cubics) {

@@ -54,39 +54,34 @@ void ContentStreamBuilder::appendPath(const graphics::Path& path) {
 }
 
 void ContentStreamBuilder::appendPathInBox(const graphics::Path& path) {
-  bool hasCurrentPoint = false;
-  graphics::forEachSegment(path, [&](Verb verb, const Point* p) {
-    switch (verb) {
+  for (const graphics::Segment& s : graphics::segmentsOf(path)) {
+    switch (s.verb) {
       case Verb::Move:
-        appendPoint(p[0]);
+        appendPoint(s.points[0]);
         out_ += " m\n";
-        hasCurrentPoint = true;
         break;
       case Verb::Line:
-      case Verb::Cubic: {
+      case Verb::Cubic:
         // Readers reject a segment without a current point; start a subpath at its end instead.
-        const Point end = verb == Verb::Line ? p[0] : p[2];
-        if (!hasCurrentPoint) {
-          appendPoint(end);
+        if (!s.hasCurrentPoint) {
+          appendPoint(s.end());
           out_ += " m\n";
-          hasCurrentPoint = true;
           break;
         }
-        if (verb == Verb::Cubic) {
-          appendPoint(p[0]);
+        if (s.verb == Verb::Cubic) {
+          appendPoint(s.points[0]);
           out_ += ' ';
-          appendPoint(p[1]);
+          appendPoint(s.points[1]);
           out_ += ' ';
         }
-        appendPoint(end);
-        out_ += verb == Verb::Line ? " l\n" : " c\n";
+        appendPoint(s.end());
+        out_ += s.verb == Verb::Line ? " l\n" : " c\n";
         break;
-      }
       case Verb::Close:
-        if (hasCurrentPoint) out_ += "h\n";
+        if (s.hasCurrentPoint) out_ += "h\n";
         break;
     }
-  });
+  }
 }
 
 void ContentStreamBuilder::setClip(graphics::ClipId clip) {

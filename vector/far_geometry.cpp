@@ -1,6 +1,7 @@
 #include "vector/far_geometry.h"
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 namespace sinew::vector {
@@ -125,46 +126,38 @@ bool reachesOutside(const graphics::Path& path, const Box& box) {
 graphics::Path clippedToBox(const graphics::Path& path, const Box& box) {
   graphics::Path out;
   std::vector<Edge> edges;
-  Point start{}, current{};
-  bool open = false;
+  // The subpath's start as the writers write it: they make a segment without a current point a
+  // moveto to its end, so such a subpath returns there at closepath, not to the walk's {0, 0}.
+  Point start{};
+  bool closed = false;  // whether the last element was a closepath
   auto flush = [&] {
-    if (open && !edges.empty()) appendClippedSubpath(out, start, edges, box);
+    if (!edges.empty()) appendClippedSubpath(out, start, edges, box);
     edges.clear();
   };
-  graphics::forEachSegment(path, [&](Verb verb, const Point* p) {
-    switch (verb) {
+  for (const graphics::Segment& s : graphics::segmentsOf(path)) {
+    const bool afterClose = std::exchange(closed, s.verb == Verb::Close);
+    switch (s.verb) {
       case Verb::Move:
         flush();
-        start = current = p[0];
-        open = true;
+        start = s.points[0];
         break;
       case Verb::Line:
-        if (!open) {  // a segment without a current point starts a subpath, as the writers do
-          start = current = p[0];
-          open = true;
-          break;
+      case Verb::Cubic:
+        if (!s.hasCurrentPoint) {  // a segment without a current point starts a subpath, as the writers do
+          start = s.end();
+        } else if (s.verb == Verb::Line) {
+          edges.push_back({false, {}, {}, s.points[0]});
+        } else {
+          const Point control[4] = {afterClose ? start : s.start, s.points[0], s.points[1], s.points[2]};
+          appendCubic(edges, control, box, 0);
         }
-        edges.push_back({false, {}, {}, p[0]});
-        current = p[0];
         break;
-      case Verb::Cubic: {
-        if (!open) {
-          start = current = p[2];
-          open = true;
-          break;
-        }
-        const Point control[4] = {current, p[0], p[1], p[2]};
-        appendCubic(edges, control, box, 0);
-        current = p[2];
-        break;
-      }
       case Verb::Close:
         // The subpath ends; a following segment continues from its start, as a new subpath.
         flush();
-        current = start;
         break;
     }
-  });
+  }
   flush();
   return out;
 }

@@ -29,39 +29,36 @@ void appendPoint(std::string& out, Point p) {
 
 std::string pathDataInBox(const graphics::Path& path) {
   std::string d;
-  bool hasCurrentPoint = false;
-  graphics::forEachSegment(path, [&](Verb verb, const Point* p) {
-    if (!d.empty() && verb != Verb::Close) d += ' ';
-    switch (verb) {
+  for (const graphics::Segment& s : graphics::segmentsOf(path)) {
+    if (!d.empty() && s.verb != Verb::Close) d += ' ';
+    switch (s.verb) {
       case Verb::Move:
         d += 'M';
-        appendPoint(d, p[0]);
-        hasCurrentPoint = true;
+        appendPoint(d, s.points[0]);
         break;
       case Verb::Line:
       case Verb::Cubic:
         // A segment without a current point starts a subpath at its end, as in the PDF writer.
-        if (!hasCurrentPoint) {
+        if (!s.hasCurrentPoint) {
           d += 'M';
-          appendPoint(d, verb == Verb::Line ? p[0] : p[2]);
-          hasCurrentPoint = true;
-        } else if (verb == Verb::Line) {
+          appendPoint(d, s.end());
+        } else if (s.verb == Verb::Line) {
           d += 'L';
-          appendPoint(d, p[0]);
+          appendPoint(d, s.points[0]);
         } else {
           d += 'C';
-          appendPoint(d, p[0]);
+          appendPoint(d, s.points[0]);
           d += ' ';
-          appendPoint(d, p[1]);
+          appendPoint(d, s.points[1]);
           d += ' ';
-          appendPoint(d, p[2]);
+          appendPoint(d, s.points[2]);
         }
         break;
       case Verb::Close:
-        if (hasCurrentPoint) d += 'Z';
+        if (s.hasCurrentPoint) d += 'Z';
         break;
     }
-  });
+  }
   return d;
 }
 
