@@ -25,8 +25,20 @@ set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
 find_package(Threads REQUIRED)
 
 # One library per folder; each lists only the layers below it, so the build enforces the
-# direction of dependency: graphics <- skeletal, raster, vector, fonts <- operators -> interp; cli on top.
+# direction of dependency: graphics <- paint, skeletal, raster, vector, fonts <- operators -> interp;
+# cli on top. A library's only include directory is a folder of its own in the build tree that
+# holds a link to its source folder, so `#include "raster/..."` compiles only in code that links
+# sinew_raster: a file that includes a folder its library does not link fails to build.
+function(sinew_headers target visibility folder)
+  set(root ${CMAKE_BINARY_DIR}/include/${target})
+  file(MAKE_DIRECTORY ${root})
+  if(NOT IS_SYMLINK ${root}/${folder})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  endif()
+  target_include_directories(${target} ${visibility} ${root})
+endfunction()
 add_subdirectory(graphics)
+add_subdirectory(paint)
 add_subdirectory(skeletal)
 add_subdirectory(raster)
 add_subdirectory(fonts)

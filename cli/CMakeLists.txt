@@ -1,5 +1,6 @@
 add_executable(sinew executive.cpp main.cpp options.cpp output.cpp)
 target_link_libraries(sinew PRIVATE sinew_operators sinew_raster sinew_vector)
+sinew_headers(sinew PRIVATE cli)
 # Line editing and history for the interactive executive.
 find_library(EDIT_LIBRARY edit)
 find_path(EDIT_INCLUDE_DIR editline/readline.h)

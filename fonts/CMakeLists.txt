@@ -8,7 +8,7 @@ add_library(sinew_fonts
   type1_charstring.cpp
   type1_decrypt.cpp
 )
-target_include_directories(sinew_fonts PUBLIC ${PROJECT_SOURCE_DIR})
+sinew_headers(sinew_fonts PUBLIC fonts)
 target_link_libraries(sinew_fonts PUBLIC sinew_graphics PRIVATE Freetype::Freetype)
 
 add_executable(sinew_fonts_tests

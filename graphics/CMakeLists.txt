@@ -10,7 +10,7 @@ add_library(sinew_graphics
   polyline.cpp
   stroke.cpp
 )
-target_include_directories(sinew_graphics PUBLIC ${PROJECT_SOURCE_DIR})
+sinew_headers(sinew_graphics PUBLIC graphics)
 
 add_executable(sinew_graphics_tests
   tests/arc_test.cpp

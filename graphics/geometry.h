@@ -59,4 +59,16 @@ std::vector<double> quadraticRootsInUnitInterval(double a, double b, double c);
 // PostScript's concatmatrix order: the result maps a point through `first`, then `second`.
 Matrix concat(const Matrix& first, const Matrix& second);
 
+// v rounded to single precision, as Ghostscript's floats hold it. (volatile: g++ -O2 would
+// otherwise fold a double -> float -> double round trip away.)
+inline float toSingle(double v) {
+  volatile float f = static_cast<float>(v);
+  return f;
+}
+
+// The matrix at single precision, as Ghostscript holds the CTM (so that its digits print the same).
+inline Matrix singlePrecision(const Matrix& m) {
+  return {toSingle(m.a), toSingle(m.b), toSingle(m.c), toSingle(m.d), toSingle(m.tx), toSingle(m.ty)};
+}
+
 }  // namespace sinew::graphics

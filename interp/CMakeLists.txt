@@ -11,7 +11,7 @@ add_library(sinew_interp
   stream.cpp
   vm.cpp
 )
-target_include_directories(sinew_interp PUBLIC ${PROJECT_SOURCE_DIR})
+sinew_headers(sinew_interp PUBLIC interp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(sinew_interp PUBLIC ZLIB::ZLIB)
 

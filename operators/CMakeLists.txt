@@ -1,6 +1,5 @@
 add_library(sinew_operators
   array.cpp
-  cmyk_color.cpp
   control.cpp
   device.cpp
   dictionary.cpp
@@ -27,5 +26,5 @@ add_library(sinew_operators
   user_path.cpp
   vm.cpp
 )
-target_include_directories(sinew_operators PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sinew_operators PUBLIC sinew_interp sinew_graphics sinew_skeletal sinew_fonts)
+sinew_headers(sinew_operators PUBLIC operators)
+target_link_libraries(sinew_operators PUBLIC sinew_interp sinew_graphics sinew_paint sinew_skeletal sinew_fonts)

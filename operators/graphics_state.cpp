@@ -15,7 +15,8 @@ using namespace interp;
 
 // ---- GraphicsContext ---------------------------------------------------------------------------
 
-GraphicsContext::GraphicsContext(Interpreter& I) : vm_(I.vm) {
+GraphicsContext::GraphicsContext(Interpreter& I)
+    : PagePainter([this](size_t bytes) { vm_.checkBudget(bytes); }), vm_(I.vm) {
   gs.colorSpace = I.vm.name("DeviceGray");
   resetPage();
   initGraphics();
@@ -23,111 +24,24 @@ GraphicsContext::GraphicsContext(Interpreter& I) : vm_(I.vm) {
 
 GraphicsContext& graphicsOf(Interpreter& I) { return I.extension<GraphicsContext>(); }
 
-Matrix GraphicsContext::defaultMatrix() const {
-  double sx = device.xResolution / 72.0, sy = device.yResolution / 72.0;
-  Matrix m{sx, 0, 0, -sy, 0, static_cast<double>(page.heightPixels)};
-  return singlePrecisionMatrix(concat(Matrix::translation(device.originOffset.x, device.originOffset.y), m));
-}
-
-void GraphicsContext::resetPage() {
-  page = graphics::Page();
-  pageBytes_ = 0;
-  page.xResolution = device.xResolution;
-  page.yResolution = device.yResolution;
-  page.widthPixels = device.widthPixels > 0 ? device.widthPixels
-                     : static_cast<int>(std::lround(device.pageWidthPoints * device.xResolution / 72.0));
-  page.heightPixels = device.heightPixels > 0 ? device.heightPixels
-                      : static_cast<int>(std::lround(device.pageHeightPoints * device.yResolution / 72.0));
-  pageClips_.clear();
-  pageClipOwners_.clear();
-}
-
-void GraphicsContext::initGraphics() {
-  gs.ctm = defaultMatrix();
-  gs.path.clear();
-  gs.clip.reset();
-  gs.color = PaintColor();
-  setDeviceColorFromPaint();
-  gs.stroke = graphics::StrokeStyle();
-  gs.flatness = 1.0;
-}
-
-void GraphicsContext::setDeviceColorFromPaint() { gs.deviceColor = toDeviceRgb(gs.color); }
-
-double GraphicsContext::flatnessTolerance() const {
-  // setflat's value is in device pixels; sinew never flattens coarser than a quarter pixel so
-  // antialiased edges stay smooth (large flatness values only speed up a printer).
-  return std::clamp(gs.flatness, 0.05, 0.25);
-}
-
-graphics::ClipId GraphicsContext::clipIdForPage() {
-  const ClipChain* chain = gs.clip.get();
-  if (!chain) return 0;
-  auto it = pageClips_.find(chain);
-  if (it != pageClips_.end()) return it->second;
-  // Intern the chain root first, iteratively.
-  std::vector<std::shared_ptr<const ClipChain>> todo;
-  for (auto c = gs.clip; c && !pageClips_.count(c.get()); c = c->parent) todo.push_back(c);
-  for (auto rit = todo.rbegin(); rit != todo.rend(); ++rit) {
-    const auto& c = *rit;
-    graphics::ClipId parent = c->parent ? pageClips_.at(c->parent.get()) : 0;
-    graphics::ClipId id = page.addClip(parent, c->path, c->rule);
-    pageClips_[c.get()] = id;
-    pageClipOwners_.push_back(c);
-  }
-  return pageClips_.at(chain);
-}
-
-namespace {
-
-size_t pathBytes(const Path& path) {
-  return path.points().size() * sizeof(Point) + path.verbs().size() * sizeof(graphics::Verb);
-}
-
-}  // namespace
-
-void GraphicsContext::checkMemory(size_t extra) const {
-  vm_.checkBudget(pageBytes_ + extra);
-}
+void GraphicsContext::initGraphics() { gs.initGraphics(defaultMatrix()); }
 
 void GraphicsContext::checkRoomToSave() const {
-  size_t saved = pathBytes(gs.path);
-  for (const GState& s : stack) saved += pathBytes(s.path);
+  size_t saved = paint::pathBytes(gs.path);
+  for (const GState& s : stack) saved += paint::pathBytes(s.path);
   checkMemory(saved);
 }
 
-void GraphicsContext::fillPathWithColor(const Path& devicePath, graphics::FillRule rule, Color color) {
-  if (devicePath.empty()) return;
-  if (capture) {
-    capture->fill(devicePath, rule, color);
-    return;
-  }
-  size_t bytes = sizeof(graphics::DisplayItem) + pathBytes(devicePath);
-  checkMemory(bytes);
-  pageBytes_ += bytes;
-  graphics::FillItem item;
-  item.path = devicePath;
-  item.rule = rule;
-  item.color = color;
-  item.clip = clipIdForPage();
-  page.items.emplace_back(std::move(item));
-}
-
 void GraphicsContext::fillPath(const Path& devicePath, graphics::FillRule rule) {
-  if (gs.color.family == ColorSpaceFamily::Pattern) {
-    paintWithPattern(*this, devicePath, rule);
-    return;
+  try {
+    PagePainter::fillPath(gs, devicePath, rule);
+  } catch (const paint::PaintLimitExceeded&) {
+    throwError(ErrorCode::limitcheck);
   }
-  fillPathWithColor(devicePath, rule, gs.deviceColor);
 }
 
-void GraphicsContext::addImage(graphics::ImageItem item) {
-  if (capture) return;  // images are not part of skeletal stroke flesh (docs/skeletal.md)
-  size_t bytes = sizeof(graphics::DisplayItem) + item.samples.size();
-  checkMemory(bytes);
-  pageBytes_ += bytes;
-  item.clip = clipIdForPage();
-  page.items.emplace_back(std::move(item));
+void GraphicsContext::fillPathWithColor(const Path& devicePath, graphics::FillRule rule, Color color) {
+  PagePainter::fillPathWithColor(gs.clip, devicePath, rule, color);
 }
 
 namespace {
@@ -180,64 +94,7 @@ void GraphicsContext::onRestore(SaveStore* save) {
   }
 }
 
-// ---- Colour conversion ----------------------------------------------------------------------
-
-Color toDeviceRgb(const PaintColor& c) {
-  auto clamp01 = [](float v) { return std::clamp(v, 0.0f, 1.0f); };
-  switch (c.family) {
-    case ColorSpaceFamily::DeviceRGB:
-      return {clamp01(c.components[0]), clamp01(c.components[1]), clamp01(c.components[2])};
-    case ColorSpaceFamily::DeviceCMYK:
-      return cmykToDeviceRgb(c.components[0], c.components[1], c.components[2], c.components[3]);
-    case ColorSpaceFamily::Separation: {
-      float g = 1 - clamp01(c.components[0]);
-      return {g, g, g};
-    }
-    default: {
-      float g = clamp01(c.components[0]);
-      return {g, g, g};
-    }
-  }
-}
-
 namespace {
-
-void hsbToRgb(double h, double s, double b, float out[3]) {
-  h = std::clamp(h, 0.0, 1.0);
-  s = std::clamp(s, 0.0, 1.0);
-  b = std::clamp(b, 0.0, 1.0);
-  double h6 = h * 6.0;
-  int i = static_cast<int>(std::floor(h6));
-  double f = h6 - i;
-  double p = b * (1 - s), q = b * (1 - s * f), t = b * (1 - s * (1 - f));
-  double r, g, bl;
-  switch (i % 6) {
-    case 0: r = b; g = t; bl = p; break;
-    case 1: r = q; g = b; bl = p; break;
-    case 2: r = p; g = b; bl = t; break;
-    case 3: r = p; g = q; bl = b; break;
-    case 4: r = t; g = p; bl = b; break;
-    default: r = b; g = p; bl = q; break;
-  }
-  out[0] = static_cast<float>(r);
-  out[1] = static_cast<float>(g);
-  out[2] = static_cast<float>(bl);
-}
-
-void rgbToHsb(float r, float g, float b, double out[3]) {
-  double mx = std::max({r, g, b}), mn = std::min({r, g, b});
-  double delta = mx - mn, h = 0;
-  if (delta > 0) {
-    if (mx == r) h = (g - b) / delta;
-    else if (mx == g) h = 2 + (b - r) / delta;
-    else h = 4 + (r - g) / delta;
-    h /= 6;
-    if (h < 0) h += 1;
-  }
-  out[0] = h;
-  out[1] = mx > 0 ? delta / mx : 0;
-  out[2] = mx;
-}
 
 GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
 
@@ -249,7 +106,7 @@ void setPaint(Interpreter& I, ColorSpaceFamily family, const char* spaceName, in
   g.gs.color.count = n;
   for (int i = 0; i < n; ++i) g.gs.color.components[i] = std::clamp(v[i], 0.0f, 1.0f);
   g.gs.colorSpace = I.vm.name(spaceName);
-  g.setDeviceColorFromPaint();
+  g.gs.setDeviceColorFromPaint();
   I.pop(n);
 }
 
@@ -418,39 +275,16 @@ void opSethsbcolor(Interpreter& I) {
   auto& g = G(I);
   g.gs.color.family = ColorSpaceFamily::DeviceRGB;
   g.gs.color.count = 3;
-  hsbToRgb(h, s, b, g.gs.color.components);
+  paint::hsbToRgb(h, s, b, g.gs.color.components);
   g.gs.colorSpace = I.vm.name("DeviceRGB");
-  g.setDeviceColorFromPaint();
+  g.gs.setDeviceColorFromPaint();
   I.pop(3);
 }
 
-// Gray level of the current colour, by PostScript's NTSC weights.
-double currentGrayLevel(const GState& s) {
-  const PaintColor& c = s.color;
-  switch (c.family) {
-    case ColorSpaceFamily::Pattern:
-      return 0;  // as Ghostscript
-    case ColorSpaceFamily::DeviceRGB:
-      return 0.3 * c.components[0] + 0.59 * c.components[1] + 0.11 * c.components[2];
-    case ColorSpaceFamily::DeviceCMYK:
-      return 1.0 - std::min(1.0, 0.3 * c.components[0] + 0.59 * c.components[1] + 0.11 * c.components[2] +
-                                    c.components[3]);
-    default:
-      return s.deviceColor.r;
-  }
+void opCurrentgray(Interpreter& I) {
+  auto& gs = G(I).gs;
+  I.push(realObject(paint::reportedGray(gs.color, gs.deviceColor)));
 }
-
-// The RGB that currentrgbcolor reports. For CMYK it is PLRM's 1 - min(1, c + k), as in gs,
-// although gs paints CMYK through its ICC profile (deviceColor holds what is painted).
-Color reportedRgb(const GState& s) {
-  if (s.color.family == ColorSpaceFamily::Pattern) return {0, 0, 0};  // as Ghostscript
-  if (s.color.family != ColorSpaceFamily::DeviceCMYK) return s.deviceColor;
-  const float* v = s.color.components;
-  auto channel = [&](int i) { return 1 - std::min(1.0f, std::clamp(v[i], 0.0f, 1.0f) + v[3]); };
-  return {channel(0), channel(1), channel(2)};
-}
-
-void opCurrentgray(Interpreter& I) { I.push(realObject(currentGrayLevel(G(I).gs))); }
 
 void opCurrentrgbcolor(Interpreter& I) {
   auto& g = G(I);
@@ -462,36 +296,25 @@ void opCurrentrgbcolor(Interpreter& I) {
     for (int i = 0; i < 3; ++i) I.push(realObject(g.gs.color.components[0]));
     return;
   }
-  Color c = reportedRgb(g.gs);
+  Color c = paint::reportedRgb(g.gs.color, g.gs.deviceColor);
   I.push(realObject(c.r));
   I.push(realObject(c.g));
   I.push(realObject(c.b));
 }
 
 void opCurrenthsbcolor(Interpreter& I) {
-  Color c = reportedRgb(G(I).gs);
+  auto& gs = G(I).gs;
+  Color c = paint::reportedRgb(gs.color, gs.deviceColor);
   double hsb[3];
-  rgbToHsb(c.r, c.g, c.b, hsb);
+  paint::rgbToHsb(c.r, c.g, c.b, hsb);
   for (double v : hsb) I.push(realObject(v));
 }
 
 void opCurrentcmykcolor(Interpreter& I) {
-  auto& g = G(I);
-  if (g.gs.color.family == ColorSpaceFamily::DeviceCMYK) {
-    for (int i = 0; i < 4; ++i) I.push(realObject(g.gs.color.components[i]));
-    return;
-  }
-  if (g.gs.color.family == ColorSpaceFamily::DeviceGray) {
-    for (int i = 0; i < 3; ++i) I.push(realObject(0));
-    I.push(realObject(1 - g.gs.color.components[0]));
-    return;
-  }
-  Color c = g.gs.deviceColor;
-  float cy = 1 - c.r, m = 1 - c.g, y = 1 - c.b, k = std::min({cy, m, y});
-  I.push(realObject(cy - k));
-  I.push(realObject(m - k));
-  I.push(realObject(y - k));
-  I.push(realObject(k));
+  auto& gs = G(I).gs;
+  float cmyk[4];
+  paint::reportedCmyk(gs.color, gs.deviceColor, cmyk);
+  for (float v : cmyk) I.push(realObject(v));
 }
 
 }  // namespace
@@ -539,42 +362,31 @@ ColorSpaceFamily colorSpaceFamily(Interpreter& I, const Object& space, int& comp
 
 namespace {
 
-ColorSpaceFamily familyOf(Interpreter& I, const Object& space, int& components) {
-  return colorSpaceFamily(I, space, components);
-}
-
-// The entry an Indexed colour value selects: rounded, then clamped to 0..hival.
-int64_t indexedIndex(const Object& space, double value) {
-  int64_t hival = space.isArrayLike() && space.size >= 3 && arrayData(space)[2].type == Type::Integer
-                      ? arrayData(space)[2].integer : 0;
-  double rounded = std::floor(value + 0.5);
-  return rounded < 0 ? 0 : rounded > static_cast<double>(hival) ? hival : static_cast<int64_t>(rounded);
-}
-
-// Looks up an Indexed colour: base components from the lookup table.
-void indexedColor(Interpreter& I, const Object& space, double index, PaintColor& out) {
-  if (!space.isArrayLike() || space.size < 4) throwError(ErrorCode::rangecheck);
-  int baseN;
-  ColorSpaceFamily base = familyOf(I, arrayData(space)[1], baseN);
+// An Indexed space's hival (0 when it has none).
+int indexedHival(const Object& space) {
+  if (!space.isArrayLike() || space.size < 3) return 0;
   const Object& hival = arrayData(space)[2];
-  const Object& lookup = arrayData(space)[3];
-  if (hival.type != Type::Integer || lookup.type != Type::String) throwError(ErrorCode::typecheck);
-  int64_t i = indexedIndex(space, index);
-  out.family = base;
-  out.count = baseN;
-  for (int k = 0; k < baseN; ++k) {
-    size_t pos = static_cast<size_t>(i) * baseN + k;
-    out.components[k] = pos < lookup.size ? stringData(lookup)[pos] / 255.0f : 0;
-  }
+  return hival.type == Type::Integer ? static_cast<int>(std::clamp<int64_t>(hival.integer, 0, INT32_MAX)) : 0;
 }
 
-// Separation and DeviceN colours, and Indexed colours whose lookup is a procedure, come from a
-// PostScript procedure. It runs on the execution stack with the components as operands;
-// %color_converted then takes its results in the alternate (or base) space.
-Object colorConvertedOperator;
+}  // namespace
 
-// The tint transform or lookup procedure of `space`, or null when its colours need none.
-Object colorProcedure(Interpreter&, const Object& space, ColorSpaceFamily family) {
+paint::IndexedLookup indexedLookup(Interpreter& I, const Object& space) {
+  if (!space.isArrayLike() || space.size < 4) throwError(ErrorCode::rangecheck);
+  paint::IndexedLookup lookup;
+  lookup.baseFamily = colorSpaceFamily(I, arrayData(space)[1], lookup.baseComponents);
+  const Object& hival = arrayData(space)[2];
+  const Object& table = arrayData(space)[3];
+  if (hival.type != Type::Integer || table.type != Type::String) throwError(ErrorCode::typecheck);
+  if (hival.integer < 0 ||
+      table.size < static_cast<uint64_t>(hival.integer + 1) * lookup.baseComponents)
+    throwError(ErrorCode::rangecheck);  // as gs
+  lookup.hival = indexedHival(space);
+  lookup.table = {stringData(table), table.size};
+  return lookup;
+}
+
+Object colorProcedure(const Object& space, ColorSpaceFamily family) {
   if (!space.isArrayLike()) return Object();
   const Object* e = arrayData(space);
   if (family == ColorSpaceFamily::Separation) {
@@ -585,6 +397,34 @@ Object colorProcedure(Interpreter&, const Object& space, ColorSpaceFamily family
   if (family == ColorSpaceFamily::Indexed && space.size >= 4 && e[3].isProcedure()) return e[3];
   return Object();
 }
+
+Color popProcedureColor(Interpreter& I, const Object& space, bool indexed) {
+  if (!space.isArrayLike() || space.size < 3) throwError(ErrorCode::rangecheck);
+  int m;
+  ColorSpaceFamily target = colorSpaceFamily(I, arrayData(space)[indexed ? 1 : 2], m);
+  if (target == ColorSpaceFamily::Indexed || target == ColorSpaceFamily::Separation ||
+      target == ColorSpaceFamily::Pattern)
+    throwError(ErrorCode::rangecheck);
+  PaintColor converted;
+  converted.family = target;
+  converted.count = m;
+  for (int i = 0; i < m; ++i) converted.components[i] = static_cast<float>(I.numberOperand(m - 1 - i));
+  I.pop(m);
+  return paint::toDeviceRgb(converted);
+}
+
+int indexedIndex(const Object& space, double value) {
+  paint::IndexedLookup lookup;
+  lookup.hival = indexedHival(space);
+  return lookup.indexOf(value);
+}
+
+namespace {
+
+// Separation and DeviceN colours, and Indexed colours whose lookup is a procedure, come from a
+// PostScript procedure. It runs on the execution stack with the components as operands;
+// %color_converted then takes its results in the alternate (or base) space.
+Object colorConvertedOperator;
 
 // The number of components of a Separation (1) or DeviceN (one per colorant name) space.
 int separationComponents(const Object& space) {
@@ -622,43 +462,30 @@ void opInitialColorDone(Interpreter& I) {
 // alt1 ... altm %color_converted -   (the procedure's results become the device colour)
 void opColorConverted(Interpreter& I) {
   auto& g = G(I);
-  const Object& space = g.gs.colorSpace;
-  if (!space.isArrayLike() || space.size < 3) throwError(ErrorCode::rangecheck);
-  bool indexed = g.gs.color.family == ColorSpaceFamily::Indexed;
-  int m;
-  ColorSpaceFamily target = familyOf(I, arrayData(space)[indexed ? 1 : 2], m);
-  if (target == ColorSpaceFamily::Indexed || target == ColorSpaceFamily::Separation ||
-      target == ColorSpaceFamily::Pattern)
-    throwError(ErrorCode::rangecheck);
-  PaintColor converted;
-  converted.family = target;
-  converted.count = m;
-  for (int i = 0; i < m; ++i) converted.components[i] = static_cast<float>(I.numberOperand(m - 1 - i));
-  I.pop(m);
-  g.gs.deviceColor = toDeviceRgb(converted);
+  g.gs.deviceColor = popProcedureColor(I, g.gs.colorSpace, g.gs.color.family == ColorSpaceFamily::Indexed);
 }
 
 // array|name setcolorspace -
 void opSetcolorspace(Interpreter& I) {
   Object space = I.operand(0);
   int n;
-  ColorSpaceFamily family = familyOf(I, space, n);
+  ColorSpaceFamily family = colorSpaceFamily(I, space, n);
   auto& g = G(I);
-  Object tintProc = colorProcedure(I, space, family);
+  Object tintProc = colorProcedure(space, family);
   if (family == ColorSpaceFamily::Separation) n = separationComponents(space);
   g.gs.colorSpace = space;
   g.gs.pattern = Object();
+  g.gs.tilePattern.reset();
   g.gs.color = PaintColor();
   g.gs.color.family = family;
   g.gs.color.count = n;
   if (family == ColorSpaceFamily::DeviceCMYK) g.gs.color.components[3] = 1;  // initial: black
   if (family == ColorSpaceFamily::Separation)
     for (int i = 0; i < n; ++i) g.gs.color.components[i] = 1;  // initial: full tint
-  g.setDeviceColorFromPaint();
+  g.gs.setDeviceColorFromPaint();
   if (family == ColorSpaceFamily::Indexed && tintProc.type == Type::Null) {
-    PaintColor entry;
-    indexedColor(I, space, 0, entry);
-    g.gs.deviceColor = toDeviceRgb(entry);
+    paint::IndexedLookup lookup = indexedLookup(I, space);
+    g.gs.deviceColor = paint::toDeviceRgb(lookup.entry(lookup.indexOf(0)));
   }
   I.pop();
   if (tintProc.type != Type::Null) {
@@ -692,7 +519,7 @@ void opSetcolor(Interpreter& I) {
   float v[4];
   for (int i = 0; i < n; ++i) v[i] = static_cast<float>(I.numberOperand(n - 1 - i));
   I.pop(n);
-  if (Object proc = colorProcedure(I, g.gs.colorSpace, g.gs.color.family); proc.type != Type::Null) {
+  if (Object proc = colorProcedure(g.gs.colorSpace, g.gs.color.family); proc.type != Type::Null) {
     for (int i = 0; i < n; ++i) g.gs.color.components[i] = v[i];
     if (g.gs.color.family == ColorSpaceFamily::Indexed)
       v[0] = static_cast<float>(indexedIndex(g.gs.colorSpace, v[0]));
@@ -700,14 +527,13 @@ void opSetcolor(Interpreter& I) {
     return;
   }
   if (g.gs.color.family == ColorSpaceFamily::Indexed) {
-    PaintColor pc;
-    indexedColor(I, g.gs.colorSpace, v[0], pc);
-    g.gs.deviceColor = toDeviceRgb(pc);
+    paint::IndexedLookup lookup = indexedLookup(I, g.gs.colorSpace);
+    g.gs.deviceColor = paint::toDeviceRgb(lookup.entry(lookup.indexOf(v[0])));
     g.gs.color.components[0] = v[0];
     return;
   }
   for (int i = 0; i < n; ++i) g.gs.color.components[i] = v[i];
-  g.setDeviceColorFromPaint();
+  g.gs.setDeviceColorFromPaint();
 }
 
 void opCurrentcolor(Interpreter& I) {

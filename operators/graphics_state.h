@@ -4,13 +4,14 @@
 
 #include <functional>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include "graphics/display_list.h"
 #include "graphics/path.h"
 #include "graphics/stroke.h"
 #include "interp/interpreter.h"
+#include "paint/graphics_state.h"
+#include "paint/page_painter.h"
 
 namespace sinew::operators {
 
@@ -19,32 +20,17 @@ using graphics::Matrix;
 using graphics::Path;
 using graphics::Point;
 
-// A clip is the intersection of a chain of paths (device space); gstates share chains.
-struct ClipChain {
-  std::shared_ptr<const ClipChain> parent;
-  Path path;
-  graphics::FillRule rule = graphics::FillRule::NonZero;
-};
+using paint::ClipChain;
+using paint::ColorSpaceFamily;
+using paint::DeviceSetup;
+using paint::PaintCapture;
+using paint::PaintColor;
 
-enum class ColorSpaceFamily : uint8_t { DeviceGray, DeviceRGB, DeviceCMYK, Indexed, Separation, Pattern };
-
-struct PaintColor {
-  ColorSpaceFamily family = ColorSpaceFamily::DeviceGray;
-  float components[4] = {0, 0, 0, 0};
-  int count = 1;
-};
-
-struct GState {
-  Matrix ctm;
-  Path path;  // device space
-  std::shared_ptr<const ClipChain> clip;
-  std::vector<std::shared_ptr<const ClipChain>> savedClips;  // clipsave / cliprestore
-  PaintColor color;
+// The graphics state: its device side (paint/graphics_state.h) and the PostScript objects that
+// belong to it, which the collector must see (markState lists them).
+struct GState : paint::DeviceGraphicsState {
   interp::Object colorSpace;  // the operand of setcolorspace (a name or an array)
   interp::Object pattern;     // in a Pattern space: the pattern setcolor gave (null before)
-  Color deviceColor;          // color converted to device RGB
-  graphics::StrokeStyle stroke;
-  double flatness = 1.0;
   interp::Object font;        // current font dictionary (null if none)
   // Skeletal strokes: selected stroke name (or null), width (number, array or null), shear.
   interp::Object skeletalStroke;
@@ -52,17 +38,7 @@ struct GState {
   double skeletalShear = 0;
   // Accepted device-dependent parameters, returned by their current... operators.
   interp::Object transfer, screenProc, halftone, blackGeneration, undercolorRemoval;
-  double screenFrequency = 60, screenAngle = 45;
-  bool overprint = false;
-  double smoothness = 0.02;  // Level 3 shading tolerance, as gs's initial value
   interp::SaveStore* savedBy = nullptr;  // non-null: this entry was pushed by save
-};
-
-struct DeviceSetup {
-  double xResolution = 72, yResolution = 72;
-  double pageWidthPoints = 595, pageHeightPoints = 842;  // A4, Ghostscript's Debian default
-  int widthPixels = 0, heightPixels = 0;                  // fixed size (-g), or 0 from the page size
-  Point originOffset;  // user-space translation of the default matrix (-dEPSCrop)
 };
 
 // A gstate object (the operand of setgstate).
@@ -72,26 +48,16 @@ struct GStateStore final : interp::ExternalStore {
   void forEachReference(const std::function<void(const interp::Object&)>& visit) const override;
 };
 
-// While a skeletal stroke's /Picture (or a speed-lines object) runs, painting is recorded here
-// instead of going to the page. Paths arrive in device space, which is the capture's own space
-// (its CTM starts as the identity).
-class PaintCapture {
- public:
-  virtual ~PaintCapture() = default;
-  virtual void fill(const Path& devicePath, graphics::FillRule rule, Color color) = 0;
-};
-
-class GraphicsContext final : public interp::Extension {
+// The graphics state, its stack, and the page painter, kept in the interpreter as an Extension so
+// that save/restore and the collector know about them.
+class GraphicsContext final : public interp::Extension, public paint::PagePainter {
  public:
   explicit GraphicsContext(interp::Interpreter& I);
 
   GState gs;
   std::vector<GState> stack;  // gsave / save entries
-  DeviceSetup device;
-  graphics::Page page;
   // Receives every finished page (showpage, copypage); the command line renders or writes it.
   std::function<void(const graphics::Page&)> pageSink;
-  PaintCapture* capture = nullptr;  // non-null while painting is being recorded
   // While a Type 3 BuildChar runs under charpath, fill and eofill hand their path here and stroke
   // its path (or, for `true charpath`, its outline), as Ghostscript does; nothing is painted.
   struct CharpathCollector {
@@ -101,25 +67,20 @@ class GraphicsContext final : public interp::Extension {
   CharpathCollector* charpath = nullptr;
   int pagesShown = 0;
 
-  Matrix defaultMatrix() const;
-  void resetPage();        // a blank page of the device's size
-  void initGraphics();     // initgraphics
-  void setDeviceColorFromPaint();
+  void initGraphics();  // initgraphics
 
-  // Paints into the display list, under the current clip.
+  // Paints into the display list in the current colour (or `color`), under the current clip;
+  // a pattern's limitcheck is raised here.
   void fillPath(const Path& devicePath, graphics::FillRule rule);
   void fillPathWithColor(const Path& devicePath, graphics::FillRule rule, Color color);
-  void addImage(graphics::ImageItem item);
-  graphics::ClipId clipIdForPage();
+  void addImage(graphics::ImageItem item) { PagePainter::addImage(gs.clip, std::move(item)); }
 
-  // Raises VMerror unless `extra` more bytes fit in the memory budget besides the VM, the page's
-  // display list and the paths saved by gsave and save (which live outside the VM).
-  void checkMemory(size_t extra) const;
-  // For gsave and save: room to copy the current state onto the stack.
+  // For gsave and save: room to copy the current state onto the stack (the paths saved by gsave
+  // and save live outside the VM; the budget counts them with the display list).
   void checkRoomToSave() const;
 
   // The tolerance to flatten at, in device pixels (from setflat).
-  double flatnessTolerance() const;
+  double flatnessTolerance() const { return gs.flatnessTolerance(); }
 
   // Back to the state a nested procedure saved on entry (a gsave at stack depth `depth`), with
   // the capture and charpath collector of before it: what ends a Type 3 glyph or a PaintProc,
@@ -133,32 +94,32 @@ class GraphicsContext final : public interp::Extension {
 
  private:
   const interp::Vm& vm_;
-  size_t pageBytes_ = 0;  // what the display list holds
-  std::unordered_map<const ClipChain*, graphics::ClipId> pageClips_;
-  std::vector<std::shared_ptr<const ClipChain>> pageClipOwners_;  // keep interned chains alive
 };
 
 GraphicsContext& graphicsOf(interp::Interpreter& I);
 // A new gstate object holding a copy of `s`.
 interp::Object newGStateObject(interp::Interpreter& I, const GState& s);
 
-// Patterns (operators/pattern.cpp). fillPath hands a path to paintWithPattern when the current
-// colour is a pattern; setcolor and currentcolor in a Pattern space call the other two.
-void paintWithPattern(GraphicsContext& g, const Path& devicePath, graphics::FillRule rule);
+// Patterns (operators/pattern.cpp): setcolor and currentcolor in a Pattern space.
 void setPatternColor(interp::Interpreter& I);    // comp1 ... compn pattern setcolor
 void pushPatternColor(interp::Interpreter& I);   // currentcolor in a Pattern space
 // The family and number of components of a colour space operand (a name or an array).
 ColorSpaceFamily colorSpaceFamily(interp::Interpreter& I, const interp::Object& space, int& components);
 
-// Converters shared by the graphics families.
-Color toDeviceRgb(const PaintColor& c);
-// DeviceCMYK as Ghostscript paints it on an RGB device (through its default CMYK profile).
-Color cmykToDeviceRgb(float c, float m, float y, float k);
+// The table of an Indexed space operand whose lookup is a string (rangecheck/typecheck as gs);
+// it views the string's bytes, so it is valid while the space is.
+paint::IndexedLookup indexedLookup(interp::Interpreter& I, const interp::Object& space);
+// The entry an Indexed colour value of `space` selects (whatever its lookup is).
+int indexedIndex(const interp::Object& space, double value);
+// The procedure that gives the colours of `space` (a Separation or DeviceN tint transform, an
+// Indexed lookup procedure), or null when its colours need none.
+interp::Object colorProcedure(const interp::Object& space, ColorSpaceFamily family);
+// After a colour procedure of `space` ran: its results (in the alternate space, or the base space
+// of an Indexed space) are popped and converted to the device colour.
+Color popProcedureColor(interp::Interpreter& I, const interp::Object& space, bool indexed);
 // Reads a 6-element numeric array operand into a Matrix (typecheck/rangecheck as PostScript).
 Matrix matrixFromArray(const interp::Object& array);
 void storeMatrix(interp::Interpreter& I, const interp::Object& array, const Matrix& m);
-// The matrix at single precision, as Ghostscript holds the CTM (so that its digits print the same).
-Matrix singlePrecisionMatrix(const Matrix& m);
 // A user point in device space in Ghostscript's order of operations (so that it rounds the same).
 Point transformPoint(const Matrix& m, Point user);
 // A device point in user space as Ghostscript maps it back: through the matrix held at single

@@ -1,12 +1,14 @@
 // image, imagemask and colorimage (PLRM 4.10). Samples are gathered from strings, files or
 // procedures; procedure sources are called through a continuation on the execution stack.
-// Decoded samples become an 8-bit gray or RGB ImageItem in the display list.
+// Decoding the samples into the display list's ImageItem is paint/image_decode.h's.
+#include <algorithm>
 #include <cmath>
 
 #include "interp/dict.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
 #include "operators/paint.h"
+#include "paint/image_decode.h"
 
 namespace sinew::operators {
 
@@ -18,143 +20,130 @@ GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
 
 constexpr int64_t kMaxImageSamples = int64_t(1) << 28;  // 256 Mi samples: beyond, limitcheck
 
+// Images whose colours come from a procedure (a Separation or DeviceN tint transform, an
+// Indexed lookup procedure) run it once per distinct pixel value, at most this many.
+constexpr size_t kMaxConvertedColors = 1 << 16;
+
 struct ImageJob final : ExternalStore {
-  int width = 0, height = 0, bitsPerComponent = 8, components = 1;
-  bool isMask = false, maskPolarity = true, multipleSources = false, interpolate = false;
-  std::vector<double> decode;  // 2 per component
+  paint::ImageLayout layout;
+  bool isMask = false, maskPolarity = true, interpolate = false;
   Matrix imageMatrix;
   Matrix ctm;
-  PaintColor colorTemplate;    // the colour space family (and Indexed table) at image time
+  ColorSpaceFamily family = ColorSpaceFamily::DeviceGray;  // the colour space at image time
   Object colorSpace;
   std::vector<Object> sources;
-  std::vector<std::vector<uint8_t>> data;  // bytes gathered per source
-  size_t bytesPerSource = 0;
-  size_t nextSource = 0;                   // for procedure round-robin with multiple sources
+  paint::ImageData data;   // bytes gathered per source
+  size_t nextSource = 0;   // for procedure round-robin with multiple sources
+  // The colour procedure's pass over the distinct pixel values (keys), once the data is complete.
+  Object colorProcedure;
+  std::vector<uint64_t> keys;
+  std::vector<Color> convertedColors;
   size_t byteSize() const override {
-    size_t n = sizeof(*this);
+    size_t n = sizeof(*this) + keys.capacity() * sizeof(uint64_t) + convertedColors.capacity() * sizeof(Color);
     for (auto& d : data) n += d.capacity();
     return n;
   }
   void forEachReference(const std::function<void(const Object&)>& visit) const override {
     for (const Object& s : sources) visit(s);
     visit(colorSpace);
+    visit(colorProcedure);
   }
   bool complete() const {
     for (auto& d : data)
-      if (d.size() < bytesPerSource) return false;
+      if (d.size() < layout.bytesPerSource()) return false;
     return true;
   }
 };
 
-Object imageContinue;
-
-size_t rowBytes(const ImageJob& j, int componentsInSource) {
-  return (static_cast<size_t>(j.width) * componentsInSource * j.bitsPerComponent + 7) / 8;
-}
-
-// Reads a sample of `bits` bits at sample index i of a row.
-unsigned sampleAt(const uint8_t* row, size_t i, int bits) {
-  if (bits == 8) return row[i];
-  if (bits == 16) return row[2 * i];  // keep the high byte
-  size_t bit = i * bits;
-  unsigned byte = row[bit / 8];
-  unsigned shift = 8 - bits - (bit % 8);
-  return (byte >> shift) & ((1u << bits) - 1);
-}
+Object imageContinue, imageColorContinue;
 
 void finishImage(Interpreter& I, ImageJob& j) {
   auto& g = G(I);
+  auto toDevice = paint::imageToDevice(j.imageMatrix, j.ctm);
+  if (!toDevice) throwError(ErrorCode::undefinedresult);
   graphics::ImageItem item;
-  item.width = j.width;
-  item.height = j.height;
-  item.isMask = j.isMask;
+  if (j.isMask) {
+    item = paint::decodeMask(j.layout, j.data, j.maskPolarity);
+  } else if (j.colorProcedure.type != Type::Null) {
+    item = paint::decodeImage(j.layout, j.data,
+                              paint::ImageColorMapping::converted(std::move(j.keys), std::move(j.convertedColors)));
+  } else if (j.family == ColorSpaceFamily::Indexed) {
+    item = paint::decodeImage(j.layout, j.data, paint::ImageColorMapping::indexedTable(indexedLookup(I, j.colorSpace)));
+  } else {
+    item = paint::decodeImage(j.layout, j.data, paint::ImageColorMapping::device(j.family));
+  }
+  item.imageToDevice = *toDevice;
   item.interpolate = j.interpolate;
   item.color = g.gs.deviceColor;
-  auto inv = j.imageMatrix.inverted();
-  if (!inv) throwError(ErrorCode::undefinedresult);
-  item.imageToDevice = concat(*inv, j.ctm);
-  bool indexed = j.colorTemplate.family == ColorSpaceFamily::Indexed;
-  int outComponents = j.isMask ? 1 : (j.components == 1 && !indexed) ? 1 : 3;
-  item.components = outComponents;
-  item.samples.resize(static_cast<size_t>(j.width) * j.height * outComponents);
-  double maxValue = (1 << std::min(j.bitsPerComponent, 8)) - 1;
-  for (int y = 0; y < j.height; ++y) {
-    for (int x = 0; x < j.width; ++x) {
-      float comps[4] = {0, 0, 0, 0};
-      for (int c = 0; c < j.components; ++c) {
-        const std::vector<uint8_t>& src = j.multipleSources ? j.data[c] : j.data[0];
-        int perRow = j.multipleSources ? 1 : j.components;
-        const uint8_t* row = src.data() + static_cast<size_t>(y) * rowBytes(j, perRow);
-        unsigned s = sampleAt(row, static_cast<size_t>(x) * perRow + (j.multipleSources ? 0 : c),
-                              j.bitsPerComponent);
-        double d0 = j.decode[2 * c], d1 = j.decode[2 * c + 1];
-        comps[c] = static_cast<float>(d0 + s * (d1 - d0) / maxValue);
-      }
-      uint8_t* out = item.samples.data() + (static_cast<size_t>(y) * j.width + x) * outComponents;
-      if (j.isMask) {
-        bool paint = (comps[0] < 0.5f) == j.maskPolarity ? false : true;
-        // imagemask paints where the sample equals the polarity's "paint" value.
-        out[0] = paint ? 255 : 0;
-        continue;
-      }
-      PaintColor pc = j.colorTemplate;
-      if (indexed) {
-        PaintColor base;
-        const Object& space = j.colorSpace;
-        int hival = 0;
-        const Object* lookup = nullptr;
-        if (space.isArrayLike() && space.size >= 4) {
-          hival = arrayData(space)[2].type == Type::Integer ? static_cast<int>(arrayData(space)[2].integer) : 0;
-          lookup = &arrayData(space)[3];
-        }
-        int idx = std::clamp(static_cast<int>(std::lround(comps[0])), 0, hival);
-        int baseN = std::max(1, static_cast<int>((lookup && lookup->type == Type::String ? lookup->size : 0) /
-                                                 std::max(1, hival + 1)));
-        base.family = baseN == 4 ? ColorSpaceFamily::DeviceCMYK : baseN == 3 ? ColorSpaceFamily::DeviceRGB
-                                                                             : ColorSpaceFamily::DeviceGray;
-        for (int k = 0; k < baseN && k < 4; ++k) {
-          size_t pos = static_cast<size_t>(idx) * baseN + k;
-          base.components[k] = lookup && lookup->type == Type::String && pos < lookup->size
-                                   ? stringData(*lookup)[pos] / 255.0f : 0;
-        }
-        pc = base;
-      } else {
-        for (int c = 0; c < 4; ++c) pc.components[c] = comps[c];
-      }
-      Color rgb = toDeviceRgb(pc);
-      if (outComponents == 1) {
-        out[0] = static_cast<uint8_t>(std::lround(rgb.r * 255));
-      } else {
-        out[0] = static_cast<uint8_t>(std::lround(rgb.r * 255));
-        out[1] = static_cast<uint8_t>(std::lround(rgb.g * 255));
-        out[2] = static_cast<uint8_t>(std::lround(rgb.b * 255));
-      }
-    }
-  }
   g.addImage(std::move(item));
+}
+
+// Runs the colour procedure for the next distinct pixel value (the components it decodes to, or
+// an Indexed image's index), or finishes the image when every value has its colour.
+void convertNextColor(Interpreter& I, const Object& jobObject) {
+  auto& j = *static_cast<ImageJob*>(jobObject.external);
+  size_t next = j.convertedColors.size();
+  if (next == j.keys.size()) {
+    finishImage(I, j);
+    return;
+  }
+  float components[4];
+  paint::decodeKey(j.layout, j.keys[next], components);
+  bool indexed = j.family == ColorSpaceFamily::Indexed;
+  if (indexed) {
+    I.push(Object::makeInt(indexedIndex(j.colorSpace, components[0])));
+  } else {
+    for (int c = 0; c < j.layout.components; ++c) I.push(Object::makeReal(components[c]));
+  }
+  I.pushExec(jobObject);
+  I.pushExec(imageColorContinue);
+  I.pushExec(j.colorProcedure);
+}
+
+// alt1 ... altm %image_color_continue -   (the procedure's results for one pixel value)
+void opImageColorContinue(Interpreter& I) {
+  Object job = I.execStack().back();
+  I.execStack().pop_back();
+  auto& j = *static_cast<ImageJob*>(job.external);
+  j.convertedColors.push_back(popProcedureColor(I, j.colorSpace, j.family == ColorSpaceFamily::Indexed));
+  convertNextColor(I, job);
+}
+
+// All the data is in: paint, after running the colour procedure where the space has one.
+void imageDataComplete(Interpreter& I, const Object& jobObject) {
+  auto& j = *static_cast<ImageJob*>(jobObject.external);
+  if (j.colorProcedure.type == Type::Null) {
+    finishImage(I, j);
+    return;
+  }
+  j.keys = paint::distinctPixelKeys(j.layout, j.data, kMaxConvertedColors);
+  if (j.keys.empty()) throwError(ErrorCode::limitcheck);
+  j.convertedColors.reserve(j.keys.size());
+  convertNextColor(I, jobObject);
 }
 
 // Takes bytes from a string or file source into data[i]; returns false if a procedure must run.
 bool gatherDirect(ImageJob& j, size_t i) {
   Object& src = j.sources[i];
   auto& d = j.data[i];
+  const size_t wanted = j.layout.bytesPerSource();
   if (src.type == Type::String) {
     if (src.size == 0) {
-      d.resize(j.bytesPerSource, 0);  // an empty string ends the data
+      d.resize(wanted, 0);  // an empty string ends the data
       return true;
     }
-    while (d.size() < j.bytesPerSource) {
-      size_t take = std::min<size_t>(src.size, j.bytesPerSource - d.size());
+    while (d.size() < wanted) {
+      size_t take = std::min<size_t>(src.size, wanted - d.size());
       d.insert(d.end(), stringData(src), stringData(src) + take);
     }
     return true;
   }
   if (src.type == Type::File) {
     Stream& s = *static_cast<FileStore*>(src.external)->stream;
-    while (d.size() < j.bytesPerSource) {
+    while (d.size() < wanted) {
       int c = s.read();
       if (c < 0) {
-        d.resize(j.bytesPerSource, 0);  // short data: the rest of the image is blank
+        d.resize(wanted, 0);  // short data: the rest of the image is blank
         break;
       }
       d.push_back(static_cast<uint8_t>(c));
@@ -171,18 +160,19 @@ void runImageJob(Interpreter& I, Object jobObject, bool afterProcedure) {
     Object str = I.popObject();
     if (str.type != Type::String) throwError(ErrorCode::typecheck);
     auto& d = j.data[j.nextSource];
-    if (str.size == 0) d.resize(j.bytesPerSource, 0);
-    size_t take = std::min<size_t>(str.size, j.bytesPerSource - std::min(d.size(), j.bytesPerSource));
+    const size_t wanted = j.layout.bytesPerSource();
+    if (str.size == 0) d.resize(wanted, 0);
+    size_t take = std::min<size_t>(str.size, wanted - std::min(d.size(), wanted));
     d.insert(d.end(), stringData(str), stringData(str) + take);
-    if (j.multipleSources) j.nextSource = (j.nextSource + 1) % j.sources.size();
+    if (j.layout.multipleSources) j.nextSource = (j.nextSource + 1) % j.sources.size();
   }
   for (;;) {
     if (j.complete()) {
-      finishImage(I, j);
+      imageDataComplete(I, jobObject);
       return;
     }
-    size_t i = j.multipleSources ? j.nextSource : 0;
-    if (j.data[i].size() >= j.bytesPerSource) {
+    size_t i = j.layout.multipleSources ? j.nextSource : 0;
+    if (j.data[i].size() >= j.layout.bytesPerSource()) {
       j.nextSource = (j.nextSource + 1) % j.sources.size();
       continue;
     }
@@ -202,17 +192,16 @@ void opImageContinue(Interpreter& I) {
 }
 
 void startImage(Interpreter& I, ImageJob* job, size_t operands) {
-  if (job->width <= 0 || job->height <= 0) {
+  paint::ImageLayout& layout = job->layout;
+  if (layout.width <= 0 || layout.height <= 0) {
     I.pop(operands);
     return;  // nothing to paint
   }
-  if (static_cast<int64_t>(job->width) * job->height * job->components > kMaxImageSamples)
+  if (static_cast<int64_t>(layout.width) * layout.height * layout.components > kMaxImageSamples)
     throwError(ErrorCode::limitcheck);
   job->ctm = G(I).gs.ctm;
-  int perSource = job->multipleSources ? 1 : job->components;
-  job->bytesPerSource = rowBytes(*job, perSource) * job->height;
-  job->data.assign(job->multipleSources ? job->components : 1, {});
-  for (auto& d : job->data) d.reserve(job->bytesPerSource);
+  job->data.assign(layout.sourceCount(), {});
+  for (auto& d : job->data) d.reserve(layout.bytesPerSource());
   I.pop(operands);
   Object o = Object::makeInternal(job);
   runImageJob(I, o, false);
@@ -252,22 +241,22 @@ void jobFromDict(Interpreter& I, const Object& d, ImageJob& job, int components)
   checkReadable(d);
   int64_t type = dictInt(I, d, "ImageType", true);
   if (type != 1) throwError(ErrorCode::rangecheck);
-  job.width = static_cast<int>(dictInt(I, d, "Width", true));
-  job.height = static_cast<int>(dictInt(I, d, "Height", true));
-  if (job.width < 0 || job.height < 0) throwError(ErrorCode::rangecheck);
-  job.bitsPerComponent = static_cast<int>(dictInt(I, d, "BitsPerComponent", true));
-  checkBits(job.bitsPerComponent);
+  job.layout.width = static_cast<int>(dictInt(I, d, "Width", true));
+  job.layout.height = static_cast<int>(dictInt(I, d, "Height", true));
+  if (job.layout.width < 0 || job.layout.height < 0) throwError(ErrorCode::rangecheck);
+  job.layout.bitsPerComponent = static_cast<int>(dictInt(I, d, "BitsPerComponent", true));
+  checkBits(job.layout.bitsPerComponent);
   const Object* m = dictValue(I, d, "ImageMatrix");
   if (!m) throwError(ErrorCode::rangecheck);
   job.imageMatrix = matrixFromArray(*m);
   const Object* multi = dictValue(I, d, "MultipleDataSources");
-  job.multipleSources = multi && multi->type == Type::Boolean && multi->boolean;
+  job.layout.multipleSources = multi && multi->type == Type::Boolean && multi->boolean;
   const Object* interp = dictValue(I, d, "Interpolate");
   job.interpolate = interp && interp->type == Type::Boolean && interp->boolean;
-  job.components = components;
+  job.layout.components = components;
   const Object* src = dictValue(I, d, "DataSource");
   if (!src) throwError(ErrorCode::rangecheck);
-  if (job.multipleSources) {
+  if (job.layout.multipleSources) {
     if (!src->isArrayLike() || static_cast<int>(src->size) != components) throwError(ErrorCode::rangecheck);
     for (uint32_t i = 0; i < src->size; ++i) {
       checkSource(arrayData(*src)[i]);
@@ -280,27 +269,25 @@ void jobFromDict(Interpreter& I, const Object& d, ImageJob& job, int components)
   const Object* decode = dictValue(I, d, "Decode");
   if (decode) {
     if (!decode->isArrayLike() || static_cast<int>(decode->size) != 2 * components) throwError(ErrorCode::rangecheck);
-    job.decode.clear();
+    job.layout.decode.clear();
     for (uint32_t i = 0; i < decode->size; ++i) {
       if (!arrayData(*decode)[i].isNumber()) throwError(ErrorCode::typecheck);
-      job.decode.push_back(arrayData(*decode)[i].number());
+      job.layout.decode.push_back(arrayData(*decode)[i].number());
     }
   }
 }
 
-void setColorTemplate(Interpreter& I, ImageJob& job) {
+// The image is painted in the current colour space (and its colour procedure, if it has one).
+void useCurrentColorSpace(Interpreter& I, ImageJob& job) {
   auto& g = G(I);
-  job.colorTemplate = g.gs.color;
+  job.family = g.gs.color.family;
   job.colorSpace = g.gs.colorSpace;
+  job.colorProcedure = colorProcedure(job.colorSpace, job.family);
 }
 
 std::vector<double> defaultDecode(const ImageJob& job) {
-  std::vector<double> d;
-  for (int c = 0; c < job.components; ++c) {
-    d.push_back(0);
-    d.push_back(job.colorTemplate.family == ColorSpaceFamily::Indexed ? (1 << job.bitsPerComponent) - 1 : 1);
-  }
-  return d;
+  return paint::ImageLayout::defaultDecode(job.layout.components, job.layout.bitsPerComponent,
+                                           job.family == ColorSpaceFamily::Indexed);
 }
 
 // width height bits matrix datasrc image -  ;  dict image -
@@ -308,10 +295,10 @@ void opImage(Interpreter& I) {
   auto* job = I.vm.newExternal<ImageJob>();
   if (I.operand(0).type == Type::Dictionary) {
     Object d = I.operand(0);
-    setColorTemplate(I, *job);
+    useCurrentColorSpace(I, *job);
     int n = G(I).gs.color.family == ColorSpaceFamily::Indexed ? 1 : G(I).gs.color.count;
     jobFromDict(I, d, *job, n);
-    if (job->decode.empty()) job->decode = defaultDecode(*job);
+    if (job->layout.decode.empty()) job->layout.decode = defaultDecode(*job);
     startImage(I, job, 1);
     return;
   }
@@ -319,12 +306,12 @@ void opImage(Interpreter& I) {
   job->imageMatrix = matrixFromArray(I.operand(1));
   int64_t bits = I.integerOperand(2);
   checkBits(bits);
-  job->height = static_cast<int>(dimension(I, 3));
-  job->width = static_cast<int>(dimension(I, 4));
-  job->bitsPerComponent = static_cast<int>(bits);
-  job->components = 1;
-  job->colorTemplate.family = ColorSpaceFamily::DeviceGray;
-  job->decode = {0, 1};
+  job->layout.height = static_cast<int>(dimension(I, 3));
+  job->layout.width = static_cast<int>(dimension(I, 4));
+  job->layout.bitsPerComponent = static_cast<int>(bits);
+  job->layout.components = 1;
+  job->family = ColorSpaceFamily::DeviceGray;
+  job->layout.decode = {0, 1};
   job->sources.push_back(I.operand(0));
   startImage(I, job, 5);
 }
@@ -336,9 +323,9 @@ void opImagemask(Interpreter& I) {
   if (I.operand(0).type == Type::Dictionary) {
     Object d = I.operand(0);
     jobFromDict(I, d, *job, 1);
-    if (job->bitsPerComponent != 1) throwError(ErrorCode::rangecheck);
-    bool inverted = !job->decode.empty() && job->decode[0] > job->decode[1];
-    job->decode = {0, 1};
+    if (job->layout.bitsPerComponent != 1) throwError(ErrorCode::rangecheck);
+    bool inverted = !job->layout.decode.empty() && job->layout.decode[0] > job->layout.decode[1];
+    job->layout.decode = {0, 1};
     job->maskPolarity = inverted;
     startImage(I, job, 1);
     return;
@@ -346,11 +333,11 @@ void opImagemask(Interpreter& I) {
   checkSource(I.operand(0));
   job->imageMatrix = matrixFromArray(I.operand(1));
   job->maskPolarity = I.booleanOperand(2);
-  job->height = static_cast<int>(dimension(I, 3));
-  job->width = static_cast<int>(dimension(I, 4));
-  job->bitsPerComponent = 1;
-  job->components = 1;
-  job->decode = {0, 1};
+  job->layout.height = static_cast<int>(dimension(I, 3));
+  job->layout.width = static_cast<int>(dimension(I, 4));
+  job->layout.bitsPerComponent = 1;
+  job->layout.components = 1;
+  job->layout.decode = {0, 1};
   job->sources.push_back(I.operand(0));
   startImage(I, job, 5);
 }
@@ -367,15 +354,14 @@ void opColorimage(Interpreter& I) {
   job->imageMatrix = matrixFromArray(I.operand(at));
   int64_t bits = I.integerOperand(at + 1);
   checkBits(bits);
-  job->height = static_cast<int>(dimension(I, at + 2));
-  job->width = static_cast<int>(dimension(I, at + 3));
-  job->bitsPerComponent = static_cast<int>(bits);
-  job->components = static_cast<int>(ncomp);
-  job->multipleSources = multi;
-  job->colorTemplate.family = ncomp == 4 ? ColorSpaceFamily::DeviceCMYK
-                              : ncomp == 3 ? ColorSpaceFamily::DeviceRGB : ColorSpaceFamily::DeviceGray;
-  job->colorTemplate.count = static_cast<int>(ncomp);
-  job->decode = defaultDecode(*job);
+  job->layout.height = static_cast<int>(dimension(I, at + 2));
+  job->layout.width = static_cast<int>(dimension(I, at + 3));
+  job->layout.bitsPerComponent = static_cast<int>(bits);
+  job->layout.components = static_cast<int>(ncomp);
+  job->layout.multipleSources = multi;
+  job->family = ncomp == 4 ? ColorSpaceFamily::DeviceCMYK
+                : ncomp == 3 ? ColorSpaceFamily::DeviceRGB : ColorSpaceFamily::DeviceGray;
+  job->layout.decode = defaultDecode(*job);
   for (size_t i = nsrc; i-- > 0;) job->sources.push_back(I.operand(2 + i));
   startImage(I, job, at + 4);
 }
@@ -389,6 +375,7 @@ const OperatorDef kImageOperators[] = {
 void registerImageOperators(Interpreter& I) {
   I.registerOperators(kImageOperators);
   imageContinue = Object::makeOperator(I.registerOperator("%image_continue", opImageContinue));
+  imageColorContinue = Object::makeOperator(I.registerOperator("%image_color_continue", opImageColorContinue));
 }
 
 }  // namespace sinew::operators

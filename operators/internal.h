@@ -3,6 +3,7 @@
 
 #include <string_view>
 
+#include "graphics/geometry.h"
 #include "interp/interpreter.h"
 
 namespace sinew::operators {
@@ -29,12 +30,7 @@ void checkWritable(const Object& o);
 // A global composite may not hold a local one (invalidaccess).
 void checkStoreVm(const Object& container, const Object& value);
 
-// v rounded to single precision, as Ghostscript's floats hold it. (volatile: g++ -O2 would
-// otherwise fold a double -> float -> double round trip away.)
-inline float toSingle(double v) {
-  volatile float f = static_cast<float>(v);
-  return f;
-}
+using graphics::toSingle;
 
 // A real result as PostScript stores it (single precision); overflow is undefinedresult.
 Object realResult(double v);

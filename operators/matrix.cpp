@@ -53,7 +53,7 @@ bool topIsMatrix(Interpreter& I) { return I.count() > 0 && I.operand(0).isArrayL
 float singleDeterminant(const Matrix& m) { return toSingle(toSingle(m.a * m.d) - toSingle(m.b * m.c)); }
 
 Matrix psInverse(const Matrix& matrix) {
-  Matrix m = singlePrecisionMatrix(matrix);
+  Matrix m = graphics::singlePrecision(matrix);
   Matrix r;
   if (m.b == 0 && m.c == 0) {
     if (m.a == 0 || m.d == 0) throwError(ErrorCode::undefinedresult);
@@ -87,7 +87,7 @@ Point psTransformDelta(const Matrix& m, Point p) {
 enum class InverseOf { Point, Distance, CtmDistance };
 
 Point inverseMap(const Matrix& matrix, Point p, InverseOf kind) {
-  Matrix m = singlePrecisionMatrix(matrix);
+  Matrix m = graphics::singlePrecision(matrix);
   double tx = kind == InverseOf::Point ? m.tx : 0, ty = kind == InverseOf::Point ? m.ty : 0;
   if (m.b == 0 && m.c == 0) {
     if (m.a == 0 || m.d == 0) throwError(ErrorCode::undefinedresult);
@@ -129,7 +129,7 @@ void opCurrentmatrix(Interpreter& I) { storeMatrix(I, matrixOperand(I, 0), G(I).
 void opSetmatrix(Interpreter& I) {
   Matrix m = matrixFromArray(I.operand(0));
   checkFinite(m);
-  G(I).gs.ctm = singlePrecisionMatrix(m);
+  G(I).gs.ctm = graphics::singlePrecision(m);
   I.pop();
 }
 
@@ -145,7 +145,7 @@ void transformOrStore(Interpreter& I, const Matrix& m, size_t operands) {
   }
   Matrix ctm = concat(m, G(I).gs.ctm);
   checkFinite(ctm);
-  G(I).gs.ctm = singlePrecisionMatrix(ctm);
+  G(I).gs.ctm = graphics::singlePrecision(ctm);
   I.pop(operands);
 }
 
@@ -175,7 +175,7 @@ void opConcat(Interpreter& I) {
   Matrix m = matrixFromArray(I.operand(0));
   Matrix ctm = concat(m, G(I).gs.ctm);
   checkFinite(ctm);
-  G(I).gs.ctm = singlePrecisionMatrix(ctm);
+  G(I).gs.ctm = graphics::singlePrecision(ctm);
   I.pop();
 }
 
@@ -213,8 +213,8 @@ void mapPoint(Interpreter& I) {
   Point p = pointOperand(I, at);
   Point r;
   switch (Kind) {
-    case PointMap::Transform: r = transformPoint(singlePrecisionMatrix(m), p); break;
-    case PointMap::DTransform: r = psTransformDelta(singlePrecisionMatrix(m), p); break;
+    case PointMap::Transform: r = transformPoint(graphics::singlePrecision(m), p); break;
+    case PointMap::DTransform: r = psTransformDelta(graphics::singlePrecision(m), p); break;
     case PointMap::ITransform: r = inverseMap(m, p, InverseOf::Point); break;
     case PointMap::IDTransform: r = inverseMap(m, p, ofCtm ? InverseOf::CtmDistance : InverseOf::Distance); break;
   }
@@ -242,10 +242,6 @@ Point transformPoint(const Matrix& m, Point p) {
   if (m.c != 0) r.x += toSingle(p.y * m.c);
   if (m.b != 0) r.y += toSingle(p.x * m.b);
   return r;
-}
-
-Matrix singlePrecisionMatrix(const Matrix& m) {
-  return {toSingle(m.a), toSingle(m.b), toSingle(m.c), toSingle(m.d), toSingle(m.tx), toSingle(m.ty)};
 }
 
 Point inverseTransform(const Matrix& m, Point device) { return inverseMap(m, device, InverseOf::Point); }

@@ -1,33 +1,19 @@
 // Patterns and forms (PLRM 4.9 "Patterns", 4.7 "Forms"): makepattern, setpattern, setcolor and
-// currentcolor in a Pattern colour space, painting with a pattern, and execform.
+// currentcolor in a Pattern colour space, and execform.
 //
-// How a pattern is painted. The display list knows nothing of patterns: it holds fills under
-// clips. So a pattern becomes fills. When a pattern is made the current colour (setcolor,
-// setpattern), its PaintProc runs once - through a continuation on the execution stack, never
-// under C++ recursion - with a TileRecorder as the graphics context's PaintCapture. The recorder
-// keeps each fill of the tile cell at the origin, in device space, with the clip chain that was
-// in effect inside the PaintProc. The recording is kept in the pattern (its /Implementation), so
-// every later use of the same pattern reuses it.
-//
-// Painting a path with the pattern (fill, eofill, stroke, rectfill, show: whatever goes through
-// GraphicsContext::fillPath) then finds the tile cells, in pattern space, that overlap the
-// path's bounds (within the current clip and the page), and for each cell emits the recorded
-// fills translated by the cell's offset (i XStep, j YStep mapped to device space). Every emitted
-// fill is clipped by the painted path itself (one clip node shared by all cells), then by the
-// cell's BBox when some of the tile reaches outside it, then by the PaintProc's own clips, all
-// on top of the current clip. The number of cells is bounded (kMaxCells, kMaxCellItems): a tiny
-// step over a large area is a limitcheck rather than an endless loop.
-//
-// Limits: images painted by a PaintProc are not recorded (as in skeletal pictures); a pattern
-// used inside a skeletal stroke's /Picture paints its tiles unclipped, since that recorder keeps
-// no clips; TilingType 2 and 3 are painted as 1 (sinew has no device pixel grid to adjust to).
+// The tiles themselves are painted by paint/tiling.h. What is PostScript is here: when a pattern
+// is made the current colour (setcolor, setpattern), its PaintProc runs once - through a
+// continuation on the execution stack, never under C++ recursion - with a paint::TileRecorder as
+// the page painter's capture. The recording is kept in the pattern (its /Implementation), so every
+// later use of the same pattern reuses it. A pattern used inside a skeletal stroke's /Picture
+// paints its tiles unclipped, since that recorder keeps no clips.
 #include <cmath>
-#include <unordered_map>
 
 #include "graphics/path_ops.h"
 #include "interp/dict.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
+#include "paint/tiling.h"
 
 namespace sinew::operators {
 
@@ -37,36 +23,16 @@ namespace {
 
 GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
 
-constexpr int64_t kMaxCells = 1'000'000;
-constexpr int64_t kMaxCellItems = 4'000'000;
-
-struct TileItem {
-  Path path;  // device space, the cell at the origin
-  graphics::FillRule rule;
-  Color color;
-  std::shared_ptr<const ClipChain> clip;  // clips made inside the PaintProc (null: none)
-};
-
 enum class Recording : uint8_t { NotYet, Running, Done };
 
 // The /Implementation of an instantiated pattern.
 struct PatternStore final : ExternalStore {
-  int paintType = 1;
-  int tilingType = 1;
-  double bbox[4] = {0, 0, 0, 0};
-  double xStep = 0, yStep = 0;
-  Matrix matrix;        // pattern space to device space, fixed by makepattern
+  std::shared_ptr<paint::TilePattern> tiles = std::make_shared<paint::TilePattern>();
   Object paintProc;
   Object dict;          // the pattern dictionary (the PaintProc's operand)
   Object paintState;    // a gstate: the graphics state the PaintProc starts in
   Recording recording = Recording::NotYet;
-  std::vector<TileItem> tile;
-  bool tileInsideBBox = true;  // no fill reaches outside BBox: cells need no BBox clip
-  size_t byteSize() const override {
-    size_t bytes = sizeof(*this);
-    for (const auto& item : tile) bytes += sizeof(item) + item.path.points().size() * sizeof(Point);
-    return bytes;
-  }
+  size_t byteSize() const override { return sizeof(*this) + tiles->byteSize(); }
   void forEachReference(const std::function<void(const Object&)>& visit) const override {
     visit(paintProc);
     visit(dict);
@@ -126,28 +92,30 @@ void opMakepattern(Interpreter& I) {
   Object d = I.dictOperand(1);
   checkReadable(d);
   auto* store = I.vm.newExternal<PatternStore>();
+  paint::TilePattern& tiles = *store->tiles;
   integerIn(requiredEntry(I, d, "PatternType"), 1, 1);  // shading patterns (type 2) are Level 3
-  store->paintType = integerIn(requiredEntry(I, d, "PaintType"), 1, 2);
-  store->tilingType = integerIn(requiredEntry(I, d, "TilingType"), 1, 3);
-  readBBox(requiredEntry(I, d, "BBox"), store->bbox, true);
-  if (!(store->bbox[0] < store->bbox[2] && store->bbox[1] < store->bbox[3])) throwError(ErrorCode::rangecheck);
-  store->xStep = finiteNumber(requiredEntry(I, d, "XStep"));
-  store->yStep = finiteNumber(requiredEntry(I, d, "YStep"));
-  if (store->xStep == 0 || store->yStep == 0) throwError(ErrorCode::rangecheck);
+  tiles.paintType = integerIn(requiredEntry(I, d, "PaintType"), 1, 2);
+  tiles.tilingType = integerIn(requiredEntry(I, d, "TilingType"), 1, 3);
+  readBBox(requiredEntry(I, d, "BBox"), tiles.bbox, true);
+  if (!(tiles.bbox[0] < tiles.bbox[2] && tiles.bbox[1] < tiles.bbox[3])) throwError(ErrorCode::rangecheck);
+  tiles.xStep = finiteNumber(requiredEntry(I, d, "XStep"));
+  tiles.yStep = finiteNumber(requiredEntry(I, d, "YStep"));
+  if (tiles.xStep == 0 || tiles.yStep == 0) throwError(ErrorCode::rangecheck);
   store->paintProc = requiredEntry(I, d, "PaintProc");
   if (!store->paintProc.isProcedure()) throwError(ErrorCode::typecheck);
 
   auto& g = G(I);
-  store->matrix = concat(m, g.gs.ctm);
+  tiles.matrix = concat(m, g.gs.ctm);
   GState state = g.gs;
-  state.ctm = store->matrix;
+  state.ctm = tiles.matrix;
   state.path.clear();
   state.clip.reset();  // the cell's BBox clip is applied when tiles are emitted
   if (state.color.family == ColorSpaceFamily::Pattern) {  // a PaintProc starts in black, not in itself
     state.color = PaintColor();
     state.colorSpace = I.vm.name("DeviceGray");
     state.pattern = Object();
-    state.deviceColor = toDeviceRgb(state.color);
+    state.tilePattern.reset();
+    state.setDeviceColorFromPaint();
   }
   store->paintState = newGStateObject(I, state);
 
@@ -167,20 +135,10 @@ void opMakepattern(Interpreter& I) {
 
 // ---- recording a tile -----------------------------------------------------------------------
 
-// Keeps what a PaintProc fills, with the clip it fills under.
-class TileRecorder final : public PaintCapture {
- public:
-  GraphicsContext* g = nullptr;
-  std::vector<TileItem> items;
-  void fill(const Path& devicePath, graphics::FillRule rule, Color color) override {
-    items.push_back({devicePath, rule, color, g->gs.clip});
-  }
-};
-
 struct RecordingJob final : ExternalStore {
   Object pattern;
   PatternStore* store = nullptr;
-  TileRecorder recorder;
+  paint::TileRecorder recorder;
   size_t stackDepth = 0;    // graphics state stack depth before the PaintProc's gsave
   size_t operandDepth = 0;  // operand stack depth before the pattern was pushed for the PaintProc
   PaintCapture* previousCapture = nullptr;
@@ -200,30 +158,14 @@ void endRecording(Interpreter& I, RecordingJob& job) {
   if (I.count() > job.operandDepth) I.pop(I.count() - job.operandDepth);
 }
 
-bool insideBBox(const PatternStore& p, const TileItem& item) {
-  auto inverse = p.matrix.inverted();
-  if (!inverse) return false;
-  const double eps = 1e-6 * std::max(p.bbox[2] - p.bbox[0], p.bbox[3] - p.bbox[1]);
-  for (Point q : item.path.points()) {
-    Point u = inverse->apply(q);
-    if (u.x < p.bbox[0] - eps || u.x > p.bbox[2] + eps || u.y < p.bbox[1] - eps || u.y > p.bbox[3] + eps)
-      return false;
-  }
-  return true;
-}
-
 // After the PaintProc: the recording becomes the pattern's tile.
 void opRecordingContinue(Interpreter& I) {
   Object jobObject = I.execStack().back();
   I.execStack().pop_back();
   auto& job = *static_cast<RecordingJob*>(jobObject.external);
   endRecording(I, job);
-  PatternStore& p = *job.store;
-  p.tile = std::move(job.recorder.items);
-  p.tileInsideBBox = true;
-  for (const auto& item : p.tile)
-    if (item.clip || !insideBBox(p, item)) p.tileInsideBBox = false;
-  p.recording = Recording::Done;
+  job.store->tiles->setTile(std::move(job.recorder.items));
+  job.store->recording = Recording::Done;
 }
 
 // stop or an error inside the PaintProc: the state comes back and the pattern stays unrecorded.
@@ -240,7 +182,6 @@ void startRecording(Interpreter& I, const Object& pattern, PatternStore& p) {
   auto* job = I.vm.newExternal<RecordingJob>();
   job->pattern = pattern;
   job->store = &p;
-  job->recorder.g = &g;
   job->stackDepth = g.stack.size();
   job->operandDepth = I.count();
   job->previousCapture = g.capture;
@@ -259,106 +200,7 @@ void startRecording(Interpreter& I, const Object& pattern, PatternStore& p) {
   I.push(pattern);
 }
 
-// ---- painting with a pattern ----------------------------------------------------------------
-
-// The device-space box a fill can reach: the path's bounds within the clip (and the page).
-bool paintedBox(const GraphicsContext& g, const Path& path, Point& lo, Point& hi) {
-  if (!path.bounds(lo, hi)) return false;
-  auto intersect = [&](Point a, Point b) {
-    lo = {std::max(lo.x, a.x), std::max(lo.y, a.y)};
-    hi = {std::min(hi.x, b.x), std::min(hi.y, b.y)};
-  };
-  for (const ClipChain* c = g.gs.clip.get(); c; c = c->parent.get()) {
-    Point a, b;
-    if (c->path.bounds(a, b)) intersect(a, b);
-    else return false;  // an empty clip
-  }
-  if (!g.capture) intersect({0, 0}, {double(g.page.widthPixels), double(g.page.heightPixels)});
-  return lo.x <= hi.x && lo.y <= hi.y;
-}
-
-// The cells i (in [first, last]) whose extent [b0, b1] + i step meets [u0, u1].
-bool cellRange(double u0, double u1, double b0, double b1, double step, int64_t& first, int64_t& last) {
-  double a = (u0 - b1) / step, b = (u1 - b0) / step;
-  double lo = std::ceil(std::min(a, b)), hi = std::floor(std::max(a, b));
-  if (!std::isfinite(lo) || !std::isfinite(hi) || std::fabs(lo) > 1e9 || std::fabs(hi) > 1e9)
-    throwError(ErrorCode::limitcheck);
-  first = static_cast<int64_t>(lo);
-  last = static_cast<int64_t>(hi);
-  return first <= last;
-}
-
-// A PaintProc clip chain, moved by `offset` and put on top of `base`.
-std::shared_ptr<const ClipChain> translatedChain(
-    const std::shared_ptr<const ClipChain>& chain, const Matrix& offset, const std::shared_ptr<const ClipChain>& base,
-    std::unordered_map<const ClipChain*, std::shared_ptr<const ClipChain>>& done) {
-  if (!chain) return base;
-  if (auto it = done.find(chain.get()); it != done.end()) return it->second;
-  std::vector<const ClipChain*> todo;  // from this node to the first one already translated
-  for (const ClipChain* c = chain.get(); c && !done.count(c); c = c->parent.get()) todo.push_back(c);
-  for (auto it = todo.rbegin(); it != todo.rend(); ++it) {
-    const ClipChain* c = *it;
-    auto node = std::make_shared<ClipChain>();
-    node->parent = c->parent ? done.at(c->parent.get()) : base;
-    node->path = c->path.transformed(offset);
-    node->rule = c->rule;
-    done[c] = node;
-  }
-  return done.at(chain.get());
-}
-
 }  // namespace
-
-void paintWithPattern(GraphicsContext& g, const Path& devicePath, graphics::FillRule rule) {
-  PatternStore* p = patternStoreOf(g.gs.pattern);
-  if (!p || p->recording != Recording::Done || p->tile.empty() || devicePath.empty()) return;
-  auto inverse = p->matrix.inverted();
-  Point lo, hi;
-  if (!inverse || !paintedBox(g, devicePath, lo, hi)) return;
-  // The painted box in pattern space.
-  Point patternLo, patternHi;
-  graphics::mappedBounds(lo, hi, [&](Point d) { return inverse->apply(d); }, patternLo, patternHi);
-  double u0 = patternLo.x, u1 = patternHi.x, v0 = patternLo.y, v1 = patternHi.y;
-  int64_t i0, i1, j0, j1;
-  if (!cellRange(u0, u1, p->bbox[0], p->bbox[2], p->xStep, i0, i1) ||
-      !cellRange(v0, v1, p->bbox[1], p->bbox[3], p->yStep, j0, j1))
-    return;
-  int64_t cells = (i1 - i0 + 1) * (j1 - j0 + 1);
-  if (cells > kMaxCells || cells * static_cast<int64_t>(p->tile.size()) > kMaxCellItems)
-    throwError(ErrorCode::limitcheck);
-
-  auto savedClip = g.gs.clip;
-  struct RestoreClip {
-    GraphicsContext& g;
-    std::shared_ptr<const ClipChain> clip;
-    ~RestoreClip() { g.gs.clip = clip; }
-  } restore{g, savedClip};
-  auto region = std::make_shared<ClipChain>();
-  region->parent = savedClip;
-  region->path = devicePath;
-  region->rule = rule;
-  Path cellBox;
-  graphics::appendRect(cellBox, p->matrix, p->bbox[0], p->bbox[1], p->bbox[2] - p->bbox[0], p->bbox[3] - p->bbox[1]);
-  Color tint = g.gs.deviceColor;
-  for (int64_t j = j0; j <= j1; ++j) {
-    for (int64_t i = i0; i <= i1; ++i) {
-      Point d = p->matrix.applyDelta({static_cast<double>(i) * p->xStep, static_cast<double>(j) * p->yStep});
-      Matrix offset = Matrix::translation(d.x, d.y);
-      std::shared_ptr<const ClipChain> base = region;
-      if (!p->tileInsideBBox) {
-        auto box = std::make_shared<ClipChain>();
-        box->parent = region;
-        box->path = cellBox.transformed(offset);
-        base = box;
-      }
-      std::unordered_map<const ClipChain*, std::shared_ptr<const ClipChain>> moved;
-      for (const TileItem& item : p->tile) {
-        g.gs.clip = translatedChain(item.clip, offset, base, moved);
-        g.fillPathWithColor(item.path.transformed(offset), item.rule, p->paintType == 1 ? item.color : tint);
-      }
-    }
-  }
-}
 
 // comp1 ... compn pattern setcolor -   (n components of the underlying space, for PaintType 2)
 void setPatternColor(Interpreter& I) {
@@ -369,7 +211,7 @@ void setPatternColor(Interpreter& I) {
   if (!p) throwError(ErrorCode::undefined);
   int n = 0;
   PaintColor tint;
-  if (p->paintType == 2 && g.gs.colorSpace.isArrayLike() && g.gs.colorSpace.size > 1) {
+  if (p->tiles->paintType == 2 && g.gs.colorSpace.isArrayLike() && g.gs.colorSpace.size > 1) {
     tint.family = colorSpaceFamily(I, arrayData(g.gs.colorSpace)[1], n);
     tint.count = n;
   }
@@ -378,7 +220,8 @@ void setPatternColor(Interpreter& I) {
   I.pop(static_cast<size_t>(n) + 1);
   for (int k = 0; k < 4; ++k) g.gs.color.components[k] = tint.components[k];
   g.gs.pattern = pattern;
-  g.gs.deviceColor = n ? toDeviceRgb(tint) : Color{0, 0, 0};
+  g.gs.tilePattern = p->tiles;
+  g.gs.deviceColor = n ? paint::toDeviceRgb(tint) : Color{0, 0, 0};
   if (p->recording == Recording::NotYet) startRecording(I, pattern, *p);
 }
 
@@ -386,7 +229,7 @@ void setPatternColor(Interpreter& I) {
 void pushPatternColor(Interpreter& I) {
   auto& g = G(I);
   PatternStore* p = patternStoreOf(g.gs.pattern);
-  if (p && p->paintType == 2)
+  if (p && p->tiles->paintType == 2)
     for (int k = 0; k < g.gs.color.count; ++k) I.push(Object::makeReal(g.gs.color.components[k]));
   I.push(g.gs.pattern);
 }
@@ -412,6 +255,7 @@ void opSetpattern(Interpreter& I) {
     colorSpaceFamily(I, space, n);
     g.gs.colorSpace = space;
     g.gs.pattern = Object();
+    g.gs.tilePattern.reset();
     g.gs.color = PaintColor();
     g.gs.color.family = ColorSpaceFamily::Pattern;
     g.gs.color.count = n;

@@ -59,7 +59,7 @@ Object showContinue;
 // Discards what a BuildChar paints while only its width is wanted.
 class DiscardCapture final : public PaintCapture {
  public:
-  void fill(const Path&, graphics::FillRule, Color) override {}
+  void fill(const Path&, graphics::FillRule, Color, const std::shared_ptr<const ClipChain>&) override {}
 } discardCapture;
 
 std::vector<ShowJob*>& type3Jobs() {

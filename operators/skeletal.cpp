@@ -29,7 +29,8 @@ GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
 class PictureRecorder final : public PaintCapture {
  public:
   sk::Picture picture;
-  void fill(const Path& devicePath, graphics::FillRule rule, Color color) override {
+  void fill(const Path& devicePath, graphics::FillRule rule, Color color,
+            const std::shared_ptr<const ClipChain>&) override {
     picture.emplace_back(sk::FleshItem{devicePath, rule, color});
   }
 };
@@ -121,7 +122,7 @@ void beginCapture(Interpreter& I, DefinitionJob& job) {
   g.gs = GState();
   g.gs.colorSpace = I.vm.name("DeviceGray");
   g.gs.font = font;
-  g.setDeviceColorFromPaint();
+  g.gs.setDeviceColorFromPaint();
   job.recorder.picture.clear();
   g.capture = &job.recorder;
   job.capturing = true;

@@ -14,7 +14,7 @@ add_library(sinew_imageio_objects OBJECT imageio_module.cpp)
 # The module exports only its entry point, sinew_imageio_functions.
 set_target_properties(sinew_imageio_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_include_directories(sinew_imageio_objects PUBLIC ${PROJECT_SOURCE_DIR})
+sinew_headers(sinew_imageio_objects PUBLIC raster)
 target_link_libraries(sinew_imageio_objects PUBLIC OpenImageIO::OpenImageIO)
 
 add_library(sinew_imageio MODULE)
@@ -36,7 +36,7 @@ add_library(sinew_raster
   render_to_file.cpp
   compare.cpp
 )
-target_include_directories(sinew_raster PUBLIC ${PROJECT_SOURCE_DIR})
+sinew_headers(sinew_raster PUBLIC raster)
 find_package(PNG REQUIRED)
 target_link_libraries(sinew_raster PUBLIC sinew_graphics PRIVATE PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 set_source_files_properties(imageio_loader.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -8,7 +8,7 @@ add_library(sinew_skeletal
   speed_lines.cpp
   stroke_definition.cpp
 )
-target_include_directories(sinew_skeletal PUBLIC ${PROJECT_SOURCE_DIR})
+sinew_headers(sinew_skeletal PUBLIC skeletal)
 target_link_libraries(sinew_skeletal PUBLIC sinew_graphics)
 
 add_executable(sinew_skeletal_tests

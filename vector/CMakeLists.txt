@@ -14,7 +14,7 @@ add_library(sinew_vector
   svg_writer.cpp
   vector_writer.cpp
 )
-target_include_directories(sinew_vector PUBLIC ${PROJECT_SOURCE_DIR})
+sinew_headers(sinew_vector PUBLIC vector)
 target_link_libraries(sinew_vector PUBLIC sinew_graphics PRIVATE ZLIB::ZLIB)
 
 add_subdirectory(tests)

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdint>
 
-#include "operators/graphics_state.h"
+#include "paint/color.h"
 
-namespace sinew::operators {
+namespace sinew::paint {
 
 namespace {
 
@@ -170,4 +170,4 @@ Color cmykToDeviceRgb(float c, float m, float y, float k) {
   return {rgb[0] / 255.0f, rgb[1] / 255.0f, rgb[2] / 255.0f};
 }
 
-}  // namespace sinew::operators
+}  // namespace sinew::paint
