@@ -1,6 +1,7 @@
 #include "interp/interpreter.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "interp/format.h"
 #include "interp/scanner.h"
@@ -79,14 +80,35 @@ OperatorId Interpreter::registerOperator(std::string_view name, OperatorFn fn, M
                                          OperatorFn cleanup) {
   OperatorId id = static_cast<OperatorId>(operators_.size());
   NameId nameId = vm.names.intern(name);
-  operators_.push_back({std::string(name), nameId, fn, marker, cleanup});
+  OperatorEntry entry;
+  entry.fn = fn;
+  entry.marker = marker;
+  entry.nameId = nameId;
+  entry.cleanup = cleanup;
+  entry.name = std::string(name);
+  operators_.push_back(std::move(entry));
   if (!name.empty() && name[0] != '%')
     dictPut(vm, systemdict.dict, Object::makeName(nameId, false), Object::makeOperator(id));
   return id;
 }
 
+OperatorId Interpreter::registerOperator(const OperatorDef& def) {
+  OperatorId id = registerOperator(def.name, def.fn);
+  OperatorEntry& e = operators_[id];
+  e.arity = def.arity;
+  e.order = def.order;
+  e.types = def.types;
+  for (size_t i = 0; i < kMaxTypedOperands; ++i) e.typed = e.typed || def.types[i] != 0;
+  // A signature declares a type for each of its operands, and no more.
+  bool complete = !e.typed || def.arity <= kMaxTypedOperands;
+  for (size_t i = 0; e.typed && i < kMaxTypedOperands; ++i)
+    complete = complete && (def.types[i] != 0) == (i < def.arity);
+  if (!complete) throw std::logic_error(std::string("bad operand signature for ") + def.name);
+  return id;
+}
+
 void Interpreter::registerOperators(const OperatorDef* defs, size_t count) {
-  for (size_t i = 0; i < count; ++i) registerOperator(defs[i].name, defs[i].fn);
+  for (size_t i = 0; i < count; ++i) registerOperator(defs[i]);
 }
 
 Object Interpreter::operatorObject(std::string_view name) const {
@@ -256,9 +278,43 @@ void Interpreter::execute(const Object& o) {
   }
 }
 
+// The one place operators are called: the operand count, then (where declared) the types, are
+// checked here, so the operator itself may assume its signature.
 void Interpreter::executeOperator(const Object& op) {
   command_ = op;
-  operators_[op.op].fn(*this);
+  const OperatorEntry& e = operators_[op.op];
+  if (ostack_.size() < e.arity) [[unlikely]] raiseOperandError(e);
+  if (e.typed && !operandsMatch(e)) [[unlikely]] raiseOperandError(e);
+  e.fn(*this);
+}
+
+static bool operandMatches(const Object& o, OperandMask mask) {
+  if (!(mask & operand::of(o.type))) return false;
+  return !(mask & operand::kExecutableOnly) || o.isExecutable();
+}
+
+// Every declared operand is present (the count has been checked) and of its type.
+bool Interpreter::operandsMatch(const OperatorEntry& e) const {
+  const Object* deepest = ostack_.end() - e.arity;
+  for (size_t i = 0; i < e.arity; ++i)
+    if (!operandMatches(deepest[i], e.types[i])) return false;
+  return true;
+}
+
+// Too few operands, or one of the wrong type: the error Ghostscript gives (see OperandOrder).
+void Interpreter::raiseOperandError(const OperatorEntry& e) const {
+  size_t present = std::min<size_t>(ostack_.size(), e.arity);
+  if (!e.typed || (e.order == OperandOrder::CountFirst && present < e.arity))
+    throwError(ErrorCode::stackunderflow);
+  // The operands in the order they are looked at, by their places below the top.
+  size_t first = e.order == OperandOrder::TopLast ? 1 : 0;
+  for (size_t n = 0; n < e.arity; ++n) {
+    size_t i = (first + n) % e.arity;
+    if (i >= present) throwError(ErrorCode::stackunderflow);
+    if (!operandMatches(ostack_[ostack_.size() - 1 - i], e.types[e.arity - 1 - i]))
+      throwError(ErrorCode::typecheck);
+  }
+  throwError(ErrorCode::stackunderflow);  // not reached: called only when something is wrong
 }
 
 // Executes the next element of the procedure on top of the execution stack.

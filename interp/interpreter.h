@@ -39,19 +39,64 @@ enum class MarkerKind : uint8_t {
   Barrier,  // exit may not cross it (a file being run)
 };
 
-struct OperatorEntry {
-  std::string name;
-  NameId nameId;
-  OperatorFn fn;
-  MarkerKind marker = MarkerKind::None;
-  // Called when stop or exit unwinds the execution stack past this entry (and the entries that
-  // were above it have already been removed).
-  OperatorFn cleanup = nullptr;
-};
+// ---- Operand signatures ------------------------------------------------------------------
+// An operator declares once, in its family's table, how many operands it needs and (where they
+// are fixed) their types, as xpost's operator tables do; the dispatcher checks them before the
+// operator runs. A type is a mask of accepted object types, one bit per Type.
+using OperandMask = uint32_t;
+namespace operand {
+constexpr OperandMask of(Type t) { return OperandMask{1} << static_cast<unsigned>(t); }
+constexpr OperandMask kExecutableOnly = OperandMask{1} << 31;  // the object must be executable
+constexpr OperandMask Integer = of(Type::Integer);
+constexpr OperandMask Number = of(Type::Integer) | of(Type::Real);
+constexpr OperandMask Boolean = of(Type::Boolean);
+constexpr OperandMask Name = of(Type::Name);
+constexpr OperandMask String = of(Type::String);
+constexpr OperandMask Array = of(Type::Array) | of(Type::PackedArray);
+constexpr OperandMask Proc = Array | kExecutableOnly;
+constexpr OperandMask Dict = of(Type::Dictionary);
+constexpr OperandMask File = of(Type::File);
+constexpr OperandMask Save = of(Type::Save);
+constexpr OperandMask GState = of(Type::GState);
+constexpr OperandMask Any = 0xFFFF;  // every type
+constexpr OperandMask Key = Any & ~of(Type::Null);  // what may name a dictionary entry
+}  // namespace operand
+
+constexpr size_t kMaxTypedOperands = 10;  // setcachedevice2
+// The declared types in the order of the stack picture: the deepest operand first.
+using OperandTypes = std::array<OperandMask, kMaxTypedOperands>;
+
+// Which error wins when operands are missing and a present one has the wrong type. Ghostscript
+// has no single rule: most operators check their operands from the top down, so the first bad
+// or missing one decides (`1 if` is a typecheck, `{ } if` a stackunderflow); others count their
+// operands before looking at them (`(a) roll` is a stackunderflow); `for` looks at its three
+// numbers from the top down, then at its procedure (`1 null for` is a stackunderflow).
+enum class OperandOrder : uint8_t { TopDown, CountFirst, TopLast };
+namespace operand {
+constexpr OperandOrder CountFirst = OperandOrder::CountFirst;
+constexpr OperandOrder TopLast = OperandOrder::TopLast;
+}
 
 struct OperatorDef {
   const char* name;
   OperatorFn fn;
+  uint8_t arity = 0;        // the fewest operands the operator needs
+  OperandTypes types = {};  // all zero: not declared (the operator checks them itself)
+  OperandOrder order = OperandOrder::TopDown;
+};
+
+struct OperatorEntry {
+  OperatorFn fn;
+  uint8_t arity = 0;
+  bool typed = false;  // types declared
+  OperandOrder order = OperandOrder::TopDown;
+  MarkerKind marker = MarkerKind::None;
+  NameId nameId;
+  // Called when stop or exit unwinds the execution stack past this entry (and the entries that
+  // were above it have already been removed).
+  OperatorFn cleanup = nullptr;
+  OperandTypes types = {};
+  std::string name;
 };
 
 // Budgets a hostile document meets; exceeding one ends the job with its error.
@@ -92,6 +137,8 @@ class Interpreter {
   void registerOperators(const OperatorDef (&defs)[N]) { registerOperators(defs, N); }
   OperatorId registerOperator(std::string_view name, OperatorFn fn, MarkerKind marker = MarkerKind::None,
                               OperatorFn cleanup = nullptr);
+  OperatorId registerOperator(const OperatorDef& def);
+  size_t operatorCount() const { return operators_.size(); }
   const OperatorEntry& operatorEntry(OperatorId id) const { return operators_[id]; }
   Object operatorObject(std::string_view name) const;  // an already registered operator
 
@@ -195,6 +242,8 @@ class Interpreter {
 
  private:
   void executeOperator(const Object& op);
+  [[noreturn]] void raiseOperandError(const OperatorEntry& e) const;
+  bool operandsMatch(const OperatorEntry& e) const;
   bool stepArray(Object& top);
   bool stepFileOrString(Object& top);
   void checkBudgets();

@@ -29,3 +29,5 @@ add_library(sinew_operators
 )
 target_include_directories(sinew_operators PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sinew_operators PUBLIC sinew_interp sinew_graphics sinew_skeletal sinew_fonts)
+
+add_subdirectory(tests)

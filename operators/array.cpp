@@ -97,9 +97,11 @@ void opSetpacking(Interpreter& I) {
 // - currentpacking bool
 void opCurrentpacking(Interpreter& I) { I.push(Object::makeBool(I.packing)); }
 
+using namespace operand;
 const OperatorDef kArrayOperators[] = {
-    {"array", opArray}, {"]", opArrayClose}, {"astore", opAstore}, {"aload", opAload},
-    {"packedarray", opPackedarray}, {"setpacking", opSetpacking}, {"currentpacking", opCurrentpacking},
+    {"array", opArray, 1, {Integer}}, {"]", opArrayClose}, {"astore", opAstore, 1},
+    {"aload", opAload, 1, {Array}}, {"packedarray", opPackedarray, 1, {Integer}},
+    {"setpacking", opSetpacking, 1, {Boolean}}, {"currentpacking", opCurrentpacking},
 };
 
 }  // namespace

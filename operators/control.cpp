@@ -30,7 +30,6 @@ void popFrame(Interpreter& I, size_t n) { I.execStack().resize(I.execStack().siz
 
 // any exec -
 void opExec(Interpreter& I) {
-  I.need(1);
   Object o = I.operand(0);
   if (o.isExecutable() && isComposite(o.type) && o.access() == Access::None)
     throwError(ErrorCode::invalidaccess);
@@ -272,11 +271,16 @@ void opQuit(Interpreter& I) { I.requestQuit(0); }
 // Ghostscript's does.
 void opStart(Interpreter& I) { I.requestQuit(0); }
 
+using namespace operand;
 const OperatorDef kControlOperators[] = {
-    {"exec", opExec},     {"if", opIf},         {"ifelse", opIfelse}, {"for", opFor},
-    {"repeat", opRepeat}, {"loop", opLoop},     {"forall", opForall}, {"exit", opExit},
-    {"stop", opStop},     {"stopped", opStopped}, {"countexecstack", opCountexecstack},
-    {"execstack", opExecstack}, {"quit", opQuit}, {"start", opStart},
+    {"exec", opExec, 1},              {"if", opIf, 2, {Boolean, Proc}},
+    {"ifelse", opIfelse, 3, {Boolean, Proc, Proc}},
+    {"for", opFor, 4, {Number, Number, Number, Proc}, TopLast},
+    {"repeat", opRepeat, 2, {Integer, Proc}}, {"loop", opLoop, 1, {Proc}},
+    {"forall", opForall, 2, {Array | String | Dict, Proc}},
+    {"exit", opExit},                 {"stop", opStop},   {"stopped", opStopped, 1},
+    {"countexecstack", opCountexecstack}, {"execstack", opExecstack, 1},
+    {"quit", opQuit},                 {"start", opStart},
 };
 
 }  // namespace

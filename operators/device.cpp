@@ -97,8 +97,9 @@ void opCurrentpagedevice(Interpreter& I) {
 // - nulldevice -: painting continues into a page that is never output (as Ghostscript's)
 void opNulldevice(Interpreter& I) { G(I).initGraphics(); }
 
+using namespace operand;
 const OperatorDef kDeviceOperators[] = {
-    {"showpage", opShowpage}, {"copypage", opCopypage}, {"setpagedevice", opSetpagedevice},
+    {"showpage", opShowpage}, {"copypage", opCopypage}, {"setpagedevice", opSetpagedevice, 1, {Dict}},
     {"currentpagedevice", opCurrentpagedevice}, {"nulldevice", opNulldevice},
 };
 

@@ -59,7 +59,6 @@ void opEnd(Interpreter& I) { I.endDict(); }
 
 // key value def -
 void opDef(Interpreter& I) {
-  I.need(2);
   I.define(I.operand(1), I.operand(0));
   I.pop(2);
 }
@@ -74,7 +73,6 @@ void opLoad(Interpreter& I) {
 
 // key value store -
 void opStore(Interpreter& I) {
-  I.need(2);
   Object key = I.operand(1), value = I.operand(0);
   if (key.type == Type::Null) throwError(ErrorCode::typecheck);
   DictStore* d = I.whereDefined(key);
@@ -91,9 +89,9 @@ void opStore(Interpreter& I) {
 
 // dict key known bool
 void opKnown(Interpreter& I) {
-  I.need(2);
   Object& d = I.dictOperand(1);
   checkReadable(d);
+  if (I.operand(0).type == Type::Null) throwError(ErrorCode::typecheck);  // after the access, as gs
   bool found = dictFind(d.dict, normalizeKey(I.vm, I.operand(0))) != nullptr;
   I.pop();
   I.operand(0) = Object::makeBool(found);
@@ -116,9 +114,9 @@ void opWhere(Interpreter& I) {
 
 // dict key undef -
 void opUndef(Interpreter& I) {
-  I.need(2);
   Object& d = I.dictOperand(1);
   checkWritable(d);
+  if (I.operand(0).type == Type::Null) throwError(ErrorCode::typecheck);
   dictRemove(I.vm, d.dict, normalizeKey(I.vm, I.operand(0)));
   I.pop(2);
 }
@@ -144,11 +142,13 @@ void opDictstack(Interpreter& I) {
 // - cleardictstack -
 void opCleardictstack(Interpreter& I) { I.clearDictStack(); }
 
+using namespace operand;
 const OperatorDef kDictOperators[] = {
-    {"dict", opDict},   {">>", opDictClose},  {"maxlength", opMaxlength}, {"begin", opBegin},
-    {"end", opEnd},     {"def", opDef},       {"load", opLoad},           {"store", opStore},
-    {"known", opKnown}, {"where", opWhere},   {"undef", opUndef},         {"currentdict", opCurrentdict},
-    {"countdictstack", opCountdictstack},     {"dictstack", opDictstack},
+    {"dict", opDict, 1, {Integer}}, {">>", opDictClose}, {"maxlength", opMaxlength, 1, {Dict}},
+    {"begin", opBegin, 1, {Dict}},  {"end", opEnd},      {"def", opDef, 2},
+    {"load", opLoad, 1, {Key}},            {"store", opStore, 2}, {"known", opKnown, 2, {Dict, Any}},
+    {"where", opWhere, 1, {Key}},          {"undef", opUndef, 2, {Dict, Any}}, {"currentdict", opCurrentdict},
+    {"countdictstack", opCountdictstack}, {"dictstack", opDictstack, 1},
     {"cleardictstack", opCleardictstack},
 };
 

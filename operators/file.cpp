@@ -167,8 +167,8 @@ void opRead(Interpreter& I) {
 
 // file int write -
 void opWrite(Interpreter& I) {
+  Stream& s = writableFile(I, 1);  // the file first, as Ghostscript: a read-only file wins
   int64_t v = I.integerOperand(0);
-  Stream& s = writableFile(I, 1);
   uint8_t b = static_cast<uint8_t>(v & 0xFF);
   if (!s.write(&b, 1)) throwError(ErrorCode::ioerror);
   I.pop(2);
@@ -242,18 +242,18 @@ void opReadline(Interpreter& I) {
 
 // file string writestring -
 void opWritestring(Interpreter& I) {
+  Stream& s = writableFile(I, 1);
   Object& str = I.stringOperand(0);
   checkReadable(str);
-  Stream& s = writableFile(I, 1);
   if (!s.write(stringData(str), str.size)) throwError(ErrorCode::ioerror);
   I.pop(2);
 }
 
 // file string writehexstring -
 void opWritehexstring(Interpreter& I) {
+  Stream& s = writableFile(I, 1);
   Object& str = I.stringOperand(0);
   checkReadable(str);
-  Stream& s = writableFile(I, 1);
   std::string hex;
   static const char digits[] = "0123456789abcdef";
   for (uint8_t b : stringView(str)) { hex += digits[b >> 4]; hex += digits[b & 15]; }
@@ -444,28 +444,24 @@ void opPrint(Interpreter& I) {
 
 // any = -
 void opEquals(Interpreter& I) {
-  I.need(1);
   writeOut(I, cvsText(I, I.operand(0)) + "\n");
   I.pop();
 }
 
 // any =only -
 void opEqualsOnly(Interpreter& I) {
-  I.need(1);
   writeOut(I, cvsText(I, I.operand(0)));
   I.pop();
 }
 
 // any == -
 void opEqualsEquals(Interpreter& I) {
-  I.need(1);
   writeOut(I, syntaxForm(I, I.operand(0)) + "\n");
   I.pop();
 }
 
 // any ==only -
 void opEqualsEqualsOnly(Interpreter& I) {
-  I.need(1);
   writeOut(I, syntaxForm(I, I.operand(0)));
   I.pop();
 }
@@ -493,18 +489,27 @@ void opSetobjectformat(Interpreter& I) {
   I.pop();
 }
 
+using namespace operand;
+// write, writestring and writehexstring look at their file (type and access) before their data.
 const OperatorDef kFileOperators[] = {
-    {"file", opFile},           {"closefile", opClosefile},       {"read", opRead},
-    {"write", opWrite},         {"readstring", opReadstring},     {"readhexstring", opReadhexstring},
-    {"readline", opReadline},   {"writestring", opWritestring},   {"writehexstring", opWritehexstring},
-    {"bytesavailable", opBytesavailable}, {"flush", opFlush},     {"flushfile", opFlushfile},
-    {"resetfile", opResetfile}, {"status", opStatus},             {"fileposition", opFileposition},
-    {"setfileposition", opSetfileposition}, {"run", opRun},       {"currentfile", opCurrentfile},
-    {"deletefile", opDeletefile}, {"renamefile", opRenamefile},   {"filenameforall", opFilenameforall},
-    {"print", opPrint},         {"=", opEquals},                  {"=only", opEqualsOnly},
-    {"==", opEqualsEquals},     {"==only", opEqualsEqualsOnly},   {"stack", opStack},
-    {"pstack", opPstack},       {"setobjectformat", opSetobjectformat}, {"=print", opEqualsOnly},
-    {"%filenameforall_next", opFilenameforallNext},
+    {"file", opFile, 2, {String, String}},  {"closefile", opClosefile, 1, {File}},
+    {"read", opRead, 1, {File}},            {"write", opWrite, 2, {File, Any}, CountFirst},
+    {"readstring", opReadstring, 2, {File, String}},
+    {"readhexstring", opReadhexstring, 2, {File, String}},
+    {"readline", opReadline, 2, {File, String}},
+    {"writestring", opWritestring, 2, {File, Any}, CountFirst},
+    {"writehexstring", opWritehexstring, 2, {File, Any}, CountFirst},
+    {"bytesavailable", opBytesavailable, 1, {File}}, {"flush", opFlush},
+    {"flushfile", opFlushfile, 1, {File}},  {"resetfile", opResetfile, 1, {File}},
+    {"status", opStatus, 1, {File | String}}, {"fileposition", opFileposition, 1, {File}},
+    {"setfileposition", opSetfileposition, 2, {File, Integer}}, {"run", opRun, 1, {String}},
+    {"currentfile", opCurrentfile},         {"deletefile", opDeletefile, 1, {String}},
+    {"renamefile", opRenamefile, 2, {String, String}},
+    {"filenameforall", opFilenameforall, 3, {String, Proc, String}},
+    {"print", opPrint, 1, {String}},        {"=", opEquals, 1},       {"=only", opEqualsOnly, 1},
+    {"==", opEqualsEquals, 1},              {"==only", opEqualsEqualsOnly, 1}, {"stack", opStack},
+    {"pstack", opPstack},                   {"setobjectformat", opSetobjectformat, 1, {Integer}},
+    {"=print", opEqualsOnly, 1},            {"%filenameforall_next", opFilenameforallNext},
 };
 
 }  // namespace

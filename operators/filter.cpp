@@ -169,10 +169,11 @@ Object makeFilterFile(Interpreter& I, std::shared_ptr<Stream> stream, const Obje
 
 // source|target [params] /Name filter file
 void opFilter(Interpreter& I) {
+  // Ghostscript looks the filter's name up in a dictionary: a string names it too, and
+  // anything else is undefined.
   Object& nameObj = I.operand(0);
-  if (nameObj.type == Type::String) throwError(ErrorCode::undefined);  // Ghostscript looks it up
-  if (nameObj.type != Type::Name) throwError(ErrorCode::typecheck);
-  std::string name(I.vm.names.text(nameObj.name));
+  if (nameObj.type != Type::Name && nameObj.type != Type::String) throwError(ErrorCode::undefined);
+  std::string name(nameObj.type == Type::Name ? I.vm.names.text(nameObj.name) : stringView(nameObj));
   bool decode = isDecodeFilter(name);
   if (!decode && !isEncodeFilter(name)) throwError(ErrorCode::undefined);
   // From here on the name is consumed, as by Ghostscript's filter procedures: errors in the
@@ -213,8 +214,8 @@ void opEexec(Interpreter& I) {
 }
 
 const OperatorDef kFilterOperators[] = {
-    {"filter", opFilter},
-    {"eexec", opEexec},
+    {"filter", opFilter, 1},
+    {"eexec", opEexec, 1},
     {"%eexec_end", opEexecEnd},
 };
 

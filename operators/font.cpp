@@ -341,12 +341,16 @@ void opResourcestatus(Interpreter& I) {
   I.push(Object::makeBool(found));
 }
 
+using namespace operand;
+// makefont looks at its matrix (a rangecheck for a wrong size) before it counts.
 const OperatorDef kFontOperators[] = {
-    {"findfont", opFindfont},       {"definefont", opDefinefont}, {"undefinefont", opUndefinefont},
-    {"scalefont", opScalefont},     {"makefont", opMakefont},     {"setfont", opSetfont},
-    {"selectfont", opSelectfont},   {"currentfont", opCurrentfont}, {"rootfont", opCurrentfont},
-    {"findresource", opFindresource}, {"defineresource", opDefineresource},
-    {"undefineresource", opUndefineresource}, {"resourcestatus", opResourcestatus},
+    {"findfont", opFindfont, 1},      {"definefont", opDefinefont, 2},
+    {"undefinefont", opUndefinefont, 1}, {"scalefont", opScalefont, 2, {Dict, Number}},
+    {"makefont", opMakefont, 1}, {"setfont", opSetfont, 1, {Dict}},
+    {"selectfont", opSelectfont, 2},  {"currentfont", opCurrentfont}, {"rootfont", opCurrentfont},
+    {"findresource", opFindresource, 2}, {"defineresource", opDefineresource, 3},
+    {"undefineresource", opUndefineresource, 2, {Any, Name}},
+    {"resourcestatus", opResourcestatus, 2, {Any, Name}},
 };
 
 }  // namespace

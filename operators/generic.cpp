@@ -65,7 +65,6 @@ void opLength(Interpreter& I) {
 
 // array index get any ; dict key get any ; string index get int
 void opGet(Interpreter& I) {
-  I.need(2);
   Object& c = I.operand(1);
   Object result;
   switch (c.type) {
@@ -93,7 +92,6 @@ void opGet(Interpreter& I) {
 
 // array index any put - ; dict key any put - ; string index int put -
 void opPut(Interpreter& I) {
-  I.need(3);
   Object& c = I.operand(2);
   Object value = I.operand(0);
   switch (c.type) {
@@ -131,12 +129,14 @@ void opPut(Interpreter& I) {
 
 // array|packedarray|string index count getinterval subarray|substring
 void opGetinterval(Interpreter& I) {
-  int64_t n = I.integerOperand(0);
-  int64_t index = I.integerOperand(1);
+  // In Ghostscript's order: the source's type and access, then the index, then the count.
   Object& c = I.operand(2);
   if (c.type != Type::String && !c.isArrayLike()) throwError(ErrorCode::typecheck);
   checkReadable(c);
-  if (index < 0 || n < 0 || index > c.size || n > c.size - index) throwError(ErrorCode::rangecheck);
+  int64_t index = I.integerOperand(1);
+  if (index < 0 || index > c.size) throwError(ErrorCode::rangecheck);
+  int64_t n = I.integerOperand(0);
+  if (n < 0 || n > c.size - index) throwError(ErrorCode::rangecheck);
   Object sub = c;
   sub.offset += static_cast<uint32_t>(index);
   sub.size = static_cast<uint32_t>(n);
@@ -146,6 +146,10 @@ void opGetinterval(Interpreter& I) {
 
 // array1 index array2|packedarray2 putinterval - ; string1 index string2 putinterval -
 void opPutinterval(Interpreter& I) {
+  // With operands missing, Ghostscript looks at the source's type before it counts.
+  if (I.count() < 3 && I.operand(0).type != Type::String && !I.operand(0).isArrayLike())
+    throwError(ErrorCode::typecheck);
+  I.need(3);
   Object& src = I.operand(0);
   int64_t index = I.integerOperand(1);
   Object& dst = I.operand(2);
@@ -224,9 +228,11 @@ void opCopy(Interpreter& I) {
   I.operand(0) = dst;
 }
 
+// getinterval and putinterval check access and ranges between their operands' types, so they
+// declare no types; putinterval counts its operands itself (see there).
 const OperatorDef kGenericOperators[] = {
-    {"length", opLength}, {"get", opGet}, {"put", opPut},
-    {"getinterval", opGetinterval}, {"putinterval", opPutinterval}, {"copy", opCopy},
+    {"length", opLength, 1}, {"get", opGet, 2}, {"put", opPut, 3},
+    {"getinterval", opGetinterval, 3}, {"putinterval", opPutinterval, 1}, {"copy", opCopy, 1},
 };
 
 }  // namespace

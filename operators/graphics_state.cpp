@@ -767,7 +767,6 @@ void opCurrentscreen(Interpreter& I) {
 
 // 12 numbers setcolorscreen -
 void opSetcolorscreen(Interpreter& I) {
-  I.need(12);
   G(I).gs.screenProc = I.operand(0);
   I.pop(12);
 }
@@ -819,32 +818,38 @@ void opCliprestore(Interpreter& I) {
   gs.savedClips.pop_back();
 }
 
+using namespace operand;
 const OperatorDef kGraphicsStateOperators[] = {
     {"gsave", opGsave}, {"grestore", opGrestore}, {"grestoreall", opGrestoreall},
-    {"initgraphics", opInitgraphics}, {"gstate", opGstate}, {"currentgstate", opCurrentgstate},
-    {"setgstate", opSetgstate},
-    {"setlinewidth", opSetlinewidth}, {"currentlinewidth", opCurrentlinewidth},
-    {"setlinecap", opSetlinecap}, {"currentlinecap", opCurrentlinecap},
-    {"setlinejoin", opSetlinejoin}, {"currentlinejoin", opCurrentlinejoin},
-    {"setmiterlimit", opSetmiterlimit}, {"currentmiterlimit", opCurrentmiterlimit},
-    {"setdash", opSetdash}, {"currentdash", opCurrentdash},
-    {"setflat", opSetflat}, {"currentflat", opCurrentflat},
-    {"setstrokeadjust", opSetstrokeadjust}, {"currentstrokeadjust", opCurrentstrokeadjust},
-    {"setgray", opSetgray}, {"currentgray", opCurrentgray},
-    {"setrgbcolor", opSetrgbcolor}, {"currentrgbcolor", opCurrentrgbcolor},
-    {"sethsbcolor", opSethsbcolor}, {"currenthsbcolor", opCurrenthsbcolor},
-    {"setcmykcolor", opSetcmykcolor}, {"currentcmykcolor", opCurrentcmykcolor},
-    {"setcolorspace", opSetcolorspace}, {"currentcolorspace", opCurrentcolorspace},
-    {"setcolor", opSetcolor}, {"currentcolor", opCurrentcolor},
-    {"settransfer", opSettransfer}, {"currenttransfer", opCurrenttransfer},
-    {"setcolortransfer", opSetcolortransfer}, {"currentcolortransfer", opCurrentcolortransfer},
-    {"setscreen", opSetscreen}, {"currentscreen", opCurrentscreen},
-    {"setcolorscreen", opSetcolorscreen},
-    {"sethalftone", opSethalftone}, {"currenthalftone", opCurrenthalftone},
-    {"setblackgeneration", opSetblackgeneration}, {"currentblackgeneration", opCurrentblackgeneration},
-    {"setundercolorremoval", opSetundercolorremoval}, {"currentundercolorremoval", opCurrentundercolorremoval},
-    {"setoverprint", opSetoverprint}, {"currentoverprint", opCurrentoverprint},
-    {"setsmoothness", opSetsmoothness}, {"currentsmoothness", opCurrentsmoothness},
+    {"initgraphics", opInitgraphics}, {"gstate", opGstate},
+    {"currentgstate", opCurrentgstate, 1, {operand::GState}},
+    {"setgstate", opSetgstate, 1, {operand::GState}},
+    {"setlinewidth", opSetlinewidth, 1, {Number}}, {"currentlinewidth", opCurrentlinewidth},
+    {"setlinecap", opSetlinecap, 1, {Integer}}, {"currentlinecap", opCurrentlinecap},
+    {"setlinejoin", opSetlinejoin, 1, {Integer}}, {"currentlinejoin", opCurrentlinejoin},
+    {"setmiterlimit", opSetmiterlimit, 1, {Number}}, {"currentmiterlimit", opCurrentmiterlimit},
+    {"setdash", opSetdash, 2, {Array, Number}}, {"currentdash", opCurrentdash},
+    {"setflat", opSetflat, 1, {Number}}, {"currentflat", opCurrentflat},
+    {"setstrokeadjust", opSetstrokeadjust, 1, {Boolean}}, {"currentstrokeadjust", opCurrentstrokeadjust},
+    {"setgray", opSetgray, 1, {Number}}, {"currentgray", opCurrentgray},
+    {"setrgbcolor", opSetrgbcolor, 3, {Number, Number, Number}}, {"currentrgbcolor", opCurrentrgbcolor},
+    {"sethsbcolor", opSethsbcolor, 3, {Number, Number, Number}}, {"currenthsbcolor", opCurrenthsbcolor},
+    {"setcmykcolor", opSetcmykcolor, 4, {Number, Number, Number, Number}},
+    {"currentcmykcolor", opCurrentcmykcolor},
+    {"setcolorspace", opSetcolorspace, 1}, {"currentcolorspace", opCurrentcolorspace},
+    {"setcolor", opSetcolor, 1}, {"currentcolor", opCurrentcolor},
+    {"settransfer", opSettransfer, 1, {Proc}}, {"currenttransfer", opCurrenttransfer},
+    {"setcolortransfer", opSetcolortransfer, 4, {Proc, Proc, Proc, Proc}, CountFirst},
+    {"currentcolortransfer", opCurrentcolortransfer},
+    {"setscreen", opSetscreen, 3, {Number, Number, Proc | Dict}, TopLast}, {"currentscreen", opCurrentscreen},
+    {"setcolorscreen", opSetcolorscreen, 12},
+    {"sethalftone", opSethalftone, 1, {Dict}}, {"currenthalftone", opCurrenthalftone},
+    {"setblackgeneration", opSetblackgeneration, 1, {Proc}},
+    {"currentblackgeneration", opCurrentblackgeneration},
+    {"setundercolorremoval", opSetundercolorremoval, 1, {Proc}},
+    {"currentundercolorremoval", opCurrentundercolorremoval},
+    {"setoverprint", opSetoverprint, 1, {Boolean}}, {"currentoverprint", opCurrentoverprint},
+    {"setsmoothness", opSetsmoothness, 1, {Number}}, {"currentsmoothness", opCurrentsmoothness},
     {"clipsave", opClipsave}, {"cliprestore", opCliprestore},
 };
 

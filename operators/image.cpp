@@ -315,6 +315,7 @@ void opImage(Interpreter& I) {
     startImage(I, job, 1);
     return;
   }
+  I.need(5);
   checkSource(I.operand(0));
   job->imageMatrix = matrixFromArray(I.operand(1));
   int64_t bits = I.integerOperand(2);
@@ -343,6 +344,7 @@ void opImagemask(Interpreter& I) {
     startImage(I, job, 1);
     return;
   }
+  I.need(5);
   checkSource(I.operand(0));
   job->imageMatrix = matrixFromArray(I.operand(1));
   job->maskPolarity = I.booleanOperand(2);
@@ -380,8 +382,9 @@ void opColorimage(Interpreter& I) {
   startImage(I, job, at + 4);
 }
 
+// image and imagemask take one dictionary or five operands (counted when the top is no dictionary).
 const OperatorDef kImageOperators[] = {
-    {"image", opImage}, {"imagemask", opImagemask}, {"colorimage", opColorimage},
+    {"image", opImage, 1}, {"imagemask", opImagemask, 1}, {"colorimage", opColorimage, 7},
 };
 
 }  // namespace

@@ -215,15 +215,20 @@ void opMin(Interpreter& I) {
   replaceTwo(I, I.operand(1).number() <= I.operand(0).number() ? I.operand(1) : I.operand(0));
 }
 
+using namespace operand;
 const OperatorDef kMathOperators[] = {
-    {"add", opAdd},     {"sub", opSub},   {"mul", opMul},   {"div", opDiv},
-    {"idiv", opIdiv},   {"mod", opMod},   {"abs", opAbs},   {"neg", opNeg},
-    {"ceiling", roundingOp<ceilingOf>},   {"floor", roundingOp<floorOf>},
-    {"round", roundingOp<roundHalfUp>},   {"truncate", roundingOp<truncateOf>},
-    {"sqrt", opSqrt},   {"atan", opAtan}, {"cos", opCos},   {"sin", opSin},
-    {"exp", opExp},     {"ln", opLn},     {"log", opLog},
-    {"rand", opRand},   {"srand", opSrand}, {"rrand", opRrand},
-    {".max", opMax},    {".min", opMin},
+    {"add", opAdd, 2, {Number, Number}},     {"sub", opSub, 2, {Number, Number}},
+    {"mul", opMul, 2, {Number, Number}},     {"div", opDiv, 2, {Number, Number}},
+    {"idiv", opIdiv, 2, {Integer, Integer}}, {"mod", opMod, 2, {Integer, Integer}},
+    {"abs", opAbs, 1, {Number}},             {"neg", opNeg, 1, {Number}},
+    {"ceiling", roundingOp<ceilingOf>, 1, {Number}}, {"floor", roundingOp<floorOf>, 1, {Number}},
+    {"round", roundingOp<roundHalfUp>, 1, {Number}}, {"truncate", roundingOp<truncateOf>, 1, {Number}},
+    {"sqrt", opSqrt, 1, {Number}},           {"atan", opAtan, 2, {Number, Number}},
+    {"cos", opCos, 1, {Number}},             {"sin", opSin, 1, {Number}},
+    {"exp", opExp, 2, {Number, Number}},     {"ln", opLn, 1, {Number}},
+    {"log", opLog, 1, {Number}},
+    {"rand", opRand},   {"srand", opSrand, 1, {Integer}}, {"rrand", opRrand},
+    {".max", opMax, 2, {Number, Number}, CountFirst},    {".min", opMin, 2, {Number, Number}, CountFirst},
 };
 
 }  // namespace

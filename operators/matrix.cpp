@@ -151,6 +151,7 @@ void transformOrStore(Interpreter& I, const Matrix& m, size_t operands) {
 
 // tx ty translate - ; tx ty matrix translate matrix
 void opTranslate(Interpreter& I) {
+  if (!I.operand(0).isNumber() || !I.operand(1).isNumber()) I.need(3);  // the matrix form
   size_t at = topIsMatrix(I) ? 1 : 0;
   Point t = pointOperand(I, at);
   transformOrStore(I, Matrix::translation(t.x, t.y), 2);
@@ -158,6 +159,7 @@ void opTranslate(Interpreter& I) {
 
 // sx sy scale - ; sx sy matrix scale matrix
 void opScale(Interpreter& I) {
+  if (!I.operand(0).isNumber() || !I.operand(1).isNumber()) I.need(3);  // the matrix form
   size_t at = topIsMatrix(I) ? 1 : 0;
   Point s = pointOperand(I, at);
   transformOrStore(I, Matrix::scaling(s.x, s.y), 2);
@@ -165,6 +167,7 @@ void opScale(Interpreter& I) {
 
 // angle rotate - ; angle matrix rotate matrix
 void opRotate(Interpreter& I) {
+  if (!I.operand(0).isNumber()) I.need(2);  // the matrix form
   size_t at = topIsMatrix(I) ? 1 : 0;
   double angle = I.numberOperand(at);
   transformOrStore(I, Matrix::rotation(angle), 1);
@@ -223,13 +226,21 @@ void mapPoint(Interpreter& I) {
   I.push(realResult(r.y));
 }
 
+// translate, scale and rotate take an optional matrix, so they declare the count of their short
+// form and count again when the top is not a number (as Ghostscript); transform and its kin
+// (x y [matrix]) check from the top down.
+using namespace operand;
+constexpr OperandTypes kPointOrMatrix = {Number, Number | Array};
 const OperatorDef kMatrixOperators[] = {
-    {"matrix", opMatrix}, {"initmatrix", opInitmatrix}, {"identmatrix", opIdentmatrix},
-    {"defaultmatrix", opDefaultmatrix}, {"currentmatrix", opCurrentmatrix}, {"setmatrix", opSetmatrix},
-    {"translate", opTranslate}, {"scale", opScale}, {"rotate", opRotate}, {"concat", opConcat},
-    {"concatmatrix", opConcatmatrix}, {"invertmatrix", opInvertmatrix},
-    {"transform", mapPoint<PointMap::Transform>}, {"dtransform", mapPoint<PointMap::DTransform>},
-    {"itransform", mapPoint<PointMap::ITransform>}, {"idtransform", mapPoint<PointMap::IDTransform>},
+    {"matrix", opMatrix}, {"initmatrix", opInitmatrix}, {"identmatrix", opIdentmatrix, 1},
+    {"defaultmatrix", opDefaultmatrix, 1}, {"currentmatrix", opCurrentmatrix, 1},
+    {"setmatrix", opSetmatrix, 1}, {"translate", opTranslate, 2}, {"scale", opScale, 2},
+    {"rotate", opRotate, 1}, {"concat", opConcat, 1}, {"concatmatrix", opConcatmatrix, 3},
+    {"invertmatrix", opInvertmatrix, 2},
+    {"transform", mapPoint<PointMap::Transform>, 2, kPointOrMatrix},
+    {"dtransform", mapPoint<PointMap::DTransform>, 2, kPointOrMatrix},
+    {"itransform", mapPoint<PointMap::ITransform>, 2, kPointOrMatrix},
+    {"idtransform", mapPoint<PointMap::IDTransform>, 2, kPointOrMatrix},
 };
 
 }  // namespace

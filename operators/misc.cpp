@@ -67,7 +67,7 @@ void opUsertime(Interpreter& I) {
 }
 
 // - null null is a value in systemdict; these accept settings that have no effect here.
-void opPopOne(Interpreter& I) { I.need(1); I.pop(); }
+void opPopOne(Interpreter& I) { I.pop(); }
 
 // ---- User objects (PLRM 3.7.6): the array UserObjects in userdict, indexed by small integers.
 
@@ -183,14 +183,16 @@ void opSetsystemparams(Interpreter& I) {
   I.pop();
 }
 
+using namespace operand;
 const OperatorDef kMiscOperators[] = {
-    {"defineuserobject", opDefineuserobject}, {"execuserobject", opExecuseruserobject},
-    {"undefineuserobject", opUndefineuserobject}, {"currentuserparams", opCurrentuserparams},
-    {"setuserparams", opSetuserparams}, {"currentsystemparams", opCurrentsystemparams},
-    {"setsystemparams", opSetsystemparams},
-    {"bind", opBind},         {"version", opVersion},       {"product", opProduct},
+    {"defineuserobject", opDefineuserobject, 2, {Integer, Any}},
+    {"execuserobject", opExecuseruserobject, 1, {Integer}},
+    {"undefineuserobject", opUndefineuserobject, 1, {Integer}},
+    {"currentuserparams", opCurrentuserparams}, {"setuserparams", opSetuserparams, 1, {Dict}},
+    {"currentsystemparams", opCurrentsystemparams}, {"setsystemparams", opSetsystemparams, 1, {Dict}},
+    {"bind", opBind, 1},      {"version", opVersion},       {"product", opProduct},
     {"revision", opRevision}, {"serialnumber", opSerialnumber}, {"languagelevel", opLanguagelevel},
-    {"realtime", opRealtime}, {"usertime", opUsertime},     {"echo", opPopOne},
+    {"realtime", opRealtime}, {"usertime", opUsertime},     {"echo", opPopOne, 1, {Boolean}},
 };
 
 }  // namespace

@@ -82,7 +82,9 @@ std::vector<std::array<double, 4>> rectangleOperands(Interpreter& I, size_t& con
     }
     consumed = 1;
   } else {
-    rects.push_back({I.numberOperand(3), I.numberOperand(2), I.numberOperand(1), I.numberOperand(0)});
+    // Checked from the top down, as Ghostscript does: `null rectfill` is a typecheck.
+    double h = I.numberOperand(0), w = I.numberOperand(1), y = I.numberOperand(2), x = I.numberOperand(3);
+    rects.push_back({x, y, w, h});
     consumed = 4;
   }
   return rects;
@@ -138,9 +140,10 @@ void opErasepage(Interpreter& I) {
   g.page.items.clear();
 }
 
+// The rectangle operators take four numbers or one array (or encoded string).
 const OperatorDef kPaintOperators[] = {
     {"fill", opFill}, {"eofill", opEofill}, {"stroke", opStroke}, {"strokepath", opStrokepath},
-    {"rectfill", opRectfill}, {"rectstroke", opRectstroke}, {"rectclip", opRectclip},
+    {"rectfill", opRectfill, 1}, {"rectstroke", opRectstroke, 1}, {"rectclip", opRectclip, 1},
     {"erasepage", opErasepage},
 };
 

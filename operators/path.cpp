@@ -25,13 +25,17 @@ constexpr size_t kMaxPathPoints = 20000000;
 // currentpoint and friends print the same digits.
 Point singlePrecision(Point p) { return {toSingle(p.x), toSingle(p.y)}; }
 
-Point toDevice(Interpreter& I, Point user) {
-  Point d = singlePrecision(G(I).gs.ctm.apply(user));
+// A device point about to enter the path, absolute or relative: kept at single precision and
+// within the coordinate limit.
+Point checkedDevicePoint(Point device) {
+  Point d = singlePrecision(device);
   if (!std::isfinite(d.x) || !std::isfinite(d.y)) throwError(ErrorCode::undefinedresult);
   if (std::fabs(d.x) > kMaxDeviceCoordinate || std::fabs(d.y) > kMaxDeviceCoordinate)
     throwError(ErrorCode::limitcheck);
   return d;
 }
+
+Point toDevice(Interpreter& I, Point user) { return checkedDevicePoint(G(I).gs.ctm.apply(user)); }
 
 void checkPathSize(Interpreter& I) {
   if (G(I).gs.path.points().size() >= kMaxPathPoints) throwError(ErrorCode::limitcheck);
@@ -67,9 +71,7 @@ void opMoveto(Interpreter& I) {
 Point relativeToCurrent(Interpreter& I, Point delta) {
   auto& g = G(I);
   if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
-  Point d = singlePrecision(g.gs.path.currentPoint() + g.gs.ctm.applyDelta(delta));
-  if (!std::isfinite(d.x) || !std::isfinite(d.y)) throwError(ErrorCode::undefinedresult);
-  return d;
+  return checkedDevicePoint(g.gs.path.currentPoint() + g.gs.ctm.applyDelta(delta));
 }
 
 // dx dy rmoveto -
@@ -115,10 +117,8 @@ void opRcurveto(Interpreter& I) {
   if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
   Point c = g.gs.path.currentPoint();
   const Matrix& m = g.gs.ctm;
-  Point d1 = singlePrecision(c + m.applyDelta(p1)), d2 = singlePrecision(c + m.applyDelta(p2)),
-        d3 = singlePrecision(c + m.applyDelta(p3));
-  for (Point p : {d1, d2, d3})
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throwError(ErrorCode::undefinedresult);
+  Point d1 = checkedDevicePoint(c + m.applyDelta(p1)), d2 = checkedDevicePoint(c + m.applyDelta(p2)),
+        d3 = checkedDevicePoint(c + m.applyDelta(p3));
   checkPathSize(I);
   g.gs.path.cubicTo(d1, d2, d3);
   I.pop(6);
@@ -263,14 +263,21 @@ void clipWith(Interpreter& I, graphics::FillRule rule) {
 void opClip(Interpreter& I) { clipWith(I, graphics::FillRule::NonZero); }
 void opEoclip(Interpreter& I) { clipWith(I, graphics::FillRule::EvenOdd); }
 
+using namespace operand;
+constexpr OperandTypes kPoint = {Number, Number};
+constexpr OperandTypes kThreePoints = {Number, Number, Number, Number, Number, Number};
+constexpr OperandTypes kFiveNumbers = {Number, Number, Number, Number, Number};
 const OperatorDef kPathOperators[] = {
-    {"newpath", opNewpath}, {"currentpoint", opCurrentpoint}, {"moveto", opMoveto},
-    {"rmoveto", opRmoveto}, {"lineto", opLineto}, {"rlineto", opRlineto}, {"curveto", opCurveto},
-    {"rcurveto", opRcurveto}, {"arc", arcOp<graphics::ArcDirection::CounterClockwise>},
-    {"arcn", arcOp<graphics::ArcDirection::Clockwise>}, {"arct", opArct}, {"arcto", opArcto},
+    {"newpath", opNewpath}, {"currentpoint", opCurrentpoint}, {"moveto", opMoveto, 2, kPoint},
+    {"rmoveto", opRmoveto, 2, kPoint}, {"lineto", opLineto, 2, kPoint},
+    {"rlineto", opRlineto, 2, kPoint}, {"curveto", opCurveto, 6, kThreePoints},
+    {"rcurveto", opRcurveto, 6, kThreePoints},
+    {"arc", arcOp<graphics::ArcDirection::CounterClockwise>, 5, kFiveNumbers},
+    {"arcn", arcOp<graphics::ArcDirection::Clockwise>, 5, kFiveNumbers},
+    {"arct", opArct, 5, kFiveNumbers}, {"arcto", opArcto, 5, kFiveNumbers},
     {"closepath", opClosepath}, {"flattenpath", opFlattenpath}, {"reversepath", opReversepath},
-    {"pathbbox", opPathbbox}, {"pathforall", opPathforall}, {"clippath", opClippath},
-    {"initclip", opInitclip}, {"clip", opClip}, {"eoclip", opEoclip},
+    {"pathbbox", opPathbbox}, {"pathforall", opPathforall, 4, {Proc, Proc, Proc, Proc}, CountFirst},
+    {"clippath", opClippath}, {"initclip", opInitclip}, {"clip", opClip}, {"eoclip", opEoclip},
 };
 
 }  // namespace

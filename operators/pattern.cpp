@@ -122,7 +122,6 @@ void readBBox(const Object& a, double out[4], bool lengthIsRange) {
 
 // dict matrix makepattern pattern
 void opMakepattern(Interpreter& I) {
-  Matrix m = matrixFromArray(I.operand(0));
   Object d = I.dictOperand(1);
   checkReadable(d);
   auto* store = I.vm.newExternal<PatternStore>();
@@ -136,6 +135,7 @@ void opMakepattern(Interpreter& I) {
   if (store->xStep == 0 || store->yStep == 0) throwError(ErrorCode::rangecheck);
   store->paintProc = requiredEntry(I, d, "PaintProc");
   if (!store->paintProc.isProcedure()) throwError(ErrorCode::typecheck);
+  Matrix m = matrixFromArray(I.operand(0));  // after the dictionary, as Ghostscript
 
   auto& g = G(I);
   store->matrix = concat(m, g.gs.ctm);
@@ -484,10 +484,11 @@ void opExecform(Interpreter& I) {
   // The form stays on the operand stack: it is the PaintProc's operand.
 }
 
+using namespace operand;
 const OperatorDef kPatternOperators[] = {
-    {"makepattern", opMakepattern},
-    {"setpattern", opSetpattern},
-    {"execform", opExecform},
+    {"makepattern", opMakepattern, 2, {Dict, Any}, CountFirst},
+    {"setpattern", opSetpattern, 1},
+    {"execform", opExecform, 1, {Dict}},
 };
 
 }  // namespace

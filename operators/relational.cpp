@@ -28,7 +28,6 @@ bool psEqual(Interpreter& I, const Object& a, const Object& b) {
 
 // any1 any2 eq bool
 void opEq(Interpreter& I) {
-  I.need(2);
   bool r = psEqual(I, I.operand(1), I.operand(0));
   I.pop();
   I.operand(0) = Object::makeBool(r);
@@ -36,7 +35,6 @@ void opEq(Interpreter& I) {
 
 // any1 any2 ne bool
 void opNe(Interpreter& I) {
-  I.need(2);
   bool r = !psEqual(I, I.operand(1), I.operand(0));
   I.pop();
   I.operand(0) = Object::makeBool(r);
@@ -112,12 +110,20 @@ void opBitshift(Interpreter& I) {
   I.operand(0) = Object::makeInt(r);
 }
 
+using namespace operand;
+constexpr OperandMask kComparable = Number | String;
+constexpr OperandMask kLogical = Boolean | Integer;
 const OperatorDef kRelationalOperators[] = {
-    {"eq", opEq}, {"ne", opNe},
-    {"ge", comparisonOp<isGe>}, {"gt", comparisonOp<isGt>},
-    {"le", comparisonOp<isLe>}, {"lt", comparisonOp<isLt>},
-    {"and", logicOp<Logic::And>}, {"or", logicOp<Logic::Or>}, {"xor", logicOp<Logic::Xor>},
-    {"not", opNot}, {"bitshift", opBitshift},
+    {"eq", opEq, 2}, {"ne", opNe, 2},
+    {"ge", comparisonOp<isGe>, 2, {kComparable, kComparable}},
+    {"gt", comparisonOp<isGt>, 2, {kComparable, kComparable}, CountFirst},  // as gs: gt and le
+    {"le", comparisonOp<isLe>, 2, {kComparable, kComparable}, CountFirst},  // count first
+
+    {"lt", comparisonOp<isLt>, 2, {kComparable, kComparable}},
+    {"and", logicOp<Logic::And>, 2, {kLogical, kLogical}},
+    {"or", logicOp<Logic::Or>, 2, {kLogical, kLogical}},
+    {"xor", logicOp<Logic::Xor>, 2, {kLogical, kLogical}},
+    {"not", opNot, 1, {kLogical}}, {"bitshift", opBitshift, 2, {Integer, Integer}},
 };
 
 }  // namespace

@@ -432,35 +432,42 @@ void opCharpath(Interpreter& I) {
 
 // wx wy setcharwidth -
 void opSetcharwidth(Interpreter& I) {
-  double wy = I.numberOperand(0), wx = I.numberOperand(1);
   if (type3Jobs().empty()) throwError(ErrorCode::undefined);
+  double wy = I.numberOperand(0), wx = I.numberOperand(1);
   type3Jobs().back()->type3Width = {wx, wy};
   I.pop(2);
 }
 
 // wx wy llx lly urx ury setcachedevice -
 void opSetcachedevice(Interpreter& I) {
+  if (type3Jobs().empty()) throwError(ErrorCode::undefined);
   for (int i = 0; i < 6; ++i) I.numberOperand(i);
   double wy = I.numberOperand(4), wx = I.numberOperand(5);
-  if (type3Jobs().empty()) throwError(ErrorCode::undefined);
   type3Jobs().back()->type3Width = {wx, wy};
   I.pop(6);
 }
 
 // w0x w0y llx lly urx ury w1x w1y vx vy setcachedevice2 -
 void opSetcachedevice2(Interpreter& I) {
+  if (type3Jobs().empty()) throwError(ErrorCode::undefined);
   for (int i = 0; i < 10; ++i) I.numberOperand(i);
   double wy = I.numberOperand(8), wx = I.numberOperand(9);
-  if (type3Jobs().empty()) throwError(ErrorCode::undefined);
   type3Jobs().back()->type3Width = {wx, wy};
   I.pop(10);
 }
 
+using namespace operand;
+// setcharwidth and the setcachedevices first ask whether a glyph is being built (undefined
+// outside one, as in Ghostscript), so they count their operands themselves.
 const OperatorDef kShowOperators[] = {
-    {"show", opShow}, {"ashow", opAshow}, {"widthshow", opWidthshow}, {"awidthshow", opAwidthshow},
-    {"kshow", opKshow}, {"cshow", opCshow}, {"xshow", xyShow<ShowMode::Xshow>},
-    {"yshow", xyShow<ShowMode::Yshow>}, {"xyshow", xyShow<ShowMode::Xyshow>},
-    {"glyphshow", opGlyphshow}, {"stringwidth", opStringwidth}, {"charpath", opCharpath},
+    {"show", opShow, 1, {String}}, {"ashow", opAshow, 3, {Number, Number, String}, TopLast},
+    {"widthshow", opWidthshow, 4, {Number, Number, Integer, String}},
+    {"awidthshow", opAwidthshow, 6, {Number, Number, Integer, Number, Number, String}},
+    {"kshow", opKshow, 2, {Proc, String}}, {"cshow", opCshow, 2, {Proc, String}, CountFirst},
+    {"xshow", xyShow<ShowMode::Xshow>, 2}, {"yshow", xyShow<ShowMode::Yshow>, 2},
+    {"xyshow", xyShow<ShowMode::Xyshow>, 2},
+    {"glyphshow", opGlyphshow, 1, {Name}}, {"stringwidth", opStringwidth, 1, {String}},
+    {"charpath", opCharpath, 2, {String, Boolean}},
     {"setcharwidth", opSetcharwidth}, {"setcachedevice", opSetcachedevice},
     {"setcachedevice2", opSetcachedevice2},
 };

@@ -604,12 +604,13 @@ void opSpeedlines(Interpreter& I) {
   I.pushExec(proc);
 }
 
+using namespace operand;
 const OperatorDef kSkeletalOperators[] = {
-    {"defstroke", opDefstroke},           {"setstroke", opSetstroke},
-    {"currentstroke", opCurrentstroke},   {"setstrokewidth", opSetstrokewidth},
-    {"currentstrokewidth", opCurrentstrokewidth}, {"setstrokeshear", opSetstrokeshear},
-    {"currentstrokeshear", opCurrentstrokeshear}, {"catmullrom", opCatmullrom},
-    {"speedlines", opSpeedlines},
+    {"defstroke", opDefstroke, 2, {Name | String, Dict}}, {"setstroke", opSetstroke, 1},
+    {"currentstroke", opCurrentstroke},   {"setstrokewidth", opSetstrokewidth, 1},
+    {"currentstrokewidth", opCurrentstrokewidth}, {"setstrokeshear", opSetstrokeshear, 1, {Number}},
+    {"currentstrokeshear", opCurrentstrokeshear}, {"catmullrom", opCatmullrom, 2, {Array, Number}},
+    {"speedlines", opSpeedlines, 3, {Proc, Array, Dict}},
 };
 
 }  // namespace

@@ -12,11 +12,10 @@ using namespace interp;
 namespace {
 
 // any pop -
-void opPop(Interpreter& I) { I.need(1); I.pop(); }
+void opPop(Interpreter& I) { I.pop(); }
 
 // any1 any2 exch any2 any1
 void opExch(Interpreter& I) {
-  I.need(2);
   std::swap(I.operand(0), I.operand(1));
 }
 
@@ -80,10 +79,12 @@ void opClearToMark(Interpreter& I) { I.pop(markDepth(I) + 1); }
 // mark obj1 ... objn counttomark mark obj1 ... objn n
 void opCountToMark(Interpreter& I) { I.push(Object::makeInt(static_cast<int64_t>(markDepth(I)))); }
 
+using namespace operand;
 const OperatorDef kStackOperators[] = {
-    {"pop", opPop},     {"exch", opExch},   {"dup", opDup},
-    {"index", opIndex}, {"roll", opRoll},   {"clear", opClear},     {"count", opCount},
-    {"mark", opMark},   {"cleartomark", opClearToMark}, {"counttomark", opCountToMark},
+    {"pop", opPop, 1},          {"exch", opExch, 2},     {"dup", opDup, 1},
+    {"index", opIndex, 1, {Integer}},   {"roll", opRoll, 2, {Integer, Integer}, CountFirst},
+    {"clear", opClear},         {"count", opCount},      {"mark", opMark},
+    {"cleartomark", opClearToMark},     {"counttomark", opCountToMark},
 };
 
 }  // namespace

@@ -103,8 +103,12 @@ void opToken(Interpreter& I) {
   }
 }
 
+using namespace operand;
 const OperatorDef kStringOperators[] = {
-    {"string", opString}, {"anchorsearch", opAnchorsearch}, {"search", opSearch}, {"token", opToken},
+    {"string", opString, 1, {Integer}},
+    {"anchorsearch", opAnchorsearch, 2, {String, String}},
+    {"search", opSearch, 2, {String, String}, CountFirst},
+    {"token", opToken, 1, {String | File}},
 };
 
 }  // namespace

@@ -160,9 +160,9 @@ void opCvs(Interpreter& I) {
 
 // num radix string cvrs substring
 void opCvrs(Interpreter& I) {
-  Object dest = I.stringOperand(0);
-  int64_t radix = I.integerOperand(1);
+  int64_t radix = I.integerOperand(1);  // the radix first, as Ghostscript
   if (radix < 2 || radix > 36) throwError(ErrorCode::rangecheck);
+  Object dest = I.stringOperand(0);
   // Ghostscript reports a value that is not a number as out of range, not as the wrong type.
   if (!I.operand(2).isNumber()) throwError(ErrorCode::rangecheck);
   double value = I.numberOperand(2);
@@ -190,11 +190,15 @@ void opCvrs(Interpreter& I) {
   I.operand(0) = dest;
 }
 
+using namespace operand;
+// cvrs looks at its radix (type and range), then its string, before it counts its number.
 const OperatorDef kTypeOperators[] = {
-    {"type", opType},       {"cvlit", opCvlit},       {"cvx", opCvx},         {"xcheck", opXcheck},
-    {"executeonly", opExecuteonly}, {"noaccess", opNoaccess}, {"readonly", opReadonly},
-    {"rcheck", opRcheck},   {"wcheck", opWcheck},     {"cvi", opCvi},         {"cvr", opCvr},
-    {"cvn", opCvn},         {"cvs", opCvs},           {"cvrs", opCvrs},
+    {"type", opType, 1},    {"cvlit", opCvlit, 1},   {"cvx", opCvx, 1},   {"xcheck", opXcheck, 1},
+    {"executeonly", opExecuteonly, 1}, {"noaccess", opNoaccess, 1}, {"readonly", opReadonly, 1},
+    {"rcheck", opRcheck, 1}, {"wcheck", opWcheck, 1},
+    {"cvi", opCvi, 1, {Number | String}}, {"cvr", opCvr, 1, {Number | String}},
+    {"cvn", opCvn, 1, {String}}, {"cvs", opCvs, 2, {Any, String}},
+    {"cvrs", opCvrs, 2, {Integer, Any}, CountFirst},
 };
 
 }  // namespace

@@ -375,13 +375,14 @@ void opInustroke(Interpreter& I) {
   pushOverlap(I, painted, FillRule::NonZero, aperture);
 }
 
+using namespace operand;
 const OperatorDef kUserPathOperators[] = {
-    {"uappend", opUappend},     {"upath", opUpath},         {"ufill", opUfill},
-    {"ueofill", opUeofill},     {"ustroke", opUstroke},     {"ustrokepath", opUstrokepath},
-    {"setbbox", opSetbbox},     {"ucache", opUcache},       {"ucachestatus", opUcachestatus},
-    {"setucacheparams", opSetucacheparams},
-    {"infill", opInfill},       {"ineofill", opIneofill},   {"instroke", opInstroke},
-    {"inufill", opInufill},     {"inueofill", opInueofill}, {"inustroke", opInustroke},
+    {"uappend", opUappend, 1},  {"upath", opUpath, 1, {Boolean}}, {"ufill", opUfill, 1},
+    {"ueofill", opUeofill, 1},  {"ustroke", opUstroke, 1},  {"ustrokepath", opUstrokepath, 1},
+    {"setbbox", opSetbbox, 4, {Number, Number, Number, Number}}, {"ucache", opUcache},
+    {"ucachestatus", opUcachestatus}, {"setucacheparams", opSetucacheparams},
+    {"infill", opInfill, 1},    {"ineofill", opIneofill, 1}, {"instroke", opInstroke, 1},
+    {"inufill", opInufill, 1},  {"inueofill", opInueofill, 1}, {"inustroke", opInustroke, 1},
 };
 
 }  // namespace

@@ -85,11 +85,14 @@ void opSetvmthreshold(Interpreter& I) {
 
 // The Display PostScript names for global VM: setshared, currentshared, scheck and shareddict
 // are setglobal, currentglobal, gcheck and globaldict, as in Ghostscript.
+using namespace operand;
 const OperatorDef kVmOperators[] = {
-    {"save", opSave},           {"restore", opRestore},   {"vmstatus", opVmstatus},
-    {"setglobal", opSetglobal}, {"currentglobal", opCurrentglobal}, {"gcheck", opGcheck},
-    {"vmreclaim", opVmreclaim}, {"setvmthreshold", opSetvmthreshold},
-    {"setshared", opSetglobal}, {"currentshared", opCurrentglobal}, {"scheck", opGcheck},
+    {"save", opSave},           {"restore", opRestore, 1, {Save}}, {"vmstatus", opVmstatus},
+    {"setglobal", opSetglobal, 1, {Boolean}}, {"currentglobal", opCurrentglobal},
+    {"gcheck", opGcheck, 1},    {"vmreclaim", opVmreclaim, 1, {Integer}},
+    {"setvmthreshold", opSetvmthreshold, 1, {Integer}},
+    {"setshared", opSetglobal, 1, {Boolean}}, {"currentshared", opCurrentglobal},
+    {"scheck", opGcheck, 1},
 };
 
 }  // namespace
