@@ -28,3 +28,5 @@ add_library(sinew_operators
 )
 sinew_headers(sinew_operators PUBLIC operators)
 target_link_libraries(sinew_operators PUBLIC sinew_interp sinew_graphics sinew_paint sinew_skeletal sinew_fonts)
+
+add_subdirectory(tests)

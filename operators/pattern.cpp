@@ -88,7 +88,6 @@ void readBBox(const Object& a, double out[4], bool lengthIsRange) {
 
 // dict matrix makepattern pattern
 void opMakepattern(Interpreter& I) {
-  Matrix m = matrixFromArray(I.operand(0));
   Object d = I.dictOperand(1);
   checkReadable(d);
   auto* store = I.vm.newExternal<PatternStore>();
@@ -103,6 +102,7 @@ void opMakepattern(Interpreter& I) {
   if (tiles.xStep == 0 || tiles.yStep == 0) throwError(ErrorCode::rangecheck);
   store->paintProc = requiredEntry(I, d, "PaintProc");
   if (!store->paintProc.isProcedure()) throwError(ErrorCode::typecheck);
+  Matrix m = matrixFromArray(I.operand(0));  // after the dictionary, as Ghostscript
 
   auto& g = G(I);
   tiles.matrix = concat(m, g.gs.ctm);
@@ -328,10 +328,11 @@ void opExecform(Interpreter& I) {
   // The form stays on the operand stack: it is the PaintProc's operand.
 }
 
+using namespace operand;
 const OperatorDef kPatternOperators[] = {
-    {"makepattern", opMakepattern},
-    {"setpattern", opSetpattern},
-    {"execform", opExecform},
+    {"makepattern", opMakepattern, 2, {Dict, Any}, CountFirst},
+    {"setpattern", opSetpattern, 1},
+    {"execform", opExecform, 1, {Dict}},
 };
 
 }  // namespace
