@@ -87,6 +87,7 @@ OperatorId Interpreter::registerOperator(std::string_view name, OperatorFn fn, M
   entry.cleanup = cleanup;
   entry.name = std::string(name);
   operators_.push_back(std::move(entry));
+  dispatch_.push_back({fn});
   if (!name.empty() && name[0] != '%')
     dictPut(vm, systemdict.dict, Object::makeName(nameId, false), Object::makeOperator(id));
   return id;
@@ -104,6 +105,14 @@ OperatorId Interpreter::registerOperator(const OperatorDef& def) {
   for (size_t i = 0; e.typed && i < kMaxTypedOperands; ++i)
     complete = complete && (def.types[i] != 0) == (i < def.arity);
   if (!complete) throw std::logic_error(std::string("bad operand signature for ") + def.name);
+  OperatorDispatch& d = dispatch_[id];
+  d.arity = e.arity;
+  d.typed = e.typed;
+  for (size_t i = 0; e.typed && i < e.arity; ++i) {  // i places below the top
+    OperandMask mask = def.types[e.arity - 1 - i];
+    d.masks[i] = static_cast<uint16_t>(mask & operand::Any);
+    if (mask & operand::kExecutableOnly) d.executableOnly |= static_cast<uint16_t>(1u << i);
+  }
   return id;
 }
 
@@ -282,23 +291,22 @@ void Interpreter::execute(const Object& o) {
 // checked here, so the operator itself may assume its signature.
 void Interpreter::executeOperator(const Object& op) {
   command_ = op;
-  const OperatorEntry& e = operators_[op.op];
-  if (ostack_.size() < e.arity) [[unlikely]] raiseOperandError(e);
-  if (e.typed && !operandsMatch(e)) [[unlikely]] raiseOperandError(e);
-  e.fn(*this);
+  const OperatorDispatch& d = dispatch_[op.op];
+  if (ostack_.size() < d.arity) [[unlikely]] raiseOperandError(operators_[op.op]);
+  if (d.typed) {
+    const Object* top = ostack_.end() - 1;
+    bool ok = true;
+    for (unsigned i = 0; i < d.arity; ++i) ok &= (d.masks[i] >> static_cast<unsigned>(top[-int(i)].type)) & 1;
+    for (unsigned bits = d.executableOnly, i = 0; bits; bits >>= 1, ++i)
+      if (bits & 1) ok &= top[-int(i)].isExecutable();
+    if (!ok) [[unlikely]] raiseOperandError(operators_[op.op]);
+  }
+  d.fn(*this);
 }
 
 static bool operandMatches(const Object& o, OperandMask mask) {
   if (!(mask & operand::of(o.type))) return false;
   return !(mask & operand::kExecutableOnly) || o.isExecutable();
-}
-
-// Every declared operand is present (the count has been checked) and of its type.
-bool Interpreter::operandsMatch(const OperatorEntry& e) const {
-  const Object* deepest = ostack_.end() - e.arity;
-  for (size_t i = 0; i < e.arity; ++i)
-    if (!operandMatches(deepest[i], e.types[i])) return false;
-  return true;
 }
 
 // Too few operands, or one of the wrong type: the error Ghostscript gives (see OperandOrder).

@@ -243,7 +243,6 @@ class Interpreter {
  private:
   void executeOperator(const Object& op);
   [[noreturn]] void raiseOperandError(const OperatorEntry& e) const;
-  bool operandsMatch(const OperatorEntry& e) const;
   bool stepArray(Object& top);
   bool stepFileOrString(Object& top);
   void checkBudgets();
@@ -262,6 +261,16 @@ class Interpreter {
   static constexpr size_t kLookupCacheSize = 1024;
   mutable std::array<CachedLookup, kLookupCacheSize> lookupCache_{};
   std::vector<OperatorEntry> operators_;
+  // What the dispatcher reads on every call, by operator id, packed in 32 bytes: the masks are
+  // top first, one bit per Type; bit i of executableOnly asks operand i for the executable flag.
+  struct OperatorDispatch {
+    OperatorFn fn;
+    uint8_t arity = 0;
+    bool typed = false;
+    uint16_t executableOnly = 0;
+    std::array<uint16_t, kMaxTypedOperands> masks{};
+  };
+  std::vector<OperatorDispatch> dispatch_;
   std::unordered_map<std::type_index, std::unique_ptr<Extension>> extensions_;
   std::vector<std::type_index> extensionOrder_;
   Object command_;
