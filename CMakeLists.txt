@@ -10,11 +10,19 @@ endif()
 
 option(SINEW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SINEW_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(SINEW_TSAN "Build with ThreadSanitizer (CI builds only the band renderer's tests)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(SINEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(SINEW_TSAN)
+  if(SINEW_SANITIZE)
+    message(FATAL_ERROR "SINEW_TSAN and SINEW_SANITIZE cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 enable_testing()
@@ -25,7 +33,9 @@ set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
 find_package(Threads REQUIRED)
 
 # One library per folder; each lists only the layers below it, so the build enforces the
-# direction of dependency: graphics <- skeletal, raster, vector, fonts <- operators -> interp; cli on top.
+# direction of dependency: graphics <- skeletal, raster, vector, fonts <- operators -> interp; cli on top;
+# files (output files) is beneath raster and vector.
+add_subdirectory(files)
 add_subdirectory(graphics)
 add_subdirectory(skeletal)
 add_subdirectory(raster)

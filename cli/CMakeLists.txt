@@ -23,3 +23,5 @@ install(TARGETS sinew sinew_imageio
 add_test(NAME cli.image_module COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/image_module_test.sh $<TARGET_FILE:sinew>)
 add_test(NAME cli.gif_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gif_test.sh $<TARGET_FILE:sinew>)
 set_tests_properties(cli.gif_output PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME cli.output_targets COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/output_targets_test.sh $<TARGET_FILE:sinew>)
+set_tests_properties(cli.output_targets PROPERTIES TIMEOUT 300)

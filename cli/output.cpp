@@ -12,6 +12,13 @@ namespace sinew::cli {
 
 namespace {
 
+// Why page `pageNumber` could not be rendered: its size, else (it could be) memory.
+std::string renderFailure(const graphics::Page& page, int pageNumber) {
+  std::string why = raster::whyCannotRender(page);
+  return "cannot render page " + std::to_string(pageNumber) + ": " +
+         (why.empty() ? "out of memory" : why);
+}
+
 raster::RenderOptions renderOptions(const Options& o) {
   raster::RenderOptions r;
   r.threads = o.threads;
@@ -43,7 +50,7 @@ class RasterOutput final : public PageOutput {
     r.transparentBackground = format_.channels == raster::ChannelLayout::RGBA;
     raster::RenderToFileResult result =
         raster::renderToFile(page, r, pathForPage(pageNumber), format_);
-    if (!result.rendered) return "cannot render page " + std::to_string(pageNumber);
+    if (!result.rendered) return renderFailure(page, pageNumber);
     return result.error;
   }
 
@@ -60,7 +67,7 @@ class AnimationOutput final : public PageOutput {
  protected:
   std::string writePage(const graphics::Page& page, int pageNumber) override {
     raster::Image image = raster::renderPage(page, renderOptions(options_));
-    if (image.width == 0) return "cannot render page " + std::to_string(pageNumber);
+    if (image.width == 0) return renderFailure(page, pageNumber);
     return writer_.addFrame(image);
   }
   std::string finishOutput() override { return writer_.finish(); }

@@ -1,12 +1,17 @@
 # libFuzzer targets. Configure with
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON
-# and run them with fuzz/run-all.sh SECONDS.
+# and run them with fuzz/run-all.sh SECONDS (the charstring fuzzer is built in fonts/).
 set(SINEW_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined)
 
 # The libraries under test get libFuzzer's coverage instrumentation.
-foreach(library sinew_graphics sinew_skeletal sinew_raster sinew_fonts sinew_vector sinew_interp sinew_operators)
+foreach(library sinew_files sinew_graphics sinew_skeletal sinew_raster sinew_fonts sinew_vector sinew_interp sinew_operators)
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
+
+# What the whole-program fuzzers share: the job they run in, the operator-program encoding.
+add_library(sinew_fuzz_support STATIC fuzz_job.cpp program_encoding.cpp)
+target_compile_options(sinew_fuzz_support PRIVATE -fsanitize=fuzzer-no-link)
+target_link_libraries(sinew_fuzz_support PUBLIC sinew_operators sinew_raster)
 
 function(sinew_fuzzer name)
   add_executable(sinew_${name}_fuzzer ${name}_fuzzer.cpp)
@@ -16,5 +21,10 @@ function(sinew_fuzzer name)
 endfunction()
 
 sinew_fuzzer(scanner sinew_interp)
-sinew_fuzzer(interpreter sinew_operators sinew_raster)
+sinew_fuzzer(interpreter sinew_fuzz_support)
+sinew_fuzzer(program sinew_fuzz_support)
 sinew_fuzzer(skeletal sinew_skeletal)
+
+# Translates PostScript files into seeds for the program fuzzer (fuzz/run-all.sh runs it).
+add_executable(sinew_program_seeds program_seeds.cpp)
+target_link_libraries(sinew_program_seeds PRIVATE sinew_fuzz_support)

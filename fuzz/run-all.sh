@@ -1,6 +1,7 @@
 #!/bin/sh
-# Runs every libFuzzer target for SECONDS (default 60) each, one after the other, seeded from
-# the test suite and the shared corpus (read in place; new inputs go to a scratch directory).
+# Runs every libFuzzer target (scanner, interpreter, program, skeletal, charstring) for SECONDS
+# (default 60) each, one after the other, seeded from the test suite and the shared corpus (read
+# in place; new inputs go to a scratch directory).
 # Builds build-fuzz first if needed. Exits non-zero as soon as a target finds a crash.
 set -eu
 seconds=${1:-60}
@@ -13,23 +14,37 @@ if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
         -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 fi
-ninja -C "$build" -j"${SINEW_FUZZ_JOBS:-1}" sinew_scanner_fuzzer sinew_interpreter_fuzzer sinew_skeletal_fuzzer
+ninja -C "$build" -j"${SINEW_FUZZ_JOBS:-1}" sinew_scanner_fuzzer sinew_interpreter_fuzzer \
+  sinew_program_fuzzer sinew_program_seeds sinew_skeletal_fuzzer sinew_fonts_charstring_fuzzer
 
 ps_seeds="$root/testsuite/ops $root/testsuite/conformance $root/testsuite/security $root/testsuite/hostile"
 [ -d "$corpus_ps" ] && ps_seeds="$ps_seeds $corpus_ps"
 
+# run NAME BINARY SEEDS...: the fuzzer BINARY for $seconds s, its corpus in $work/NAME.
 run() {
-  name=$1; shift
+  name=$1; binary=$2; shift 2
   mkdir -p "$work/$name/corpus" "$work/$name/artifacts"
   echo "== $name: $seconds s"
   # -close_fd_mask=1: the programs' own output (error reports, print) is not wanted here.
-  "$build/fuzz/sinew_${name}_fuzzer" "$work/$name/corpus" "$@" \
+  "$binary" "$work/$name/corpus" "$@" \
       -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=2048 \
       -close_fd_mask=1 -artifact_prefix="$work/$name/artifacts/" -print_final_stats=1
 }
 
+# The operator-program fuzzer's input is its own encoding: its seeds are the PostScript seeds
+# translated (fuzz/program_seeds.cpp), made once.
+program_seeds="$work/program/seeds"
+if [ ! -d "$program_seeds" ]; then
+  mkdir -p "$program_seeds"
+  # shellcheck disable=SC2086
+  find $ps_seeds -maxdepth 1 -type f \( -name '*.ps' -o -name '*.eps' \) \
+    -exec "$build/fuzz/sinew_program_seeds" "$program_seeds" {} + >/dev/null
+fi
+
 # shellcheck disable=SC2086
-run scanner $ps_seeds
+run scanner "$build/fuzz/sinew_scanner_fuzzer" $ps_seeds
 # shellcheck disable=SC2086
-run interpreter $ps_seeds
-run skeletal
+run interpreter "$build/fuzz/sinew_interpreter_fuzzer" $ps_seeds
+run program "$build/fuzz/sinew_program_fuzzer" "$program_seeds"
+run skeletal "$build/fuzz/sinew_skeletal_fuzzer"
+run charstring "$build/fonts/sinew_fonts_charstring_fuzzer"

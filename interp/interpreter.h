@@ -93,6 +93,7 @@ class Interpreter {
   OperatorId registerOperator(std::string_view name, OperatorFn fn, MarkerKind marker = MarkerKind::None,
                               OperatorFn cleanup = nullptr);
   const OperatorEntry& operatorEntry(OperatorId id) const { return operators_[id]; }
+  size_t operatorCount() const { return operators_.size(); }  // ids are 0 .. count - 1
   Object operatorObject(std::string_view name) const;  // an already registered operator
 
   // ---- Operand stack ----------------------------------------------------------------------

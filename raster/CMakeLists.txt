@@ -38,7 +38,7 @@ add_library(sinew_raster
 )
 target_include_directories(sinew_raster PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(PNG REQUIRED)
-target_link_libraries(sinew_raster PUBLIC sinew_graphics PRIVATE PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(sinew_raster PUBLIC sinew_graphics sinew_files PRIVATE PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 set_source_files_properties(imageio_loader.cpp PROPERTIES COMPILE_DEFINITIONS
   "SINEW_IMAGEIO_MODULE_NAME=\"$<TARGET_FILE_NAME:sinew_imageio>\";SINEW_IMAGEIO_FROM_BINDIR=\"${_imageio_from_bindir}\";SINEW_IMAGEIO_INSTALL_DIR=\"${CMAKE_INSTALL_PREFIX}/${SINEW_MODULE_INSTALL_DIR}\"")
 

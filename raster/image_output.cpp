@@ -1,9 +1,7 @@
 #include "raster/image_output.h"
 
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -134,14 +132,6 @@ void linearHalfSamples(const In* src, size_t count, ChannelLayout layout, uint16
   }
 }
 
-std::string temporaryPathFor(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  std::filesystem::path target(path);
-  std::string name = "." + target.filename().string() + ".sinew-" + std::to_string(getpid()) + "-" +
-                     std::to_string(counter++) + ".tmp";
-  return (target.parent_path() / name).string();
-}
-
 // What is really written: JPEG is 8-bit RGB or gray, depths other than 16 are 8.
 OutputFormat effectiveFormat(const OutputFormat& requested) {
   OutputFormat format = requested;
@@ -263,21 +253,22 @@ class ModuleEncoder final : public ImageFileWriter::Encoder {
   void* output_;
 };
 
-std::unique_ptr<ImageFileWriter::Encoder> openEncoder(const std::string& temporary,
+std::unique_ptr<ImageFileWriter::Encoder> openEncoder(const std::string& path, int descriptor,
                                                       const OutputFormat& format, int width,
                                                       int height, double xResolution,
                                                       double yResolution, std::string& error) {
   if (format.type == FileType::PNG) {
     PngSettings settings{width, height, channelCount(format.channels), format.bitsPerChannel,
                          xResolution, yResolution};
-    std::unique_ptr<PngEncoder> png = PngEncoder::open(temporary, settings, error);
+    std::unique_ptr<PngEncoder> png = PngEncoder::open(descriptor, settings, error);
     if (!png) return nullptr;
     return std::make_unique<PngFileEncoder>(std::move(png));
   }
   const imageio::Functions* module = imageio::functions(error);
   if (!module) return nullptr;
   imageio::EncodeRequest request;
-  request.path = &temporary;
+  request.path = &path;
+  request.descriptor = descriptor;
   request.format = format;
   request.width = width;
   request.height = height;
@@ -299,18 +290,19 @@ ImageFileWriter::ImageFileWriter(const std::string& path, const OutputFormat& fo
     fail("nothing to write (empty image)");
     return;
   }
-  temporary_ = temporaryPathFor(path);
+  if (std::string error = file_.open(path); !error.empty()) {
+    error_ = error;
+    return;
+  }
   std::string error;
-  encoder_ = openEncoder(temporary_, format_, width, height, xResolution, yResolution, error);
+  encoder_ = openEncoder(path, file_.descriptor(), format_, width, height, xResolution,
+                         yResolution, error);
   if (!encoder_) fail(error);
 }
 
 ImageFileWriter::~ImageFileWriter() {
-  encoder_.reset();
-  if (!temporary_.empty()) {
-    std::error_code ec;
-    std::filesystem::remove(temporary_, ec);
-  }
+  encoder_.reset();  // closes what it holds of the file before the file goes
+  file_.abandon();
 }
 
 std::string ImageFileWriter::fail(const std::string& message) {
@@ -367,11 +359,12 @@ std::string ImageFileWriter::finish() {
   if (!error_.empty()) return error_;
   if (rowsWritten_ != height_) return fail("the image is incomplete");
   std::string error = encoder_->close();
+  encoder_.reset();
   if (!error.empty()) return fail(error);
-  std::error_code ec;
-  std::filesystem::rename(temporary_, path_, ec);
-  if (ec) return fail(ec.message());
-  temporary_.clear();
+  if (std::string committed = file_.commit(); !committed.empty()) {
+    error_ = committed;
+    return error_;
+  }
   return {};
 }
 
@@ -391,7 +384,7 @@ AnimationWriter::AnimationWriter(std::string path, int framesPerSecond)
     : path_(std::move(path)), delay_(delayCentiseconds(framesPerSecond)) {}
 
 AnimationWriter::~AnimationWriter() {
-  if (!temporary_.empty()) abandon({});
+  encoder_.reset();  // closes what it holds of the file before the file goes
 }
 
 int AnimationWriter::delayCentiseconds(int framesPerSecond) {
@@ -400,12 +393,8 @@ int AnimationWriter::delayCentiseconds(int framesPerSecond) {
 }
 
 std::string AnimationWriter::abandon(const std::string& error) {
-  encoder_.reset();  // closes the file
-  if (!temporary_.empty()) {
-    std::error_code ec;
-    std::filesystem::remove(temporary_, ec);
-    temporary_.clear();
-  }
+  encoder_.reset();  // closes what it holds of the file
+  file_.abandon();
   state_ = State::Failed;
   return error.empty() ? error : path_ + ": " + error;
 }
@@ -419,11 +408,22 @@ std::string AnimationWriter::addFrame(const Image& image) {
     std::string error;
     const imageio::Functions* module = imageio::functions(error);
     if (!module) return abandon(error);
+    if (static_cast<long long>(image.width) * image.height > kMaxGifFramePixels) {
+      return abandon("a GIF frame holds at most " + std::to_string(kMaxGifFramePixels) +
+                     " pixels (OpenImageIO's GIF writer fails beyond), this page has " +
+                     std::to_string(image.width) + " x " + std::to_string(image.height) +
+                     ": lower the resolution");
+    }
+    if (std::string opened = file_.open(path_); !opened.empty()) {
+      state_ = State::Failed;
+      return opened;
+    }
     width_ = image.width;
     height_ = image.height;
-    temporary_ = temporaryPathFor(path_);
     imageio::AnimationRequest request;
-    request.path = &temporary_;
+    request.path = &path_;
+    request.descriptor = file_.descriptor();
+    request.readable = !file_.writesThrough();
     request.width = width_;
     request.height = height_;
     request.delayCentiseconds = delay_;
@@ -455,13 +455,11 @@ std::string AnimationWriter::finish() {
   }
   std::string error = encoder_->finish();
   encoder_.reset();
-  if (error.empty()) {
-    std::error_code ec;
-    std::filesystem::rename(temporary_, path_, ec);
-    if (ec) error = ec.message();
-  }
   if (!error.empty()) return abandon(error);
-  temporary_.clear();
+  if (std::string committed = file_.commit(); !committed.empty()) {
+    state_ = State::Failed;
+    return committed;
+  }
   state_ = State::Finished;
   return {};
 }

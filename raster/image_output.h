@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "files/output_file.h"
 #include "raster/image.h"
 
 namespace sinew::raster {
@@ -31,9 +32,11 @@ std::optional<OutputFormat> formatForPath(std::string_view path);
 // OpenImageIO writes: png16 and png256 become 8-bit RGB, pngmono 8-bit gray.
 std::optional<OutputFormat> formatForDevice(std::string_view device);
 
-// Writes the image whole or not at all: to a temporary file in the same directory, renamed over
-// `path` when complete. Returns an empty string on success, else what went wrong (the temporary
-// file is removed), which includes the image module failing to load. Alpha is dropped by compositing over white when the format has none; EXR
+// Writes the image whole or not at all (files::OutputFile: an unnamed temporary file in the same
+// directory put in place when complete; a device or FIFO is written straight through, a symlink
+// followed). Returns an empty string on success, else what went wrong (a full disk included;
+// nothing is left behind), which includes the image module failing to load. Alpha is dropped
+// by compositing over white when the format has none; EXR
 // holds linear light, premultiplied, with Rec. 709 primaries. Files carry the image's resolution
 // and a fixed date, so the same image always gives the same bytes.
 std::string writeImage(const Image& image, const std::string& path, const OutputFormat& format);
@@ -43,25 +46,30 @@ namespace imageio {
 class AnimationEncoder;
 }
 
+// OpenImageIO 2.4's GIF writer overflows an int, and crashes, on a frame of more pixels than
+// this: its palette builder computes pixels * 127 (GifSplitPalette in gif.h). Larger frames
+// are refused.
+inline constexpr long long kMaxGifFramePixels = 0x7fffffff / 127;  // 16,909,320
+
 // An animated GIF, every frame written as it is added so that only the latest frames are held
-// in memory, to a temporary file in the same directory that finish() renames over `path`: the
-// file is written whole or not at all. GIF stores the time between frames in hundredths of a
+// in memory, to a files::OutputFile that finish() puts in place at `path`: the file is written
+// whole or not at all. GIF stores the time between frames in hundredths of a
 // second, one delay for the whole file, so the frame rate is 100 / delayCentiseconds(fps).
 // Frames are composited over white and quantised by OpenImageIO (a 256-colour palette per frame,
 // dithered); the same frames always give the same bytes.
 class AnimationWriter {
  public:
   AnimationWriter(std::string path, int framesPerSecond);
-  ~AnimationWriter();  // unfinished: the temporary file is removed
+  ~AnimationWriter();  // unfinished: nothing is left behind
   AnimationWriter(const AnimationWriter&) = delete;
   AnimationWriter& operator=(const AnimationWriter&) = delete;
 
-  // The first frame sets the size of the animation; a later frame of another size is drawn at
+  // The first frame sets the size of the animation (at most kMaxGifFramePixels); a later frame of another size is drawn at
   // the top left of a white frame of that size (cropped where it is larger). Returns an empty
   // string on success, else what went wrong, after which the animation is abandoned.
   std::string addFrame(const Image& image);
-  // Closes the file, checks it by reading it back and renames it into place. With no frames,
-  // nothing is written. Returns an empty string on success.
+  // Closes the file, checks it by reading it back (unless it is a device or FIFO) and puts it
+  // in place. With no frames, nothing is written. Returns an empty string on success.
   std::string finish();
   int frameCount() const { return frames_; }
 
@@ -71,7 +79,8 @@ class AnimationWriter {
  private:
   std::string abandon(const std::string& error);
 
-  std::string path_, temporary_;
+  std::string path_;
+  files::OutputFile file_;
   int delay_;
   int width_ = 0, height_ = 0, frames_ = 0;
   std::unique_ptr<imageio::AnimationEncoder> encoder_;
@@ -80,7 +89,8 @@ class AnimationWriter {
 
 // The same file written as it is rendered, a band of rows at a time (top first), so the page is
 // never held whole: the bytes are those writeImage gives for the whole image. Nothing appears
-// at `path` until finish() succeeds; a writer destroyed before that removes its temporary file.
+// at `path` until finish() succeeds (unless it is a device or FIFO, written as rows come); a
+// writer destroyed before that leaves nothing behind.
 class ImageFileWriter {
  public:
   ImageFileWriter(const std::string& path, const OutputFormat& format, int width, int height,
@@ -107,7 +117,8 @@ class ImageFileWriter {
   std::string writeRows(const In* pixels, int rows);
   std::string fail(const std::string& message);
 
-  std::string path_, temporary_, error_;
+  std::string path_, error_;
+  files::OutputFile file_;
   OutputFormat format_;
   int width_ = 0, height_ = 0, rowsWritten_ = 0;
   std::unique_ptr<Encoder> encoder_;

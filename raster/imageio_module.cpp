@@ -1,10 +1,17 @@
 // libsinew_imageio.so: the only code that calls OpenImageIO (see imageio_module.h).
 #include "raster/imageio_module.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <memory>
+#include <vector>
 
 namespace sinew::raster::imageio {
 
@@ -64,20 +71,101 @@ OIIO::ImageSpec specFor(const EncodeRequest& request) {
   return spec;
 }
 
-std::string encode(const EncodeRequest& request) {
-  const char* formatName = oiioFormatName(request.format.type);
-  std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(formatName);
-  if (!output) return "cannot write " + std::string(formatName) + " files: " + OIIO::geterror();
-  if (!output->open(*request.path, specFor(request))) return output->geterror();
-  std::string error;
-  if (!output->write_image(oiioType(request.sampleType), request.samples)) {
-    error = output->geterror();
+// What OpenImageIO writes to, in place of a file it opens itself (see FileRequest). Sequential
+// writes are gathered into large ones (the GIF writer writes a byte at a time). Every write
+// reports success to the format library; the first failure is kept, later bytes are dropped,
+// and error() reports it when the file is closed.
+class DescriptorProxy final : public OIIO::Filesystem::IOProxy {
+ public:
+  DescriptorProxy(int descriptor, Mode mode)
+      : IOProxy("", mode), descriptor_(descriptor),
+        seekable_(::lseek(descriptor, 0, SEEK_CUR) >= 0) {}
+  const char* proxytype() const override { return "sinew-descriptor"; }
+
+  size_t write(const void* data, size_t size) override {
+    pwrite(data, size, m_pos);
+    m_pos += static_cast<int64_t>(size);
+    return size;
   }
-  if (!output->close() && error.empty()) error = output->geterror();
-  return error;
+  size_t pwrite(const void* data, size_t size, int64_t offset) override {
+    if (offset != bufferEnd()) {
+      flushBuffer();
+      bufferStart_ = offset;
+    }
+    const auto* bytes = static_cast<const uint8_t*>(data);
+    buffer_.insert(buffer_.end(), bytes, bytes + size);
+    end_ = std::max(end_, bufferEnd());
+    if (buffer_.size() >= kBufferBytes) flushBuffer();
+    return size;
+  }
+  size_t read(void* data, size_t size) override {
+    size_t got = pread(data, size, m_pos);
+    m_pos += static_cast<int64_t>(got);
+    return got;
+  }
+  size_t pread(void* data, size_t size, int64_t offset) override {
+    flushBuffer();
+    if (!seekable_ || offset < 0) return 0;
+    ssize_t got = ::pread(descriptor_, data, size, offset);
+    return got > 0 ? static_cast<size_t>(got) : 0;
+  }
+  size_t size() const override {
+    struct stat status;
+    if (seekable_ && ::fstat(descriptor_, &status) == 0) {
+      return std::max(static_cast<size_t>(status.st_size), static_cast<size_t>(end_));
+    }
+    return static_cast<size_t>(end_);
+  }
+  // The first failed write's errno (after writing what is buffered), or 0.
+  int error() {
+    flushBuffer();
+    return error_;
+  }
+
+ private:
+  static constexpr size_t kBufferBytes = 1 << 16;
+  int64_t bufferEnd() const { return bufferStart_ + static_cast<int64_t>(buffer_.size()); }
+
+  void flushBuffer() {
+    const uint8_t* next = buffer_.data();
+    size_t left = buffer_.size();
+    int64_t at = bufferStart_;
+    if (!seekable_ && left > 0 && at != streamed_) error_ = error_ ? error_ : ESPIPE;
+    while (error_ == 0 && left > 0) {
+      ssize_t wrote = seekable_ ? ::pwrite(descriptor_, next, left, at) : ::write(descriptor_, next, left);
+      if (wrote < 0 && errno == EINTR) continue;
+      if (wrote <= 0) {
+        error_ = wrote < 0 ? errno : EIO;
+        break;
+      }
+      next += wrote;
+      left -= static_cast<size_t>(wrote);
+      at += wrote;
+    }
+    streamed_ = at;
+    bufferStart_ = bufferEnd();
+    buffer_.clear();
+  }
+
+  int descriptor_;
+  bool seekable_;
+  std::vector<uint8_t> buffer_;
+  int64_t bufferStart_ = 0, end_ = 0, streamed_ = 0;
+  int error_ = 0;
+};
+
+// OpenImageIO's message, else the proxy's error, else `fallback`.
+std::string outputError(OIIO::ImageOutput& output, DescriptorProxy& proxy,
+                        const std::string& fallback) {
+  std::string error = output.geterror();
+  if (int code = proxy.error(); code != 0) return std::strerror(code);
+  return error.empty() ? fallback : error;
 }
 
 struct StreamingOutput {
+  explicit StreamingOutput(int descriptor)
+      : proxy(descriptor, OIIO::Filesystem::IOProxy::Write) {}
+  DescriptorProxy proxy;  // declared first: it outlives the output that writes to it
   std::unique_ptr<OIIO::ImageOutput> output;
   OIIO::TypeDesc type;
   int nextRow = 0;
@@ -85,14 +173,15 @@ struct StreamingOutput {
 
 void* openOutput(const EncodeRequest& request, std::string& error) {
   const char* formatName = oiioFormatName(request.format.type);
-  auto stream = std::make_unique<StreamingOutput>();
+  auto stream = std::make_unique<StreamingOutput>(request.descriptor);
   stream->output = OIIO::ImageOutput::create(formatName);
   if (!stream->output) {
     error = "cannot write " + std::string(formatName) + " files: " + OIIO::geterror();
     return nullptr;
   }
+  stream->output->set_ioproxy(&stream->proxy);
   if (!stream->output->open(*request.path, specFor(request))) {
-    error = stream->output->geterror();
+    error = outputError(*stream->output, stream->proxy, "cannot open the file");
     return nullptr;
   }
   stream->type = oiioType(request.sampleType);
@@ -104,17 +193,18 @@ std::string writeRows(void* handle, int rows, const void* samples) {
   int first = stream->nextRow;
   stream->nextRow += rows;
   if (!stream->output->write_scanlines(first, first + rows, 0, stream->type, samples)) {
-    std::string error = stream->output->geterror();
-    return error.empty() ? "cannot write rows" : error;
+    return outputError(*stream->output, stream->proxy, "cannot write rows");
   }
+  // A full disk stops the page at once rather than after every row has been encoded.
+  if (int code = stream->proxy.error(); code != 0) return std::strerror(code);
   return {};
 }
 
 std::string closeOutput(void* handle) {
   std::unique_ptr<StreamingOutput> stream(static_cast<StreamingOutput*>(handle));
-  if (stream->output->close()) return {};
-  std::string error = stream->output->geterror();
-  return error.empty() ? "cannot close the file" : error;
+  bool closed = stream->output->close();
+  if (closed && stream->proxy.error() == 0) return {};
+  return outputError(*stream->output, stream->proxy, "cannot close the file");
 }
 
 std::optional<DecodedImage> decode(const std::string& path) {
@@ -154,7 +244,8 @@ float framesPerSecondFor(int delayCentiseconds) {
 class GifEncoder final : public AnimationEncoder {
  public:
   explicit GifEncoder(const AnimationRequest& request)
-      : path_(*request.path), delay_(request.delayCentiseconds),
+      : path_(*request.path), descriptor_(request.descriptor), readable_(request.readable),
+        delay_(request.delayCentiseconds), proxy_(request.descriptor, DescriptorProxy::Write),
         spec_(request.width, request.height, 3, OIIO::TypeDesc::UINT8) {
     spec_.attribute("FramesPerSecond", framesPerSecondFor(delay_));
     spec_.attribute("gif:LoopCount", 0);  // loop for ever
@@ -168,6 +259,7 @@ class GifEncoder final : public AnimationEncoder {
     output_ = OIIO::ImageOutput::create("gif");
     if (!output_) return "cannot write gif files: " + OIIO::geterror();
     if (!output_->supports("appendsubimage")) return "this OpenImageIO cannot append GIF frames";
+    output_->set_ioproxy(&proxy_);
     if (!output_->open(path_, spec_)) return failed();  // the first frame, written by addFrame
     return {};
   }
@@ -177,6 +269,7 @@ class GifEncoder final : public AnimationEncoder {
     bool opened =
         frames_ == 0 || output_->open(path_, spec_, OIIO::ImageOutput::AppendSubimage);
     if (!opened || !output_->write_image(OIIO::TypeDesc::UINT8, rgb)) return failed();
+    if (proxy_.error() != 0) return failed();
     ++frames_;
     return {};
   }
@@ -184,27 +277,28 @@ class GifEncoder final : public AnimationEncoder {
   std::string finish() override {
     if (!output_) return "the animation is closed";
     bool closed = output_->close();
+    if (!closed || proxy_.error() != 0) return failed();
     output_.reset();
-    if (!closed) return "cannot finish " + path_;
-    return verify();
+    return readable_ ? verify() : std::string();
   }
 
  private:
   std::string failed() {
-    std::string error = output_->geterror();
+    std::string error = outputError(*output_, proxy_, "cannot write " + path_);
     output_->close();
     output_.reset();
-    return error.empty() ? "cannot write " + path_ : error;
+    return error;
   }
 
   // The file read back: as many frames as were written, of the right size and delay.
-  std::string verify() const {
-    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path_);
-    if (!input) {
+  std::string verify() {
+    DescriptorProxy reader(descriptor_, DescriptorProxy::Read);
+    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::create("gif");
+    OIIO::ImageSpec first;
+    if (!input || !input->set_ioproxy(&reader) || !input->open(path_, first)) {
       OIIO::geterror();
       return "the GIF written cannot be read back";
     }
-    const OIIO::ImageSpec& first = input->spec();
     if (first.width != spec_.width || first.height != spec_.height) {
       return "the GIF written has the wrong frame size";
     }
@@ -218,7 +312,10 @@ class GifEncoder final : public AnimationEncoder {
   }
 
   std::string path_;
+  int descriptor_;
+  bool readable_;
   int delay_;
+  DescriptorProxy proxy_;  // declared before output_: it outlives the output writing to it
   OIIO::ImageSpec spec_;
   std::unique_ptr<OIIO::ImageOutput> output_;
   int frames_ = 0;
@@ -232,7 +329,8 @@ std::unique_ptr<AnimationEncoder> openAnimation(const AnimationRequest& request,
   return encoder;
 }
 
-constexpr Functions kFunctions{kAbiVersion, encode, decode, openAnimation, openOutput, writeRows, closeOutput};
+constexpr Functions kFunctions{kAbiVersion, decode, openAnimation, openOutput, writeRows,
+                               closeOutput};
 
 }  // namespace
 

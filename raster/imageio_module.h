@@ -15,19 +15,26 @@
 
 namespace sinew::raster::imageio {
 
-inline constexpr int kAbiVersion = 3;
+inline constexpr int kAbiVersion = 4;
 
 enum class SampleType { UInt8, UInt16, Half };
 
-// Interleaved samples, top row first, to be written as one file of `format.type`. For an
-// output opened with openOutput, `samples` is not used: rows are given to writeRows.
-struct EncodeRequest {
+// OpenImageIO never opens the output itself: it writes to `descriptor`, an open file that the
+// caller owns (files::OutputFile: an unnamed temporary, or a device written through), through a
+// proxy that keeps the first write error for the close instead of passing it to the format
+// library (libjpeg's error handler calls exit() on a short write). `path` names the file in
+// messages and gives OpenImageIO the extension.
+struct FileRequest {
   const std::string* path = nullptr;
+  int descriptor = -1;
+};
+
+// A file of `format.type` whose rows are given to writeRows, top row first.
+struct EncodeRequest : FileRequest {
   OutputFormat format;
   int width = 0, height = 0, channels = 0;
   double xResolution = 72, yResolution = 72;  // pixels per inch
   SampleType sampleType = SampleType::UInt8;
-  const void* samples = nullptr;
 };
 
 // A file's pixels as floats, as OpenImageIO hands them over (premultiplied when there is alpha).
@@ -40,8 +47,8 @@ struct DecodedImage {
 
 // An animated GIF written one frame at a time, so that OpenImageIO holds only the frame being
 // written and the one before it, never the whole animation.
-struct AnimationRequest {
-  const std::string* path = nullptr;
+struct AnimationRequest : FileRequest {
+  bool readable = true;       // false for a device or FIFO: the file is not read back
   int width = 0, height = 0;  // every frame's size
   int delayCentiseconds = 8;  // GIF holds one delay per file, in hundredths of a second
 };
@@ -51,17 +58,15 @@ class AnimationEncoder {
   virtual ~AnimationEncoder() = default;
   // Interleaved 8-bit RGB, width * height * 3 samples, top row first. Empty string on success.
   virtual std::string addFrame(const uint8_t* rgb) = 0;
-  // Closes the file and reads it back to check that every frame is there (GIF writing does not
-  // report failed writes, a full disk for one). Empty string on success.
+  // Closes the file and, when readable, reads it back to check that every frame is there at
+  // the right rate. Empty string on success, else the first write error or what is wrong.
   virtual std::string finish() = 0;
 };
 
 struct Functions {
   int abiVersion;
-  // Returns an empty string on success, else OpenImageIO's message.
-  std::string (*encode)(const EncodeRequest& request);
   std::optional<DecodedImage> (*decode)(const std::string& path);
-  // Creates the file; nullptr with `error` set when it cannot be.
+  // Starts the animation; nullptr with `error` set when it cannot be.
   std::unique_ptr<AnimationEncoder> (*openAnimation)(const AnimationRequest& request,
                                                      std::string& error);
   // The same file written a few rows at a time, so no whole-page copy is needed: openOutput

@@ -1,8 +1,11 @@
 #include "raster/png_encoder.h"
 
+#include <unistd.h>
+
 #include <png.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 
@@ -37,6 +40,19 @@ void onError(png_structp png, png_const_charp message) {
 
 void onWarning(png_structp, png_const_charp) {}
 
+// libpng's own stdio writer says only "Write Error"; this one says why (a full disk).
+void writeToFile(png_structp png, png_bytep data, size_t length) {
+  auto* state = static_cast<PngEncoder::State*>(png_get_io_ptr(png));
+  if (std::fwrite(data, 1, length, state->file) != length) {
+    png_error(png, errno != 0 ? std::strerror(errno) : "write error");
+  }
+}
+
+void flushFile(png_structp png) {
+  auto* state = static_cast<PngEncoder::State*>(png_get_io_ptr(png));
+  if (std::fflush(state->file) != 0) png_error(png, std::strerror(errno));
+}
+
 char kSoftwareKey[] = "Software";
 char kSoftwareValue[] = "sinew";
 
@@ -44,7 +60,7 @@ char kSoftwareValue[] = "sinew";
 bool writeHeader(PngEncoder::State& s) {
   if (setjmp(png_jmpbuf(s.png))) return false;
   const PngSettings& p = s.settings;
-  png_init_io(s.png, s.file);
+  png_set_write_fn(s.png, &s, writeToFile, flushFile);
   png_set_compression_level(s.png, 1);
   png_set_compression_strategy(s.png, 0);  // Z_DEFAULT_STRATEGY
   png_set_filter(s.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
@@ -103,13 +119,15 @@ PngEncoder::PngEncoder(std::unique_ptr<State> state) : state_(std::move(state)) 
 
 PngEncoder::~PngEncoder() = default;
 
-std::unique_ptr<PngEncoder> PngEncoder::open(const std::string& path, const PngSettings& settings,
+std::unique_ptr<PngEncoder> PngEncoder::open(int descriptor, const PngSettings& settings,
                                              std::string& error) {
   auto state = std::make_unique<State>();
   state->settings = settings;
-  state->file = std::fopen(path.c_str(), "wb");
+  const int own = ::dup(descriptor);
+  state->file = own < 0 ? nullptr : ::fdopen(own, "wb");
   if (!state->file) {
     error = "could not open the file: " + std::string(std::strerror(errno));
+    if (own >= 0) ::close(own);
     return nullptr;
   }
   state->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, state.get(), onError, onWarning);
@@ -158,7 +176,7 @@ std::string PngEncoder::close() {
   s.png = nullptr;
   FILE* file = s.file;
   s.file = nullptr;
-  if (std::fclose(file) != 0) return "could not write the file";
+  if (std::fclose(file) != 0) return "could not write the file: " + std::string(std::strerror(errno));
   return {};
 }
 

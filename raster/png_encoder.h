@@ -22,8 +22,9 @@ struct PngSettings {
 
 class PngEncoder {
  public:
-  // Creates `path` and writes the header; nullptr with `error` set when that fails.
-  static std::unique_ptr<PngEncoder> open(const std::string& path, const PngSettings& settings,
+  // Writes the header to the open file `descriptor` (written through a dup of it, which
+  // close() closes); nullptr with `error` set when that fails.
+  static std::unique_ptr<PngEncoder> open(int descriptor, const PngSettings& settings,
                                           std::string& error);
   ~PngEncoder();
   PngEncoder(const PngEncoder&) = delete;

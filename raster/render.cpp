@@ -227,11 +227,23 @@ int chooseBandHeight(int width, int height, int threads, int requested) {
 
 }  // namespace
 
-bool canRender(const Page& page) {
-  const int width = page.widthPixels, height = page.heightPixels;
-  return width > 0 && height > 0 && width <= kMaxPageDimension && height <= kMaxPageDimension &&
-         static_cast<long long>(width) * height <= kMaxPagePixels && !page.clips.empty();
+std::string whyCannotRender(const Page& page) {
+  const long long width = page.widthPixels, height = page.heightPixels;
+  const std::string size = std::to_string(width) + " x " + std::to_string(height) + " pixels";
+  if (width <= 0 || height <= 0) return "the page is empty (" + size + ")";
+  if (width > kMaxPageDimension || height > kMaxPageDimension) {
+    return "the page is " + size + ", more than " + std::to_string(kMaxPageDimension) +
+           " on a side";
+  }
+  if (width * height > kMaxPagePixels) {
+    return "the page is " + size + ", more than " + std::to_string(kMaxPagePixels) +
+           " (2^28) in all: lower the resolution or the page size";
+  }
+  if (page.clips.empty()) return "the page has no clipping region";
+  return {};
 }
+
+bool canRender(const Page& page) { return whyCannotRender(page).empty(); }
 
 namespace {
 

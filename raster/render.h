@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include "graphics/display_list.h"
 #include "raster/image.h"
@@ -26,6 +27,9 @@ inline constexpr long long kMaxPagePixels = 1LL << 28;
 
 // Whether the page's size is one renderPage accepts (see kMaxPagePixels).
 bool canRender(const graphics::Page& page);
+// Why it is not, for the user ("the page is 40000 x 40000 pixels, more than ..."); empty when
+// it is. A page that can be rendered may still fail for want of memory.
+std::string whyCannotRender(const graphics::Page& page);
 
 // Paints every item of page.items in order, each under its clip. Returns an empty image for a
 // page that cannot be rendered (bad size, out of memory).

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs every test: the normal build, then the same suite under
-# AddressSanitizer and UndefinedBehaviorSanitizer, then a short run of each libFuzzer target.
+# Sets up, builds and runs every test: the normal build; the same suite under AddressSanitizer,
+# UndefinedBehaviorSanitizer and LeakSanitizer; the band renderer's tests under
+# ThreadSanitizer; then a short run of each libFuzzer target.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup-debian.sh --test
@@ -12,8 +13,18 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSINEW_SANITIZE=ON >/dev/null
 cmake --build build-asan -j "$jobs"
-ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+# Leaks are errors. tools/lsan.supp lists the only ones allowed: inside third-party libraries.
+ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0" \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE slow
 
-# A short run of each fuzzer (scanner, whole interpreter, skeletal engine) on the seed corpora.
+# ThreadSanitizer over what runs on several threads: the band renderer (raster's Render tests
+# and the banded-against-unbanded renderings). Only those targets are built, to keep CI short.
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSINEW_TSAN=ON >/dev/null
+cmake --build build-tsan -j "$jobs" --target sinew_raster_tests sinew_render_bands
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+  ctest --test-dir build-tsan --output-on-failure -j "$jobs" -R '^Render\.|^render\.bands\.'
+
+# A short run of each fuzzer (scanner, whole interpreter, operator programs, skeletal engine,
+# Type 1 charstrings) on the seed corpora.
 SINEW_FUZZ_JOBS="$jobs" bash fuzz/run-all.sh 20

@@ -15,6 +15,6 @@ add_library(sinew_vector
   vector_writer.cpp
 )
 target_include_directories(sinew_vector PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sinew_vector PUBLIC sinew_graphics PRIVATE ZLIB::ZLIB)
+target_link_libraries(sinew_vector PUBLIC sinew_graphics sinew_files PRIVATE ZLIB::ZLIB)
 
 add_subdirectory(tests)

@@ -1,5 +1,6 @@
-// An output file that appears under its name only when complete: bytes go to a temporary file
-// next to the target, and commit() renames it into place. Abandoning (or destroying) an
+// An output file that appears under its name only when complete, written through stdio: an
+// files::OutputFile (files/output_file.h: an unnamed temporary linked into place by commit(),
+// devices and FIFOs written straight through, symlinks followed). Abandoning (or destroying) an
 // uncommitted AtomicFile removes the temporary, so a failed run never leaves a half-written file.
 #pragma once
 
@@ -8,6 +9,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "files/output_file.h"
 
 namespace sinew::vector {
 
@@ -31,9 +34,8 @@ class AtomicFile {
   void abandon();
 
  private:
-  std::string targetPath_;
-  std::string tempPath_;
-  std::FILE* file_ = nullptr;
+  files::OutputFile output_;
+  std::FILE* file_ = nullptr;  // on a dup of output_'s descriptor
   uint64_t offset_ = 0;
   int writeErrno_ = 0;
 };

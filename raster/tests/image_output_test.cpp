@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -33,6 +35,15 @@ class ImageOutputTest : public ::testing::Test {
 
   fs::path directory_;
 };
+
+// A frame big enough that its GIF does not fit the writer's first buffer.
+Image animationFrameForFullDisk() {
+  Image image;
+  image.allocate(320, 240);
+  for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = static_cast<uint8_t>(i * 7);
+  for (size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
+  return image;
+}
 
 // A 4x3 test card: primaries, grays, and one half-transparent red pixel.
 Image testCard() {
@@ -223,6 +234,42 @@ TEST_F(ImageOutputTest, FailureLeavesNothingBehind) {
   EXPECT_EQ(entries, 1);
   EXPECT_NE(writeImage(Image{}, file("empty.png"), *formatForPath("x.png")), "");
   EXPECT_FALSE(fs::exists(directory_ / "empty.png"));
+}
+
+// A full disk is a message, never exit(): libjpeg's own error handler would end the process
+// on a short write, so OpenImageIO writes through sinew's proxy (raster/imageio_module.cpp).
+TEST_F(ImageOutputTest, FullDiskIsAnErrorInEveryFormat) {
+  Image card = testCard();
+  for (const char* name : {"full.png", "full.jpg", "full.tif", "full.exr"}) {
+    fs::create_symlink("/dev/full", directory_ / name);
+    std::string error = writeImage(card, file(name), *formatForPath(name));
+    EXPECT_NE(error.find("No space left on device"), std::string::npos) << name << ": " << error;
+    EXPECT_TRUE(fs::is_symlink(directory_ / name)) << name;
+  }
+  fs::create_symlink("/dev/full", directory_ / "full.gif");
+  AnimationWriter writer(file("full.gif"), 12);
+  std::string error = writer.addFrame(animationFrameForFullDisk());
+  if (error.empty()) error = writer.finish();
+  EXPECT_NE(error.find("No space left on device"), std::string::npos) << error;
+}
+
+// A symlink stays and its target gets the image; a FIFO is written through to its reader.
+TEST_F(ImageOutputTest, SymlinkAndFifoAreWrittenThrough) {
+  std::ofstream(file("real.png")) << "old";
+  fs::create_symlink("real.png", directory_ / "link.png");
+  ASSERT_EQ(writeImage(testCard(), file("link.png"), *formatForPath("x.png")), "");
+  EXPECT_TRUE(fs::is_symlink(directory_ / "link.png"));
+  EXPECT_TRUE(readImage(file("real.png")));
+  ASSERT_EQ(::mkfifo(file("pipe.jpg").c_str(), 0600), 0);
+  std::thread reader([&] {
+    std::ifstream in(file("pipe.jpg"), std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::ofstream(file("from-pipe.jpg"), std::ios::binary) << bytes;
+  });
+  EXPECT_EQ(writeImage(testCard(), file("pipe.jpg"), *formatForPath("x.jpg")), "");
+  reader.join();
+  EXPECT_TRUE(fs::is_fifo(directory_ / "pipe.jpg"));
+  EXPECT_TRUE(readImage(file("from-pipe.jpg")));
 }
 
 TEST_F(ImageOutputTest, ExistingFileIsReplacedWhole) {
