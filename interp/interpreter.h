@@ -140,6 +140,7 @@ class Interpreter {
   OperatorId registerOperator(const OperatorDef& def);
   size_t operatorCount() const { return operators_.size(); }
   const OperatorEntry& operatorEntry(OperatorId id) const { return operators_[id]; }
+  size_t operatorCount() const { return operators_.size(); }  // ids are 0 .. count - 1
   Object operatorObject(std::string_view name) const;  // an already registered operator
 
   // ---- Operand stack ----------------------------------------------------------------------

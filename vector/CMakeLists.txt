@@ -15,6 +15,6 @@ add_library(sinew_vector
   vector_writer.cpp
 )
 sinew_headers(sinew_vector PUBLIC vector)
-target_link_libraries(sinew_vector PUBLIC sinew_graphics PRIVATE ZLIB::ZLIB)
+target_link_libraries(sinew_vector PUBLIC sinew_graphics sinew_files PRIVATE ZLIB::ZLIB)
 
 add_subdirectory(tests)
