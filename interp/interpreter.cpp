@@ -56,8 +56,8 @@ Interpreter::Interpreter() {
   // PostScript programs cannot change systemdict (the C++ side still fills it with dictPut).
   systemdict.dict->access = Access::ReadOnly;
 
-  registerOperator("%stopped_push", opStoppedPush, MarkerKind::Stopped);
-  registerOperator("%run_barrier", opRunBarrier, MarkerKind::Barrier);
+  stoppedPush_ = Object::makeOperator(registerOperator("%stopped_push", opStoppedPush, MarkerKind::Stopped));
+  runBarrier_ = Object::makeOperator(registerOperator("%run_barrier", opRunBarrier, MarkerKind::Barrier));
 
   auto std = [&](FILE* f, const char* name, bool r, bool w) {
     Object o = newFileObject(std::make_shared<StdioStream>(f, name, r, w, false));
@@ -79,10 +79,15 @@ OperatorId Interpreter::registerOperator(std::string_view name, OperatorFn fn, M
                                          OperatorFn cleanup) {
   OperatorId id = static_cast<OperatorId>(operators_.size());
   NameId nameId = vm.names.intern(name);
-  operators_.push_back({std::string(name), nameId, fn, marker, cleanup});
-  if (!name.empty() && name[0] != '%')
-    dictPut(vm, systemdict.dict, Object::makeName(nameId, false), Object::makeOperator(id));
+  bool internal = !name.empty() && name[0] == '%';
+  operators_.push_back({std::string(name), nameId, fn, marker, cleanup, internal});
+  if (!internal) dictPut(vm, systemdict.dict, Object::makeName(nameId, false), Object::makeOperator(id));
   return id;
+}
+
+void Interpreter::setInternalOperator(size_t slot, OperatorId id) {
+  if (internalOperators_.size() <= slot) internalOperators_.resize(slot + 1);
+  internalOperators_[slot] = Object::makeOperator(id);
 }
 
 void Interpreter::registerOperators(const OperatorDef* defs, size_t count) {
@@ -369,7 +374,9 @@ void Interpreter::run(size_t depth) {
       if (!top.isExecutable()) {
         Object o = top;
         estack_.pop_back();
-        push(o);
+        // An operator's state whose continuation is gone (cut off by execstackoverflow) is
+        // dropped: states never reach the operand stack.
+        if (o.type != Type::Internal) push(o);
         continue;
       }
       switch (top.type) {
@@ -419,8 +426,8 @@ void Interpreter::run(size_t depth) {
 bool Interpreter::runJob(const Object& program) {
   if (quitRequested) return false;
   size_t depth = estack_.size();
-  pushExec(operatorObject("%stopped_push"));
-  pushExec(operatorObject("%run_barrier"));
+  pushExec(stoppedPush_);
+  pushExec(runBarrier_);
   pushExec(program);
   run(depth);
   if (budgetError_) {
@@ -451,12 +458,7 @@ bool Interpreter::unwindToStopped() {
   for (size_t i = estack_.size(); i-- > 0;) {
     const Object& e = estack_[i];
     if (e.type == Type::Operator && operators_[e.op].marker == MarkerKind::Stopped) {
-      while (estack_.size() > i + 1) {
-        Object popped = estack_.back();
-        estack_.pop_back();
-        if (popped.type == Type::Operator && operators_[popped.op].cleanup)
-          operators_[popped.op].cleanup(*this);
-      }
+      popExecStackTo(i + 1);
       estack_.pop_back();
       return true;
     }
@@ -471,16 +473,38 @@ void Interpreter::unwindToLoop() {
     MarkerKind kind = operators_[e.op].marker;
     if (kind == MarkerKind::Stopped || kind == MarkerKind::Barrier) throwError(ErrorCode::invalidexit);
     if (kind == MarkerKind::Loop) {
-      while (estack_.size() > i) {
-        Object popped = estack_.back();
-        estack_.pop_back();
-        if (popped.type == Type::Operator && operators_[popped.op].cleanup)
-          operators_[popped.op].cleanup(*this);
-      }
+      popExecStackTo(i);
       return;
     }
   }
   throwError(ErrorCode::invalidexit);
+}
+
+void Interpreter::popExecStackTo(size_t depth) {
+  while (estack_.size() > depth) {
+    Object popped = estack_.back();
+    estack_.pop_back();
+    if (popped.type == Type::Operator && operators_[popped.op].cleanup) operators_[popped.op].cleanup(*this);
+  }
+}
+
+void Interpreter::copyExecStack(Object* out) {
+  std::optional<Object> stateName;
+  for (const Object& e : estack_) {
+    Object o = e;
+    if (isInternalOperator(o)) {
+      o.setExecutable(false);
+    } else if (o.type == Type::Internal) {
+      if (!stateName) stateName = vm.name("--nostringval--");
+      o = *stateName;
+    }
+    *out++ = o;
+  }
+}
+
+Object Interpreter::visibleCommand(const Object& command) {
+  if (!isInternalOperator(command)) return command;
+  return vm.name("--" + operators_[command.op].name + "--");
 }
 
 // ---- Errors ---------------------------------------------------------------------------------
@@ -495,7 +519,7 @@ void Interpreter::signalError(ErrorCode code, const Object& command) {
   } else if (code == ErrorCode::execstackoverflow) {
     // As Ghostscript, the handler finds a copy of the execution stack on the operand stack.
     Object copy = vm.newArray(estack_.size());
-    std::copy(estack_.begin(), estack_.end(), copy.array->elements.begin());
+    copyExecStack(copy.array->elements.data());
     if (ostack_.size() >= budgets.maxOperandStack) ostack_.resize(budgets.maxOperandStack - 1);
     ostack_.push_back(copy);
     // Give the handler room: drop the most recent half of the execution stack above the last
@@ -505,7 +529,7 @@ void Interpreter::signalError(ErrorCode code, const Object& command) {
       const Object& e = estack_[i];
       if (e.type == Type::Operator && operators_[e.op].marker == MarkerKind::Stopped) { keep = i + 1; break; }
     }
-    estack_.resize(keep);
+    popExecStackTo(keep);
   } else if (code == ErrorCode::dictstackoverflow) {
     // As Ghostscript: the dictionary stack goes back to its permanent entries.
     clearDictStack();
@@ -513,7 +537,7 @@ void Interpreter::signalError(ErrorCode code, const Object& command) {
   NameId errorNameId = vm.names.intern(errorName(code));
   const Object* handler = dictFindName(errordict.dict, errorNameId);
   if (ostack_.size() >= budgets.maxOperandStack) ostack_.resize(budgets.maxOperandStack - 1);
-  ostack_.push_back(command);
+  ostack_.push_back(visibleCommand(command));
   if (!handler) {
     handleBudgetExhausted(code);
     return;
@@ -536,12 +560,18 @@ void Interpreter::handleBudgetExhausted(ErrorCode code) {
   auto put = [&](NameId k, const Object& v) { dictPut(vm, dollarError.dict, Object::makeName(k, false), v); };
   put(names.newerror, Object::makeBool(true));
   put(names.errorname, Object::makeName(vm.names.intern(errorName(code)), false));
-  put(names.command, command_);
+  put(names.command, visibleCommand(command_));
   Object saved = vm.newArray(std::min<size_t>(ostack_.size(), 10000));
   std::copy(ostack_.end() - saved.size, ostack_.end(), saved.array->elements.begin());
   put(names.ostack, saved);
   vm.setMemoryLimit(memoryLimit);
-  estack_.clear();
+  // The continuations' cleanups give back what their operators borrowed (a graphics state, a
+  // paint capture); one that fails cannot stop the job from ending.
+  try {
+    popExecStackTo(0);
+  } catch (const PsError&) {
+    estack_.clear();
+  }
   quitRequested = true;
   exitStatus = 1;
 }

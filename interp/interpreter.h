@@ -47,6 +47,9 @@ struct OperatorEntry {
   // Called when stop or exit unwinds the execution stack past this entry (and the entries that
   // were above it have already been removed).
   OperatorFn cleanup = nullptr;
+  // Named with a leading '%': pushed by operators on the execution stack (continuations,
+  // markers), never in systemdict, never executable in PostScript's hands.
+  bool internal = false;
 };
 
 struct OperatorDef {
@@ -93,7 +96,17 @@ class Interpreter {
   OperatorId registerOperator(std::string_view name, OperatorFn fn, MarkerKind marker = MarkerKind::None,
                               OperatorFn cleanup = nullptr);
   const OperatorEntry& operatorEntry(OperatorId id) const { return operators_[id]; }
+  size_t operatorCount() const { return operators_.size(); }
   Object operatorObject(std::string_view name) const;  // an already registered operator
+  bool isInternalOperator(const Object& o) const {
+    return o.type == Type::Operator && operators_[o.op].internal;
+  }
+  // The internal operators the families push, per interpreter, in slots the families number
+  // (operators/internal.h): finding one is an index, not a lookup.
+  const Object& internalOperator(size_t slot) const { return internalOperators_[slot]; }
+  void setInternalOperator(size_t slot, OperatorId id);
+  const Object& stoppedPushOperator() const { return stoppedPush_; }  // stopped's marker
+  const Object& runBarrierOperator() const { return runBarrier_; }    // a file being run
 
   // ---- Operand stack ----------------------------------------------------------------------
   size_t count() const { return ostack_.size(); }
@@ -137,6 +150,16 @@ class Interpreter {
   // Unwinds for `stop` / `exit`. Return false if no target was found (and nothing was unwound).
   bool unwindToStopped();
   void unwindToLoop();  // raises invalidexit
+  // Pops the execution stack down to `depth` entries, calling the cleanup of each operator popped.
+  void popExecStackTo(size_t depth);
+
+  // What PostScript sees of the execution stack (execstack, $error /estack): each entry as it
+  // is, except internal operators, which become literal (non-executable) operators, and operator
+  // states, which become the name --nostringval--. Writes size() objects to `out`.
+  void copyExecStack(Object* out);
+  // The offending object of an error as PostScript sees it: an internal operator becomes the
+  // literal name /--%name-- (as Ghostscript names it).
+  Object visibleCommand(const Object& command);
 
   // ---- Dictionary stack --------------------------------------------------------------------
   const std::vector<Object>& dictStack() const { return dstack_; }
@@ -213,6 +236,8 @@ class Interpreter {
   static constexpr size_t kLookupCacheSize = 1024;
   mutable std::array<CachedLookup, kLookupCacheSize> lookupCache_{};
   std::vector<OperatorEntry> operators_;
+  std::vector<Object> internalOperators_;
+  Object stoppedPush_, runBarrier_;
   std::unordered_map<std::type_index, std::unique_ptr<Extension>> extensions_;
   std::vector<std::type_index> extensionOrder_;
   Object command_;

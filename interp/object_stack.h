@@ -42,8 +42,12 @@ class ObjectStack {
     return std::reverse_iterator<const Object*>(begin());
   }
 
+  // `o` may be an element of this stack (dup pushes its own top): growth copies it first.
   void push_back(const Object& o) {
-    if (size_ == capacity_) grow(size_ + 1);
+    if (size_ == capacity_) {
+      pushGrowing(o);
+      return;
+    }
     data_[size_++] = o;
   }
   void pop_back() { --size_; }
@@ -63,6 +67,11 @@ class ObjectStack {
   }
 
  private:
+  // Takes its object by value, so the copy is made before the old buffer is freed.
+  void pushGrowing(Object o) {
+    grow(size_ + 1);
+    data_[size_++] = o;
+  }
   void grow(size_t needed) {
     size_t capacity = capacity_ ? capacity_ : 64;
     while (capacity < needed) capacity *= 2;

@@ -16,15 +16,31 @@ using namespace interp;
 
 namespace {
 
-struct LoopOps {
-  Object stoppedPush, mark, forInt, forReal, repeat, loop, forallArray, forallString, forallDict;
-} loopOps;
-
 // Marks the bottom of a loop's frame; it is popped by the loop itself (or by exit), never run.
 void opLoopMark(Interpreter&) {}
 
-// The frame of the loop on top: the `n` entries above its mark.
-Object* frame(Interpreter& I, size_t n) { return I.execStack().data() + I.execStack().size() - n; }
+// The frame of the loop whose continuation runs: the `n` entries above its mark. A continuation
+// run out of place finds no mark n entries down: invalidaccess (each continuation then checks
+// the types of its entries, so a frame of another loop is refused too).
+Object* frame(Interpreter& I, size_t n) {
+  auto& es = I.execStack();
+  if (es.size() <= n) throwError(ErrorCode::invalidaccess);
+  Object* f = es.data() + es.size() - n;
+  if (f[-1].type != Type::Operator || f[-1].op != internalOp(I, InternalOp::LoopMark).op)
+    throwError(ErrorCode::invalidaccess);
+  return f;
+}
+
+void checkFrame(bool valid) {
+  if (!valid) throwError(ErrorCode::invalidaccess);
+}
+
+// Pushes the running continuation back above its frame, then the loop's procedure (taken by
+// value: it is read from the frame, which the push may move).
+void nextIteration(Interpreter& I, InternalOp continuation, Object proc) {
+  I.execStack().push_back(internalOp(I, continuation));
+  I.pushExec(proc);
+}
 
 void popFrame(Interpreter& I, size_t n) { I.execStack().resize(I.execStack().size() - n - 1); }
 
@@ -57,13 +73,13 @@ void opIfelse(Interpreter& I) {
   I.pushExec(proc);
 }
 
-void pushLoop(Interpreter& I, std::initializer_list<Object> state, const Object& continuation) {
+void pushLoop(Interpreter& I, std::initializer_list<Object> state, InternalOp continuation) {
   if (I.execStack().size() + state.size() + 2 >= I.budgets.maxExecStack)
     throwError(ErrorCode::execstackoverflow);
   auto& e = I.execStack();
-  e.push_back(loopOps.mark);
+  e.push_back(internalOp(I, InternalOp::LoopMark));
   for (const Object& s : state) e.push_back(s);
-  e.push_back(continuation);
+  e.push_back(internalOp(I, continuation));
 }
 
 // initial increment limit proc for -
@@ -82,18 +98,20 @@ void opFor(Interpreter& I) {
       bound = std::clamp(bound, -9.2e18, 9.2e18);
       limit = Object::makeInt(static_cast<int64_t>(bound));
     }
-    pushLoop(I, {init, incr, limit, proc}, loopOps.forInt);
+    pushLoop(I, {init, incr, limit, proc}, InternalOp::ForIntContinue);
   } else {
     pushLoop(I, {Object::makeReal(static_cast<float>(init.number())),
                  Object::makeReal(static_cast<float>(incr.number())),
                  Object::makeReal(static_cast<float>(limit.number())), proc},
-             loopOps.forReal);
+             InternalOp::ForRealContinue);
   }
 }
 
 // Frame: counter increment limit proc
 void opForIntContinue(Interpreter& I) {
   Object* f = frame(I, 4);
+  checkFrame(f[0].type == Type::Integer && f[1].type == Type::Integer && f[2].type == Type::Integer &&
+             f[3].isProcedure());
   int64_t counter = f[0].integer, incr = f[1].integer, limit = f[2].integer;
   if ((incr >= 0 && counter > limit) || (incr < 0 && counter < limit)) {
     popFrame(I, 4);
@@ -105,13 +123,12 @@ void opForIntContinue(Interpreter& I) {
     f[0].integer = incr > 0 ? INT64_MAX : INT64_MIN;
     f[2].integer = incr > 0 ? INT64_MAX - 1 : INT64_MIN + 1;
   }
-  Object proc = f[3];
-  I.execStack().push_back(loopOps.forInt);
-  I.pushExec(proc);
+  nextIteration(I, InternalOp::ForIntContinue, f[3]);
 }
 
 void opForRealContinue(Interpreter& I) {
   Object* f = frame(I, 4);
+  checkFrame(f[0].type == Type::Real && f[1].type == Type::Real && f[2].type == Type::Real && f[3].isProcedure());
   float counter = f[0].real, incr = f[1].real, limit = f[2].real;
   if ((incr >= 0 && counter > limit) || (incr < 0 && counter < limit)) {
     popFrame(I, 4);
@@ -119,9 +136,7 @@ void opForRealContinue(Interpreter& I) {
   }
   I.push(f[0]);
   f[0].real = static_cast<float>(static_cast<double>(counter) + incr);
-  Object proc = f[3];
-  I.execStack().push_back(loopOps.forReal);
-  I.pushExec(proc);
+  nextIteration(I, InternalOp::ForRealContinue, f[3]);
 }
 
 // int proc repeat -
@@ -130,34 +145,33 @@ void opRepeat(Interpreter& I) {
   int64_t n = I.integerOperand(1);
   if (n < 0) throwError(ErrorCode::rangecheck);
   I.pop(2);
-  pushLoop(I, {Object::makeInt(n), proc}, loopOps.repeat);
+  pushLoop(I, {Object::makeInt(n), proc}, InternalOp::RepeatContinue);
 }
 
 // Frame: count proc
 void opRepeatContinue(Interpreter& I) {
   Object* f = frame(I, 2);
+  checkFrame(f[0].type == Type::Integer && f[1].isProcedure());
   if (f[0].integer <= 0) {
     popFrame(I, 2);
     return;
   }
   --f[0].integer;
-  Object proc = f[1];
-  I.execStack().push_back(loopOps.repeat);
-  I.pushExec(proc);
+  nextIteration(I, InternalOp::RepeatContinue, f[1]);
 }
 
 // proc loop -
 void opLoop(Interpreter& I) {
   Object proc = I.procOperand(0);
   I.pop();
-  pushLoop(I, {proc}, loopOps.loop);
+  pushLoop(I, {proc}, InternalOp::LoopContinue);
 }
 
 // Frame: proc
 void opLoopContinue(Interpreter& I) {
-  Object proc = frame(I, 1)[0];
-  I.execStack().push_back(loopOps.loop);
-  I.pushExec(proc);
+  Object* f = frame(I, 1);
+  checkFrame(f[0].isProcedure());
+  nextIteration(I, InternalOp::LoopContinue, f[0]);
 }
 
 // array|packedarray|dict|string proc forall -
@@ -168,17 +182,17 @@ void opForall(Interpreter& I) {
     case Type::Array: case Type::PackedArray:
       checkReadable(c);
       I.pop(2);
-      pushLoop(I, {c, proc}, loopOps.forallArray);
+      pushLoop(I, {c, proc}, InternalOp::ForallArrayContinue);
       return;
     case Type::String:
       checkReadable(c);
       I.pop(2);
-      pushLoop(I, {c, proc}, loopOps.forallString);
+      pushLoop(I, {c, proc}, InternalOp::ForallStringContinue);
       return;
     case Type::Dictionary:
       checkReadable(c);
       I.pop(2);
-      pushLoop(I, {c, Object::makeInt(0), proc}, loopOps.forallDict);
+      pushLoop(I, {c, Object::makeInt(0), proc}, InternalOp::ForallDictContinue);
       return;
     default:
       throwError(ErrorCode::typecheck);
@@ -188,6 +202,7 @@ void opForall(Interpreter& I) {
 // Frame: remaining-array proc
 void opForallArrayContinue(Interpreter& I) {
   Object* f = frame(I, 2);
+  checkFrame(f[0].isArrayLike() && f[1].isProcedure());
   if (f[0].size == 0) {
     popFrame(I, 2);
     return;
@@ -195,14 +210,13 @@ void opForallArrayContinue(Interpreter& I) {
   I.push(arrayData(f[0])[0]);
   ++f[0].offset;
   --f[0].size;
-  Object proc = f[1];
-  I.execStack().push_back(loopOps.forallArray);
-  I.pushExec(proc);
+  nextIteration(I, InternalOp::ForallArrayContinue, f[1]);
 }
 
 // Frame: remaining-string proc
 void opForallStringContinue(Interpreter& I) {
   Object* f = frame(I, 2);
+  checkFrame(f[0].type == Type::String && f[1].isProcedure());
   if (f[0].size == 0) {
     popFrame(I, 2);
     return;
@@ -210,14 +224,13 @@ void opForallStringContinue(Interpreter& I) {
   I.push(Object::makeInt(stringData(f[0])[0]));
   ++f[0].offset;
   --f[0].size;
-  Object proc = f[1];
-  I.execStack().push_back(loopOps.forallString);
-  I.pushExec(proc);
+  nextIteration(I, InternalOp::ForallStringContinue, f[1]);
 }
 
 // Frame: dict position proc
 void opForallDictContinue(Interpreter& I) {
   Object* f = frame(I, 3);
+  checkFrame(f[0].type == Type::Dictionary && f[1].type == Type::Integer && f[2].isProcedure());
   int64_t pos = dictNextLive(f[0].dict, f[1].integer);
   if (pos < 0) {
     popFrame(I, 3);
@@ -227,11 +240,9 @@ void opForallDictContinue(Interpreter& I) {
   Object key = entry.key, value = entry.value;
   f[1].integer = pos + 1;
   Object proc = f[2];
-  I.need(0);
   I.push(key);
   I.push(value);
-  I.execStack().push_back(loopOps.forallDict);
-  I.pushExec(proc);
+  nextIteration(I, InternalOp::ForallDictContinue, proc);
 }
 
 // - exit -
@@ -246,7 +257,7 @@ void opStop(Interpreter& I) {
 // any stopped bool
 void opStopped(Interpreter& I) {
   Object o = I.popObject();
-  I.pushExec(loopOps.stoppedPush);
+  I.pushExec(I.stoppedPushOperator());
   I.execute(o);
 }
 
@@ -260,7 +271,7 @@ void opExecstack(Interpreter& I) {
   auto& es = I.execStack();
   if (a.size < es.size()) throwError(ErrorCode::rangecheck);
   I.vm.noteChange(a.array);
-  std::copy(es.begin(), es.end(), arrayData(a));
+  I.copyExecStack(arrayData(a));
   a.size = static_cast<uint32_t>(es.size());
   I.operand(0) = a;
 }
@@ -283,18 +294,14 @@ const OperatorDef kControlOperators[] = {
 
 void registerControlOperators(Interpreter& I) {
   I.registerOperators(kControlOperators);
-  auto internal = [&](const char* name, OperatorFn fn, MarkerKind kind = MarkerKind::None) {
-    return Object::makeOperator(I.registerOperator(name, fn, kind));
-  };
-  loopOps.stoppedPush = I.operatorObject("%stopped_push");
-  loopOps.mark = internal("%loop_mark", opLoopMark, MarkerKind::Loop);
-  loopOps.forInt = internal("%for_int_continue", opForIntContinue);
-  loopOps.forReal = internal("%for_real_continue", opForRealContinue);
-  loopOps.repeat = internal("%repeat_continue", opRepeatContinue);
-  loopOps.loop = internal("%loop_continue", opLoopContinue);
-  loopOps.forallArray = internal("%array_continue", opForallArrayContinue);
-  loopOps.forallString = internal("%string_continue", opForallStringContinue);
-  loopOps.forallDict = internal("%dict_continue", opForallDictContinue);
+  registerInternal(I, InternalOp::LoopMark, "%loop_mark", opLoopMark, MarkerKind::Loop);
+  registerInternal(I, InternalOp::ForIntContinue, "%for_int_continue", opForIntContinue);
+  registerInternal(I, InternalOp::ForRealContinue, "%for_real_continue", opForRealContinue);
+  registerInternal(I, InternalOp::RepeatContinue, "%repeat_continue", opRepeatContinue);
+  registerInternal(I, InternalOp::LoopContinue, "%loop_continue", opLoopContinue);
+  registerInternal(I, InternalOp::ForallArrayContinue, "%array_continue", opForallArrayContinue);
+  registerInternal(I, InternalOp::ForallStringContinue, "%string_continue", opForallStringContinue);
+  registerInternal(I, InternalOp::ForallDictContinue, "%dict_continue", opForallDictContinue);
 }
 
 }  // namespace sinew::operators

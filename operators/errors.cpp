@@ -19,6 +19,12 @@ Object snapshot(Interpreter& I, std::span<const Object> stack) {
   return a;
 }
 
+Object execStackSnapshot(Interpreter& I) {
+  Object a = I.vm.newArray(I.execStack().size());
+  I.copyExecStack(a.array->elements.data());
+  return a;
+}
+
 // command errorname %errorhandler -   (the default handler behind every errordict entry)
 void opErrorHandler(Interpreter& I) {
   I.need(2);
@@ -47,7 +53,7 @@ void opErrorHandler(Interpreter& I) {
     if (command.type == Type::Operator && I.operatorEntry(command.op).name == "restore" && !operands.empty())
       operands.push_back(operands.back());
     put(I.names.ostack, snapshot(I, operands));
-    put(I.names.estack, snapshot(I, {I.execStack().begin(), I.execStack().end()}));
+    put(I.names.estack, execStackSnapshot(I));
     put(I.names.dstack, snapshot(I, I.dictStack()));
   }
   if (I.unwindToStopped()) I.push(Object::makeBool(true));

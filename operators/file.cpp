@@ -340,7 +340,7 @@ void opRun(Interpreter& I) {
   if (!f) throwError(ErrorCode::undefinedfilename);
   Object file = I.newFileObject(std::make_shared<StdioStream>(f, name, true, false, true), true);
   I.pop();
-  I.pushExec(I.operatorObject("%run_barrier"));
+  I.pushExec(I.runBarrierOperator());
   I.pushExec(file);
 }
 
@@ -378,8 +378,8 @@ void opFilenameforallMark(Interpreter&) {}
 
 void opFilenameforallNext(Interpreter& I) {
   auto& es = I.execStack();
-  // The operator can be reached from PostScript (execstack copies it out): check its frame.
-  const Object mark = I.operatorObject("%filenameforall_mark");
+  // Run out of place, the operator finds no frame of its own: invalidaccess.
+  const Object& mark = internalOp(I, InternalOp::FilenameforallMark);
   if (es.size() < kEnumerationFrame) throwError(ErrorCode::invalidaccess);
   Object* frame = es.data() + es.size() - kEnumerationFrame;
   if (frame[0].type != Type::Operator || frame[0].op != mark.op || frame[1].type != Type::Array ||
@@ -402,7 +402,7 @@ void opFilenameforallNext(Interpreter& I) {
   std::copy_n(stringData(name), name.size, stringData(scratch));
   scratch.size = name.size;
   I.push(scratch);
-  I.pushExec(I.operatorObject("%filenameforall_next"));
+  I.pushExec(internalOp(I, InternalOp::FilenameforallNext));
   I.pushExec(proc);
 }
 
@@ -422,7 +422,7 @@ void opFilenameforall(Interpreter& I) {
   Object names = I.vm.newArray(found.size());
   for (size_t i = 0; i < found.size(); ++i) names.array->elements[i] = I.vm.newString(found[i]);
   I.pop(3);
-  I.pushExec(I.operatorObject("%filenameforall_mark"));
+  I.pushExec(internalOp(I, InternalOp::FilenameforallMark));
   I.pushExec(names);
   I.pushExec(Object::makeInt(0));
   I.pushExec(proc);
@@ -504,14 +504,14 @@ const OperatorDef kFileOperators[] = {
     {"print", opPrint},         {"=", opEquals},                  {"=only", opEqualsOnly},
     {"==", opEqualsEquals},     {"==only", opEqualsEqualsOnly},   {"stack", opStack},
     {"pstack", opPstack},       {"setobjectformat", opSetobjectformat}, {"=print", opEqualsOnly},
-    {"%filenameforall_next", opFilenameforallNext},
 };
 
 }  // namespace
 
 void registerFileOperators(Interpreter& I) {
   I.registerOperators(kFileOperators);
-  I.registerOperator("%filenameforall_mark", opFilenameforallMark, MarkerKind::Loop);
+  registerInternal(I, InternalOp::FilenameforallMark, "%filenameforall_mark", opFilenameforallMark, MarkerKind::Loop);
+  registerInternal(I, InternalOp::FilenameforallNext, "%filenameforall_next", opFilenameforallNext);
 }
 
 }  // namespace sinew::operators

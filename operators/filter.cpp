@@ -15,7 +15,11 @@ namespace {
 
 // Procedures feeding filters that feed procedures... deeper than this is limitcheck.
 constexpr int kMaxProcedureNesting = 8;
-thread_local int procedureNesting = 0;
+
+// The filter family's state in each interpreter: how deep procedures run for filters are nested.
+struct FilterContext final : Extension {
+  int procedureNesting = 0;
+};
 
 // After a procedure was stopped: the error it met (recorded in $error), to be raised again by
 // the filter that ran it; ioerror for a plain stop.
@@ -31,13 +35,15 @@ thread_local int procedureNesting = 0;
 
 // Runs `proc` to completion; false if it was stopped (by an error inside it) or the job ended.
 bool runNested(Interpreter& I, const Object& proc) {
-  if (procedureNesting >= kMaxProcedureNesting) throwError(ErrorCode::limitcheck);
+  int& nesting = I.extension<FilterContext>().procedureNesting;
+  if (nesting >= kMaxProcedureNesting) throwError(ErrorCode::limitcheck);
   struct Depth {
-    Depth() { ++procedureNesting; }
-    ~Depth() { --procedureNesting; }
-  } depthGuard;
+    int& nesting;
+    explicit Depth(int& n) : nesting(n) { ++nesting; }
+    ~Depth() { --nesting; }
+  } depthGuard(nesting);
   size_t depth = I.execStack().size();
-  I.pushExec(I.operatorObject("%stopped_push"));
+  I.pushExec(I.stoppedPushOperator());
   I.pushExec(proc);
   I.run(depth);
   if (I.quitRequested || I.count() == 0 || I.operand(0).type != Type::Boolean) return false;
@@ -208,18 +214,21 @@ void opEexec(Interpreter& I) {
   f.setExecutable(true);
   I.beginDict(I.systemdict);
   I.pop();
-  I.pushExec(I.operatorObject("%eexec_end"));
+  I.pushExec(internalOp(I, InternalOp::EexecEnd));
   I.pushExec(f);
 }
 
 const OperatorDef kFilterOperators[] = {
     {"filter", opFilter},
     {"eexec", opEexec},
-    {"%eexec_end", opEexecEnd},
 };
 
 }  // namespace
 
-void registerFilterOperators(Interpreter& I) { I.registerOperators(kFilterOperators); }
+void registerFilterOperators(Interpreter& I) {
+  I.addExtension(typeid(FilterContext), std::make_unique<FilterContext>());
+  I.registerOperators(kFilterOperators);
+  registerInternal(I, InternalOp::EexecEnd, "%eexec_end", opEexecEnd);
+}
 
 }  // namespace sinew::operators

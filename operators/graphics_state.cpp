@@ -571,7 +571,6 @@ void indexedColor(Interpreter& I, const Object& space, double index, PaintColor&
 // Separation and DeviceN colours, and Indexed colours whose lookup is a procedure, come from a
 // PostScript procedure. It runs on the execution stack with the components as operands;
 // %color_converted then takes its results in the alternate (or base) space.
-Object colorConvertedOperator;
 
 // The tint transform or lookup procedure of `space`, or null when its colours need none.
 Object colorProcedure(Interpreter&, const Object& space, ColorSpaceFamily family) {
@@ -601,17 +600,16 @@ int separationComponents(const Object& space) {
 void startColorProcedure(Interpreter& I, const Object& proc, const float* components, int n, bool index = false) {
   for (int i = 0; i < n; ++i)
     I.push(index ? Object::makeInt(static_cast<int64_t>(components[i])) : realObject(components[i]));
-  I.pushExec(colorConvertedOperator);
+  I.pushExec(internalOp(I, InternalOp::ColorConverted));
   I.pushExec(proc);
 }
 
 // bool %initial_color_done -   (the exec stack holds the operand count to return to)
-Object initialColorDoneOperator;
-
 void opInitialColorDone(Interpreter& I) {
+  auto& es = I.execStack();
+  if (es.empty() || es.back().type != Type::Integer) throwError(ErrorCode::invalidaccess);  // out of place
   bool failed = I.booleanOperand(0);
   I.pop();
-  auto& es = I.execStack();
   size_t depth = static_cast<size_t>(es.back().integer);
   es.pop_back();
   if (!failed) return;
@@ -665,8 +663,8 @@ void opSetcolorspace(Interpreter& I) {
     // The initial colour's procedure runs as if under stopped: a procedure that fails here
     // leaves black and a clean operand stack, and the error shows when the page sets a colour.
     I.pushExec(Object::makeInt(static_cast<int64_t>(I.count())));
-    I.pushExec(initialColorDoneOperator);
-    I.pushExec(I.operatorObject("%stopped_push"));
+    I.pushExec(internalOp(I, InternalOp::InitialColorDone));
+    I.pushExec(I.stoppedPushOperator());
     startColorProcedure(I, tintProc, g.gs.color.components, n, family == ColorSpaceFamily::Indexed);
   }
 }
@@ -853,8 +851,8 @@ const OperatorDef kGraphicsStateOperators[] = {
 void registerGraphicsStateOperators(Interpreter& I) {
   I.addExtension(typeid(GraphicsContext), std::make_unique<GraphicsContext>(I));
   I.registerOperators(kGraphicsStateOperators);
-  colorConvertedOperator = Object::makeOperator(I.registerOperator("%color_converted", opColorConverted));
-  initialColorDoneOperator = Object::makeOperator(I.registerOperator("%initial_color_done", opInitialColorDone));
+  registerInternal(I, InternalOp::ColorConverted, "%color_converted", opColorConverted);
+  registerInternal(I, InternalOp::InitialColorDone, "%initial_color_done", opInitialColorDone);
 }
 
 }  // namespace sinew::operators

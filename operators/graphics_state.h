@@ -100,6 +100,9 @@ class GraphicsContext final : public interp::Extension {
   };
   CharpathCollector* charpath = nullptr;
   int pagesShown = 0;
+  // Installed by the skeletal family: stroke (strokepath = false) and strokepath call it when a
+  // skeletal stroke is selected.
+  void (*skeletalStrokeHook)(interp::Interpreter&, bool strokepath) = nullptr;
 
   Matrix defaultMatrix() const;
   void resetPage();        // a blank page of the device's size

@@ -46,8 +46,6 @@ struct ImageJob final : ExternalStore {
   }
 };
 
-Object imageContinue;
-
 size_t rowBytes(const ImageJob& j, int componentsInSource) {
   return (static_cast<size_t>(j.width) * componentsInSource * j.bitsPerComponent + 7) / 8;
 }
@@ -189,13 +187,14 @@ void runImageJob(Interpreter& I, Object jobObject, bool afterProcedure) {
     if (gatherDirect(j, i)) continue;
     j.nextSource = i;
     I.pushExec(jobObject);
-    I.pushExec(imageContinue);
+    I.pushExec(internalOp(I, InternalOp::ImageContinue));
     I.pushExec(j.sources[i]);
     return;
   }
 }
 
 void opImageContinue(Interpreter& I) {
+  continuationState<ImageJob>(I);
   Object job = I.execStack().back();
   I.execStack().pop_back();
   runImageJob(I, job, true);
@@ -388,7 +387,7 @@ const OperatorDef kImageOperators[] = {
 
 void registerImageOperators(Interpreter& I) {
   I.registerOperators(kImageOperators);
-  imageContinue = Object::makeOperator(I.registerOperator("%image_continue", opImageContinue));
+  registerInternal(I, InternalOp::ImageContinue, "%image_continue", opImageContinue);
 }
 
 }  // namespace sinew::operators

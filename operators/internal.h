@@ -10,6 +10,37 @@ namespace sinew::operators {
 using interp::Interpreter;
 using interp::Object;
 
+// The internal operators (continuations and markers) the families push on the execution stack,
+// registered per interpreter in these slots of the interpreter's table.
+enum class InternalOp : uint8_t {
+  LoopMark, ForIntContinue, ForRealContinue, RepeatContinue, LoopContinue, ForallArrayContinue,
+  ForallStringContinue, ForallDictContinue, PathforallMark, PathforallContinue, ShowContinue,
+  ImageContinue, PatternContinue, FormContinue, DefstrokeContinue, SpeedlinesContinue,
+  FilenameforallMark, FilenameforallNext, ColorConverted, InitialColorDone, EexecEnd,
+};
+
+// Registers the internal operator `name` (which starts with '%') in `slot`.
+Object registerInternal(Interpreter& I, InternalOp slot, const char* name, interp::OperatorFn fn,
+                        interp::MarkerKind marker = interp::MarkerKind::None,
+                        interp::OperatorFn cleanup = nullptr);
+inline const Object& internalOp(const Interpreter& I, InternalOp slot) {
+  return I.internalOperator(static_cast<size_t>(slot));
+}
+
+// The state of type State that a continuation's operator left `depth` entries below the top of
+// the execution stack. A continuation run out of place finds something else there (copies of
+// the execution stack hold internal operators only as literals, but this is the second line of
+// defence): invalidaccess, never a read of the wrong thing (docs/architecture.md).
+template <typename State>
+State& continuationState(Interpreter& I, size_t depth = 0) {
+  auto& es = I.execStack();
+  if (es.size() <= depth) interp::throwError(interp::ErrorCode::invalidaccess);
+  const Object& o = es[es.size() - 1 - depth];
+  State* state = o.type == interp::Type::Internal ? dynamic_cast<State*>(o.external) : nullptr;
+  if (!state) interp::throwError(interp::ErrorCode::invalidaccess);
+  return *state;
+}
+
 // The number of operands above the topmost mark (unmatchedmark when there is none).
 size_t countToMark(Interpreter& I);
 

@@ -2,8 +2,16 @@
 
 #include "operators/font.h"
 #include "operators/graphics_state.h"
+#include "operators/internal.h"
 
 namespace sinew::operators {
+
+Object registerInternal(Interpreter& I, InternalOp slot, const char* name, interp::OperatorFn fn,
+                        interp::MarkerKind marker, interp::OperatorFn cleanup) {
+  interp::OperatorId id = I.registerOperator(name, fn, marker, cleanup);
+  I.setInternalOperator(static_cast<size_t>(slot), id);
+  return Object::makeOperator(id);
+}
 
 void registerAllOperators(Interpreter& I) {
   registerStackOperators(I);

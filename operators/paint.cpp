@@ -36,15 +36,13 @@ Path strokeOutlineOfCurrentPath(Interpreter& I) {
   return graphics::strokeOutline(g.gs.path, g.gs.stroke, g.gs.ctm, g.flatnessTolerance());
 }
 
-StrokeHook skeletalStrokeHook;
-
 namespace {
 
 // - stroke -
 void opStroke(Interpreter& I) {
   auto& g = G(I);
-  if (g.gs.skeletalStroke.type != Type::Null && skeletalStrokeHook) {
-    skeletalStrokeHook(I, false);
+  if (g.gs.skeletalStroke.type != Type::Null && g.skeletalStrokeHook) {
+    g.skeletalStrokeHook(I, false);
     return;
   }
   if (g.charpath) g.charpath->path.append(g.charpath->strokeOutlines ? strokeOutlineOfCurrentPath(I) : g.gs.path);
@@ -55,8 +53,8 @@ void opStroke(Interpreter& I) {
 // - strokepath -
 void opStrokepath(Interpreter& I) {
   auto& g = G(I);
-  if (g.gs.skeletalStroke.type != Type::Null && skeletalStrokeHook) {
-    skeletalStrokeHook(I, true);
+  if (g.gs.skeletalStroke.type != Type::Null && g.skeletalStrokeHook) {
+    g.skeletalStrokeHook(I, true);
     return;
   }
   g.gs.path = strokeOutlineOfCurrentPath(I);

@@ -1,5 +1,4 @@
-// What the painting families share: the stroke outline, rectangle operands, and the hook through
-// which the skeletal family takes over stroke and strokepath.
+// What the painting families share: the stroke outline and rectangle operands.
 #pragma once
 
 #include <array>
@@ -15,11 +14,6 @@ graphics::Path strokeOutlineOfCurrentPath(interp::Interpreter& I);
 
 // x y w h, or a numeric array: the rectangles of rectfill/rectstroke/rectclip.
 std::vector<std::array<double, 4>> rectangleOperands(interp::Interpreter& I, size_t& consumed);
-
-// Installed by the skeletal family: called by stroke (strokepath = false) and strokepath when a
-// skeletal stroke is selected.
-using StrokeHook = void (*)(interp::Interpreter&, bool strokepath);
-extern StrokeHook skeletalStrokeHook;
 
 void registerImageOperators(interp::Interpreter&);
 

@@ -197,8 +197,6 @@ struct PathForallStore final : ExternalStore {
   }
 };
 
-Object pathforallMark, pathforallContinue;
-
 void opPathforallMark(Interpreter&) {}
 
 // move line curve close pathforall -
@@ -211,14 +209,14 @@ void opPathforall(Interpreter& I) {
   for (int i = 0; i < 4; ++i) state->procs[i] = I.operand(3 - i);
   I.pop(4);
   Object s = Object::makeInternal(state);
-  I.pushExec(pathforallMark);
+  I.pushExec(internalOp(I, InternalOp::PathforallMark));
   I.pushExec(s);
-  I.pushExec(pathforallContinue);
+  I.pushExec(internalOp(I, InternalOp::PathforallContinue));
 }
 
 void opPathforallContinue(Interpreter& I) {
   auto& es = I.execStack();
-  auto* state = static_cast<PathForallStore*>(es.back().external);
+  auto* state = &continuationState<PathForallStore>(I);
   if (state->nextVerb >= state->verbs.size()) {
     es.resize(es.size() - 2);
     return;
@@ -231,7 +229,7 @@ void opPathforallContinue(Interpreter& I) {
     I.push(realResult(p.y));
   }
   int which = v == Verb::Move ? 0 : v == Verb::Line ? 1 : v == Verb::Cubic ? 2 : 3;
-  I.pushExec(pathforallContinue);
+  I.pushExec(internalOp(I, InternalOp::PathforallContinue));
   I.pushExec(state->procs[which]);
 }
 
@@ -292,8 +290,8 @@ void reportedUserBounds(const Path& path, size_t pointCount, const Matrix& ctm, 
 
 void registerPathOperators(Interpreter& I) {
   I.registerOperators(kPathOperators);
-  pathforallMark = Object::makeOperator(I.registerOperator("%pathforall_mark", opPathforallMark, MarkerKind::Loop));
-  pathforallContinue = Object::makeOperator(I.registerOperator("%pathforall_continue", opPathforallContinue));
+  registerInternal(I, InternalOp::PathforallMark, "%pathforall_mark", opPathforallMark, MarkerKind::Loop);
+  registerInternal(I, InternalOp::PathforallContinue, "%pathforall_continue", opPathforallContinue);
 }
 
 }  // namespace sinew::operators

@@ -190,8 +190,6 @@ struct RecordingJob final : ExternalStore {
   void forEachReference(const std::function<void(const Object&)>& visit) const override { visit(pattern); }
 };
 
-Object recordingContinue;
-
 // Ends the PaintProc's state: back to the graphics state, capture and operands from before it.
 void endRecording(Interpreter& I, RecordingJob& job) {
   if (!job.active) return;
@@ -214,9 +212,8 @@ bool insideBBox(const PatternStore& p, const TileItem& item) {
 
 // After the PaintProc: the recording becomes the pattern's tile.
 void opRecordingContinue(Interpreter& I) {
-  Object jobObject = I.execStack().back();
+  auto& job = continuationState<RecordingJob>(I);
   I.execStack().pop_back();
-  auto& job = *static_cast<RecordingJob*>(jobObject.external);
   endRecording(I, job);
   PatternStore& p = *job.store;
   p.tile = std::move(job.recorder.items);
@@ -228,7 +225,7 @@ void opRecordingContinue(Interpreter& I) {
 
 // stop or an error inside the PaintProc: the state comes back and the pattern stays unrecorded.
 void cleanupRecording(Interpreter& I) {
-  auto& job = *static_cast<RecordingJob*>(I.execStack().back().external);
+  auto& job = continuationState<RecordingJob>(I);
   endRecording(I, job);
   job.store->recording = Recording::NotYet;
 }
@@ -247,7 +244,7 @@ void startRecording(Interpreter& I, const Object& pattern, PatternStore& p) {
   job->previousCharpath = g.charpath;
   Object jobObject = Object::makeInternal(job);
   I.pushExec(jobObject);
-  I.pushExec(recordingContinue);
+  I.pushExec(internalOp(I, InternalOp::PatternContinue));
   I.pushExec(p.paintProc);
   g.stack.push_back(g.gs);  // gsave
   g.stack.back().savedBy = nullptr;
@@ -428,8 +425,6 @@ struct FormJob final : ExternalStore {
   size_t byteSize() const override { return sizeof(*this); }
 };
 
-Object formContinue;
-
 void endForm(Interpreter& I, FormJob& job) {
   if (!job.active) return;
   job.active = false;
@@ -443,12 +438,12 @@ void endForm(Interpreter& I, FormJob& job) {
 }
 
 void opFormContinue(Interpreter& I) {
-  Object jobObject = I.execStack().back();
+  auto& job = continuationState<FormJob>(I);
   I.execStack().pop_back();
-  endForm(I, *static_cast<FormJob*>(jobObject.external));
+  endForm(I, job);
 }
 
-void cleanupForm(Interpreter& I) { endForm(I, *static_cast<FormJob*>(I.execStack().back().external)); }
+void cleanupForm(Interpreter& I) { endForm(I, continuationState<FormJob>(I)); }
 
 // form execform -
 void opExecform(Interpreter& I) {
@@ -469,7 +464,7 @@ void opExecform(Interpreter& I) {
   job->operandDepth = I.count() - 1;
   Object jobObject = Object::makeInternal(job);
   I.pushExec(jobObject);
-  I.pushExec(formContinue);
+  I.pushExec(internalOp(I, InternalOp::FormContinue));
   I.pushExec(proc);
   g.stack.push_back(g.gs);  // gsave
   g.stack.back().savedBy = nullptr;
@@ -494,10 +489,9 @@ const OperatorDef kPatternOperators[] = {
 
 void registerPatternOperators(Interpreter& I) {
   I.registerOperators(kPatternOperators);
-  recordingContinue = Object::makeOperator(
-      I.registerOperator("%pattern_continue", opRecordingContinue, MarkerKind::None, cleanupRecording));
-  formContinue = Object::makeOperator(
-      I.registerOperator("%execform_continue", opFormContinue, MarkerKind::None, cleanupForm));
+  registerInternal(I, InternalOp::PatternContinue, "%pattern_continue", opRecordingContinue, MarkerKind::None,
+                   cleanupRecording);
+  registerInternal(I, InternalOp::FormContinue, "%execform_continue", opFormContinue, MarkerKind::None, cleanupForm);
 }
 
 }  // namespace sinew::operators

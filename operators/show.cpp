@@ -54,17 +54,22 @@ struct ShowJob final : ExternalStore {
   }
 };
 
-Object showContinue;
-
 // Discards what a BuildChar paints while only its width is wanted.
 class DiscardCapture final : public PaintCapture {
  public:
   void fill(const Path&, graphics::FillRule, Color) override {}
 } discardCapture;
 
-std::vector<ShowJob*>& type3Jobs() {
-  static std::vector<ShowJob*> jobs;
-  return jobs;
+// The show job whose BuildGlyph or BuildChar runs innermost: setcharwidth and setcachedevice
+// give its glyph's width. Found on the execution stack, so each interpreter has its own.
+ShowJob* innermostType3Job(Interpreter& I) {
+  auto& es = I.execStack();
+  for (size_t i = es.size(); i-- > 0;) {
+    if (es[i].type != Type::Internal) continue;
+    auto* job = dynamic_cast<ShowJob*>(es[i].external);
+    if (job && job->inType3) return job;
+  }
+  throwError(ErrorCode::undefined);
 }
 
 struct GlyphOutline {
@@ -216,10 +221,9 @@ void startType3Glyph(Interpreter& I, Object jobObject, ShowJob& job) {
   }
   job.inType3 = true;
   job.type3Width = {0, 0};
-  type3Jobs().push_back(&job);
   I.push(job.font);
   I.pushExec(jobObject);
-  I.pushExec(showContinue);
+  I.pushExec(internalOp(I, InternalOp::ShowContinue));
   if (buildGlyph.isProcedure()) {
     I.push(glyphNameFor(I, job, code));
     I.pushExec(buildGlyph);
@@ -238,7 +242,6 @@ void endType3Glyph(Interpreter& I, ShowJob& job) {
     job.charpath.path.clear();
   }
   job.inType3 = false;
-  if (!type3Jobs().empty()) type3Jobs().pop_back();
 }
 
 // Runs glyphs until the job ends or needs PostScript to run.
@@ -252,7 +255,7 @@ void runShow(Interpreter& I, Object jobObject) {
       I.push(Object::makeInt(job.codes[job.index - 1]));
       I.push(Object::makeInt(job.codes[job.index]));
       I.pushExec(jobObject);
-      I.pushExec(showContinue);
+      I.pushExec(internalOp(I, InternalOp::ShowContinue));
       I.pushExec(job.proc);
       return;
     }
@@ -275,7 +278,7 @@ void runShow(Interpreter& I, Object jobObject) {
       I.push(realResult(w.x));
       I.push(realResult(w.y));
       I.pushExec(jobObject);
-      I.pushExec(showContinue);
+      I.pushExec(internalOp(I, InternalOp::ShowContinue));
       I.pushExec(job.proc);
       return;
     }
@@ -291,9 +294,9 @@ void runShow(Interpreter& I, Object jobObject) {
 
 // After a kshow/cshow procedure or a BuildChar: resume the job.
 void opShowContinue(Interpreter& I) {
+  auto& job = continuationState<ShowJob>(I);
   Object jobObject = I.execStack().back();
   I.execStack().pop_back();
-  auto& job = *static_cast<ShowJob*>(jobObject.external);
   if (job.inType3) {
     endType3Glyph(I, job);
     advance(I, job, job.type3Width);
@@ -304,7 +307,7 @@ void opShowContinue(Interpreter& I) {
 }
 
 void cleanupShow(Interpreter& I) {
-  auto& job = *static_cast<ShowJob*>(I.execStack().back().external);
+  auto& job = continuationState<ShowJob>(I);
   if (job.inType3) endType3Glyph(I, job);
   --fontsOf(I).showNesting;
 }
@@ -433,8 +436,7 @@ void opCharpath(Interpreter& I) {
 // wx wy setcharwidth -
 void opSetcharwidth(Interpreter& I) {
   double wy = I.numberOperand(0), wx = I.numberOperand(1);
-  if (type3Jobs().empty()) throwError(ErrorCode::undefined);
-  type3Jobs().back()->type3Width = {wx, wy};
+  innermostType3Job(I)->type3Width = {wx, wy};
   I.pop(2);
 }
 
@@ -442,8 +444,7 @@ void opSetcharwidth(Interpreter& I) {
 void opSetcachedevice(Interpreter& I) {
   for (int i = 0; i < 6; ++i) I.numberOperand(i);
   double wy = I.numberOperand(4), wx = I.numberOperand(5);
-  if (type3Jobs().empty()) throwError(ErrorCode::undefined);
-  type3Jobs().back()->type3Width = {wx, wy};
+  innermostType3Job(I)->type3Width = {wx, wy};
   I.pop(6);
 }
 
@@ -451,8 +452,7 @@ void opSetcachedevice(Interpreter& I) {
 void opSetcachedevice2(Interpreter& I) {
   for (int i = 0; i < 10; ++i) I.numberOperand(i);
   double wy = I.numberOperand(8), wx = I.numberOperand(9);
-  if (type3Jobs().empty()) throwError(ErrorCode::undefined);
-  type3Jobs().back()->type3Width = {wx, wy};
+  innermostType3Job(I)->type3Width = {wx, wy};
   I.pop(10);
 }
 
@@ -469,7 +469,7 @@ const OperatorDef kShowOperators[] = {
 
 void registerShowOperators(Interpreter& I) {
   I.registerOperators(kShowOperators);
-  showContinue = Object::makeOperator(I.registerOperator("%show_continue", opShowContinue, MarkerKind::None, cleanupShow));
+  registerInternal(I, InternalOp::ShowContinue, "%show_continue", opShowContinue, MarkerKind::None, cleanupShow);
 }
 
 }  // namespace sinew::operators

@@ -111,8 +111,6 @@ struct DefinitionJob final : ExternalStore {
   }
 };
 
-Object definitionContinue;
-
 void beginCapture(Interpreter& I, DefinitionJob& job) {
   auto& g = G(I);
   job.savedState = g.gs;
@@ -150,7 +148,7 @@ void runPhase(Interpreter& I, Object jobObject) {
   }
   beginCapture(I, job);
   I.pushExec(jobObject);
-  I.pushExec(definitionContinue);
+  I.pushExec(internalOp(I, InternalOp::DefstrokeContinue));
   I.pushExec(proc);
 }
 
@@ -182,9 +180,9 @@ void finishDefinition(Interpreter& I, DefinitionJob& job) {
 
 // Runs after each phase's procedure: keeps what it painted, then starts the next phase.
 void opDefinitionContinue(Interpreter& I) {
+  auto& job = continuationState<DefinitionJob>(I);
   Object jobObject = I.execStack().back();
   I.execStack().pop_back();
-  auto& job = *static_cast<DefinitionJob*>(jobObject.external);
   endCapture(I, job);
   size_t examplePhases = job.examples.size();
   if (job.phase == 0) {
@@ -213,8 +211,7 @@ void opDefinitionContinue(Interpreter& I) {
 
 // When stop unwinds through a definition: the capture ends and the outer state comes back.
 void cleanupDefinition(Interpreter& I) {
-  Object jobObject = I.execStack().back();
-  auto& job = *static_cast<DefinitionJob*>(jobObject.external);
+  auto& job = continuationState<DefinitionJob>(I);
   endCapture(I, job);
   auto& names = S(I).definitionsInProgress;
   if (!names.empty()) names.pop_back();
@@ -506,8 +503,6 @@ struct SpeedLinesJob final : ExternalStore {
   size_t byteSize() const override { return sizeof(*this); }
 };
 
-Object speedLinesContinue;
-
 void endSpeedCapture(Interpreter& I, SpeedLinesJob& job) {
   if (!job.capturing) return;
   auto& g = G(I);
@@ -517,7 +512,7 @@ void endSpeedCapture(Interpreter& I, SpeedLinesJob& job) {
 }
 
 void cleanupSpeedLines(Interpreter& I) {
-  endSpeedCapture(I, *static_cast<SpeedLinesJob*>(I.execStack().back().external));
+  endSpeedCapture(I, continuationState<SpeedLinesJob>(I));
 }
 
 void paintSpeedLines(Interpreter& I, SpeedLinesJob& job) {
@@ -555,9 +550,8 @@ void paintSpeedLines(Interpreter& I, SpeedLinesJob& job) {
 }
 
 void opSpeedLinesContinue(Interpreter& I) {
-  Object jobObject = I.execStack().back();
+  auto& job = continuationState<SpeedLinesJob>(I);
   I.execStack().pop_back();
-  auto& job = *static_cast<SpeedLinesJob*>(jobObject.external);
   endSpeedCapture(I, job);
   paintSpeedLines(I, job);
 }
@@ -600,7 +594,7 @@ void opSpeedlines(Interpreter& I) {
   job->capturing = true;
   Object o = Object::makeInternal(job);
   I.pushExec(o);
-  I.pushExec(speedLinesContinue);
+  I.pushExec(internalOp(I, InternalOp::SpeedlinesContinue));
   I.pushExec(proc);
 }
 
@@ -621,11 +615,11 @@ void registerSkeletalOperators(Interpreter& I) {
   defineDraftStroke(*context);
   I.addExtension(typeid(SkeletalContext), std::move(context));
   I.registerOperators(kSkeletalOperators);
-  definitionContinue = Object::makeOperator(
-      I.registerOperator("%defstroke_continue", opDefinitionContinue, MarkerKind::None, cleanupDefinition));
-  speedLinesContinue = Object::makeOperator(
-      I.registerOperator("%speedlines_continue", opSpeedLinesContinue, MarkerKind::None, cleanupSpeedLines));
-  skeletalStrokeHook = skeletalStroke;
+  registerInternal(I, InternalOp::DefstrokeContinue, "%defstroke_continue", opDefinitionContinue,
+                   MarkerKind::None, cleanupDefinition);
+  registerInternal(I, InternalOp::SpeedlinesContinue, "%speedlines_continue", opSpeedLinesContinue,
+                   MarkerKind::None, cleanupSpeedLines);
+  G(I).skeletalStrokeHook = skeletalStroke;
 }
 
 }  // namespace sinew::operators

@@ -45,8 +45,13 @@ void opType(Interpreter& I) {
 // any cvlit any
 void opCvlit(Interpreter& I) { I.operand(0).setExecutable(false); }
 
-// any cvx any
-void opCvx(Interpreter& I) { I.operand(0).setExecutable(true); }
+// any cvx any   (an internal operator copied out of the execution stack stays literal:
+// rangecheck, as Ghostscript)
+void opCvx(Interpreter& I) {
+  Object& o = I.operand(0);
+  if (I.isInternalOperator(o) && !o.isExecutable()) throwError(ErrorCode::rangecheck);
+  o.setExecutable(true);
+}
 
 // any xcheck bool
 void opXcheck(Interpreter& I) {
