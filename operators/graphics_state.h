@@ -66,6 +66,9 @@ class GraphicsContext final : public interp::Extension, public paint::PagePainte
   };
   CharpathCollector* charpath = nullptr;
   int pagesShown = 0;
+  // Installed by the skeletal family: stroke (strokepath = false) and strokepath call it when a
+  // skeletal stroke is selected.
+  void (*skeletalStrokeHook)(interp::Interpreter&, bool strokepath) = nullptr;
 
   void initGraphics();  // initgraphics
 

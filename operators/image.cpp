@@ -55,7 +55,6 @@ struct ImageJob final : ExternalStore {
   }
 };
 
-Object imageContinue, imageColorContinue;
 
 void finishImage(Interpreter& I, ImageJob& j) {
   auto& g = G(I);
@@ -96,12 +95,13 @@ void convertNextColor(Interpreter& I, const Object& jobObject) {
     for (int c = 0; c < j.layout.components; ++c) I.push(Object::makeReal(components[c]));
   }
   I.pushExec(jobObject);
-  I.pushExec(imageColorContinue);
+  I.pushExec(internalOp(I, InternalOp::ImageColorContinue));
   I.pushExec(j.colorProcedure);
 }
 
 // alt1 ... altm %image_color_continue -   (the procedure's results for one pixel value)
 void opImageColorContinue(Interpreter& I) {
+  continuationState<ImageJob>(I);
   Object job = I.execStack().back();
   I.execStack().pop_back();
   auto& j = *static_cast<ImageJob*>(job.external);
@@ -179,13 +179,14 @@ void runImageJob(Interpreter& I, Object jobObject, bool afterProcedure) {
     if (gatherDirect(j, i)) continue;
     j.nextSource = i;
     I.pushExec(jobObject);
-    I.pushExec(imageContinue);
+    I.pushExec(internalOp(I, InternalOp::ImageContinue));
     I.pushExec(j.sources[i]);
     return;
   }
 }
 
 void opImageContinue(Interpreter& I) {
+  continuationState<ImageJob>(I);
   Object job = I.execStack().back();
   I.execStack().pop_back();
   runImageJob(I, job, true);
@@ -377,8 +378,8 @@ const OperatorDef kImageOperators[] = {
 
 void registerImageOperators(Interpreter& I) {
   I.registerOperators(kImageOperators);
-  imageContinue = Object::makeOperator(I.registerOperator("%image_continue", opImageContinue));
-  imageColorContinue = Object::makeOperator(I.registerOperator("%image_color_continue", opImageColorContinue));
+  registerInternal(I, InternalOp::ImageContinue, "%image_continue", opImageContinue);
+  registerInternal(I, InternalOp::ImageColorContinue, "%image_color_continue", opImageColorContinue);
 }
 
 }  // namespace sinew::operators
