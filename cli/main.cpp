@@ -73,6 +73,20 @@ void defineSwitches(interp::Interpreter& I, const cli::Options& o) {
   }
 }
 
+// Renders or writes a page within the job's budgets: the time budget's deadline stops the
+// renderer (the job then ends with timeout, as when the loop finds it spent), and a page whose
+// rendering needs more memory than the budget has left is VMerror.
+void showPage(interp::Interpreter& I, cli::PageOutput& output, const graphics::Page& page) {
+  size_t displayList = operators::graphicsOf(I).displayListBytes();
+  size_t available = I.vm.bytesAvailable();
+  cli::RenderBudget budget{I.deadline(), available > displayList ? available - displayList : 0};
+  switch (output.pageShown(page, budget)) {
+    case cli::PageOutcome::OutOfTime: I.exhaustBudget(interp::ErrorCode::timeout);
+    case cli::PageOutcome::OutOfMemory: interp::throwError(interp::ErrorCode::VMerror);
+    case cli::PageOutcome::Done: case cli::PageOutcome::Failed: break;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,7 +112,7 @@ int main(int argc, char** argv) {
   interp::Interpreter I;
   operators::registerAllOperators(I);
   I.filePolicy.setSafer(opt.safer);
-  I.vm.setMemoryLimit(static_cast<size_t>(opt.maxMemoryMB * 1024 * 1024));
+  I.vm.setMemoryLimit(cli::memoryLimitBytes(opt));
   I.budgets.maxOperations = opt.maxOperations;
   I.budgets.timeoutSeconds = opt.timeoutSeconds;
   for (const auto& f : opt.files)
@@ -110,7 +124,7 @@ int main(int argc, char** argv) {
 
   auto& graphics = operators::graphicsOf(I);
   configureDevice(graphics, opt);
-  graphics.pageSink = [&](const graphics::Page& page) { output->pageShown(page); };
+  graphics.pageSink = [&](const graphics::Page& page) { showPage(I, *output, page); };
 
   if (opt.files.empty() && (opt.interactive || isatty(STDIN_FILENO))) {
     int status = cli::runExecutive(I, {opt.quiet, isatty(STDIN_FILENO) != 0});

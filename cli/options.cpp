@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <cstdint>
 
 namespace sinew::cli {
 
@@ -95,6 +96,13 @@ void printUsage() {
       "  --max-memory MB, --max-ops N, --timeout S   resource budgets (defaults 2048 MB,\n"
       "                               2e9 operations, 600 s; 0 ops or 0 s: unlimited)\n"
       "  -h, --help; --version");
+}
+
+size_t memoryLimitBytes(const Options& options) {
+  const double bytes = options.maxMemoryMB * 1024 * 1024;
+  // The largest double below 2^64 converts exactly; anything from 2^64 up would wrap.
+  constexpr double kSaturated = 18446744073709549568.0;
+  return bytes >= kSaturated ? SIZE_MAX : static_cast<size_t>(bytes);
 }
 
 std::optional<Options> parseOptions(int argc, char** argv, std::string& error) {

@@ -39,6 +39,10 @@ struct Options {
   std::vector<Definition> definitions;
 };
 
+// --max-memory in bytes; a budget too large for size_t (2^44 MB or more) saturates to no limit
+// rather than wrapping.
+size_t memoryLimitBytes(const Options& options);
+
 // Parses argv; on a bad command line returns nullopt and sets `error`.
 std::optional<Options> parseOptions(int argc, char** argv, std::string& error);
 

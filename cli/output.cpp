@@ -2,23 +2,15 @@
 
 #include <cctype>
 #include <cstdio>
+#include <thread>
 
 #include "raster/image_output.h"
-#include "raster/render.h"
 #include "raster/render_to_file.h"
 #include "vector/vector_writer.h"
 
 namespace sinew::cli {
 
 namespace {
-
-raster::RenderOptions renderOptions(const Options& o) {
-  raster::RenderOptions r;
-  r.threads = o.threads;
-  r.antialias = o.antialias;
-  r.blend = o.linearBlend ? raster::RenderOptions::Blend::Linear : raster::RenderOptions::Blend::Encoded;
-  return r;
-}
 
 // No output file: pages are rendered and dropped, as the contract says (so that a run without
 // output costs what a run with output costs, less the writing).
@@ -28,8 +20,11 @@ class DiscardOutput final : public PageOutput {
 
  protected:
   std::string writePage(const graphics::Page& page, int) override {
-    raster::renderBands(page, renderOptions(options_), [](const raster::Image&, int) { return true; });
+    raster::renderBands(page, renderOptions(), [](const raster::Image&, int) { return true; });
     return {};
+  }
+  size_t workingSetBytes(const graphics::Page& page) const override {
+    return raster::renderWorkingSetBytes(page, renderOptions());
   }
 };
 
@@ -39,12 +34,15 @@ class RasterOutput final : public PageOutput {
 
  protected:
   std::string writePage(const graphics::Page& page, int pageNumber) override {
-    raster::RenderOptions r = renderOptions(options_);
+    raster::RenderOptions r = renderOptions();
     r.transparentBackground = format_.channels == raster::ChannelLayout::RGBA;
     raster::RenderToFileResult result =
         raster::renderToFile(page, r, pathForPage(pageNumber), format_);
     if (!result.rendered) return "cannot render page " + std::to_string(pageNumber);
     return result.error;
+  }
+  size_t workingSetBytes(const graphics::Page& page) const override {
+    return raster::renderWorkingSetBytes(page, renderOptions());
   }
 
  private:
@@ -59,9 +57,12 @@ class AnimationOutput final : public PageOutput {
 
  protected:
   std::string writePage(const graphics::Page& page, int pageNumber) override {
-    raster::Image image = raster::renderPage(page, renderOptions(options_));
+    raster::Image image = raster::renderPage(page, renderOptions());
     if (image.width == 0) return "cannot render page " + std::to_string(pageNumber);
     return writer_.addFrame(image);
+  }
+  size_t workingSetBytes(const graphics::Page& page) const override {
+    return raster::renderWorkingSetBytes(page, renderOptions(), raster::Image::kChannels);
   }
   std::string finishOutput() override { return writer_.finish(); }
 
@@ -135,14 +136,32 @@ std::unique_ptr<PageOutput> PageOutput::create(const Options& o, std::string& er
   return std::make_unique<RasterOutput>(o, *format);
 }
 
-void PageOutput::pageShown(const graphics::Page& page) {
+raster::RenderOptions PageOutput::renderOptions() const {
+  raster::RenderOptions r;
+  r.threads = threads_;
+  r.antialias = options_.antialias;
+  r.blend = options_.linearBlend ? raster::RenderOptions::Blend::Linear : raster::RenderOptions::Blend::Encoded;
+  r.deadline = budget_.deadline;
+  return r;
+}
+
+PageOutcome PageOutput::pageShown(const graphics::Page& page, const RenderBudget& budget) {
   ++pageNumber_;
-  if (pageNumber_ < options_.firstPage) return;
-  if (options_.lastPage && pageNumber_ > options_.lastPage) return;
-  if (!error_.empty()) return;
-  error_ = writePage(page, pageNumber_);
-  if (error_.empty() && !options_.quiet && !options_.outputFile.empty())
-    std::fprintf(stderr, "Page %d\n", pageNumber_);
+  if (pageNumber_ < options_.firstPage) return PageOutcome::Done;
+  if (options_.lastPage && pageNumber_ > options_.lastPage) return PageOutcome::Done;
+  if (!error_.empty()) return PageOutcome::Done;
+  budget_ = budget;
+  // Fewer threads hold fewer bands (and give the same bytes): as many as the memory left allows.
+  threads_ = options_.threads > 0 ? options_.threads : static_cast<int>(std::thread::hardware_concurrency());
+  while (threads_ > 1 && workingSetBytes(page) > budget.bytesAvailable) threads_ /= 2;
+  if (workingSetBytes(page) > budget.bytesAvailable) return PageOutcome::OutOfMemory;
+  std::string error = writePage(page, pageNumber_);
+  // Past the deadline the renderer stops (and a file is not written); the job ends with timeout.
+  if (std::chrono::steady_clock::now() > budget.deadline) return PageOutcome::OutOfTime;
+  error_ = error;
+  if (!error_.empty()) return PageOutcome::Failed;
+  if (!options_.quiet && !options_.outputFile.empty()) std::fprintf(stderr, "Page %d\n", pageNumber_);
+  return PageOutcome::Done;
 }
 
 std::string PageOutput::finish() {

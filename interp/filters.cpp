@@ -333,8 +333,14 @@ bool isDecodeFilter(std::string_view name) {
          name == "FlateDecode" || name == "LZWDecode" || name == "SubFileDecode" || name == "eexecDecode";
 }
 
+int filterDepthOver(const Stream& below) {
+  if (below.filterDepth >= kMaxFilterChain) throwError(ErrorCode::limitcheck);
+  return below.filterDepth + 1;
+}
+
 std::shared_ptr<Stream> makeDecodeFilter(std::string_view name, std::shared_ptr<Stream> source,
                                          const FilterParams& p) {
+  const int depth = filterDepthOver(*source);
   bool cs = p.closeSource;
   if ((name == "FlateDecode" || name == "LZWDecode") && !Predictor::valid(p)) throwError(ErrorCode::rangecheck);
   std::shared_ptr<Stream> s;
@@ -345,6 +351,7 @@ std::shared_ptr<Stream> makeDecodeFilter(std::string_view name, std::shared_ptr<
   else if (name == "LZWDecode") s = std::make_shared<LzwDecode>(std::move(source), cs, p);
   else if (name == "SubFileDecode") s = makeSubFileDecode(std::move(source), p);
   else if (name == "eexecDecode") s = makeEexecDecode(std::move(source), p);
+  if (s) s->filterDepth = depth;
   return s;
 }
 

@@ -42,10 +42,16 @@ struct FilterParams {
   bool closeTarget = false;
 };
 
+// Filters stacked on filters: a read or write recurses once per filter in the chain, so a chain
+// longer than this is limitcheck (real documents stack a handful).
+inline constexpr int kMaxFilterChain = 100;
+// The depth a new filter on `below` would have; raises limitcheck beyond kMaxFilterChain.
+int filterDepthOver(const Stream& below);
+
 // Is `name` a filter this library makes? (false: the filter operator raises undefined)
 bool isDecodeFilter(std::string_view name);
 bool isEncodeFilter(std::string_view name);
-// Raise rangecheck for parameters out of range.
+// Raise rangecheck for parameters out of range, limitcheck for a chain too long.
 std::shared_ptr<Stream> makeDecodeFilter(std::string_view name, std::shared_ptr<Stream> source,
                                          const FilterParams& params);
 std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<Stream> target,

@@ -206,16 +206,18 @@ bool isEncodeFilter(std::string_view name) {
 
 std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<Stream> target,
                                          const FilterParams& p) {
+  const int depth = filterDepthOver(*target);
   bool ct = p.closeTarget;
-  if (name == "NullEncode") return std::make_shared<NullEncode>(std::move(target), ct);
-  if (name == "ASCIIHexEncode") return std::make_shared<AsciiHexEncode>(std::move(target), ct);
-  if (name == "ASCII85Encode") return std::make_shared<Ascii85Encode>(std::move(target), ct);
-  if (name == "RunLengthEncode") {
+  std::shared_ptr<Stream> s;
+  if (name == "NullEncode") s = std::make_shared<NullEncode>(std::move(target), ct);
+  else if (name == "ASCIIHexEncode") s = std::make_shared<AsciiHexEncode>(std::move(target), ct);
+  else if (name == "ASCII85Encode") s = std::make_shared<Ascii85Encode>(std::move(target), ct);
+  else if (name == "RunLengthEncode") {
     if (p.recordSize < 0) throwError(ErrorCode::rangecheck);
-    return std::make_shared<RunLengthEncode>(std::move(target), ct, p.recordSize);
-  }
-  if (name == "FlateEncode") return std::make_shared<FlateEncode>(std::move(target), ct);
-  return nullptr;
+    s = std::make_shared<RunLengthEncode>(std::move(target), ct, p.recordSize);
+  } else if (name == "FlateEncode") s = std::make_shared<FlateEncode>(std::move(target), ct);
+  if (s) s->filterDepth = depth;
+  return s;
 }
 
 namespace {

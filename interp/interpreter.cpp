@@ -348,12 +348,23 @@ bool Interpreter::stepFileOrString(Object& top) {
   return true;
 }
 
+std::chrono::steady_clock::time_point Interpreter::deadline() const {
+  // Beyond about 290 years the time point would overflow: that is no deadline.
+  if (!(budgets.timeoutSeconds > 0) || budgets.timeoutSeconds > 9e9) return kNoDeadline;
+  return start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(budgets.timeoutSeconds));
+}
+
+void Interpreter::exhaustBudget(ErrorCode code) {
+  handleBudgetExhausted(code);
+  throwError(code);  // the loop sees budgetExhausted() and ends the job
+}
+
 void Interpreter::checkBudgets() {
   if (budgets.maxOperations && operations_ > budgets.maxOperations) {
     handleBudgetExhausted(ErrorCode::limitcheck);
-  } else if (budgets.timeoutSeconds > 0) {
-    double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (elapsed > budgets.timeoutSeconds) handleBudgetExhausted(ErrorCode::timeout);
+  } else if (pastDeadline()) {
+    handleBudgetExhausted(ErrorCode::timeout);
   }
 }
 
@@ -405,6 +416,7 @@ void Interpreter::run(size_t depth) {
         }
       }
     } catch (const PsError& e) {
+      if (budgetError_) return;  // an operator ran out of a budget (exhaustBudget): the job is over
       try {
         signalError(e.code, command_);
       } catch (const PsError&) {

@@ -186,6 +186,19 @@ class Interpreter {
   uint64_t operationCount() const { return operations_; }
   // Raised once when a budget runs out; the job then ends.
   bool budgetExhausted() const { return budgetError_.has_value(); }
+  // When the time budget runs out (steady_clock's maximum when there is none). The loop checks
+  // it between operators; operators whose own work is long, and the renderer, poll it too.
+  std::chrono::steady_clock::time_point deadline() const;
+  bool pastDeadline() const { return std::chrono::steady_clock::now() > deadline(); }
+  // Ends the job with timeout, as the loop does, if the time budget has run out.
+  void checkDeadline() {
+    if (pastDeadline()) exhaustBudget(ErrorCode::timeout);
+  }
+  // Ends the job with `code` as the loop does when a budget runs out (the error is recorded and
+  // cannot be caught by the program), and unwinds the operator that found it.
+  [[noreturn]] void exhaustBudget(ErrorCode code);
+  static constexpr std::chrono::steady_clock::time_point kNoDeadline =
+      std::chrono::steady_clock::time_point::max();
 
   // Names used everywhere, interned once.
   struct CommonNames {

@@ -103,6 +103,16 @@ void skipToEndOfLine(ByteSource& in) {
 
 Object finishString(Vm& vm, const std::string& bytes) { return vm.newString(bytes); }
 
+// The scanner's own buffers (a string's bytes, the elements of procedures being built) are not
+// VM yet, but a token can be as large as its source: each time a buffer is about to grow, what
+// the buffers will hold (`pendingBytes` besides the buffer itself, and the grown buffer) must
+// fit in the memory budget.
+template <typename Buffer>
+void reserveWithinBudget(Vm& vm, const Buffer& buffer, size_t pendingBytes = 0) {
+  if (buffer.size() + 4 <= buffer.capacity()) return;  // room for the next (up to 4) elements
+  vm.checkBudget(pendingBytes + 2 * (buffer.capacity() + 16) * sizeof(buffer[0]));
+}
+
 Object scanLiteralString(Vm& vm, ByteSource& in) {
   std::string bytes;
   int depth = 1;
@@ -147,6 +157,7 @@ Object scanLiteralString(Vm& vm, ByteSource& in) {
       }
     }
     if (bytes.size() >= 0x7FFFFFFF) throwError(ErrorCode::limitcheck);
+    reserveWithinBudget(vm, bytes);
     bytes.push_back(static_cast<char>(c));
   }
 }
@@ -162,7 +173,11 @@ Object scanHexString(Vm& vm, ByteSource& in) {
     int d = digitValue(c);
     if (d > 15) throwError(ErrorCode::syntaxerror);
     if (high < 0) high = d;
-    else { bytes.push_back(static_cast<char>(high * 16 + d)); high = -1; }
+    else {
+      reserveWithinBudget(vm, bytes);
+      bytes.push_back(static_cast<char>(high * 16 + d));
+      high = -1;
+    }
   }
   if (high >= 0) bytes.push_back(static_cast<char>(high * 16));
   return finishString(vm, bytes);
@@ -180,6 +195,7 @@ Object scanAscii85String(Vm& vm, ByteSource& in) {
       if (in.get() != '>') throwError(ErrorCode::syntaxerror);
       break;
     }
+    reserveWithinBudget(vm, bytes);
     if (c == 'z' && n == 0) { bytes.append(4, '\0'); continue; }
     if (c < '!' || c > 'u') throwError(ErrorCode::syntaxerror);
     group = group * 85 + (c - '!');
@@ -238,6 +254,7 @@ bool scanToken(ScannerContext& ctx, ByteSource& in, Object& token) {
   Vm& vm = ctx.vm;
   // Procedures under construction; a token completes when this is empty.
   std::vector<std::vector<Object>> open;
+  size_t openElements = 0;  // in all of `open`
   for (;;) {
     int c = in.get();
     if (c < 0) {
@@ -257,6 +274,7 @@ bool scanToken(ScannerContext& ctx, ByteSource& in, Object& token) {
       case '}':
         if (open.empty()) throwError(ErrorCode::syntaxerror);
         item = makeProcedure(vm, open.back(), ctx.packing);
+        openElements -= open.back().size();
         open.pop_back();
         break;
       case ')':
@@ -308,7 +326,9 @@ bool scanToken(ScannerContext& ctx, ByteSource& in, Object& token) {
       token = item;
       return true;
     }
+    reserveWithinBudget(vm, open.back(), (openElements - open.back().size()) * sizeof(Object));
     open.back().push_back(item);
+    ++openElements;
   }
 }
 

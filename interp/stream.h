@@ -43,6 +43,9 @@ class Stream {
   bool closed() const { return closed_; }
   bool failed() const { return failed_; }
   const std::string& name() const { return name_; }
+  // How many filters this stream is stacked on (0 for a plain file or string): each read or
+  // write of a filter recurses through the filters below it.
+  int filterDepth = 0;
 
  protected:
   virtual int readByte() { return -1; }

@@ -153,6 +153,7 @@ void Vm::markObject(const Object& o, std::vector<GcObject*>& work) {
 }
 
 void Vm::collect(const std::function<void(const std::function<void(const Object&)>&)>& roots) {
+  if (collectionHolds_ > 0) return;
   std::vector<GcObject*> work;
   auto mark = [&](const Object& o) { markObject(o, work); };
   roots(mark);

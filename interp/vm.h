@@ -8,8 +8,12 @@
 // a save are simply unreachable after restore (the check for references to them from the stacks
 // is `invalidrestore`) and the collector reclaims them.
 //
-// Collection runs only between operators (the execution loop asks `collectIfDue`), so C++ code
-// inside an operator may hold objects in locals freely.
+// Collection runs only between operators (the execution loop asks `collectionDue`), so C++ code
+// inside an operator may hold objects in locals freely. The one operator that runs PostScript in
+// a nested execution loop - a procedure-fed filter asking its procedure for data, from inside
+// whatever operator is reading or writing the filter - holds a `CollectionHold` for the nested
+// run: `collect` does nothing while a hold lives, so neither the nested loop nor `vmreclaim`
+// inside it can free what the outer operators hold in C++ locals.
 #pragma once
 
 #include <cstddef>
@@ -168,7 +172,8 @@ class Vm {
   size_t bytesInUse() const { return bytesInUse_; }
   size_t bytesAllocatedEver() const { return bytesEver_; }
   bool collectionDue() const { return bytesSinceCollection_ > collectionThreshold_; }
-  // Marks from the roots the callback visits, then frees every unmarked store.
+  // Marks from the roots the callback visits, then frees every unmarked store; does nothing
+  // while a CollectionHold lives.
   void collect(const std::function<void(const std::function<void(const Object&)>&)>& roots);
   // Counts growth of an existing store (a dictionary that grows, say) against the budget.
   void account(size_t bytes);
@@ -176,6 +181,21 @@ class Vm {
   void checkBudget(size_t extra) const {
     if (bytesInUse_ + extra > memoryLimit_) throwError(ErrorCode::VMerror);
   }
+  // What the budget still allows (0 when it is spent).
+  size_t bytesAvailable() const { return bytesInUse_ < memoryLimit_ ? memoryLimit_ - bytesInUse_ : 0; }
+
+  // Holds collection off for the life of the scope (see the top of this file); holds nest, and
+  // their count is the depth of nested execution loops.
+  class CollectionHold {
+   public:
+    explicit CollectionHold(Vm& vm) : vm_(vm) { ++vm.collectionHolds_; }
+    ~CollectionHold() { --vm_.collectionHolds_; }
+    CollectionHold(const CollectionHold&) = delete;
+    CollectionHold& operator=(const CollectionHold&) = delete;
+   private:
+    Vm& vm_;
+  };
+  int collectionHolds() const { return collectionHolds_; }
 
  private:
   uint64_t dictionaryEpoch_ = 0;
@@ -193,6 +213,7 @@ class Vm {
   size_t bytesSinceCollection_ = 0;
   size_t collectionThreshold_ = 16u << 20;
   size_t memoryLimit_ = size_t(2) << 30;
+  int collectionHolds_ = 0;
 };
 
 }  // namespace sinew::interp

@@ -13,9 +13,20 @@ using namespace interp;
 
 namespace {
 
+// Recording an error must not fail for want of memory (a VMerror may be what is being handled),
+// so the record may go this far past the memory budget. The overdraft does not grow with
+// records a program keeps: they count like any other object, and stacks that do not fit in
+// what is left are recorded by their topmost entries (or not at all).
+constexpr size_t kErrorRecordReserve = size_t{8} << 20;
+constexpr size_t kSmallestRecord = 4096;  // below this much room the stacks are not recorded
+
+// The topmost entries of `stack` that fit in half the memory left (less a margin), as an array.
 Object snapshot(Interpreter& I, std::span<const Object> stack) {
-  Object a = I.vm.newArray(stack.size());
-  std::copy(stack.begin(), stack.end(), a.array->elements.begin());
+  size_t room = I.vm.bytesAvailable();
+  size_t fits = room > kSmallestRecord ? (room - kSmallestRecord) / (2 * sizeof(Object)) : 0;
+  size_t count = std::min(stack.size(), fits);
+  Object a = I.vm.newArray(count);
+  std::copy(stack.end() - count, stack.end(), a.array->elements.begin());
   return a;
 }
 
@@ -25,10 +36,8 @@ void opErrorHandler(Interpreter& I) {
   Object name = I.operand(0), command = I.operand(1);
   I.pop(2);
   Vm::GlobalScope local(I.vm, false);
-  // Recording the error must not fail for want of memory (a VMerror is being handled): the
-  // limit is lifted for the few small arrays it takes.
   size_t limit = I.vm.memoryLimit();
-  I.vm.setMemoryLimit(SIZE_MAX);
+  I.vm.setMemoryLimit(limit > SIZE_MAX - kErrorRecordReserve ? SIZE_MAX : limit + kErrorRecordReserve);
   struct RestoreLimit {
     Vm& vm;
     size_t limit;
@@ -41,14 +50,19 @@ void opErrorHandler(Interpreter& I) {
   put(I.names.command, command);
   const Object* record = dictFindName(e, I.names.recordstacks);
   if (!record || record->type != Type::Boolean || record->boolean) {
-    std::vector<Object> operands(I.operandStack().begin(), I.operandStack().end());
-    // Ghostscript's restore is a procedure that begins `dup //restore`: its errors are recorded
-    // with the operand twice.
-    if (command.type == Type::Operator && I.operatorEntry(command.op).name == "restore" && !operands.empty())
-      operands.push_back(operands.back());
-    put(I.names.ostack, snapshot(I, operands));
-    put(I.names.estack, snapshot(I, {I.execStack().begin(), I.execStack().end()}));
-    put(I.names.dstack, snapshot(I, I.dictStack()));
+    if (I.vm.bytesAvailable() < 3 * kSmallestRecord) {
+      // No room for even a part: null, rather than the stacks of an earlier error.
+      for (NameId k : {I.names.ostack, I.names.estack, I.names.dstack}) put(k, Object());
+    } else {
+      std::vector<Object> operands(I.operandStack().begin(), I.operandStack().end());
+      // Ghostscript's restore is a procedure that begins `dup //restore`: its errors are
+      // recorded with the operand twice.
+      if (command.type == Type::Operator && I.operatorEntry(command.op).name == "restore" && !operands.empty())
+        operands.push_back(operands.back());
+      put(I.names.ostack, snapshot(I, operands));
+      put(I.names.estack, snapshot(I, {I.execStack().begin(), I.execStack().end()}));
+      put(I.names.dstack, snapshot(I, I.dictStack()));
+    }
   }
   if (I.unwindToStopped()) I.push(Object::makeBool(true));
   else I.requestQuit(1);

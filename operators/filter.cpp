@@ -1,6 +1,9 @@
 // The filter operator (PLRM 3.8.4 and 8.2 "filter") and eexec. Data sources and targets are
 // files, strings or procedures; a procedure is run to completion in a nested, bounded execution
-// of the interpreter each time its filter needs data (or has data to hand over).
+// of the interpreter each time its filter needs data (or has data to hand over). The nested run
+// happens inside whatever operator reads or writes the filter (readstring, token, the scanner of
+// an executed file, image...), which may hold objects in C++ locals: the collector is held off
+// for the nested run (interp/vm.h, docs/architecture.md).
 #include "interp/dict.h"
 #include "interp/filters.h"
 #include "interp/interpreter.h"
@@ -13,9 +16,9 @@ using namespace interp;
 
 namespace {
 
-// Procedures feeding filters that feed procedures... deeper than this is limitcheck.
+// Procedures feeding filters that feed procedures... deeper than this is limitcheck. The
+// nested runs in progress are the collection holds they keep.
 constexpr int kMaxProcedureNesting = 8;
-thread_local int procedureNesting = 0;
 
 // After a procedure was stopped: the error it met (recorded in $error), to be raised again by
 // the filter that ran it; ioerror for a plain stop.
@@ -31,11 +34,8 @@ thread_local int procedureNesting = 0;
 
 // Runs `proc` to completion; false if it was stopped (by an error inside it) or the job ended.
 bool runNested(Interpreter& I, const Object& proc) {
-  if (procedureNesting >= kMaxProcedureNesting) throwError(ErrorCode::limitcheck);
-  struct Depth {
-    Depth() { ++procedureNesting; }
-    ~Depth() { --procedureNesting; }
-  } depthGuard;
+  if (I.vm.collectionHolds() >= kMaxProcedureNesting) throwError(ErrorCode::limitcheck);
+  Vm::CollectionHold hold(I.vm);
   size_t depth = I.execStack().size();
   I.pushExec(I.operatorObject("%stopped_push"));
   I.pushExec(proc);

@@ -24,7 +24,13 @@ struct ClipChain {
   std::shared_ptr<const ClipChain> parent;
   Path path;
   graphics::FillRule rule = graphics::FillRule::NonZero;
+  size_t depth = 1;       // nodes from here to the root
+  size_t chainBytes = 0;  // what the nodes from here to the root hold
 };
+
+// clip, eoclip, rectclip: intersects the current clip with `devicePath` (operators/path.cpp).
+// Raises limitcheck for a chain too deep to render and VMerror beyond the memory budget.
+void intersectClip(interp::Interpreter& I, Path devicePath, graphics::FillRule rule);
 
 enum class ColorSpaceFamily : uint8_t { DeviceGray, DeviceRGB, DeviceCMYK, Indexed, Separation, Pattern };
 
@@ -117,6 +123,8 @@ class GraphicsContext final : public interp::Extension {
   void checkMemory(size_t extra) const;
   // For gsave and save: room to copy the current state onto the stack.
   void checkRoomToSave() const;
+  // What the page's display list holds, counted against the memory budget.
+  size_t displayListBytes() const { return pageBytes_; }
 
   // The tolerance to flatten at, in device pixels (from setflat).
   double flatnessTolerance() const;

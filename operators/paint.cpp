@@ -33,6 +33,11 @@ void opEofill(Interpreter& I) { fillCurrent(I, graphics::FillRule::EvenOdd); }
 
 Path strokeOutlineOfCurrentPath(Interpreter& I) {
   auto& g = G(I);
+  // The outline is made outside the VM, and it has up to 8 segments for each of the path's (a
+  // strokepath of a strokepath grows 8 times): room for it must be there before it is made.
+  I.checkDeadline();
+  constexpr size_t kOutlineGrowth = 8;
+  g.checkMemory(kOutlineGrowth * (g.gs.path.points().size() * sizeof(Point) + g.gs.path.verbs().size()));
   return graphics::strokeOutline(g.gs.path, g.gs.stroke, g.gs.ctm, g.flatnessTolerance());
 }
 
@@ -124,10 +129,9 @@ void opRectclip(Interpreter& I) {
   size_t n;
   auto rects = rectangleOperands(I, n);
   auto& g = G(I);
-  auto chain = std::make_shared<ClipChain>();
-  chain->parent = g.gs.clip;
-  for (auto& r : rects) graphics::appendRect(chain->path, g.gs.ctm, r[0], r[1], r[2], r[3]);
-  g.gs.clip = std::move(chain);
+  Path clip;
+  for (auto& r : rects) graphics::appendRect(clip, g.gs.ctm, r[0], r[1], r[2], r[3]);
+  intersectClip(I, std::move(clip), graphics::FillRule::NonZero);
   g.gs.path.clear();
   I.pop(n);
 }

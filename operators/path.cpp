@@ -1,6 +1,7 @@
 // Path construction operators (PLRM 8.1 "Path Construction Operators"). The current path is kept
 // in device space, as PostScript specifies: points are transformed by the CTM as they are added.
 #include <cmath>
+#include <optional>
 
 #include "graphics/arc.h"
 #include "graphics/flatten.h"
@@ -250,14 +251,65 @@ void opClippath(Interpreter& I) {
 // - initclip -
 void opInitclip(Interpreter& I) { G(I).gs.clip.reset(); }
 
-void clipWith(Interpreter& I, graphics::FillRule rule) {
-  auto& g = G(I);
-  auto chain = std::make_shared<ClipChain>();
-  chain->parent = g.gs.clip;
-  chain->path = g.gs.path;
-  chain->rule = rule;
-  g.gs.clip = std::move(chain);
+void clipWith(Interpreter& I, graphics::FillRule rule) { intersectClip(I, G(I).gs.path, rule); }
+
+// The clip chain is intersected when pages are rendered, each band multiplying the masks of the
+// chain, so its depth costs time per band: deeper than this is limitcheck (a clip too complex).
+constexpr size_t kMaxClipDepth = 2000;
+
+// A rectangle with whole-pixel device coordinates (as rectclip makes them at 72 dpi): its mask
+// is 0 or 255 everywhere, so its intersection with another such rectangle masks exactly as the
+// two masks multiplied do.
+struct PixelRect {
+  double x0, y0, x1, y1;
+};
+std::optional<PixelRect> pixelRectOf(const Path& path) {
+  const auto& v = path.verbs();
+  const auto& p = path.points();
+  const std::vector<Verb> rectangle{Verb::Move, Verb::Line, Verb::Line, Verb::Line, Verb::Close};
+  if (v != rectangle || p.size() != 4) return std::nullopt;
+  for (Point a : p)
+    if (a.x != std::floor(a.x) || a.y != std::floor(a.y)) return std::nullopt;
+  // The corners in order, going either way round from p[0] to the opposite corner p[2].
+  bool upFirst = p[1].x == p[0].x && p[1].y == p[2].y && p[3].x == p[2].x && p[3].y == p[0].y;
+  bool acrossFirst = p[1].y == p[0].y && p[1].x == p[2].x && p[3].y == p[2].y && p[3].x == p[0].x;
+  if (!upFirst && !acrossFirst) return std::nullopt;
+  return PixelRect{std::min(p[0].x, p[2].x), std::min(p[0].y, p[2].y), std::max(p[0].x, p[2].x),
+                   std::max(p[0].y, p[2].y)};
 }
+
+size_t clipNodeBytes(const Path& path) {
+  return sizeof(ClipChain) + path.points().size() * sizeof(Point) + path.verbs().size();
+}
+
+}  // namespace
+
+void intersectClip(Interpreter& I, Path devicePath, graphics::FillRule rule) {
+  auto& g = G(I);
+  std::shared_ptr<const ClipChain> parent = g.gs.clip;
+  if (parent && rule == graphics::FillRule::NonZero && parent->rule == rule) {
+    auto mine = pixelRectOf(devicePath), theirs = pixelRectOf(parent->path);
+    if (mine && theirs) {
+      // Both whole-pixel rectangles: one node for the two (so rectclip in a loop stays shallow).
+      double x0 = std::max(mine->x0, theirs->x0), y0 = std::max(mine->y0, theirs->y0);
+      double x1 = std::max(x0, std::min(mine->x1, theirs->x1)), y1 = std::max(y0, std::min(mine->y1, theirs->y1));
+      devicePath.clear();
+      graphics::appendRect(devicePath, Matrix(), x0, y0, x1 - x0, y1 - y0);
+      parent = parent->parent;
+    }
+  }
+  auto node = std::make_shared<ClipChain>();
+  node->depth = parent ? parent->depth + 1 : 1;
+  if (node->depth > kMaxClipDepth) throwError(ErrorCode::limitcheck);
+  node->chainBytes = (parent ? parent->chainBytes : 0) + clipNodeBytes(devicePath);
+  g.checkMemory(node->chainBytes);
+  node->parent = std::move(parent);
+  node->path = std::move(devicePath);
+  node->rule = rule;
+  g.gs.clip = std::move(node);
+}
+
+namespace {
 
 // - clip -  /  - eoclip -
 void opClip(Interpreter& I) { clipWith(I, graphics::FillRule::NonZero); }

@@ -382,6 +382,27 @@ ErrorCode strokeErrorCode(sk::StrokeError e) {
   }
 }
 
+// A skeletal budget inside the job's budgets: it stops at the time budget's deadline, and
+// outputs no more segments than the memory budget has room for (besides the display list).
+sk::Budget jobBudget(Interpreter& I) {
+  sk::Budget budget;
+  budget.deadline = I.deadline();
+  size_t available = I.vm.bytesAvailable(), held = G(I).displayListBytes();
+  size_t room = available > held ? available - held : 0;
+  budget.maxSegments = std::min(budget.maxSegments, room / sk::Budget::kBytesPerSegment);
+  return budget;
+}
+
+// Raises the error of an expansion that failed: past the deadline the job ends with timeout;
+// a budget that the memory left had cut is VMerror; otherwise the stroke's own error.
+void raiseStrokeError(Interpreter& I, const sk::Budget& budget, sk::StrokeError e) {
+  if (e == sk::StrokeError::None && !budget.spent()) return;
+  if (budget.outOfTime) I.exhaustBudget(ErrorCode::timeout);
+  if (budget.spent() && budget.maxSegments < sk::Budget::kDefaultMaxSegments)
+    throwError(ErrorCode::VMerror);
+  throwError(e == sk::StrokeError::None ? ErrorCode::limitcheck : strokeErrorCode(e));
+}
+
 // The stroke name in effect: self inside a picture is the stroke being defined.
 std::string appliedStrokeName(Interpreter& I) {
   std::string name(I.vm.names.text(G(I).gs.skeletalStroke.name));
@@ -442,18 +463,16 @@ void skeletalStroke(Interpreter& I, bool strokepath) {
   app.ctm = g.gs.ctm;
   app.tolerance = std::min(0.1, g.flatnessTolerance());
   app.currentColor = g.gs.deviceColor;
-  sk::Budget budget;
+  sk::Budget budget = jobBudget(I);
   if (s.draft) name = kDraftStrokeName;
   if (strokepath) {
     Path outline;
-    sk::StrokeError e = sk::strokeOutline(s.library, name, app, budget, outline);
-    if (e != sk::StrokeError::None) throwError(strokeErrorCode(e));
+    raiseStrokeError(I, budget, sk::strokeOutline(s.library, name, app, budget, outline));
     g.gs.path = outline.transformed(g.gs.ctm);
     return;
   }
   std::vector<sk::FleshItem> items;
-  sk::StrokeError e = sk::applyStroke(s.library, name, app, budget, items);
-  if (e != sk::StrokeError::None) throwError(strokeErrorCode(e));
+  raiseStrokeError(I, budget, sk::applyStroke(s.library, name, app, budget, items));
   for (const auto& item : items) g.fillPathWithColor(item.path.transformed(g.gs.ctm), item.rule, item.color);
   g.gs.path.clear();
 }
@@ -531,7 +550,10 @@ void paintSpeedLines(Interpreter& I, SpeedLinesJob& job) {
       if (first) { objectColor = item->color; first = false; }
     }
   }
-  auto lines = sk::speedLines(outline, job.configurations, job.options);
+  // One budget for every line of the call, as for the expansion of one application.
+  sk::Budget budget = jobBudget(I);
+  auto lines = sk::speedLines(outline, job.configurations, job.options, budget);
+  raiseStrokeError(I, budget, sk::StrokeError::None);
   Matrix newest = concat(job.configurations.back(), g.gs.ctm);
   for (const auto& line : lines) {
     if (job.strokeName.empty()) {
@@ -543,10 +565,8 @@ void paintSpeedLines(Interpreter& I, SpeedLinesJob& job) {
     app.width = widthFromObject(I, g.gs.skeletalWidth);
     app.ctm = g.gs.ctm;
     app.currentColor = objectColor;
-    sk::Budget budget;
     std::vector<sk::FleshItem> items;
-    sk::StrokeError e = sk::applyStroke(S(I).library, job.strokeName, app, budget, items);
-    if (e != sk::StrokeError::None) throwError(strokeErrorCode(e));
+    raiseStrokeError(I, budget, sk::applyStroke(S(I).library, job.strokeName, app, budget, items));
     for (const auto& item : items) g.fillPathWithColor(item.path.transformed(g.gs.ctm), item.rule, item.color);
   }
   for (const auto& e : job.recorder.picture)

@@ -240,7 +240,7 @@ Path userStrokeOutline(Interpreter& I) {
   PathScope scope(I);
   appendUserPath(I, I.operand(0));
   if (extra) g.gs.ctm = concat(*extra, g.gs.ctm);
-  Path outline = graphics::strokeOutline(g.gs.path, g.gs.stroke, g.gs.ctm, g.flatnessTolerance());
+  Path outline = strokeOutlineOfCurrentPath(I);  // within the budgets
   I.pop();
   return outline;
 }

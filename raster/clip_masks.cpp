@@ -2,11 +2,6 @@
 
 namespace sinew::raster {
 
-namespace {
-// Masks kept per band beyond this are dropped and rebuilt when needed again.
-constexpr size_t kCacheBudgetBytes = size_t{64} << 20;
-}  // namespace
-
 std::vector<IntRect> clipPixelBounds(const graphics::Page& page) {
   std::vector<IntRect> bounds(page.clips.size());
   if (bounds.empty()) return bounds;
@@ -44,12 +39,12 @@ const ClipMask* ClipMaskCache::mask(graphics::ClipId id, IntRect area, Rasterize
     chain_.push_back({node, buildRegion});
     region = buildRegion;
   }
-  if (cachedBytes_ > kCacheBudgetBytes) releaseAllBut(node);
+  if (cachedBytes_ > kClipMaskCacheBytes) releaseAllBut(node);
   for (size_t i = chain_.size(); i-- > 0;) {
     graphics::ClipId parent = parentOf(*page_, chain_[i].id);
     build(chain_[i].id, chain_[i].region, parent == 0 ? nullptr : masks_[parent].get(), rasterizer);
     // Over budget: the parent is no longer needed for this chain, so let it go.
-    if (cachedBytes_ > kCacheBudgetBytes && parent != 0) release(parent);
+    if (cachedBytes_ > kClipMaskCacheBytes && parent != 0) release(parent);
   }
   return masks_[id].get();
 }

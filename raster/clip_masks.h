@@ -12,6 +12,10 @@
 
 namespace sinew::raster {
 
+// Masks kept per band beyond this are dropped and rebuilt when needed again (one chain's masks,
+// each at most a band, may go past it while they are built).
+inline constexpr size_t kClipMaskCacheBytes = size_t{64} << 20;
+
 struct ClipMask {
   IntRect bounds;                 // nothing outside is visible
   std::vector<uint8_t> coverage;  // bounds.width() x bounds.height(), 0..255

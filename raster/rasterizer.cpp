@@ -67,8 +67,6 @@ namespace {
 
 constexpr int64_t kOne = Rasterizer::kOne;
 constexpr int64_t kFullCoverage = 2 * kOne * kOne;
-// Cells in one chunk of the sweep (8 bytes each): about 2 MB.
-constexpr size_t kChunkCells = size_t{1} << 18;
 // Coordinates beyond this are pulled in before clipping so that differences of two coordinates
 // cannot overflow; nothing that close to the page depends on where such a point really was.
 constexpr double kCoordinateLimit = 1e100;

@@ -12,6 +12,9 @@ namespace sinew::raster {
 // Pages larger than this in either direction are refused: it keeps every fixed-point product in
 // the rasterizer inside 64 bits.
 inline constexpr int kMaxPageDimension = 1 << 18;
+// Cells in one chunk of the sweep (8 bytes each, about 2 MB), or one row of cells when a row is
+// wider: the rasterizer's working memory besides the edges of the path it holds.
+inline constexpr size_t kChunkCells = size_t{1} << 18;
 // Cubics are flattened to chords within this many device pixels of the curve.
 inline constexpr double kCurveTolerance = 0.1;
 

@@ -1,6 +1,7 @@
 #include "raster/render.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <exception>
@@ -199,6 +200,23 @@ void paintImage(const PreparedPage& prepared, const ImageItem& image, IntRect ar
   }
 }
 
+// Thrown out of a band when the options' deadline has passed; the pool stops on it.
+struct RenderCancelled : std::exception {};
+
+// Checks the deadline every few items painted (a clock read costs about what a tiny item does).
+class DeadlinePoll {
+ public:
+  explicit DeadlinePoll(std::chrono::steady_clock::time_point deadline) : deadline_(deadline) {}
+  void operator()() {
+    if (deadline_ == std::chrono::steady_clock::time_point::max() || (++count_ & 7) != 0) return;
+    if (std::chrono::steady_clock::now() > deadline_) throw RenderCancelled{};
+  }
+
+ private:
+  std::chrono::steady_clock::time_point deadline_;
+  unsigned count_ = 7;  // the first item polls
+};
+
 void renderBand(const PreparedPage& prepared, int top, int bottom, BandWorker& worker) {
   const Page& page = prepared.page;
   Pixel16 background = prepared.options.transparentBackground ? Pixel16{0, 0, 0, 0}
@@ -206,9 +224,11 @@ void renderBand(const PreparedPage& prepared, int top, int bottom, BandWorker& w
   worker.canvas.reset(page.widthPixels, top, bottom - top, background);
   IntRect band{0, top, page.widthPixels, bottom};
   worker.masks.reset(page, prepared.clipBounds, band, prepared.options.antialias);
+  DeadlinePoll poll(prepared.options.deadline);
   for (size_t i = 0; i < page.items.size(); ++i) {
     IntRect area = prepared.itemBounds[i].intersect(band);
     if (area.empty()) continue;
+    poll();
     if (const auto* fill = std::get_if<FillItem>(&page.items[i])) {
       paintFill(prepared, *fill, area, worker);
     } else {
@@ -225,7 +245,33 @@ int chooseBandHeight(int width, int height, int threads, int requested) {
   return std::clamp(std::min(cacheRows, shareRows), std::min(16, height), height);
 }
 
+int threadCount(const RenderOptions& options) {
+  int threads = options.threads > 0 ? options.threads
+                                    : static_cast<int>(std::thread::hardware_concurrency());
+  return std::clamp(threads, 1, 256);
+}
+
+// Finished bands may wait this many per thread for the bands above them.
+constexpr int kBandsWaitingPerThread = 2;
+
 }  // namespace
+
+size_t renderWorkingSetBytes(const Page& page, const RenderOptions& options,
+                             size_t wholeImageBytesPerPixel) {
+  if (!canRender(page)) return 0;
+  const size_t width = page.widthPixels, height = page.heightPixels;
+  const int bandHeight = chooseBandHeight(page.widthPixels, page.heightPixels,
+                                          threadCount(options), options.bandHeight);
+  const size_t bands = (height + bandHeight - 1) / bandHeight;
+  const size_t threads = std::min<size_t>(threadCount(options), bands);
+  const size_t bandPixels = width * bandHeight;
+  const size_t masks = std::min(kClipMaskCacheBytes, (page.clips.size() - 1) * bandPixels) +
+                       (page.clips.size() > 1 ? bandPixels : 0);
+  const size_t cells = std::max(kChunkCells, width + 2) * sizeof(int64_t) + width;
+  const size_t perThread = bandPixels * 8 /* canvas */ + cells + masks;
+  const size_t waiting = kBandsWaitingPerThread * threads * bandPixels * 8;  // 16-bit at most
+  return threads * perThread + waiting + width * height * wholeImageBytesPerPixel;
+}
 
 bool canRender(const Page& page) {
   const int width = page.widthPixels, height = page.heightPixels;
@@ -316,13 +362,11 @@ bool renderBandsAs(const Page& page, const RenderOptions& options, const Sink& s
   const int width = page.widthPixels, height = page.heightPixels;
   try {
     const PreparedPage prepared = preparePage(page, options);
-    int threads = options.threads > 0 ? options.threads
-                                      : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, 256);
+    int threads = threadCount(options);
     const int bandHeight = chooseBandHeight(width, height, threads, options.bandHeight);
     const int bands = (height + bandHeight - 1) / bandHeight;
     threads = std::min(threads, bands);
-    OrderedBands<ImageType> ordered(bands, 2 * threads);
+    OrderedBands<ImageType> ordered(bands, kBandsWaitingPerThread * threads);
 
     auto work = [&] {
       try {

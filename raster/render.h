@@ -1,6 +1,8 @@
 // Rendering a display-list page to pixels, in bands on a pool of threads.
 #pragma once
 
+#include <chrono>
+#include <cstddef>
 #include <functional>
 
 #include "graphics/display_list.h"
@@ -18,6 +20,9 @@ struct RenderOptions {
   // do) or in linear light (converted through lookup tables).
   enum class Blend { Encoded, Linear } blend = Blend::Encoded;
   bool transparentBackground = false;  // otherwise opaque white
+  // Rendering stops, failing, once this moment has passed (the job's time budget); it is polled
+  // between the items of each band and between image rows.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 // Pages are refused (an empty image is returned) when either side is not in 1..2^18 pixels or
@@ -26,6 +31,13 @@ inline constexpr long long kMaxPagePixels = 1LL << 28;
 
 // Whether the page's size is one renderPage accepts (see kMaxPagePixels).
 bool canRender(const graphics::Page& page);
+
+// The memory rendering the page takes besides the page itself, at most: per thread a band
+// canvas, the rasterizer's cells and the clip masks, and the finished bands waiting for their
+// turn. renderPage and renderPage16 hold the whole image as well (`wholeImageBytesPerPixel`
+// bytes a pixel, 0 for renderBands).
+size_t renderWorkingSetBytes(const graphics::Page& page, const RenderOptions& options,
+                             size_t wholeImageBytesPerPixel = 0);
 
 // Paints every item of page.items in order, each under its clip. Returns an empty image for a
 // page that cannot be rendered (bad size, out of memory).

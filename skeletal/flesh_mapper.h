@@ -3,6 +3,7 @@
 // flesh segment with lines and cubics by adaptive subdivision until it is within tolerance.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -19,16 +20,30 @@ struct Budget {
   // Work units: output path segments (2M is about 100 MB of path), and kApplicationCost for
   // each application, so expansions that output little still end (a `self` stroke whose
   // picture paints nothing recurses until this runs out).
-  size_t maxSegments = 2'000'000;
+  static constexpr size_t kDefaultMaxSegments = 2'000'000;
+  static constexpr size_t kBytesPerSegment = 50;  // of output path, about
+  size_t maxSegments = kDefaultMaxSegments;
   static constexpr size_t kApplicationCost = 32;
   int maxNesting = 64;              // sub-stroke applications inside one another
   size_t maxRandomPoints = 50'000;  // dots of one /Random attractor
   size_t segments = 0;              // used so far
+  // The caller's time budget: polled every few thousand units; once it has passed, spending
+  // fails and `outOfTime` says why.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  bool outOfTime = false;
 
   bool spend(size_t n) {
+    size_t before = segments;
     segments += n;
-    return segments <= maxSegments;
+    if (segments > maxSegments || outOfTime) return false;
+    if ((before >> 12) != (segments >> 12) && deadline != std::chrono::steady_clock::time_point::max() &&
+        std::chrono::steady_clock::now() > deadline) {
+      outOfTime = true;
+      return false;
+    }
+    return true;
   }
+  bool spent() const { return segments > maxSegments || outOfTime; }
 };
 
 // The definition box: backbone start, unit direction, length, and thickness.

@@ -114,7 +114,7 @@ Path catmullRomPath(const std::vector<Point>& points) {
 // away from the motion (the trailing edge) it accumulates the distance covered across the
 // motion, |step| sin(angle to the motion), and drops a base point every `spacing`.
 std::vector<SpeedLine> speedLines(const Path& outline, const std::vector<Matrix>& configurations,
-                                  const SpeedLineOptions& options) {
+                                  const SpeedLineOptions& options, Budget& budget) {
   std::vector<SpeedLine> out;
   if (configurations.size() < 2 || !(options.spacing > 0) || !std::isfinite(options.spacing)) {
     return out;
@@ -146,6 +146,8 @@ std::vector<SpeedLine> speedLines(const Path& outline, const std::vector<Matrix>
       double acrossLength = std::fabs(graphics::cross(step, motion)) / speed;
       double covered = 0;
       while (covered + untilNext <= acrossLength && out.size() < kMaxLines) {
+        // A trail is a cubic per configuration, and a triangle.
+        if (!budget.spend(configurations.size() + 4)) return out;
         covered += untilNext;
         double t = covered / acrossLength;
         double fraction = options.length * (1 - jitter * uniform());

@@ -8,6 +8,7 @@
 
 #include "graphics/geometry.h"
 #include "graphics/path.h"
+#include "skeletal/flesh_mapper.h"
 
 namespace sinew::skeletal {
 
@@ -26,10 +27,18 @@ struct SpeedLine {
 };
 
 // `outline` is the object in its own coordinates; `configurations` (at least two, oldest first)
-// place it over time. Fewer than two configurations, or no motion, give no lines.
+// place it over time. Fewer than two configurations, or no motion, give no lines. Each line
+// spends its trail's segments from `budget`; when it runs out (budget.spent()) the lines made
+// so far are returned.
 std::vector<SpeedLine> speedLines(const graphics::Path& outline,
                                   const std::vector<graphics::Matrix>& configurations,
-                                  const SpeedLineOptions& options);
+                                  const SpeedLineOptions& options, Budget& budget);
+inline std::vector<SpeedLine> speedLines(const graphics::Path& outline,
+                                         const std::vector<graphics::Matrix>& configurations,
+                                         const SpeedLineOptions& options) {
+  Budget budget;
+  return speedLines(outline, configurations, options, budget);
+}
 
 // A uniform Catmull-Rom curve through the points (end points duplicated), as cubics.
 graphics::Path catmullRomPath(const std::vector<graphics::Point>& points);

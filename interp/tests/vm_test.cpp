@@ -120,6 +120,22 @@ TEST_F(VmTest, CollectorFreesUnreachableAndKeepsReachable) {
   EXPECT_EQ(survivor.string->bytes[0], 'c');
 }
 
+TEST_F(VmTest, CollectionHoldKeepsWhatOnlyCppLocalsHold) {
+  Object heldByCpp = vm.newString("scanned");  // as the scanner's half-built procedure holds it
+  size_t before = vm.bytesInUse();
+  {
+    Vm::CollectionHold outer(vm);
+    Vm::CollectionHold nested(vm);
+    EXPECT_EQ(vm.collectionHolds(), 2);
+    collectWithRoots({});
+    EXPECT_EQ(vm.bytesInUse(), before);
+    EXPECT_EQ(heldByCpp.string->bytes[0], 's');
+  }
+  EXPECT_EQ(vm.collectionHolds(), 0);
+  collectWithRoots({});
+  EXPECT_LT(vm.bytesInUse(), before);
+}
+
 TEST_F(VmTest, CollectorHandlesCycles) {
   Object a = vm.newArray(1), b = vm.newArray(1);
   setElement(a, 0, b);

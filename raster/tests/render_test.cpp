@@ -413,3 +413,34 @@ TEST(Render, ManySmallPathsOnALargePage) {
 
 }  // namespace
 }  // namespace sinew::raster
+
+namespace sinew::raster {
+namespace {
+
+TEST(RenderBudgets, APassedDeadlineStopsTheRenderer) {
+  Page page = blankPage(64, 64);
+  page.items.push_back(FillItem{rectanglePath(0, 0, 64, 64), FillRule::NonZero, Color{}, 0});
+  RenderOptions options;
+  options.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  int bands = 0;
+  EXPECT_FALSE(renderBands(page, options, [&](const Image&, int) { return ++bands, true; }));
+  EXPECT_EQ(bands, 0);
+  EXPECT_EQ(renderPage(page, options).width, 0);
+  options.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  EXPECT_EQ(renderPage(page, options).width, 64);
+}
+
+TEST(RenderBudgets, WorkingSetCountsBandsCellsAndTheWholeImage) {
+  Page page = blankPage(4000, 3000);
+  RenderOptions options;
+  options.threads = 2;
+  size_t bands = renderWorkingSetBytes(page, options);
+  EXPECT_GE(bands, 2 * kChunkCells * sizeof(int64_t));  // each thread's cells
+  EXPECT_LT(bands, size_t{64} << 20);                     // a few bands, never the page
+  EXPECT_EQ(renderWorkingSetBytes(page, options, 4), bands + size_t{4000} * 3000 * 4);
+  page.clips.push_back({});  // a clip: its masks are counted too
+  EXPECT_GT(renderWorkingSetBytes(page, options), bands);
+}
+
+}  // namespace
+}  // namespace sinew::raster

@@ -76,6 +76,28 @@ TEST(SpeedLines, NoMotionOrOneConfigurationGivesNothing) {
   EXPECT_TRUE(speedLines(square, movingRight(), zero).empty());
 }
 
+TEST(SpeedLines, StopWhenTheBudgetRunsOut) {
+  Path square = testing::rectanglePath({0, 0}, {10, 10});
+  SpeedLineOptions options;
+  options.spacing = 0.01;  // a thousand lines wanted
+  Budget budget;
+  budget.maxSegments = 3 * (movingRight().size() + 4);  // room for three
+  auto lines = speedLines(square, movingRight(), options, budget);
+  EXPECT_EQ(lines.size(), 3u);
+  EXPECT_TRUE(budget.spent());
+}
+
+TEST(SpeedLines, StopAtTheDeadline) {
+  Path square = testing::rectanglePath({0, 0}, {10, 10});
+  SpeedLineOptions options;
+  options.spacing = 1e-4;
+  Budget budget;
+  budget.deadline = std::chrono::steady_clock::now();  // already past
+  auto lines = speedLines(square, movingRight(), options, budget);
+  EXPECT_TRUE(budget.outOfTime);
+  EXPECT_LT(lines.size(), 4096u);  // the deadline is polled every 4096 units
+}
+
 TEST(CatmullRomPath, PassesThroughItsPoints) {
   Path p = catmullRomPath({{0, 0}, {10, 5}, {20, 0}});
   ASSERT_EQ(p.points().size(), 7u);
