@@ -26,6 +26,10 @@ using paint::DeviceSetup;
 using paint::PaintCapture;
 using paint::PaintColor;
 
+// clip, eoclip, rectclip: intersects the current clip with `devicePath` (operators/path.cpp).
+// Raises limitcheck for a chain too deep to render and VMerror beyond the memory budget.
+void intersectClip(interp::Interpreter& I, Path devicePath, graphics::FillRule rule);
+
 // The graphics state: its device side (paint/graphics_state.h) and the PostScript objects that
 // belong to it, which the collector must see (markState lists them).
 struct GState : paint::DeviceGraphicsState {
@@ -81,6 +85,8 @@ class GraphicsContext final : public interp::Extension, public paint::PagePainte
   // For gsave and save: room to copy the current state onto the stack (the paths saved by gsave
   // and save live outside the VM; the budget counts them with the display list).
   void checkRoomToSave() const;
+  // What the page's display list holds, counted against the memory budget.
+  size_t displayListBytes() const { return pageBytes_; }
 
   // The tolerance to flatten at, in device pixels (from setflat).
   double flatnessTolerance() const { return gs.flatnessTolerance(); }

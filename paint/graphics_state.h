@@ -23,6 +23,8 @@ struct ClipChain {
   std::shared_ptr<const ClipChain> parent;
   Path path;
   graphics::FillRule rule = graphics::FillRule::NonZero;
+  size_t depth = 1;       // nodes from here to the root
+  size_t chainBytes = 0;  // what the nodes from here to the root hold
 };
 
 struct TilePattern;  // paint/tiling.h
