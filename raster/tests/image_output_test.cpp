@@ -223,7 +223,7 @@ TEST_F(ImageOutputTest, SameImageGivesSameBytes) {
 TEST_F(ImageOutputTest, FailureLeavesNothingBehind) {
   Image card = testCard();
   EXPECT_NE(writeImage(card, file("missing/dir/x.png"), *formatForPath("x.png")), "");
-  // The target is a directory: the rename fails and the temporary file must go.
+  // The target is a directory: refused (never replaced), and nothing is left.
   fs::create_directories(directory_ / "taken.png" / "inside");
   EXPECT_NE(writeImage(card, file("taken.png"), *formatForPath("x.png")), "");
   int entries = 0;
@@ -389,8 +389,9 @@ TEST_F(ImageOutputTest, GifFailureOrNoFrameLeavesNothingBehind) {
   {
     fs::create_directories(directory_ / "taken.gif" / "inside");
     AnimationWriter taken(file("taken.gif"), 12);
-    ASSERT_EQ(taken.addFrame(animationFrame(0)), "");
-    EXPECT_NE(taken.finish(), "");  // the rename fails
+    // A directory is not replaced: refused when the first frame opens it.
+    EXPECT_NE(taken.addFrame(animationFrame(0)).find("Is a directory"), std::string::npos);
+    EXPECT_NE(taken.finish(), "");
   }
   {
     AnimationWriter abandoned(file("abandoned.gif"), 12);
