@@ -4,6 +4,7 @@
 // pushes continuations, at the top of a procedure's body and in tail position.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <set>
 #include <string>
 #include <vector>
@@ -102,7 +103,7 @@ TEST(InternalOperators, RunOutOfPlaceInEveryContextEndInAtMostAnError) {
       Object op = t->I->operatorObject(name);
       interp::dictPut(t->I->vm, t->I->userdict.dict, t->I->vm.name("X"), op);
       std::string error = t->runJob(context);
-      if (std::string(context) == "X" && kContinuationsWithFrames.count(name))
+      if (std::strcmp(context, "X") == 0 && kContinuationsWithFrames.count(name))
         EXPECT_EQ(error, "invalidaccess");
       // The interpreter still works: a fresh one when the job used up a budget.
       if (t->I->budgetExhausted()) {
