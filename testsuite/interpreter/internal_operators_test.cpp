@@ -103,8 +103,9 @@ TEST(InternalOperators, RunOutOfPlaceInEveryContextEndInAtMostAnError) {
       Object op = t->I->operatorObject(name);
       interp::dictPut(t->I->vm, t->I->userdict.dict, t->I->vm.name("X"), op);
       std::string error = t->runJob(context);
-      if (std::strcmp(context, "X") == 0 && kContinuationsWithFrames.count(name))
+      if (std::strcmp(context, "X") == 0 && kContinuationsWithFrames.count(name)) {
         EXPECT_EQ(error, "invalidaccess");
+      }
       // The interpreter still works: a fresh one when the job used up a budget.
       if (t->I->budgetExhausted()) {
         t = std::make_unique<TestInterpreter>();
