@@ -16,6 +16,9 @@ set_target_properties(sinew_imageio_objects PROPERTIES POSITION_INDEPENDENT_CODE
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 sinew_headers(sinew_imageio_objects PUBLIC raster)
 target_link_libraries(sinew_imageio_objects PUBLIC OpenImageIO::OpenImageIO)
+# raster's headers name files::OutputFile; the module uses the type only, so it sees the header
+# without linking the library (sinew, which loads the module, has it).
+target_include_directories(sinew_imageio_objects PUBLIC $<TARGET_PROPERTY:sinew_files,INTERFACE_INCLUDE_DIRECTORIES>)
 
 add_library(sinew_imageio MODULE)
 target_link_libraries(sinew_imageio PRIVATE sinew_imageio_objects)
