@@ -21,7 +21,7 @@ out=$(mktemp) err=$(mktemp) usage=$(mktemp)
 trap 'rm -f "$out" "$err" "$usage"' EXIT
 
 measure=""
-if [ -n "$peak_mb" ] && [ -x /usr/bin/time ] && ! grep -aq AddressSanitizer "$sinew"; then
+if [ -n "$peak_mb" ] && [ -x /usr/bin/time ] && ! grep -aq __asan_init "$sinew"; then
   measure="/usr/bin/time -o $usage -f %M"
 else
   peak_mb=""
