@@ -85,9 +85,6 @@ class GraphicsContext final : public interp::Extension, public paint::PagePainte
   // For gsave and save: room to copy the current state onto the stack (the paths saved by gsave
   // and save live outside the VM; the budget counts them with the display list).
   void checkRoomToSave() const;
-  // What the page's display list holds, counted against the memory budget.
-  size_t displayListBytes() const { return pageBytes_; }
-
   // The tolerance to flatten at, in device pixels (from setflat).
   double flatnessTolerance() const { return gs.flatnessTolerance(); }
 
