@@ -12,6 +12,7 @@ endforeach()
 add_library(sinew_fuzz_support STATIC fuzz_job.cpp program_encoding.cpp)
 target_compile_options(sinew_fuzz_support PRIVATE -fsanitize=fuzzer-no-link)
 target_link_libraries(sinew_fuzz_support PUBLIC sinew_operators sinew_raster)
+sinew_headers(sinew_fuzz_support PUBLIC fuzz)
 
 function(sinew_fuzzer name)
   add_executable(sinew_${name}_fuzzer ${name}_fuzzer.cpp)
