@@ -19,7 +19,12 @@ FuzzJob::FuzzJob() {
   graphics.resetPage();
   graphics.initGraphics();
   render_.threads = 1;
-  graphics.pageSink = [this](const graphics::Page& page) { raster::renderPage(page, render_); };
+  // The page is rendered under the job's time budget, as the command line renders it.
+  graphics.pageSink = [this](const graphics::Page& page) {
+    raster::RenderOptions options = render_;
+    options.deadline = I.deadline();
+    raster::renderPage(page, options);
+  };
 }
 
 }  // namespace sinew::fuzz
