@@ -273,11 +273,7 @@ void endForm(Interpreter& I, FormJob& job) {
   if (!job.active) return;
   job.active = false;
   auto& g = G(I);
-  while (g.stack.size() > job.stackDepth + 1) g.stack.pop_back();
-  if (g.stack.size() == job.stackDepth + 1) {
-    g.gs = std::move(g.stack.back());
-    g.stack.pop_back();
-  }
+  g.returnToSavedState(job.stackDepth, g.capture, g.charpath);  // a form keeps the capture it ran under
   if (I.count() > job.operandDepth) I.pop(I.count() - job.operandDepth);  // as gs: leftovers go
 }
 
