@@ -24,6 +24,12 @@ ps_seeds="$root/testsuite/ops $root/testsuite/conformance $root/testsuite/securi
 run() {
   name=$1; binary=$2; shift 2
   mkdir -p "$work/$name/corpus" "$work/$name/artifacts"
+  # Earlier findings first (fuzz/regressions/NAME_*): each must now run without a report.
+  for finding in "$root/fuzz/regressions/${name}"_*; do
+    [ -f "$finding" ] || continue
+    echo "== $name: replaying $(basename "$finding")"
+    "$binary" "$finding" -timeout=20 -rss_limit_mb=2048 -close_fd_mask=1
+  done
   echo "== $name: $seconds s"
   # -close_fd_mask=1: the programs' own output (error reports, print) is not wanted here.
   "$binary" "$work/$name/corpus" "$@" \

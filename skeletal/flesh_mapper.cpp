@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "graphics/path_ops.h"
 #include "skeletal/flatten.h"
@@ -207,7 +208,10 @@ bool FleshFitter::fit(const Curve& curve, double t0, double t1, Point q0, Point 
     if (!fitSmooth(curve, t0, lo, q0, leftEnd, depth, out)) return false;
     t0 = hi;
     q0 = mapped(curve, hi);
-    if (deviceDistance(leftEnd, q0) > tolerance_ * kChordGap) out.lineTo(q0);
+    if (deviceDistance(leftEnd, q0) > tolerance_ * kChordGap) {
+      if (!budget_.spend(1)) return false;
+      out.lineTo(q0);
+    }
   }
   return fitSmooth(curve, t0, t1, q0, q1, depth, out);
 }
@@ -246,6 +250,7 @@ bool FleshFitter::fitSmooth(const Curve& curve, double t0, double t1, Point q0, 
     // along the tangent, near a U-turn), where the difference quotients above are noise: a
     // cubic from them can reach thousands of units away. The polyline through the mapped
     // samples stays on the mapped curve.
+    if (!budget_.spend(std::size(samples))) return false;
     for (const Point& sample : samples) out.lineTo(sample);
     out.lineTo(q1);
     return true;
