@@ -26,3 +26,5 @@ add_test(NAME cli.gif_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gif_test.
 set_tests_properties(cli.gif_output PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME cli.output_targets COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/output_targets_test.sh $<TARGET_FILE:sinew>)
 set_tests_properties(cli.output_targets PROPERTIES TIMEOUT 300)
+add_test(NAME cli.font_search COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/font_search_test.sh $<TARGET_FILE:sinew>)
+set_tests_properties(cli.font_search PROPERTIES SKIP_RETURN_CODE 77)

@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
 
   defineSwitches(I, opt);
   operators::setFontMessagesQuiet(I, opt.quiet);
+  operators::setFontSearchPath(I, opt.fontSearchPath);
   operators::setSkeletalDraft(I, opt.draft);
 
   auto& graphics = operators::graphicsOf(I);

@@ -35,6 +35,17 @@ bool parseInt(const std::string& s, long long& out) {
 }
 
 // -dNAME=value and -sNAME=value switches.
+// A search path as Ghostscript writes it, directories separated by ':' (empty parts skipped).
+void appendSearchPath(std::vector<std::string>& path, const std::string& list) {
+  size_t start = 0;
+  while (start <= list.size()) {
+    size_t end = list.find(':', start);
+    if (end == std::string::npos) end = list.size();
+    if (end > start) path.push_back(list.substr(start, end - start));
+    start = end + 1;
+  }
+}
+
 bool applySwitch(Options& o, const std::string& name, const std::string& value, bool hasValue, std::string& error) {
   long long n = 0;
   auto intValue = [&](long long lo, long long hi) {
@@ -58,6 +69,7 @@ bool applySwitch(Options& o, const std::string& name, const std::string& value, 
   } else if (name == "EPSCrop") o.epsCrop = true;
   else if (name == "FirstPage") { if (!intValue(1, 1 << 30)) return false; o.firstPage = static_cast<int>(n); }
   else if (name == "LastPage") { if (!intValue(1, 1 << 30)) return false; o.lastPage = static_cast<int>(n); }
+  else if (name == "FONTPATH") appendSearchPath(o.fontSearchPath, value);
   else if (name == "SAFER") o.safer = true;
   else if (name == "NOSAFER" || name == "DELAYSAFER") o.safer = false;
   else if (name == "QUIET") o.quiet = true;
@@ -86,6 +98,7 @@ void printUsage() {
       "  -dEPSCrop                    crop each page to the %%BoundingBox\n"
       "  -dFirstPage=N -dLastPage=N   write only those pages\n"
       "  -q                           quiet\n"
+      "  -sFONTPATH=DIR:DIR, -IDIR    search these folders for fonts and Fontmap files first\n"
       "  -dSAFER (default) / -dNOSAFER file access policy\n"
       "  -dTextAlphaBits=N -dGraphicsAlphaBits=N   1 turns antialiasing off\n"
       "  --blend encoded|linear       blend edges in sRGB values (default) or linear light\n"
@@ -125,6 +138,12 @@ std::optional<Options> parseOptions(int argc, char** argv, std::string& error) {
     else if (a == "--version") o.version = true;
     else if (a == "-q") o.quiet = true;
     else if (a == "-o") { if (!next(o.outputFile)) return std::nullopt; }
+    else if (a.rfind("-I", 0) == 0) {
+      // -Idir or -I dir, as in Ghostscript.
+      std::string list = a.substr(2);
+      if (list.empty() && !next(list)) return std::nullopt;
+      appendSearchPath(o.fontSearchPath, list);
+    }
     else if (a == "--blend") {
       if (!next(v)) return std::nullopt;
       if (v == "linear") o.linearBlend = true;

@@ -29,6 +29,9 @@ struct Options {
   double maxMemoryMB = 2048;
   unsigned long long maxOperations = 2'000'000'000;
   double timeoutSeconds = 600;
+  // -sFONTPATH=dir1:dir2 and -Idir: searched for fonts and Fontmap files, in that order, before
+  // the fonts installed on the system.
+  std::vector<std::string> fontSearchPath;
   bool interactive = false;  // --interactive: the executive even without a terminal
   bool help = false, version = false;
   // -dNAME[=token] and -sNAME=string, defined in systemdict as Ghostscript does.

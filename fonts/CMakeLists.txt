@@ -1,20 +1,24 @@
 find_package(Freetype REQUIRED)
+find_package(Fontconfig REQUIRED)
 
 add_library(sinew_fonts
   encodings.cpp
   font_file.cpp
   font_map.cpp
+  fontmap_file.cpp
   glyph_placement.cpp
+  system_fonts.cpp
   type1_charstring.cpp
   type1_decrypt.cpp
 )
 sinew_headers(sinew_fonts PUBLIC fonts)
-target_link_libraries(sinew_fonts PUBLIC sinew_graphics PRIVATE Freetype::Freetype)
+target_link_libraries(sinew_fonts PUBLIC sinew_graphics PRIVATE Freetype::Freetype Fontconfig::Fontconfig)
 
 add_executable(sinew_fonts_tests
   tests/encodings_test.cpp
   tests/font_file_test.cpp
   tests/font_map_test.cpp
+  tests/fontmap_file_test.cpp
   tests/glyph_placement_test.cpp
   tests/metrics_test.cpp
   tests/type1_charstring_test.cpp

@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "fonts/fontmap_file.h"
+#include "fonts/system_fonts.h"
 
 namespace sinew::fonts {
 
@@ -156,6 +161,25 @@ bool isSafeFileStem(std::string_view name) {
          name.find('\0') == std::string_view::npos;
 }
 
+// The /FontName of a Type 1 font file (PFA or PFB), read from its clear-text part; nullopt for
+// anything else. Only the head of the file is read: the name comes before the eexec part.
+std::optional<std::string> type1FontName(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::string head(8192, '\0');
+  file.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(file.gcount()));
+  bool pfb = head.size() >= 6 && static_cast<unsigned char>(head[0]) == 0x80 && head[1] == 1;
+  if (!pfb && head.rfind("%!", 0) != 0) return std::nullopt;
+  if (head.find("FontType") == std::string::npos) return std::nullopt;
+  size_t key = head.find("/FontName");
+  if (key == std::string::npos) return std::nullopt;
+  size_t slash = head.find_first_not_of(" \t\r\n", key + 9);
+  if (slash == std::string::npos || head[slash] != '/') return std::nullopt;
+  size_t end = head.find_first_of(" \t\r\n/{}[]()<>%", slash + 1);
+  if (end == std::string::npos) return std::nullopt;
+  return head.substr(slash + 1, end - slash - 1);
+}
+
 }  // namespace
 
 std::span<const StandardFont> standardFonts() { return kStandardFonts; }
@@ -167,23 +191,109 @@ std::optional<std::string_view> urwNameFor(std::string_view fontName) {
   return std::nullopt;
 }
 
-FontMap::FontMap() : searchDirectories_{std::string(kDebianUrwDirectory)} {}
+FontMap::FontMap(std::vector<std::string> searchDirectories, bool useSystemFonts)
+    : searchDirectories_(std::move(searchDirectories)), useSystemFonts_(useSystemFonts) {}
 
-FontMap::FontMap(std::vector<std::string> searchDirectories)
-    : searchDirectories_(std::move(searchDirectories)) {}
+void FontMap::setSearchDirectories(std::vector<std::string> directories) {
+  searchDirectories_ = std::move(directories);
+  fontmap_.reset();
+  scannedFonts_.reset();
+}
 
-std::optional<std::string> FontMap::findFontFile(std::string_view fontName) const {
-  std::string_view stem = urwNameFor(fontName).value_or(fontName);
-  if (!isSafeFileStem(stem)) return std::nullopt;
+const std::vector<FontMap::MappedFont>& FontMap::fontmapEntries() const {
+  if (fontmap_) return *fontmap_;
+  fontmap_.emplace();
   for (const std::string& directory : searchDirectories_) {
-    for (std::string_view extension : {".t1", ".pfb", ".pfa"}) {
-      std::filesystem::path candidate =
-          std::filesystem::path(directory) / (std::string(stem) + std::string(extension));
+    for (const char* mapName : {"Fontmap", "Fontmap.GS"}) {
+      std::filesystem::path mapPath = std::filesystem::path(directory) / mapName;
       std::error_code error;
-      if (std::filesystem::is_regular_file(candidate, error)) return candidate.string();
+      if (!std::filesystem::is_regular_file(mapPath, error)) continue;
+      std::ifstream file(mapPath, std::ios::binary);
+      std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+      for (FontmapEntry& entry : parseFontmap(text)) {
+        MappedFont mapped{std::move(entry.fontName), std::move(entry.target), entry.isAlias};
+        // A relative file name is the Fontmap's neighbour, or else on the search path.
+        if (!mapped.isAlias && std::filesystem::path(mapped.target).is_relative()) {
+          std::filesystem::path beside = std::filesystem::path(directory) / mapped.target;
+          if (std::filesystem::is_regular_file(beside, error)) mapped.target = beside.string();
+        }
+        fontmap_->push_back(std::move(mapped));
+      }
     }
   }
+  return *fontmap_;
+}
+
+std::optional<std::string> FontMap::findMapped(std::string_view fontName) const {
+  const std::vector<MappedFont>& entries = fontmapEntries();
+  std::string name(fontName);
+  // Aliases may chain; a cycle or a chain this long is a broken Fontmap.
+  for (int hops = 0; hops < 16; ++hops) {
+    auto entry = std::find_if(entries.begin(), entries.end(),
+                              [&](const MappedFont& e) { return e.fontName == name; });
+    if (entry == entries.end()) return hops == 0 ? std::nullopt : findByFileName(name);
+    if (!entry->isAlias) {
+      std::error_code error;
+      if (std::filesystem::path(entry->target).is_absolute()) {
+        if (std::filesystem::is_regular_file(entry->target, error)) return entry->target;
+        return std::nullopt;
+      }
+      for (const std::string& directory : searchDirectories_) {
+        std::filesystem::path candidate = std::filesystem::path(directory) / entry->target;
+        if (std::filesystem::is_regular_file(candidate, error)) return candidate.string();
+      }
+      return std::nullopt;
+    }
+    name = entry->target;
+  }
   return std::nullopt;
+}
+
+std::optional<std::string> FontMap::findByFileName(std::string_view fontName) const {
+  std::string_view stem = urwNameFor(fontName).value_or(fontName);
+  if (isSafeFileStem(stem)) {
+    for (const std::string& directory : searchDirectories_) {
+      for (std::string_view extension : {".t1", ".pfb", ".pfa"}) {
+        std::filesystem::path candidate =
+            std::filesystem::path(directory) / (std::string(stem) + std::string(extension));
+        std::error_code error;
+        if (std::filesystem::is_regular_file(candidate, error)) return candidate.string();
+      }
+    }
+  }
+  if (auto scanned = findByFontName(stem)) return scanned;
+  if (!useSystemFonts_ || stem.find('\0') != std::string_view::npos) return std::nullopt;
+  for (const SystemFontFile& file : systemFontFiles(stem)) {
+    if (file.format == "Type 1") return file.path;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> FontMap::findByFontName(std::string_view fontName) const {
+  if (!scannedFonts_) {
+    scannedFonts_.emplace();
+    for (const std::string& directory : searchDirectories_) {
+      std::error_code error;
+      std::vector<std::filesystem::path> files;
+      for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+        if (entry.is_regular_file(error)) files.push_back(entry.path());
+      }
+      std::sort(files.begin(), files.end());  // the same choice whatever the folder's order
+      for (const std::filesystem::path& file : files) {
+        if (auto name = type1FontName(file.string())) scannedFonts_->emplace_back(*name, file.string());
+      }
+    }
+  }
+  for (const auto& [name, path] : *scannedFonts_) {
+    if (name == fontName) return path;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> FontMap::findFontFile(std::string_view fontName) const {
+  if (fontName.empty()) return std::nullopt;
+  if (auto mapped = findMapped(fontName)) return mapped;
+  return findByFileName(fontName);
 }
 
 std::string substituteFontName(std::string_view requested) {

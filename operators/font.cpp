@@ -363,6 +363,10 @@ void FontContext::markRoots(const std::function<void(const Object&)>& mark) {
 
 void setFontMessagesQuiet(Interpreter& I, bool quiet) { fontsOf(I).quiet = quiet; }
 
+void setFontSearchPath(Interpreter& I, std::vector<std::string> directories) {
+  fontsOf(I).fontMap.setSearchDirectories(std::move(directories));
+}
+
 void registerFontOperators(Interpreter& I) {
   auto context = std::make_unique<FontContext>();
   {
