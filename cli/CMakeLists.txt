@@ -28,3 +28,4 @@ add_test(NAME cli.output_targets COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/outpu
 set_tests_properties(cli.output_targets PROPERTIES TIMEOUT 300)
 add_test(NAME cli.font_search COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/font_search_test.sh $<TARGET_FILE:sinew>)
 set_tests_properties(cli.font_search PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cli.eps_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/eps_test.sh $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_psnr>)

@@ -14,6 +14,7 @@
 #include "cli/executive.h"
 #include "interp/interpreter.h"
 #include "interp/scanner.h"
+#include "operators/eps.h"
 #include "operators/font.h"
 #include "operators/graphics_state.h"
 #include "operators/operators.h"
@@ -147,7 +148,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "sinew: cannot open %s: %s\n", name.c_str(), std::strerror(errno));
         return 2;
       }
-      program = I.newFileObject(std::make_shared<interp::StdioStream>(f, name, true, false, true));
+      program = operators::programFromFile(I, f, name);
     }
     program.setExecutable(true);
     if (!I.runJob(program)) break;

@@ -3,6 +3,7 @@ add_library(sinew_operators
   control.cpp
   device.cpp
   dictionary.cpp
+  eps.cpp
   errors.cpp
   file.cpp
   filter.cpp

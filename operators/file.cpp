@@ -11,6 +11,7 @@
 #include "interp/format.h"
 #include "interp/interpreter.h"
 #include "interp/line_input.h"
+#include "operators/eps.h"
 #include "operators/internal.h"
 #include "operators/operators.h"
 
@@ -338,10 +339,10 @@ void opRun(Interpreter& I) {
   if (path.empty()) refuse(I, missing);
   FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throwError(ErrorCode::undefinedfilename);
-  Object file = I.newFileObject(std::make_shared<StdioStream>(f, name, true, false, true), true);
+  Object program = programFromFile(I, f, name);
   I.pop();
   I.pushExec(I.runBarrierOperator());
-  I.pushExec(file);
+  I.pushExec(program);
 }
 
 // - currentfile file

@@ -17,7 +17,7 @@ enum class InternalOp : uint8_t {
   LoopMark, ForIntContinue, ForRealContinue, RepeatContinue, LoopContinue, ForallArrayContinue,
   ForallStringContinue, ForallDictContinue, PathforallMark, PathforallContinue, ShowContinue,
   ImageContinue, ImageColorContinue, PatternContinue, FormContinue, DefstrokeContinue, SpeedlinesContinue,
-  FilenameforallMark, FilenameforallNext, ColorConverted, InitialColorDone, EexecEnd,
+  FilenameforallMark, FilenameforallNext, ColorConverted, InitialColorDone, EexecEnd, EpsRun, EpsEnd,
 };
 
 // Registers the internal operator `name` (which starts with '%') in `slot`.
@@ -41,6 +41,9 @@ State& continuationState(Interpreter& I, size_t depth = 0) {
   if (!state) interp::throwError(interp::ErrorCode::invalidaccess);
   return *state;
 }
+
+// What `save` does, without the operand: the new save object (limitcheck beyond the nesting).
+Object saveVm(Interpreter& I);
 
 // The number of operands above the topmost mark (unmatchedmark when there is none).
 size_t countToMark(Interpreter& I);

@@ -2,6 +2,7 @@
 // computed in double and rounded once, as Ghostscript does; integer results that overflow 64 bits
 // become reals.
 #include <cmath>
+#include <utility>
 
 #include "interp/interpreter.h"
 #include "operators/internal.h"
@@ -205,10 +206,11 @@ void opSrand(Interpreter& I) {
 // - rrand int
 void opRrand(Interpreter& I) { I.push(Object::makeInt(I.randomState)); }
 
-// num1 num2 .max num ; num1 num2 .min num   (Ghostscript extensions)
+// num1 num2 .max num ; num1 num2 .min num   (Ghostscript extensions). Of two equal numbers
+// max keeps the upper one and min the lower one, as gs does (2 2.0 max is 2.0, 2 2.0 min is 2).
 void opMax(Interpreter& I) {
   numberPair(I);
-  replaceTwo(I, I.operand(1).number() >= I.operand(0).number() ? I.operand(1) : I.operand(0));
+  replaceTwo(I, I.operand(1).number() > I.operand(0).number() ? I.operand(1) : I.operand(0));
 }
 void opMin(Interpreter& I) {
   numberPair(I);
@@ -233,6 +235,18 @@ const OperatorDef kMathOperators[] = {
 
 }  // namespace
 
-void registerMathOperators(Interpreter& I) { I.registerOperators(kMathOperators); }
+void registerMathOperators(Interpreter& I) {
+  I.registerOperators(kMathOperators);
+  // gs's min and max are read-only global procedures around the operators, { .min }: real files
+  // use them, and their errors name --.min--.
+  Vm::GlobalScope global(I.vm, true);
+  for (auto [name, op] : {std::pair{"min", ".min"}, std::pair{"max", ".max"}}) {
+    Object proc = I.vm.newArray(1);
+    proc.array->elements[0] = I.operatorObject(op);
+    proc.setExecutable(true);
+    proc.setAccess(Access::ReadOnly);
+    dictPut(I.vm, I.systemdict.dict, I.vm.name(name), proc);
+  }
+}
 
 }  // namespace sinew::operators

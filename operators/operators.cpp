@@ -26,6 +26,7 @@ void registerAllOperators(Interpreter& I) {
   registerVmOperators(I);
   registerFileOperators(I);
   registerFilterOperators(I);
+  registerEpsOperators(I);
   registerMiscOperators(I);
   registerGraphicsStateOperators(I);  // first of the graphics families: installs the GraphicsContext
   registerMatrixOperators(I);

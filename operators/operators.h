@@ -20,6 +20,7 @@ void registerTypeOperators(Interpreter&);
 void registerVmOperators(Interpreter&);
 void registerFileOperators(Interpreter&);
 void registerFilterOperators(Interpreter&);
+void registerEpsOperators(Interpreter&);
 void registerMiscOperators(Interpreter&);
 void registerErrorOperators(Interpreter&);
 void registerSkeletalOperators(Interpreter&);

@@ -11,10 +11,7 @@ namespace sinew::operators {
 
 using namespace interp;
 
-namespace {
-
-// - save save
-void opSave(Interpreter& I) {
+Object saveVm(Interpreter& I) {
   if (I.vm.saveLevel() >= I.budgets.maxSaveNesting) throwError(ErrorCode::limitcheck);
   graphicsOf(I).checkRoomToSave();
   SaveStore* s = I.vm.save();
@@ -22,8 +19,13 @@ void opSave(Interpreter& I) {
   Object o;
   o.type = Type::Save;
   o.save = s;
-  I.push(o);
+  return o;
 }
+
+namespace {
+
+// - save save
+void opSave(Interpreter& I) { I.push(saveVm(I)); }
 
 bool stackHoldsNewer(Interpreter& I, std::span<const Object> stack, const SaveStore* s) {
   for (const Object& o : stack)
