@@ -22,6 +22,7 @@ function(sinew_fuzzer name)
 endfunction()
 
 sinew_fuzzer(scanner sinew_interp)
+sinew_fuzzer(filters sinew_interp)
 sinew_fuzzer(interpreter sinew_fuzz_support)
 sinew_fuzzer(program sinew_fuzz_support)
 sinew_fuzzer(skeletal sinew_skeletal)

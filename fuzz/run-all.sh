@@ -1,5 +1,5 @@
 #!/bin/sh
-# Runs every libFuzzer target (scanner, interpreter, program, skeletal, charstring) for SECONDS
+# Runs every libFuzzer target (scanner, interpreter, program, filters, skeletal, charstring) for SECONDS
 # (default 60) each, one after the other, seeded from the test suite and the shared corpus (read
 # in place; new inputs go to a scratch directory).
 # Builds build-fuzz first if needed. Exits non-zero as soon as a target finds a crash.
@@ -14,7 +14,7 @@ if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
         -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 fi
-ninja -C "$build" -j"${SINEW_FUZZ_JOBS:-1}" sinew_scanner_fuzzer sinew_interpreter_fuzzer \
+ninja -C "$build" -j"${SINEW_FUZZ_JOBS:-1}" sinew_scanner_fuzzer sinew_filters_fuzzer sinew_interpreter_fuzzer \
   sinew_program_fuzzer sinew_program_seeds sinew_skeletal_fuzzer sinew_fonts_charstring_fuzzer
 
 ps_seeds="$root/testsuite/ops $root/testsuite/conformance $root/testsuite/security $root/testsuite/hostile"
@@ -52,5 +52,6 @@ run scanner "$build/fuzz/sinew_scanner_fuzzer" $ps_seeds
 # shellcheck disable=SC2086
 run interpreter "$build/fuzz/sinew_interpreter_fuzzer" $ps_seeds
 run program "$build/fuzz/sinew_program_fuzzer" "$program_seeds"
+run filters "$build/fuzz/sinew_filters_fuzzer"
 run skeletal "$build/fuzz/sinew_skeletal_fuzzer"
 run charstring "$build/fonts/sinew_fonts_charstring_fuzzer"

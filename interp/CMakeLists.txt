@@ -2,6 +2,7 @@ add_library(sinew_interp
   dict.cpp
   file_policy.cpp
   filters.cpp
+  filters_dct.cpp
   filters_encode.cpp
   filters_extra.cpp
   line_input.cpp
@@ -13,6 +14,7 @@ add_library(sinew_interp
 )
 sinew_headers(sinew_interp PUBLIC interp)
 find_package(ZLIB REQUIRED)
-target_link_libraries(sinew_interp PUBLIC ZLIB::ZLIB)
+find_package(JPEG REQUIRED)
+target_link_libraries(sinew_interp PUBLIC ZLIB::ZLIB PRIVATE JPEG::JPEG)
 
 add_subdirectory(tests)

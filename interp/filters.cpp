@@ -330,7 +330,8 @@ bool StringTargetStream::write(const uint8_t* data, size_t n) {
 
 bool isDecodeFilter(std::string_view name) {
   return name == "ASCIIHexDecode" || name == "ASCII85Decode" || name == "RunLengthDecode" ||
-         name == "FlateDecode" || name == "LZWDecode" || name == "SubFileDecode" || name == "eexecDecode";
+         name == "FlateDecode" || name == "LZWDecode" || name == "SubFileDecode" || name == "eexecDecode" ||
+         name == "DCTDecode";
 }
 
 int filterDepthOver(const Stream& below) {
@@ -351,6 +352,7 @@ std::shared_ptr<Stream> makeDecodeFilter(std::string_view name, std::shared_ptr<
   else if (name == "LZWDecode") s = std::make_shared<LzwDecode>(std::move(source), cs, p);
   else if (name == "SubFileDecode") s = makeSubFileDecode(std::move(source), p);
   else if (name == "eexecDecode") s = makeEexecDecode(std::move(source), p);
+  else if (name == "DCTDecode") s = makeDctDecode(std::move(source), p);
   if (s) s->filterDepth = depth;
   return s;
 }

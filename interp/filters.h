@@ -37,6 +37,12 @@ struct FilterParams {
   uint16_t eexecKey = 55665;
   // RunLengthEncode.
   int64_t recordSize = 0;
+  // DCTDecode: -1 lets the JPEG's markers decide, 0 keeps the components as coded, 1 converts.
+  int colorTransform = -1;
+  // DCTEncode: the image is Columns x Rows samples of Colors components; QFactor scales the
+  // quantization (1.0, also for 0, is libjpeg's quality 75).
+  int rows = 0;
+  double qFactor = 0;
   // Closing the filter closes its source (decoders) or target (encoders) too.
   bool closeSource = false;
   bool closeTarget = false;

@@ -201,7 +201,7 @@ void EncodeStream::close() {
 
 bool isEncodeFilter(std::string_view name) {
   return name == "NullEncode" || name == "ASCIIHexEncode" || name == "ASCII85Encode" ||
-         name == "RunLengthEncode" || name == "FlateEncode";
+         name == "RunLengthEncode" || name == "FlateEncode" || name == "DCTEncode";
 }
 
 std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<Stream> target,
@@ -216,6 +216,7 @@ std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<
     if (p.recordSize < 0) throwError(ErrorCode::rangecheck);
     s = std::make_shared<RunLengthEncode>(std::move(target), ct, p.recordSize);
   } else if (name == "FlateEncode") s = std::make_shared<FlateEncode>(std::move(target), ct);
+  else if (name == "DCTEncode") s = makeDctEncode(std::move(target), p);
   if (s) s->filterDepth = depth;
   return s;
 }

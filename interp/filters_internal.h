@@ -81,5 +81,7 @@ class Predictor {
 
 std::shared_ptr<Stream> makeSubFileDecode(std::shared_ptr<Stream> source, const FilterParams& p);
 std::shared_ptr<Stream> makeEexecDecode(std::shared_ptr<Stream> source, const FilterParams& p);
+std::shared_ptr<Stream> makeDctDecode(std::shared_ptr<Stream> source, const FilterParams& p);
+std::shared_ptr<Stream> makeDctEncode(std::shared_ptr<Stream> target, const FilterParams& p);
 
 }  // namespace sinew::interp

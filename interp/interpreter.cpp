@@ -440,7 +440,8 @@ void Interpreter::checkBudgets() {
 
 void Interpreter::run(size_t depth) {
   while (estack_.size() > depth && !quitRequested) {
-    if ((++operations_ & 0xFFF) == 0) {
+    if (++operations_ >= nextCheck_) {
+      nextCheck_ = operations_ + kStepsBetweenChecks;
       checkBudgets();
       if (budgetError_) return;
       if (vm.collectionDue()) collectGarbage();

@@ -253,6 +253,16 @@ class Interpreter {
   int exitStatus = 0;
   void requestQuit(int status) { quitRequested = true; exitStatus = status; }
   uint64_t operationCount() const { return operations_; }
+  // Operators whose work grows with their operands (copying or scanning n objects, allocating
+  // n elements) charge it here. The loop checks the budgets every 4096 steps, which heavy steps
+  // would stretch to minutes; after about a million units the check comes at the next step.
+  void chargeWork(size_t units) {
+    work_ += units;
+    if (work_ >= kWorkBetweenChecks) {
+      work_ = 0;
+      nextCheck_ = operations_ + 1;
+    }
+  }
   // Raised once when a budget runs out; the job then ends.
   bool budgetExhausted() const { return budgetError_.has_value(); }
   // When the time budget runs out (steady_clock's maximum when there is none). The loop checks
@@ -313,6 +323,10 @@ class Interpreter {
   Object command_;
   size_t permanentDicts_ = 3;
   uint64_t operations_ = 0;
+  static constexpr uint64_t kStepsBetweenChecks = 4096;
+  static constexpr size_t kWorkBetweenChecks = size_t{1} << 20;
+  uint64_t nextCheck_ = kStepsBetweenChecks;  // the step at which the budgets are checked next
+  size_t work_ = 0;                           // units charged since the last forced check
   std::chrono::steady_clock::time_point start_;
   std::optional<ErrorCode> budgetError_;
 };

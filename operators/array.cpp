@@ -21,6 +21,7 @@ size_t lengthOperand(Interpreter& I, size_t i) {
 // int array array
 void opArray(Interpreter& I) {
   size_t n = lengthOperand(I, 0);
+  I.chargeWork(n);
   I.operand(0) = I.vm.newArray(n);
 }
 
@@ -28,8 +29,13 @@ void opArray(Interpreter& I) {
 
 size_t countToMark(Interpreter& I) {
   auto& s = I.operandStack();
-  for (size_t i = s.size(); i-- > 0;)
-    if (s[i].type == Type::Mark) return s.size() - 1 - i;
+  for (size_t i = s.size(); i-- > 0;) {
+    if (s[i].type == Type::Mark) {
+      I.chargeWork(s.size() - i);
+      return s.size() - 1 - i;
+    }
+  }
+  I.chargeWork(s.size());
   throwError(ErrorCode::unmatchedmark);
 }
 
@@ -37,6 +43,7 @@ namespace {
 
 // Gathers the n topmost operands into a new array, replacing them and the mark beneath.
 Object gatherIntoArray(Interpreter& I, size_t n, Type type) {
+  I.chargeWork(n);
   Object a = I.vm.newArray(n);
   auto& s = I.operandStack();
   for (size_t i = 0; i < n; ++i) checkStoreVm(a, s[s.size() - n + i]);
@@ -59,6 +66,7 @@ void opAstore(Interpreter& I) {
   Object a = I.operandOfType(0, Type::Array);
   checkWritable(a);
   if (I.count() < a.size + 1ull) throwError(ErrorCode::stackunderflow);
+  I.chargeWork(a.size);
   auto& s = I.operandStack();
   for (uint32_t i = 0; i < a.size; ++i) checkStoreVm(a, s[s.size() - 1 - a.size + i]);
   I.vm.noteChange(a.array);
@@ -72,6 +80,7 @@ void opAload(Interpreter& I) {
   Object a = I.arrayOperand(0);
   checkReadable(a);
   if (I.count() + a.size > I.budgets.maxOperandStack) throwError(ErrorCode::stackoverflow);
+  I.chargeWork(a.size);
   I.pop();
   auto& s = I.operandStack();
   s.append(arrayData(a), arrayData(a) + a.size);

@@ -269,6 +269,7 @@ void opExecstack(Interpreter& I) {
   checkWritable(a);
   auto& es = I.execStack();
   if (a.size < es.size()) throwError(ErrorCode::rangecheck);
+  I.chargeWork(es.size());
   I.vm.noteChange(a.array);
   I.copyExecStack(arrayData(a));
   a.size = static_cast<uint32_t>(es.size());

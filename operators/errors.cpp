@@ -25,12 +25,14 @@ Object snapshot(Interpreter& I, std::span<const Object> stack) {
   size_t room = I.vm.bytesAvailable();
   size_t fits = room > kSmallestRecord ? (room - kSmallestRecord) / (2 * sizeof(Object)) : 0;
   size_t count = std::min(stack.size(), fits);
+  I.chargeWork(count);
   Object a = I.vm.newArray(count);
   std::copy(stack.end() - count, stack.end(), a.array->elements.begin());
   return a;
 }
 
 Object execStackSnapshot(Interpreter& I) {
+  I.chargeWork(I.execStack().size());
   Object a = I.vm.newArray(I.execStack().size());
   I.copyExecStack(a.array->elements.data());
   return a;

@@ -127,6 +127,12 @@ void readParams(Interpreter& I, const Object& dict, FilterParams& p) {
   integer("EarlyChange", p.earlyChange);
   integer("EODCount", p.eodCount);
   integer("RecordSize", p.recordSize);
+  integer("ColorTransform", p.colorTransform);
+  integer("Rows", p.rows);
+  if (const Object* v = find("QFactor")) {
+    if (!v->isNumber()) throwError(ErrorCode::typecheck);
+    p.qFactor = v->number();
+  }
   int64_t seed = p.eexecKey;
   integer("seed", seed);
   p.eexecKey = static_cast<uint16_t>(seed);

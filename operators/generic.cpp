@@ -168,6 +168,7 @@ void opPutinterval(Interpreter& I) {
   checkWritable(dst);
   checkReadable(src);
   if (index < 0 || index > dst.size || src.size > dst.size - index) throwError(ErrorCode::rangecheck);
+  I.chargeWork(dst.type == Type::String ? src.size / 16 : src.size);
   if (dst.type == Type::String) {
     std::memmove(stringData(dst) + index, stringData(src), src.size);
   } else {
@@ -194,6 +195,7 @@ void opCopy(Interpreter& I) {
       checkReadable(src);
       checkWritable(dst);
       if (src.size > dst.size) throwError(ErrorCode::rangecheck);
+      I.chargeWork(src.size / 16);
       std::memmove(stringData(dst), stringData(src), src.size);
       dst.size = src.size;
       break;
@@ -206,6 +208,7 @@ void opCopy(Interpreter& I) {
       for (uint32_t i = 0; i < src.size; ++i) checkStoreVm(dst, arrayData(src)[i]);
       I.vm.noteChange(dst.array);
       std::vector<Object> tmp(arrayData(src), arrayData(src) + src.size);
+      I.chargeWork(src.size);
       std::copy(tmp.begin(), tmp.end(), arrayData(dst));
       dst.size = src.size;
       break;

@@ -28,6 +28,7 @@ void copyOperands(Interpreter& I) {
   if (n < 0) throwError(ErrorCode::rangecheck);
   if (static_cast<uint64_t>(n) + 1 > I.count()) throwError(ErrorCode::stackunderflow);
   if (I.count() + n - 1 > I.budgets.maxOperandStack) throwError(ErrorCode::stackoverflow);
+  I.chargeWork(static_cast<size_t>(n));
   I.pop();
   auto& s = I.operandStack();
   size_t start = s.size() - n;
@@ -53,6 +54,7 @@ void opRoll(Interpreter& I) {
   if (n == 0) return;
   j %= n;
   if (j < 0) j += n;
+  I.chargeWork(static_cast<size_t>(n));
   auto& s = I.operandStack();
   std::rotate(s.end() - n, s.end() - j, s.end());
 }
@@ -66,18 +68,11 @@ void opCount(Interpreter& I) { I.push(Object::makeInt(static_cast<int64_t>(I.cou
 // - mark mark
 void opMark(Interpreter& I) { I.push(Object::makeMark()); }
 
-size_t markDepth(Interpreter& I) {
-  auto& s = I.operandStack();
-  for (size_t i = s.size(); i-- > 0;)
-    if (s[i].type == Type::Mark) return s.size() - 1 - i;
-  throwError(ErrorCode::unmatchedmark);
-}
-
 // mark obj1 ... objn cleartomark -
-void opClearToMark(Interpreter& I) { I.pop(markDepth(I) + 1); }
+void opClearToMark(Interpreter& I) { I.pop(countToMark(I) + 1); }
 
 // mark obj1 ... objn counttomark mark obj1 ... objn n
-void opCountToMark(Interpreter& I) { I.push(Object::makeInt(static_cast<int64_t>(markDepth(I)))); }
+void opCountToMark(Interpreter& I) { I.push(Object::makeInt(static_cast<int64_t>(countToMark(I)))); }
 
 using namespace operand;
 const OperatorDef kStackOperators[] = {

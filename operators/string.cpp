@@ -15,6 +15,7 @@ void opString(Interpreter& I) {
   int64_t n = I.integerOperand(0);
   if (n < 0) throwError(ErrorCode::rangecheck);
   if (n > 0x7FFFFFFF) throwError(ErrorCode::limitcheck);
+  I.chargeWork(static_cast<size_t>(n) / 16);  // bytes: zeroing 16 costs about one object copy
   I.operand(0) = I.vm.newString(static_cast<size_t>(n));
 }
 

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
-  libopenimageio-dev openimageio-tools libpng-dev zlib1g-dev libfreetype-dev libfontconfig-dev fonts-urw-base35
+  libopenimageio-dev openimageio-tools libpng-dev zlib1g-dev libfreetype-dev libfontconfig-dev libjpeg62-turbo-dev fonts-urw-base35
   libedit-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
 test_packages=(ghostscript poppler-utils librsvg2-bin clang-14 libfuzzer-14-dev libclang-rt-14-dev hyperfine)

@@ -1,0 +1,36 @@
+// libFuzzer target: every decode filter over arbitrary data. The first byte picks the filter
+// and its parameters (predictors, colour transform, early change); the rest is its source. Each
+// decoder must end with data or a failure, within the output cap, never crash or hang.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "interp/errors.h"
+#include "interp/filters.h"
+
+using namespace sinew::interp;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size == 0) return 0;
+  static const char* const kDecoders[] = {"ASCIIHexDecode", "ASCII85Decode", "RunLengthDecode",
+                                          "FlateDecode",    "LZWDecode",     "DCTDecode",
+                                          "SubFileDecode"};
+  uint8_t choice = data[0];
+  FilterParams params;
+  params.predictor = (choice & 0x10) ? 12 : (choice & 0x20) ? 2 : 1;
+  params.colors = 1 + (choice >> 6);
+  params.columns = 1 + (choice & 0x7);
+  params.earlyChange = (choice >> 3) & 1;
+  params.colorTransform = static_cast<int>(choice % 3) - 1;
+  params.eodCount = choice;
+  params.eodString = "~>";
+  const char* name = kDecoders[choice % std::size(kDecoders)];
+  std::vector<uint8_t> in(data + 1, data + size), out;
+  try {
+    auto filter = makeDecodeFilter(name, std::make_shared<MemoryStream>(in), params);
+    // A decoder may expand a few bytes into a lot (Flate, a JPEG header): 64 MB is enough.
+    for (int c; out.size() < (64u << 20) && (c = filter->read()) >= 0;) out.push_back(static_cast<uint8_t>(c));
+  } catch (const PsError&) {
+  }
+  return 0;
+}
