@@ -4,7 +4,10 @@ add_library(sinew_fonts
   encodings.cpp
   font_file.cpp
   font_map.cpp
+  freetype_outline.cpp
   glyph_placement.cpp
+  memory_face.cpp
+  sfnt.cpp
   type1_charstring.cpp
   type1_decrypt.cpp
 )

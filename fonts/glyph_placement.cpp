@@ -29,9 +29,9 @@ int64_t truncToLong(double v) { return static_cast<int64_t>(std::trunc(v)); }
 // fapi_ft.c transform_decompose: splits the 16.16 transform into a character size (26.6 points,
 // about 1 pt for ordinary text) and the transform that is left, at the given resolutions.
 // Ghostscript's serialised Type 1 font has 1 unit to the em in FreeType's terms, so the bound
-// on the size uses its floor of 512 units per em.
-void decompose(FreeTypeScaling& s) {
-  constexpr double kUnitsPerEmFloor = 512.0;
+// on the size uses its floor of 512 units per em; a TrueType font has its own units per em.
+void decompose(FreeTypeScaling& s, double unitsPerEm) {
+  const double kUnitsPerEmFloor = std::max(unitsPerEm, 512.0);
   double scaleX = std::hypot(static_cast<double>(s.xx), static_cast<double>(s.xy));
   double scaleY = std::hypot(static_cast<double>(s.yx), static_cast<double>(s.yy));
   double factX = 1.0, factY = 1.0;
@@ -107,7 +107,7 @@ int64_t scaledSize(int64_t charSize, unsigned resolution) {
 }  // namespace
 
 GlyphPlacement::GlyphPlacement(const graphics::Matrix& glyphToDevice, double xResolution,
-                               double yResolution)
+                               double yResolution, unsigned unitsPerEm)
     : exact_{glyphToDevice.a, glyphToDevice.b, glyphToDevice.c, glyphToDevice.d, 0, 0} {
   if (!(xResolution >= 1 && yResolution >= 1 && xResolution < 1e6 && yResolution < 1e6)) return;
   // gxfapi.c gs_fapi_do_char: the glyph matrix without the resolution.
@@ -129,7 +129,7 @@ GlyphPlacement::GlyphPlacement(const graphics::Matrix& glyphToDevice, double xRe
   }
   scaling_.xResolution = static_cast<unsigned>(xResolution);
   scaling_.yResolution = static_cast<unsigned>(yResolution);
-  decompose(scaling_);
+  decompose(scaling_, unitsPerEm);
   scaledWidth_ = scaledSize(scaling_.charWidth, scaling_.xResolution);
   scaledHeight_ = scaledSize(scaling_.charHeight, scaling_.yResolution);
   // Keep FreeType's 26.6 products in range (glyph units are at most a few thousand).
@@ -153,10 +153,24 @@ graphics::Point GlyphPlacement::placeOffset(graphics::Point p) const {
   return {static_cast<double>(v.x) / 64.0, -static_cast<double>(v.y) / 64.0};
 }
 
-graphics::Path GlyphPlacement::place(const graphics::Path& glyph, graphics::Point origin) const {
-  // Ghostscript adds the outline to the origin in 24.8 fixed point.
+namespace {
+
+// Ghostscript adds the outline to the origin in 24.8 fixed point.
+graphics::Point fixedOrigin(graphics::Point origin) {
   graphics::Point at{std::round(origin.x * 256) / 256, std::round(origin.y * 256) / 256};
   if (!std::isfinite(at.x) || !std::isfinite(at.y)) at = origin;
+  return at;
+}
+
+}  // namespace
+
+graphics::Path GlyphPlacement::placeScaled(const graphics::Path& offsets, graphics::Point origin) {
+  graphics::Point at = fixedOrigin(origin);
+  return offsets.transformed(graphics::Matrix{1, 0, 0, 1, at.x, at.y});
+}
+
+graphics::Path GlyphPlacement::place(const graphics::Path& glyph, graphics::Point origin) const {
+  graphics::Point at = fixedOrigin(origin);
   graphics::Path placed;
   auto put = [&](graphics::Point p) { return at + placeOffset(p); };
   graphics::forEachSegment(glyph, [&](graphics::Verb verb, const graphics::Point* p) {

@@ -28,8 +28,11 @@ struct FreeTypeScaling {
 class GlyphPlacement {
  public:
   // glyphToDevice maps glyph units (1000 to the em for Type 1) to device pixels, y down; its
-  // translation is ignored. The resolutions are the device's, in dots per inch.
-  GlyphPlacement(const graphics::Matrix& glyphToDevice, double xResolution, double yResolution);
+  // translation is ignored. The resolutions are the device's, in dots per inch. A TrueType
+  // font (whose glyph space has the em as unit) gives the units per em of its sfnt, which bound
+  // the size Ghostscript asks FreeType for.
+  GlyphPlacement(const graphics::Matrix& glyphToDevice, double xResolution, double yResolution,
+                 unsigned unitsPerEm = 0);
 
   // False where Ghostscript itself leaves FreeType's scaling (16.16 overflow for huge glyphs,
   // a degenerate matrix): place() then applies the matrix exactly.
@@ -38,6 +41,9 @@ class GlyphPlacement {
 
   // The outline (glyph units) on the device with the glyph origin at `origin` (device pixels).
   graphics::Path place(const graphics::Path& glyph, graphics::Point origin) const;
+  // An outline FreeType has already scaled (device pixels, relative to the origin: a TrueType
+  // glyph loaded at scaling()) at `origin`, added in 24.8 fixed point as Ghostscript adds it.
+  static graphics::Path placeScaled(const graphics::Path& offsets, graphics::Point origin);
   // One glyph-space point, relative to the origin, in device pixels.
   graphics::Point placeOffset(graphics::Point glyphPoint) const;
 

@@ -7,6 +7,7 @@ add_library(sinew_operators
   file.cpp
   filter.cpp
   font.cpp
+  font_programs.cpp
   generic.cpp
   graphics_state.cpp
   image.cpp

@@ -191,6 +191,12 @@ void opDefinefont(Interpreter& I) {
       const Object* cs = fontEntry(I, font, "CharStrings");
       if (!cs || cs->type != Type::Dictionary) throwError(ErrorCode::invalidfont);
       handle->kind = FontKind::EmbeddedType1;
+    } else if (type->integer == 42) {
+      handle->kind = FontKind::Type42;
+      handle->sfnt = openType42Program(I, font);
+    } else if (type->integer == 2) {
+      handle->kind = FontKind::Cff;
+      handle->cff = cffProgramOf(I, font);
     } else {
       throwError(ErrorCode::invalidfont);
     }
@@ -378,6 +384,7 @@ void registerFontOperators(Interpreter& I) {
   I.addExtension(typeid(FontContext), std::move(context));
   I.registerOperators(kFontOperators);
   registerShowOperators(I);
+  registerFontProgramOperators(I);
 }
 
 }  // namespace sinew::operators

@@ -2,11 +2,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
 #include "fonts/font_file.h"
 #include "fonts/font_map.h"
+#include "fonts/memory_face.h"
 #include "graphics/geometry.h"
 #include "interp/interpreter.h"
 
@@ -16,11 +18,15 @@ enum class FontKind : uint8_t {
   File,           // a font file loaded through FreeType (the standard 35 and friends)
   EmbeddedType1,  // a Type 1 font the program defined: CharStrings and Subrs are in its dictionary
   Type3,          // BuildGlyph / BuildChar procedures
+  Type42,         // TrueType from the font's sfnts (font_programs.cpp)
+  Cff,            // FontType 2: one font of a CFF FontSet read by StartData (font_programs.cpp)
 };
 
 struct FontHandle {
   FontKind kind = FontKind::File;
   std::shared_ptr<const fonts::FontFile> file;
+  std::shared_ptr<const fonts::SfntFace> sfnt;  // Type42
+  std::shared_ptr<const fonts::CffFace> cff;    // Cff
 };
 
 // The store behind a font's FID.
@@ -46,5 +52,22 @@ graphics::Matrix fontMatrixOf(interp::Interpreter& I, const interp::Object& font
 std::shared_ptr<FontHandle> fontHandleOf(interp::Interpreter& I, const interp::Object& font);
 
 void registerShowOperators(interp::Interpreter&);
+
+// ---- font programs read through FreeType (font_programs.cpp) ----
+// The TrueType program of a Type 42 font dictionary (sfnts, GlyphDirectory); invalidfont when
+// it is missing or malformed.
+std::shared_ptr<const fonts::SfntFace> openType42Program(interp::Interpreter& I, const interp::Object& font);
+// The CFF program a FontType 2 dictionary made by StartData carries (also in copies without FID).
+std::shared_ptr<const fonts::CffFace> cffProgramOf(interp::Interpreter& I, const interp::Object& font);
+// CharStrings name -> glyph index of a Type 42 or FontType 2 font; 0 (.notdef) when absent.
+unsigned glyphIndexOfName(interp::Interpreter& I, const interp::Object& font, const interp::Object& glyphName);
+// The width the font's Metrics dictionary gives the glyph (glyph space), if any.
+std::optional<double> metricsWidth(interp::Interpreter& I, const interp::Object& font, const interp::Object& glyphName);
+// CIDFontType 2: the glyph index of `cid` through the CIDFont's CIDMap (an integer offset, a
+// dictionary, or a string / array of strings of GDBytes-byte big-endian entries); no CIDMap
+// maps a CID to itself, and a CID past the map gives 0.
+unsigned cidToGlyphIndex(interp::Interpreter& I, const interp::Object& cidFont, unsigned cid);
+// StartData in the FontSetInit ProcSet, and the FontType resource instances.
+void registerFontProgramOperators(interp::Interpreter&);
 
 }  // namespace sinew::operators

@@ -75,6 +75,9 @@ ShowJob* innermostType3Job(Interpreter& I) {
 struct GlyphOutline {
   Path path;       // glyph space
   Point advance;   // glyph space
+  // A TrueType glyph, which FreeType scales and hints at each glyph matrix as Ghostscript has it.
+  const fonts::SfntFace* sfnt = nullptr;
+  unsigned glyphIndex = 0;
 };
 
 Object glyphNameFor(Interpreter& I, const ShowJob& job, int code) {
@@ -125,8 +128,18 @@ GlyphOutline embeddedType1Glyph(Interpreter& I, const Object& font, const Object
   return {std::move(r.path), r.advance};
 }
 
+// Type 42 and FontType 2: CharStrings gives the glyph index, Metrics may replace the width.
+GlyphOutline indexedGlyph(Interpreter& I, const FontHandle& handle, const Object& font, const Object& name) {
+  unsigned index = glyphIndexOfName(I, font, name);
+  fonts::Glyph glyph = handle.sfnt ? handle.sfnt->loadGlyph(index) : handle.cff->loadGlyph(index);
+  GlyphOutline outline{std::move(glyph.outline), {glyph.advanceX, 0}, handle.sfnt.get(), index};
+  if (std::optional<double> width = metricsWidth(I, font, name)) outline.advance.x = *width;
+  return outline;
+}
+
 GlyphOutline outlineGlyph(Interpreter& I, const FontHandle& handle, const Object& font, const Object& name) {
   if (handle.kind == FontKind::EmbeddedType1) return embeddedType1Glyph(I, font, name);
+  if (handle.kind == FontKind::Type42 || handle.kind == FontKind::Cff) return indexedGlyph(I, handle, font, name);
   auto glyph = fontsOf(I).glyphCache.get(*handle.file, I.vm.names.text(name.name));
   return {glyph->outline, {glyph->advanceX, 0}};
 }
@@ -143,14 +156,18 @@ Matrix glyphToDevice(Interpreter& I, const ShowJob& job) {
 // A painted glyph goes through gs's character cache, which rounds its origin to the pixel grid
 // (show_origin_setup in base/gxchar.c); charpath keeps the exact origin. Inside a skeletal
 // stroke's capture, device space is the capture's own, so the matrix is exact.
-Path placeGlyph(Interpreter& I, const ShowJob& job, const Path& glyph, bool painted) {
+Path placeGlyph(Interpreter& I, const ShowJob& job, const GlyphOutline& glyph, bool painted) {
   auto& g = G(I);
   Matrix m = glyphToDevice(I, job);
-  if (g.capture && g.capture != &discardCapture) return glyph.transformed(m);
-  fonts::GlyphPlacement placement(m, g.device.xResolution, g.device.yResolution);
+  if (g.capture && g.capture != &discardCapture) return glyph.path.transformed(m);
+  unsigned unitsPerEm = glyph.sfnt ? glyph.sfnt->unitsPerEm() : 0;
+  fonts::GlyphPlacement placement(m, g.device.xResolution, g.device.yResolution, unitsPerEm);
   Point origin = job.cursor;
   if (painted) origin = {std::floor(origin.x + 0.5), std::floor(origin.y + 0.5)};
-  return placement.place(glyph, origin);
+  if (glyph.sfnt && placement.followsGhostscript()) {
+    return placement.placeScaled(glyph.sfnt->loadScaledGlyph(glyph.glyphIndex, placement.scaling()), origin);
+  }
+  return placement.place(glyph.path, origin);
 }
 
 bool movesCursor(ShowMode m) { return m != ShowMode::Stringwidth && m != ShowMode::Cshow; }
@@ -283,9 +300,9 @@ void runShow(Interpreter& I, Object jobObject) {
       return;
     }
     if (job.mode == ShowMode::Charpath) {
-      g.gs.path.append(placeGlyph(I, job, glyph.path, false));
+      g.gs.path.append(placeGlyph(I, job, glyph, false));
     } else if (job.mode != ShowMode::Stringwidth) {
-      g.fillPath(placeGlyph(I, job, glyph.path, true), graphics::FillRule::NonZero);
+      g.fillPath(placeGlyph(I, job, glyph, true), graphics::FillRule::NonZero);
     }
     advance(I, job, glyph.advance);
   }

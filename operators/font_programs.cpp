@@ -1,0 +1,257 @@
+// Font programs sinew reads through FreeType from memory (fonts/memory_face.h): FontType 42
+// (TrueType in an sfnts array, PLRM 5.8 and Adobe Technical Note 5012) as definefont meets
+// it, and CFF FontSets (FontType 2, Technical Note 5176) as the FontSetInit ProcSet's
+// StartData reads them. Also the glyph lookups of these fonts: CharStrings name -> glyph
+// index, Metrics, and the CIDMap of CIDFontType 2 fonts for composite fonts.
+#include <algorithm>
+
+#include "fonts/memory_face.h"
+#include "fonts/sfnt.h"
+#include "interp/dict.h"
+#include "interp/stream.h"
+#include "operators/font_internal.h"
+#include "operators/internal.h"
+
+namespace sinew::operators {
+
+using namespace interp;
+
+namespace {
+
+const Object* entry(Interpreter& I, const Object& dict, const char* key) {
+  return dictFindName(dict.dict, I.vm.names.intern(key));
+}
+
+std::span<const uint8_t> bytesOf(const Object& s) { return {stringData(s), s.size}; }
+
+// The GlyphDirectory (an array, or a dictionary keyed by glyph index) as glyf data by index.
+fonts::GlyphDirectoryData glyphDirectoryData(Interpreter& I, const Object& directory) {
+  fonts::GlyphDirectoryData glyphs;
+  auto set = [&](int64_t index, const Object& value) {
+    if (index < 0 || index > 65535) throwError(ErrorCode::invalidfont);
+    if (value.type == Type::Null) return;
+    if (value.type != Type::String) throwError(ErrorCode::typecheck);
+    if (static_cast<size_t>(index) >= glyphs.size()) glyphs.resize(static_cast<size_t>(index) + 1);
+    glyphs[static_cast<size_t>(index)] = bytesOf(value);
+  };
+  if (directory.isArrayLike()) {
+    for (uint32_t i = 0; i < directory.size; ++i) set(i, arrayData(directory)[i]);
+  } else if (directory.type == Type::Dictionary) {
+    for (const auto& e : directory.dict->entries) {
+      if (!e.live) continue;
+      if (e.key.type != Type::Integer) throwError(ErrorCode::typecheck);
+      set(e.key.integer, e.value);
+    }
+  } else {
+    throwError(ErrorCode::typecheck);
+  }
+  return glyphs;
+}
+
+}  // namespace
+
+std::shared_ptr<const fonts::SfntFace> openType42Program(Interpreter& I, const Object& font) {
+  const Object* sfnts = entry(I, font, "sfnts");
+  if (!sfnts || !sfnts->isArrayLike() || sfnts->size == 0) throwError(ErrorCode::invalidfont);
+  std::vector<std::span<const uint8_t>> strings;
+  for (uint32_t i = 0; i < sfnts->size; ++i) {
+    const Object& s = arrayData(*sfnts)[i];
+    if (s.type != Type::String) throwError(ErrorCode::typecheck);
+    strings.push_back(bytesOf(s));
+  }
+  std::optional<fonts::GlyphDirectoryData> glyphs;
+  if (const Object* directory = entry(I, font, "GlyphDirectory")) glyphs = glyphDirectoryData(I, *directory);
+  fonts::SfntAssembly sfnt = fonts::assembleType42(strings, glyphs);
+  if (sfnt.bytes.empty()) throwError(ErrorCode::invalidfont);
+  fonts::SfntFace::Result opened = fonts::SfntFace::fromMemory(std::move(sfnt.bytes));
+  if (!opened.face) throwError(ErrorCode::invalidfont);
+  return opened.face;
+}
+
+// Ghostscript's glyph_to_index (psi/zfont42.c): the CharStrings value of the name when it is
+// an integer, else glyph 0 (.notdef). An integer key (glyphshow of a CID-keyed base font) is
+// the glyph index itself.
+unsigned glyphIndexOfName(Interpreter& I, const Object& font, const Object& glyphName) {
+  const Object* charStrings = entry(I, font, "CharStrings");
+  if (!charStrings || charStrings->type != Type::Dictionary) return 0;
+  const Object* value = dictFind(charStrings->dict, normalizeKey(I.vm, glyphName));
+  if (!value || value->type != Type::Integer || value->integer < 0 || value->integer > 0xffffffffLL) return 0;
+  return static_cast<unsigned>(value->integer);
+}
+
+std::optional<double> metricsWidth(Interpreter& I, const Object& font, const Object& glyphName) {
+  const Object* metrics = entry(I, font, "Metrics");
+  if (!metrics || metrics->type != Type::Dictionary) return std::nullopt;
+  const Object* m = dictFind(metrics->dict, normalizeKey(I.vm, glyphName));
+  if (!m) return std::nullopt;
+  // A number is the width; [sbx wx] and [sbx sby wx wy] carry it second and third.
+  if (m->isNumber()) return m->number();
+  if (!m->isArrayLike() || (m->size != 2 && m->size != 4)) throwError(ErrorCode::invalidfont);
+  const Object& width = arrayData(*m)[m->size == 2 ? 1 : 2];
+  if (!width.isNumber()) throwError(ErrorCode::typecheck);
+  return width.number();
+}
+
+unsigned cidToGlyphIndex(Interpreter& I, const Object& cidFont, unsigned cid) {
+  const Object* map = entry(I, cidFont, "CIDMap");
+  if (!map) return cid;
+  if (map->type == Type::Integer) return static_cast<unsigned>(std::max<int64_t>(0, map->integer + cid));
+  if (map->type == Type::Dictionary) {
+    const Object* gid = dictFind(map->dict, Object::makeInt(cid));
+    return gid && gid->type == Type::Integer && gid->integer >= 0 ? static_cast<unsigned>(gid->integer) : 0;
+  }
+  const Object* gdBytesObject = entry(I, cidFont, "GDBytes");
+  int64_t gdBytes = gdBytesObject && gdBytesObject->type == Type::Integer ? gdBytesObject->integer : 2;
+  if (gdBytes < 1 || gdBytes > 4) throwError(ErrorCode::invalidfont);
+  // A string, or an array of strings read as one (each string whole: CIDMap has no padding).
+  std::vector<std::span<const uint8_t>> strings;
+  if (map->type == Type::String) {
+    strings.push_back(bytesOf(*map));
+  } else if (map->isArrayLike()) {
+    for (uint32_t i = 0; i < map->size; ++i) {
+      const Object& s = arrayData(*map)[i];
+      if (s.type != Type::String) throwError(ErrorCode::typecheck);
+      strings.push_back(bytesOf(s));
+    }
+  } else {
+    throwError(ErrorCode::typecheck);
+  }
+  uint64_t at = static_cast<uint64_t>(cid) * static_cast<uint64_t>(gdBytes);
+  unsigned gid = 0;
+  for (int64_t n = 0; n < gdBytes; ++n, ++at) {
+    uint64_t offset = at;
+    size_t i = 0;
+    while (i < strings.size() && offset >= strings[i].size()) offset -= strings[i++].size();
+    if (i == strings.size()) return 0;  // past the map: .notdef
+    gid = (gid << 8) | strings[i][offset];
+  }
+  return gid;
+}
+
+namespace {
+
+Object newFontId(Interpreter& I, std::shared_ptr<FontHandle> handle) {
+  auto* store = I.vm.newExternal<FontIdStore>();
+  store->handle = std::move(handle);
+  Object o;
+  o.type = Type::FontID;
+  o.external = store;
+  return o;
+}
+
+void put(Interpreter& I, const Object& d, std::string_view key, const Object& value) {
+  dictPut(I.vm, d.dict, I.vm.name(key), value);
+}
+
+Object realArray(Interpreter& I, std::initializer_list<double> values) {
+  Object a = I.vm.newArray(values.size());
+  size_t i = 0;
+  for (double v : values) a.array->elements[i++] = Object::makeReal(static_cast<float>(v));
+  return a;
+}
+
+// The font dictionary of one name-keyed font of a CFF FontSet, as FontType 2.
+Object cffFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::CffFace>& face) {
+  const fonts::FontInfo& info = face->info();
+  Object d = I.vm.newDict(16);
+  put(I, d, "FontName", I.vm.name(info.fontName));
+  put(I, d, "FontType", Object::makeInt(2));
+  put(I, d, "PaintType", Object::makeInt(0));
+  const graphics::Matrix& m = info.fontMatrix;
+  put(I, d, "FontMatrix", realArray(I, {m.a, m.b, m.c, m.d, m.tx, m.ty}));
+  Object bbox = realArray(I, {info.bboxLeft, info.bboxBottom, info.bboxRight, info.bboxTop});
+  bbox.setExecutable(true);
+  put(I, d, "FontBBox", bbox);
+  Object encoding = I.vm.newArray(256);
+  for (int i = 0; i < 256; ++i) encoding.array->elements[i] = I.vm.name(face->builtinEncoding()[i]);
+  put(I, d, "Encoding", encoding);
+  Object charStrings = I.vm.newDict(face->glyphNames().size());
+  int64_t index = 0;
+  for (const std::string& name : face->glyphNames()) dictPut(I.vm, charStrings.dict, I.vm.name(name), Object::makeInt(index++));
+  put(I, d, "CharStrings", charStrings);
+  put(I, d, "Private", I.vm.newDict(1));
+  auto handle = std::make_shared<FontHandle>();
+  handle->kind = FontKind::Cff;
+  handle->cff = face;
+  Object fid = newFontId(I, handle);
+  put(I, d, "FID", fid);
+  // Kept apart from FID, which a re-encoded copy drops: definefont finds the program here.
+  put(I, d, ".CFFProgram", fid);
+  return d;
+}
+
+// Reads `count` bytes of the current file (the binary after StartData).
+std::vector<uint8_t> readCurrentFile(Interpreter& I, int64_t count) {
+  Object file = I.currentFile();
+  if (file.type != Type::File) throwError(ErrorCode::ioerror);
+  Stream& stream = *static_cast<FileStore*>(file.external)->stream;
+  std::vector<uint8_t> bytes;
+  bytes.reserve(static_cast<size_t>(std::min<int64_t>(count, 1 << 20)));
+  for (int64_t i = 0; i < count; ++i) {
+    int c = stream.read();
+    if (c < 0) throwError(ErrorCode::ioerror);
+    bytes.push_back(static_cast<uint8_t>(c));
+  }
+  return bytes;
+}
+
+// resname count|string StartData -   (the FontSetInit ProcSet's: the binary CFF follows)
+// Each name-keyed font of the FontSet is defined with definefont under its own name.
+void opStartData(Interpreter& I) {
+  Object data = I.operand(0);
+  if (data.type != Type::Integer && data.type != Type::String) throwError(ErrorCode::typecheck);
+  if (data.type == Type::Integer && (data.integer < 0 || data.integer > (int64_t{1} << 30))) throwError(ErrorCode::rangecheck);
+  std::vector<uint8_t> cff = data.type == Type::String
+                                 ? std::vector<uint8_t>(stringData(data), stringData(data) + data.size)
+                                 : readCurrentFile(I, data.integer);
+  I.pop(2);
+  long count = fonts::CffFace::fontCount(cff);
+  if (count <= 0) throwError(ErrorCode::invalidfont);
+  for (long i = 0; i < count; ++i) {
+    fonts::CffFace::Result opened = fonts::CffFace::fromMemory(cff, i);
+    if (!opened.face) throwError(ErrorCode::invalidfont);
+    if (opened.face->isCidKeyed()) throwError(ErrorCode::invalidfont);  // CIDFontType 0 CFF: not yet a font here
+    Object font = cffFontDictionary(I, opened.face);
+    dictPut(I.vm, fontsOf(I).fontDirectory.dict, I.vm.name(opened.face->info().fontName), font);
+    font.dict->access = Access::ReadOnly;
+  }
+}
+
+Object resourceCategory(Interpreter& I, std::string_view name) {
+  auto& fc = fontsOf(I);
+  Object key = I.vm.name(name);
+  if (const Object* d = dictFind(fc.resources.dict, key)) return *d;
+  Object d = I.vm.newDict(16);
+  dictPut(I.vm, fc.resources.dict, key, d);
+  return d;
+}
+
+const OperatorDef kFontProgramOperators[] = {{"StartData", opStartData, 2}};
+
+}  // namespace
+
+std::shared_ptr<const fonts::CffFace> cffProgramOf(Interpreter& I, const Object& font) {
+  const Object* program = entry(I, font, ".CFFProgram");
+  if (!program || program->type != Type::FontID) throwError(ErrorCode::invalidfont);
+  auto handle = static_cast<FontIdStore*>(program->external)->handle;
+  if (!handle->cff) throwError(ErrorCode::invalidfont);
+  return handle->cff;
+}
+
+void registerFontProgramOperators(Interpreter& I) {
+  I.registerOperators(kFontProgramOperators);
+  Vm::GlobalScope global(I.vm, true);
+  // StartData lives in the FontSetInit ProcSet only, not in systemdict (as in Ghostscript).
+  Object startData = I.operatorObject("StartData");
+  dictRemove(I.vm, I.systemdict.dict, I.vm.name("StartData"));
+  Object fontSetInit = I.vm.newDict(4);
+  put(I, fontSetInit, "StartData", startData);
+  fontSetInit.dict->access = Access::ReadOnly;
+  put(I, resourceCategory(I, "ProcSet"), "FontSetInit", fontSetInit);
+  // The font types this interpreter builds: `42 /FontType resourcestatus` is how matplotlib's
+  // prologue asks for a TrueType rasterizer.
+  Object fontTypes = resourceCategory(I, "FontType");
+  for (int64_t type : {1, 2, 3, 42}) dictPut(I.vm, fontTypes.dict, Object::makeInt(type), Object::makeInt(type));
+}
+
+}  // namespace sinew::operators
