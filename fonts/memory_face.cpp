@@ -62,7 +62,8 @@ std::unique_ptr<MemoryFace> MemoryFace::open(std::vector<uint8_t> bytes, long fa
     error = "not a font FreeType can read (FreeType error " + std::to_string(status) + ")";
     return nullptr;
   }
-  if (handles->face->units_per_EM == 0 || !FT_IS_SCALABLE(handles->face)) {
+  // Face -1 only counts the faces.
+  if (faceIndex >= 0 && (handles->face->units_per_EM == 0 || !FT_IS_SCALABLE(handles->face))) {
     error = "font without outlines or units per em";
     return nullptr;
   }
