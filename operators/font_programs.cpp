@@ -52,7 +52,8 @@ fonts::GlyphDirectoryData glyphDirectoryData(Interpreter& I, const Object& direc
 
 std::shared_ptr<const fonts::SfntFace> openType42Program(Interpreter& I, const Object& font) {
   const Object* sfnts = entry(I, font, "sfnts");
-  if (!sfnts || !sfnts->isArrayLike() || sfnts->size == 0) throwError(ErrorCode::invalidfont);
+  if (!sfnts || !sfnts->isArrayLike()) throwError(ErrorCode::invalidfont);
+  if (sfnts->size == 0) throwError(ErrorCode::rangecheck);  // gs reads element 0 first
   std::vector<std::span<const uint8_t>> strings;
   for (uint32_t i = 0; i < sfnts->size; ++i) {
     const Object& s = arrayData(*sfnts)[i];
@@ -196,7 +197,8 @@ std::vector<uint8_t> readCurrentFile(Interpreter& I, int64_t count) {
 }
 
 // resname count|string StartData -   (the FontSetInit ProcSet's: the binary CFF follows)
-// Each name-keyed font of the FontSet is defined with definefont under its own name.
+// Each name-keyed font of the FontSet is defined under its own name, and the ProcSet that the
+// FontSet's `begin` opened is ended (as Ghostscript's StartData ends it).
 void opStartData(Interpreter& I) {
   Object data = I.operand(0);
   if (data.type != Type::Integer && data.type != Type::String) throwError(ErrorCode::typecheck);
@@ -215,6 +217,7 @@ void opStartData(Interpreter& I) {
     dictPut(I.vm, fontsOf(I).fontDirectory.dict, I.vm.name(opened.face->info().fontName), font);
     font.dict->access = Access::ReadOnly;
   }
+  I.endDict();
 }
 
 Object resourceCategory(Interpreter& I, std::string_view name) {

@@ -4,7 +4,10 @@
 (ps.fonttype 42); fontTools subsets the CFF, which is wrapped as a FontSet resource the way
 Adobe's Technical Note 5176 describes (FontSetInit ProcSet, StartData with the binary CFF).
 The incremental Type 42 variant (GlyphDirectory, no glyf/loca in sfnts) is made from the same
-subset. Run from anywhere:  /usr/bin/python3 testsuite/fonts/make_test_fonts.py
+subset. It also writes the render goldens that show these fonts (testsuite/render/golden/
+type42_text.ps, cff_text.ps, with the fonts inline as golden pages are self-contained) and a
+page that cairo writes itself (cairo_type42.ps). Run from anywhere:
+  /usr/bin/python3 testsuite/fonts/make_test_fonts.py
 """
 import io
 import os
@@ -105,6 +108,48 @@ def cff_fontset():
         b"\n%%EndData\n%%EndResource\n", name
 
 
+TYPE42_PAGE = """
+/DejaVuSans findfont 14 scalefont setfont
+10 120 moveto (Type 42 sphinx quartz) show
+/DejaVuSans-Incremental findfont 14 scalefont setfont
+10 95 moveto (Type 42 sphinx quartz) show
+10 70 moveto /H glyphshow /eacute glyphshow /alpha glyphshow /beta glyphshow /gamma glyphshow
+/DejaVuSans findfont [9 0 3 9 0 0] makefont setfont
+10 45 moveto (0123456789 slanted) show
+/DejaVuSans findfont 7 scalefont setfont
+10 25 moveto (tiny Type 42 text: sphinx quartz) show
+/DejaVuSans findfont 40 scalefont setfont
+160 80 moveto 30 rotate (Hy) show
+showpage
+"""
+
+CFF_PAGE = """
+/TeXGyreBonum-Regular findfont 20 scalefont setfont
+10 100 moveto (CFF Bonum hello) show
+/TeXGyreBonum-Regular findfont 11 scalefont setfont
+10 60 moveto (sphinx quartz 0123456789) show
+/TeXGyreBonum-Regular findfont [12 0 4 12 0 0] makefont setfont
+10 30 moveto (slanted quartz) show
+showpage
+"""
+
+
+def cairo_page():
+    import cairo
+    out = io.BytesIO()
+    surface = cairo.PSSurface(out, 216, 108)
+    context = cairo.Context(surface)
+    context.select_font_face("DejaVu Sans")
+    context.set_font_size(20)
+    context.move_to(10, 40)
+    context.show_text("Cairo Type 42 é")
+    context.set_font_size(12)
+    context.move_to(10, 80)
+    context.show_text("ΑΒΓ small text")
+    surface.finish()
+    return out.getvalue()
+
+
 def main():
     type42 = matplotlib_type42()
     with open(os.path.join(HERE, "dejavu-sans-type42.ps"), "w", encoding="latin-1") as f:
@@ -114,7 +159,14 @@ def main():
     data, name = cff_fontset()
     with open(os.path.join(HERE, "bonum-cff-fontset.ps"), "wb") as f:
         f.write(data)
-    print("font set", name)
+    golden = os.path.join(HERE, "..", "render", "golden")
+    with open(os.path.join(golden, "type42_text.ps"), "w", encoding="latin-1") as f:
+        f.write("%!PS\n% Made by testsuite/fonts/make_test_fonts.py: Type 42 fonts written by matplotlib.\n")
+        f.write(type42 + incremental_variant(type42) + TYPE42_PAGE)
+    with open(os.path.join(golden, "cff_text.ps"), "wb") as f:
+        f.write(b"%!PS\n% Made by testsuite/fonts/make_test_fonts.py: a CFF FontSet.\n" + data + CFF_PAGE.encode())
+    with open(os.path.join(golden, "cairo_type42.ps"), "wb") as f:
+        f.write(cairo_page())
 
 
 if __name__ == "__main__":

@@ -60,6 +60,15 @@ foreach(file IN LISTS golden_files)
                        $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${file} 72 ${min_psnr} ${gs_file})
 endforeach()
 
+# Text in font programs read through FreeType (Type 42, CFF; testsuite/fonts/make_test_fonts.py
+# makes these pages) also at the resolutions issue 13 asks for.
+foreach(stem type42_text cff_text cairo_type42)
+  foreach(dpi 100 150)
+    sinew_skippable_test(render.golden.${stem}.${dpi}dpi ${render_dir}/compare_with_gs.sh $<TARGET_FILE:sinew>
+                         $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${render_dir}/golden/${stem}.ps ${dpi} 28)
+  endforeach()
+endforeach()
+
 # PDF, SVG and EPS output read back by pdftoppm, rsvg-convert and Ghostscript.
 add_executable(sinew_common_psnr common_psnr.cpp)
 target_link_libraries(sinew_common_psnr PRIVATE sinew_raster sinew_imageio_objects)
