@@ -15,11 +15,13 @@ sinew_headers(sinew_fonts PUBLIC fonts)
 target_link_libraries(sinew_fonts PUBLIC sinew_graphics PRIVATE Freetype::Freetype)
 
 add_executable(sinew_fonts_tests
+  tests/cff_face_test.cpp
   tests/encodings_test.cpp
   tests/font_file_test.cpp
   tests/font_map_test.cpp
   tests/glyph_placement_test.cpp
   tests/metrics_test.cpp
+  tests/sfnt_test.cpp
   tests/type1_charstring_test.cpp
   tests/type1_decrypt_test.cpp
   tests/type1_font_reader.cpp
