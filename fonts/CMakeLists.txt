@@ -19,6 +19,7 @@ add_executable(sinew_fonts_tests
   tests/encodings_test.cpp
   tests/font_file_test.cpp
   tests/font_map_test.cpp
+  tests/fuzz_regressions_test.cpp
   tests/glyph_placement_test.cpp
   tests/metrics_test.cpp
   tests/sfnt_test.cpp
@@ -29,6 +30,7 @@ add_executable(sinew_fonts_tests
   tests/type1_synthetic_font_test.cpp
 )
 target_link_libraries(sinew_fonts_tests PRIVATE sinew_fonts GTest::gtest_main)
+target_compile_definitions(sinew_fonts_tests PRIVATE SINEW_FONT_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds")
 include(GoogleTest)
 gtest_discover_tests(sinew_fonts_tests DISCOVERY_TIMEOUT 300)
 
@@ -39,4 +41,10 @@ if(SINEW_FUZZ)
   target_compile_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(sinew_fonts_charstring_fuzzer PRIVATE sinew_fonts)
+  foreach(target sfnt cff)
+    add_executable(sinew_fonts_${target}_fuzzer fuzz/${target}_fuzzer.cpp)
+    target_compile_options(sinew_fonts_${target}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(sinew_fonts_${target}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(sinew_fonts_${target}_fuzzer PRIVATE sinew_fonts)
+  endforeach()
 endif()
