@@ -214,6 +214,17 @@ Glyph CffFace::loadGlyph(unsigned glyphIndex) const {
   return glyph ? *glyph : Glyph{};
 }
 
+CffFace::CidSystemInfo CffFace::cidSystemInfo() const {
+  const char* registry = nullptr;
+  const char* ordering = nullptr;
+  FT_Int supplement = 0;
+  CidSystemInfo info;
+  if (FT_Get_CID_Registry_Ordering_Supplement(face_->handles().face, &registry, &ordering, &supplement) == 0) {
+    info = {registry ? registry : "", ordering ? ordering : "", supplement};
+  }
+  return info;
+}
+
 std::optional<unsigned> CffFace::glyphIndexOfCid(unsigned cid) const {
   auto found = glyphIndexByCid_.find(cid);
   if (found == glyphIndexByCid_.end()) return std::nullopt;

@@ -83,6 +83,12 @@ class CffFace {
 
   const FontInfo& info() const { return info_; }
   bool isCidKeyed() const { return cidKeyed_; }
+  // CID-keyed fonts: the ROS of CIDSystemInfo (empty registry when FreeType finds none).
+  struct CidSystemInfo {
+    std::string registry, ordering;
+    int supplement = 0;
+  };
+  CidSystemInfo cidSystemInfo() const;
   unsigned glyphCount() const { return face_->glyphCount(); }
   uint64_t id() const { return face_->id(); }
   // Name-keyed fonts: the glyph names by index, and the font's Encoding (".notdef" where none).

@@ -181,6 +181,44 @@ Object cffFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::CffF
   return d;
 }
 
+Object resourceCategory(Interpreter& I, std::string_view name) {
+  auto& fc = fontsOf(I);
+  Object key = I.vm.name(name);
+  if (const Object* d = dictFind(fc.resources.dict, key)) return *d;
+  Object d = I.vm.newDict(16);
+  dictPut(I.vm, fc.resources.dict, key, d);
+  return d;
+}
+
+// A CID-keyed font of a CFF FontSet as a CIDFontType 0 CIDFont (the CIDFont resource the
+// descendant of a FontType 0 composite font finds): glyphs come by CID from the CffFace.
+Object cffCidFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::CffFace>& face) {
+  const fonts::FontInfo& info = face->info();
+  Object d = I.vm.newDict(12);
+  put(I, d, "CIDFontName", I.vm.name(info.fontName));
+  put(I, d, "CIDFontType", Object::makeInt(0));
+  put(I, d, "FontType", Object::makeInt(9));
+  const graphics::Matrix& m = info.fontMatrix;
+  put(I, d, "FontMatrix", realArray(I, {m.a, m.b, m.c, m.d, m.tx, m.ty}));
+  Object bbox = realArray(I, {info.bboxLeft, info.bboxBottom, info.bboxRight, info.bboxTop});
+  bbox.setExecutable(true);
+  put(I, d, "FontBBox", bbox);
+  fonts::CffFace::CidSystemInfo ros = face->cidSystemInfo();
+  Object systemInfo = I.vm.newDict(3);
+  put(I, systemInfo, "Registry", I.vm.newString(ros.registry));
+  put(I, systemInfo, "Ordering", I.vm.newString(ros.ordering));
+  put(I, systemInfo, "Supplement", Object::makeInt(ros.supplement));
+  put(I, d, "CIDSystemInfo", systemInfo);
+  put(I, d, "CIDCount", Object::makeInt(face->glyphCount()));
+  auto handle = std::make_shared<FontHandle>();
+  handle->kind = FontKind::Cff;
+  handle->cff = face;
+  Object fid = newFontId(I, handle);
+  put(I, d, "FID", fid);
+  put(I, d, ".CFFProgram", fid);
+  return d;
+}
+
 // Reads `count` bytes of the current file (the binary after StartData).
 std::vector<uint8_t> readCurrentFile(Interpreter& I, int64_t count) {
   Object file = I.currentFile();
@@ -197,8 +235,9 @@ std::vector<uint8_t> readCurrentFile(Interpreter& I, int64_t count) {
 }
 
 // resname count|string StartData -   (the FontSetInit ProcSet's: the binary CFF follows)
-// Each name-keyed font of the FontSet is defined under its own name, and the ProcSet that the
-// FontSet's `begin` opened is ended (as Ghostscript's StartData ends it).
+// Each name-keyed font of the FontSet is defined under its own name (a CID-keyed one as a
+// CIDFont resource), and the ProcSet that the FontSet's `begin` opened is ended (as
+// Ghostscript's StartData ends it).
 void opStartData(Interpreter& I) {
   Object data = I.operand(0);
   if (data.type != Type::Integer && data.type != Type::String) throwError(ErrorCode::typecheck);
@@ -212,21 +251,18 @@ void opStartData(Interpreter& I) {
   for (long i = 0; i < count; ++i) {
     fonts::CffFace::Result opened = fonts::CffFace::fromMemory(cff, i);
     if (!opened.face) throwError(ErrorCode::invalidfont);
-    if (opened.face->isCidKeyed()) throwError(ErrorCode::invalidfont);  // CIDFontType 0 CFF: not yet a font here
+    Object name = I.vm.name(opened.face->info().fontName);
+    if (opened.face->isCidKeyed()) {
+      Object cidFont = cffCidFontDictionary(I, opened.face);
+      cidFont.dict->access = Access::ReadOnly;
+      dictPut(I.vm, resourceCategory(I, "CIDFont").dict, name, cidFont);
+      continue;
+    }
     Object font = cffFontDictionary(I, opened.face);
-    dictPut(I.vm, fontsOf(I).fontDirectory.dict, I.vm.name(opened.face->info().fontName), font);
     font.dict->access = Access::ReadOnly;
+    dictPut(I.vm, fontsOf(I).fontDirectory.dict, name, font);
   }
   I.endDict();
-}
-
-Object resourceCategory(Interpreter& I, std::string_view name) {
-  auto& fc = fontsOf(I);
-  Object key = I.vm.name(name);
-  if (const Object* d = dictFind(fc.resources.dict, key)) return *d;
-  Object d = I.vm.newDict(16);
-  dictPut(I.vm, fc.resources.dict, key, d);
-  return d;
 }
 
 const OperatorDef kFontProgramOperators[] = {{"StartData", opStartData, 2}};
