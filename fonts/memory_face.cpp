@@ -105,7 +105,31 @@ Glyph SfntFace::loadGlyph(unsigned glyphIndex) const {
   return *glyph;
 }
 
-graphics::Path SfntFace::loadScaledGlyph(unsigned glyphIndex, const FreeTypeScaling& scaling) const {
+bool SfntFace::ScaledKey::operator==(const ScaledKey& o) const {
+  const FreeTypeScaling& a = scaling;
+  const FreeTypeScaling& b = o.scaling;
+  return glyphIndex == o.glyphIndex && a.charWidth == b.charWidth && a.charHeight == b.charHeight &&
+         a.xResolution == b.xResolution && a.yResolution == b.yResolution && a.xx == b.xx && a.xy == b.xy &&
+         a.yx == b.yx && a.yy == b.yy;
+}
+
+size_t SfntFace::ScaledKeyHash::operator()(const ScaledKey& k) const {
+  const FreeTypeScaling& s = k.scaling;
+  size_t h = k.glyphIndex;
+  for (int64_t v : {s.charWidth, s.charHeight, int64_t(s.xResolution), int64_t(s.yResolution), s.xx, s.xy, s.yx, s.yy})
+    h = h * 1000003u ^ std::hash<int64_t>{}(v);
+  return h;
+}
+
+const graphics::Path& SfntFace::loadScaledGlyph(unsigned glyphIndex, const FreeTypeScaling& scaling) const {
+  ScaledKey key{checkedIndex(glyphIndex), scaling};
+  auto found = scaledGlyphs_.find(key);
+  if (found != scaledGlyphs_.end()) return found->second;
+  if (scaledGlyphs_.size() >= kScaledGlyphsKept) scaledGlyphs_.clear();
+  return scaledGlyphs_.emplace(key, hintedGlyph(key.glyphIndex, scaling)).first->second;
+}
+
+graphics::Path SfntFace::hintedGlyph(unsigned glyphIndex, const FreeTypeScaling& scaling) const {
   FT_Face face = face_->handles().face;
   FT_Matrix transform{static_cast<FT_Fixed>(scaling.xx), static_cast<FT_Fixed>(scaling.xy),
                       static_cast<FT_Fixed>(scaling.yx), static_cast<FT_Fixed>(scaling.yy)};
@@ -114,7 +138,7 @@ graphics::Path SfntFace::loadScaledGlyph(unsigned glyphIndex, const FreeTypeScal
     return {};
   }
   FT_Set_Transform(face, &transform, nullptr);
-  FT_Error status = FT_Load_Glyph(face, checkedIndex(glyphIndex), kGhostscriptTrueTypeLoad);
+  FT_Error status = FT_Load_Glyph(face, glyphIndex, kGhostscriptTrueTypeLoad);
   FT_Set_Transform(face, nullptr, nullptr);
   if (status != 0 || face->glyph->format != FT_GLYPH_FORMAT_OUTLINE) return {};
   // 26.6 pixels, y up -> pixels, y down.

@@ -60,13 +60,26 @@ class SfntFace {
   Glyph loadGlyph(unsigned glyphIndex) const;
   // The glyph as Ghostscript's FreeType bridge loads a TrueType glyph: scaled by FreeType at
   // `scaling` (from a GlyphPlacement of FontMatrix x CTM with this face's unitsPerEm) and hinted
-  // by the font's own instructions. Device pixels relative to the origin, y down.
-  graphics::Path loadScaledGlyph(unsigned glyphIndex, const FreeTypeScaling& scaling) const;
+  // by the font's own instructions. Device pixels relative to the origin, y down. Kept (up to
+  // kScaledGlyphsKept, then started over) since hinting each shown glyph again is slow.
+  const graphics::Path& loadScaledGlyph(unsigned glyphIndex, const FreeTypeScaling& scaling) const;
 
  private:
+  struct ScaledKey {
+    unsigned glyphIndex;
+    FreeTypeScaling scaling;
+    bool operator==(const ScaledKey& o) const;
+  };
+  struct ScaledKeyHash {
+    size_t operator()(const ScaledKey& k) const;
+  };
+  static constexpr size_t kScaledGlyphsKept = 4096;
+
   explicit SfntFace(std::unique_ptr<MemoryFace> face) : face_(std::move(face)) {}
   unsigned checkedIndex(unsigned glyphIndex) const { return glyphIndex < glyphCount() ? glyphIndex : 0; }
+  graphics::Path hintedGlyph(unsigned glyphIndex, const FreeTypeScaling& scaling) const;
   std::unique_ptr<MemoryFace> face_;
+  mutable std::unordered_map<ScaledKey, graphics::Path, ScaledKeyHash> scaledGlyphs_;
 };
 
 // One font of a CFF FontSet (bare CFF data, as StartData reads it). Glyph space is the font's
