@@ -34,6 +34,7 @@ class MemoryFace {
   std::optional<Glyph> loadUnscaled(unsigned glyphIndex) const;
   Handles& handles() const { return *handles_; }
   uint64_t id() const { return id_; }
+  size_t programSize() const;  // the bytes FreeType reads from
 
  private:
   explicit MemoryFace(std::unique_ptr<Handles> handles);
@@ -54,6 +55,7 @@ class SfntFace {
   unsigned glyphCount() const { return face_->glyphCount(); }
   unsigned unitsPerEm() const { return face_->unitsPerEm(); }
   uint64_t id() const { return face_->id(); }
+  size_t programSize() const { return face_->programSize(); }
 
   // The outline in glyph space (em = 1), unhinted, and the advance from hmtx. A glyph index out
   // of range gives glyph 0's outline, as Ghostscript draws .notdef for it.
@@ -104,6 +106,7 @@ class CffFace {
   CidSystemInfo cidSystemInfo() const;
   unsigned glyphCount() const { return face_->glyphCount(); }
   uint64_t id() const { return face_->id(); }
+  size_t programSize() const { return face_->programSize(); }
   // Name-keyed fonts: the glyph names by index, and the font's Encoding (".notdef" where none).
   const std::vector<std::string>& glyphNames() const { return glyphNames_; }
   const std::array<std::string, 256>& builtinEncoding() const { return encoding_; }

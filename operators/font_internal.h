@@ -27,12 +27,14 @@ struct FontHandle {
   std::shared_ptr<const fonts::FontFile> file;
   std::shared_ptr<const fonts::SfntFace> sfnt;  // Type42
   std::shared_ptr<const fonts::CffFace> cff;    // Cff
+  // The font program held outside VM, counted against the memory budget with the FID.
+  size_t programBytes() const { return (sfnt ? sfnt->programSize() : 0) + (cff ? cff->programSize() : 0); }
 };
 
 // The store behind a font's FID.
 struct FontIdStore final : interp::ExternalStore {
   std::shared_ptr<FontHandle> handle;
-  size_t byteSize() const override { return sizeof(*this); }
+  size_t byteSize() const override { return sizeof(*this) + (handle ? handle->programBytes() : 0); }
 };
 
 struct FontContext final : interp::Extension {

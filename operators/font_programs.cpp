@@ -66,6 +66,7 @@ std::shared_ptr<const fonts::SfntFace> openType42Program(Interpreter& I, const O
   if (sfnt.bytes.empty()) throwError(ErrorCode::invalidfont);
   fonts::SfntFace::Result opened = fonts::SfntFace::fromMemory(std::move(sfnt.bytes));
   if (!opened.face) throwError(ErrorCode::invalidfont);
+  I.vm.account(opened.face->programSize());  // until the next collection counts it with the FID
   return opened.face;
 }
 
@@ -134,6 +135,7 @@ namespace {
 Object newFontId(Interpreter& I, std::shared_ptr<FontHandle> handle) {
   auto* store = I.vm.newExternal<FontIdStore>();
   store->handle = std::move(handle);
+  I.vm.account(store->handle->programBytes());
   Object o;
   o.type = Type::FontID;
   o.external = store;
