@@ -153,6 +153,23 @@ Object realArray(Interpreter& I, std::initializer_list<double> values) {
   return a;
 }
 
+// What every font dictionary of a CFF FontSet has: FontMatrix, FontBBox, and the program.
+void putCffProgram(Interpreter& I, const Object& d, const std::shared_ptr<const fonts::CffFace>& face) {
+  const fonts::FontInfo& info = face->info();
+  const graphics::Matrix& m = info.fontMatrix;
+  put(I, d, "FontMatrix", realArray(I, {m.a, m.b, m.c, m.d, m.tx, m.ty}));
+  Object bbox = realArray(I, {info.bboxLeft, info.bboxBottom, info.bboxRight, info.bboxTop});
+  bbox.setExecutable(true);
+  put(I, d, "FontBBox", bbox);
+  auto handle = std::make_shared<FontHandle>();
+  handle->kind = FontKind::Cff;
+  handle->cff = face;
+  Object fid = newFontId(I, handle);
+  put(I, d, "FID", fid);
+  // Kept apart from FID, which a re-encoded copy drops: definefont finds the program here.
+  put(I, d, ".CFFProgram", fid);
+}
+
 // The font dictionary of one name-keyed font of a CFF FontSet, as FontType 2.
 Object cffFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::CffFace>& face) {
   const fonts::FontInfo& info = face->info();
@@ -160,11 +177,6 @@ Object cffFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::CffF
   put(I, d, "FontName", I.vm.name(info.fontName));
   put(I, d, "FontType", Object::makeInt(2));
   put(I, d, "PaintType", Object::makeInt(0));
-  const graphics::Matrix& m = info.fontMatrix;
-  put(I, d, "FontMatrix", realArray(I, {m.a, m.b, m.c, m.d, m.tx, m.ty}));
-  Object bbox = realArray(I, {info.bboxLeft, info.bboxBottom, info.bboxRight, info.bboxTop});
-  bbox.setExecutable(true);
-  put(I, d, "FontBBox", bbox);
   Object encoding = I.vm.newArray(256);
   for (int i = 0; i < 256; ++i) encoding.array->elements[i] = I.vm.name(face->builtinEncoding()[i]);
   put(I, d, "Encoding", encoding);
@@ -173,13 +185,7 @@ Object cffFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::CffF
   for (const std::string& name : face->glyphNames()) dictPut(I.vm, charStrings.dict, I.vm.name(name), Object::makeInt(index++));
   put(I, d, "CharStrings", charStrings);
   put(I, d, "Private", I.vm.newDict(1));
-  auto handle = std::make_shared<FontHandle>();
-  handle->kind = FontKind::Cff;
-  handle->cff = face;
-  Object fid = newFontId(I, handle);
-  put(I, d, "FID", fid);
-  // Kept apart from FID, which a re-encoded copy drops: definefont finds the program here.
-  put(I, d, ".CFFProgram", fid);
+  putCffProgram(I, d, face);
   return d;
 }
 
@@ -200,11 +206,6 @@ Object cffCidFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::C
   put(I, d, "CIDFontName", I.vm.name(info.fontName));
   put(I, d, "CIDFontType", Object::makeInt(0));
   put(I, d, "FontType", Object::makeInt(9));
-  const graphics::Matrix& m = info.fontMatrix;
-  put(I, d, "FontMatrix", realArray(I, {m.a, m.b, m.c, m.d, m.tx, m.ty}));
-  Object bbox = realArray(I, {info.bboxLeft, info.bboxBottom, info.bboxRight, info.bboxTop});
-  bbox.setExecutable(true);
-  put(I, d, "FontBBox", bbox);
   fonts::CffFace::CidSystemInfo ros = face->cidSystemInfo();
   Object systemInfo = I.vm.newDict(3);
   put(I, systemInfo, "Registry", I.vm.newString(ros.registry));
@@ -212,12 +213,7 @@ Object cffCidFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::C
   put(I, systemInfo, "Supplement", Object::makeInt(ros.supplement));
   put(I, d, "CIDSystemInfo", systemInfo);
   put(I, d, "CIDCount", Object::makeInt(face->glyphCount()));
-  auto handle = std::make_shared<FontHandle>();
-  handle->kind = FontKind::Cff;
-  handle->cff = face;
-  Object fid = newFontId(I, handle);
-  put(I, d, "FID", fid);
-  put(I, d, ".CFFProgram", fid);
+  putCffProgram(I, d, face);
   return d;
 }
 
