@@ -63,8 +63,10 @@ std::shared_ptr<const fonts::SfntFace> openType42Program(interp::Interpreter& I,
 std::shared_ptr<const fonts::CffFace> cffProgramOf(interp::Interpreter& I, const interp::Object& font);
 // CharStrings name -> glyph index of a Type 42 or FontType 2 font; 0 (.notdef) when absent.
 unsigned glyphIndexOfName(interp::Interpreter& I, const interp::Object& font, const interp::Object& glyphName);
-// The width the font's Metrics dictionary gives the glyph (glyph space), if any.
-std::optional<double> metricsWidth(interp::Interpreter& I, const interp::Object& font, const interp::Object& glyphName);
+// The advance the font's Metrics dictionary gives the glyph (glyph space), if any. Its side
+// bearings are not applied (gs moves the outline by them before hinting).
+std::optional<graphics::Point> metricsAdvance(interp::Interpreter& I, const interp::Object& font,
+                                              const interp::Object& glyphName);
 // CIDFontType 2: the glyph index of `cid` through the CIDFont's CIDMap (an integer offset, a
 // dictionary, or a string / array of strings of GDBytes-byte big-endian entries); no CIDMap
 // maps a CID to itself, and a CID past the map gives 0.

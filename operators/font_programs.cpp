@@ -81,17 +81,18 @@ unsigned glyphIndexOfName(Interpreter& I, const Object& font, const Object& glyp
   return static_cast<unsigned>(value->integer);
 }
 
-std::optional<double> metricsWidth(Interpreter& I, const Object& font, const Object& glyphName) {
+std::optional<graphics::Point> metricsAdvance(Interpreter& I, const Object& font, const Object& glyphName) {
   const Object* metrics = entry(I, font, "Metrics");
   if (!metrics || metrics->type != Type::Dictionary) return std::nullopt;
   const Object* m = dictFind(metrics->dict, normalizeKey(I.vm, glyphName));
   if (!m) return std::nullopt;
-  // A number is the width; [sbx wx] and [sbx sby wx wy] carry it second and third.
-  if (m->isNumber()) return m->number();
+  // A number is the width; [sbx wx] carries it second, [sbx sby wx wy] third and fourth.
+  if (m->isNumber()) return graphics::Point{m->number(), 0};
   if (!m->isArrayLike() || (m->size != 2 && m->size != 4)) throwError(ErrorCode::invalidfont);
-  const Object& width = arrayData(*m)[m->size == 2 ? 1 : 2];
-  if (!width.isNumber()) throwError(ErrorCode::typecheck);
-  return width.number();
+  for (uint32_t i = 0; i < m->size; ++i)
+    if (!arrayData(*m)[i].isNumber()) throwError(ErrorCode::typecheck);
+  if (m->size == 2) return graphics::Point{arrayData(*m)[1].number(), 0};
+  return graphics::Point{arrayData(*m)[2].number(), arrayData(*m)[3].number()};
 }
 
 unsigned cidToGlyphIndex(Interpreter& I, const Object& cidFont, unsigned cid) {

@@ -133,7 +133,7 @@ GlyphOutline indexedGlyph(Interpreter& I, const FontHandle& handle, const Object
   unsigned index = glyphIndexOfName(I, font, name);
   fonts::Glyph glyph = handle.sfnt ? handle.sfnt->loadGlyph(index) : handle.cff->loadGlyph(index);
   GlyphOutline outline{std::move(glyph.outline), {glyph.advanceX, 0}, handle.sfnt.get(), index};
-  if (std::optional<double> width = metricsWidth(I, font, name)) outline.advance.x = *width;
+  if (std::optional<Point> advance = metricsAdvance(I, font, name)) outline.advance = *advance;
   return outline;
 }
 
