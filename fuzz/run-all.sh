@@ -1,8 +1,7 @@
 #!/bin/sh
 # Runs every libFuzzer target (scanner, interpreter, program, filters, skeletal, charstring, sfnt,
-# cff) for SECONDS
-# (default 60) each, one after the other, seeded from the test suite and the shared corpus (read
-# in place; new inputs go to a scratch directory).
+# cff) for SECONDS (default 60) each, one after the other, seeded from the test suite and the
+# shared corpus (read in place; new inputs go to a scratch directory).
 # Builds build-fuzz first if needed. Exits non-zero as soon as a target finds a crash.
 set -eu
 seconds=${1:-60}
