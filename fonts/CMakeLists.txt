@@ -1,6 +1,7 @@
 find_package(Freetype REQUIRED)
 
 add_library(sinew_fonts
+  cmap.cpp
   encodings.cpp
   font_file.cpp
   font_map.cpp
@@ -12,6 +13,7 @@ sinew_headers(sinew_fonts PUBLIC fonts)
 target_link_libraries(sinew_fonts PUBLIC sinew_graphics PRIVATE Freetype::Freetype)
 
 add_executable(sinew_fonts_tests
+  tests/cmap_test.cpp
   tests/encodings_test.cpp
   tests/font_file_test.cpp
   tests/font_map_test.cpp
@@ -34,4 +36,8 @@ if(SINEW_FUZZ)
   target_compile_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(sinew_fonts_charstring_fuzzer PRIVATE sinew_fonts)
+  add_executable(sinew_fonts_cmap_fuzzer fuzz/cmap_fuzzer.cpp)
+  target_compile_options(sinew_fonts_cmap_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(sinew_fonts_cmap_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(sinew_fonts_cmap_fuzzer PRIVATE sinew_fonts)
 endif()

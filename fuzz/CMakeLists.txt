@@ -1,6 +1,6 @@
 # libFuzzer targets. Configure with
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON
-# and run them with fuzz/run-all.sh SECONDS (the charstring fuzzer is built in fonts/).
+# and run them with fuzz/run-all.sh SECONDS (the charstring and CMap fuzzers are built in fonts/).
 set(SINEW_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined)
 
 # The libraries under test get libFuzzer's coverage instrumentation.

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Runs every libFuzzer target (scanner, interpreter, program, skeletal, charstring) for SECONDS
+# Runs every libFuzzer target (scanner, interpreter, program, skeletal, charstring, cmap) for SECONDS
 # (default 60) each, one after the other, seeded from the test suite and the shared corpus (read
 # in place; new inputs go to a scratch directory).
 # Builds build-fuzz first if needed. Exits non-zero as soon as a target finds a crash.
@@ -15,7 +15,8 @@ if [ ! -f "$build/build.ninja" ]; then
         -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 fi
 ninja -C "$build" -j"${SINEW_FUZZ_JOBS:-1}" sinew_scanner_fuzzer sinew_interpreter_fuzzer \
-  sinew_program_fuzzer sinew_program_seeds sinew_skeletal_fuzzer sinew_fonts_charstring_fuzzer
+  sinew_program_fuzzer sinew_program_seeds sinew_skeletal_fuzzer sinew_fonts_charstring_fuzzer \
+  sinew_fonts_cmap_fuzzer
 
 ps_seeds="$root/testsuite/ops $root/testsuite/conformance $root/testsuite/security $root/testsuite/hostile"
 [ -d "$corpus_ps" ] && ps_seeds="$ps_seeds $corpus_ps"
@@ -48,3 +49,4 @@ run interpreter "$build/fuzz/sinew_interpreter_fuzzer" $ps_seeds
 run program "$build/fuzz/sinew_program_fuzzer" "$program_seeds"
 run skeletal "$build/fuzz/sinew_skeletal_fuzzer"
 run charstring "$build/fonts/sinew_fonts_charstring_fuzzer"
+run cmap "$build/fonts/sinew_fonts_cmap_fuzzer"

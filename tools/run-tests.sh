@@ -26,5 +26,5 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
   ctest --test-dir build-tsan --output-on-failure -j "$jobs" -R '^Render\.|^render\.bands\.'
 
 # A short run of each fuzzer (scanner, whole interpreter, operator programs, skeletal engine,
-# Type 1 charstrings) on the seed corpora.
+# Type 1 charstrings, CMaps) on the seed corpora.
 SINEW_FUZZ_JOBS="$jobs" bash fuzz/run-all.sh 20
