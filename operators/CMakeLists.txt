@@ -1,5 +1,7 @@
 add_library(sinew_operators
   array.cpp
+  cmap.cpp
+  composite_font.cpp
   control.cpp
   device.cpp
   dictionary.cpp

@@ -12,6 +12,8 @@
 #include "fonts/font_file.h"
 #include "fonts/font_map.h"
 #include "interp/dict.h"
+#include "operators/cmap.h"
+#include "operators/composite_font.h"
 #include "operators/font_internal.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
@@ -44,15 +46,6 @@ Object numberArray(Interpreter& I, std::initializer_list<double> values, bool ex
 
 void put(Interpreter& I, const Object& d, std::string_view key, const Object& value) {
   dictPut(I.vm, d.dict, nameObject(I, key), value);
-}
-
-Object fontIdObject(Interpreter& I, std::shared_ptr<FontHandle> handle) {
-  auto* store = I.vm.newExternal<FontIdStore>();
-  store->handle = std::move(handle);
-  Object o;
-  o.type = Type::FontID;
-  o.external = store;
-  return o;
 }
 
 // The font dictionary of a font file, as Ghostscript's findfont builds it.
@@ -119,6 +112,38 @@ std::string keyText(Interpreter& I, const Object& key) {
 
 }  // namespace
 
+Object categoryDict(Interpreter& I, const Object& category) {
+  auto& fc = fontsOf(I);
+  Object k = normalizeKey(I.vm, category);
+  if (k.type != Type::Name) throwError(ErrorCode::typecheck);
+  if (const Object* d = dictFind(fc.resources.dict, k)) return *d;
+  Vm::GlobalScope global(I.vm, true);
+  Object d = I.vm.newDict(16);
+  dictPut(I.vm, fc.resources.dict, k, d);
+  return d;
+}
+
+Object findResourceInstance(Interpreter& I, const Object& key, const char* category) {
+  if (std::string_view(category) == "Font") return findFont(I, key);
+  Object d = categoryDict(I, I.vm.name(category));
+  const Object* v = dictFind(d.dict, normalizeKey(I.vm, key));
+  if (!v) throwError(ErrorCode::undefinedresource);
+  return *v;
+}
+
+void defineResourceInstance(Interpreter& I, const char* category, const Object& key, const Object& instance) {
+  dictPut(I.vm, categoryDict(I, I.vm.name(category)).dict, normalizeKey(I.vm, key), instance);
+}
+
+Object fontIdObject(Interpreter& I, std::shared_ptr<FontHandle> handle) {
+  auto* store = I.vm.newExternal<FontIdStore>();
+  store->handle = std::move(handle);
+  Object o;
+  o.type = Type::FontID;
+  o.external = store;
+  return o;
+}
+
 Object findFont(Interpreter& I, const Object& key) {
   auto& fc = fontsOf(I);
   Object k = normalizeKey(I.vm, key);
@@ -158,8 +183,9 @@ Matrix fontMatrixOf(Interpreter& I, const Object& font) {
 
 std::shared_ptr<FontHandle> fontHandleOf(Interpreter& I, const Object& font) {
   const Object* fid = fontEntry(I, font, "FID");
-  if (!fid || fid->type != Type::FontID) throwError(ErrorCode::invalidfont);
-  return static_cast<FontIdStore*>(fid->external)->handle;
+  auto* store = fid && fid->type == Type::FontID ? dynamic_cast<FontIdStore*>(fid->external) : nullptr;
+  if (!store) throwError(ErrorCode::invalidfont);
+  return store->handle;
 }
 
 namespace {
@@ -179,8 +205,9 @@ void opDefinefont(Interpreter& I) {
   if (!type || type->type != Type::Integer) throwError(ErrorCode::invalidfont);
   if (!fontEntry(I, font, "FontMatrix")) throwError(ErrorCode::invalidfont);
   fontMatrixOf(I, font);
+  bool composite = type->integer == 0 || isCidFontType(type->integer);
   const Object* encoding = fontEntry(I, font, "Encoding");
-  if (!encoding || !encoding->isArrayLike()) throwError(ErrorCode::invalidfont);
+  if (!composite && (!encoding || !encoding->isArrayLike())) throwError(ErrorCode::invalidfont);
   const Object* fid = fontEntry(I, font, "FID");
   if (!fid) {
     auto handle = std::make_shared<FontHandle>();
@@ -191,6 +218,8 @@ void opDefinefont(Interpreter& I) {
       const Object* cs = fontEntry(I, font, "CharStrings");
       if (!cs || cs->type != Type::Dictionary) throwError(ErrorCode::invalidfont);
       handle->kind = FontKind::EmbeddedType1;
+    } else if (composite) {
+      checkCompositeFont(I, font, type->integer, *handle);
     } else {
       throwError(ErrorCode::invalidfont);
     }
@@ -259,7 +288,7 @@ void opSelectfont(Interpreter& I) {
   I.pop(2);
 }
 
-// - currentfont font  /  - rootfont font
+// - currentfont font
 void opCurrentfont(Interpreter& I) {
   Object f = graphicsOf(I).gs.font;
   if (f.type == Type::Null) f = findFont(I, I.vm.name("Courier"));
@@ -267,17 +296,7 @@ void opCurrentfont(Interpreter& I) {
 }
 
 // ---- resources (PLRM 3.9): every category is a dictionary in the resource directory ----
-
-Object categoryDict(Interpreter& I, const Object& category) {
-  auto& fc = fontsOf(I);
-  Object k = normalizeKey(I.vm, category);
-  if (k.type != Type::Name) throwError(ErrorCode::typecheck);
-  if (const Object* d = dictFind(fc.resources.dict, k)) return *d;
-  Vm::GlobalScope global(I.vm, true);
-  Object d = I.vm.newDict(16);
-  dictPut(I.vm, fc.resources.dict, k, d);
-  return d;
-}
+// CMaps and CIDFonts are checked as they are defined (operators/cmap.cpp, composite_font.cpp).
 
 bool isFontCategory(Interpreter& I, const Object& category) {
   return category.type == Type::Name && I.vm.names.text(category.name) == "Font";
@@ -309,6 +328,9 @@ void opDefineresource(Interpreter& I) {
     return;
   }
   Object d = categoryDict(I, category);
+  std::string_view name = category.type == Type::Name ? I.vm.names.text(category.name) : "";
+  if (name == "CMap") instance = checkedCMapResource(I, instance);
+  if (name == "CIDFont") instance = checkedCidFontResource(I, instance);
   dictPut(I.vm, d.dict, normalizeKey(I.vm, key), instance);
   I.pop(3);
   I.push(instance);
@@ -347,7 +369,7 @@ const OperatorDef kFontOperators[] = {
     {"findfont", opFindfont, 1},      {"definefont", opDefinefont, 2},
     {"undefinefont", opUndefinefont, 1}, {"scalefont", opScalefont, 2, {Dict, Number}},
     {"makefont", opMakefont, 1}, {"setfont", opSetfont, 1, {Dict}},
-    {"selectfont", opSelectfont, 2},  {"currentfont", opCurrentfont}, {"rootfont", opCurrentfont},
+    {"selectfont", opSelectfont, 2},  {"currentfont", opCurrentfont},
     {"findresource", opFindresource, 2}, {"defineresource", opDefineresource, 3},
     {"undefineresource", opUndefineresource, 2, {Any, Name}},
     {"resourcestatus", opResourcestatus, 2, {Any, Name}},
@@ -378,6 +400,7 @@ void registerFontOperators(Interpreter& I) {
   I.addExtension(typeid(FontContext), std::move(context));
   I.registerOperators(kFontOperators);
   registerShowOperators(I);
+  registerCompositeFontOperators(I);
 }
 
 }  // namespace sinew::operators

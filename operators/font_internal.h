@@ -16,6 +16,8 @@ enum class FontKind : uint8_t {
   File,           // a font file loaded through FreeType (the standard 35 and friends)
   EmbeddedType1,  // a Type 1 font the program defined: CharStrings and Subrs are in its dictionary
   Type3,          // BuildGlyph / BuildChar procedures
+  Composite,      // FontType 0: descendants in FDepVector (operators/composite_font.h)
+  CidFont,        // FontTypes 9-11, shown through a FontType 0 font or by glyphshow of a CID
 };
 
 struct FontHandle {
@@ -44,6 +46,15 @@ interp::Object findFont(interp::Interpreter& I, const interp::Object& key);
 const interp::Object* fontEntry(interp::Interpreter& I, const interp::Object& font, const char* key);
 graphics::Matrix fontMatrixOf(interp::Interpreter& I, const interp::Object& font);
 std::shared_ptr<FontHandle> fontHandleOf(interp::Interpreter& I, const interp::Object& font);
+
+interp::Object fontIdObject(interp::Interpreter& I, std::shared_ptr<FontHandle> handle);
+
+// Resources (PLRM 3.9) by category name: the category's dictionary (made on first use), an
+// instance (undefinedresource when there is none), and a definition without checks.
+interp::Object categoryDict(interp::Interpreter& I, const interp::Object& category);
+interp::Object findResourceInstance(interp::Interpreter& I, const interp::Object& key, const char* category);
+void defineResourceInstance(interp::Interpreter& I, const char* category, const interp::Object& key,
+                            const interp::Object& instance);
 
 void registerShowOperators(interp::Interpreter&);
 

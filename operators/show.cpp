@@ -1,13 +1,17 @@
 // The show family (PLRM 5.1, 8.1): show, ashow, widthshow, awidthshow, kshow, xshow, yshow,
 // xyshow, cshow, glyphshow, stringwidth and charpath. One state machine (ShowJob) serves all of
 // them; it runs natively for glyphs that come from outlines and yields to PostScript through a
-// continuation for Type 3 BuildGlyph/BuildChar procedures and for kshow/cshow procedures.
+// continuation for Type 3 BuildGlyph/BuildChar procedures and for kshow/cshow procedures. The
+// string is decoded into glyphs first, in one place (decodeShownString: one glyph per byte for a
+// base font, the descendants' glyphs of a composite font).
 #include <cmath>
 
+#include "fonts/cmap.h"
 #include "fonts/encodings.h"
 #include "fonts/glyph_placement.h"
 #include "fonts/type1.h"
 #include "interp/dict.h"
+#include "operators/composite_font.h"
 #include "operators/font_internal.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
@@ -27,13 +31,14 @@ enum class ShowMode { Show, Ashow, Widthshow, Awidthshow, Kshow, Xshow, Yshow, X
 
 struct ShowJob final : ExternalStore {
   ShowMode mode = ShowMode::Show;
-  std::vector<uint8_t> codes;
-  Object glyphName;  // glyphshow
+  std::vector<ShownGlyph> glyphs;
+  Object glyphName;  // glyphshow by name
   size_t index = 0;
   Object font, proc, widths;
   uint32_t widthIndex = 0;
   double ax = 0, ay = 0, cx = 0, cy = 0;
-  int widthChar = -1;
+  int64_t widthChar = -1;
+  Matrix glyphSpace;     // the current glyph's space -> user space
   Point cursor;          // device space
   Point totalWidth;      // user space (stringwidth)
   bool procCalledForIndex = false;
@@ -44,13 +49,14 @@ struct ShowJob final : ExternalStore {
   GraphicsContext::CharpathCollector charpath;  // a Type 3 glyph's path under charpath
   GraphicsContext::CharpathCollector* savedCharpath = nullptr;
   size_t byteSize() const override {
-    return sizeof(*this) + codes.size() + charpath.path.points().size() * sizeof(Point);
+    return sizeof(*this) + glyphs.size() * sizeof(ShownGlyph) + charpath.path.points().size() * sizeof(Point);
   }
   void forEachReference(const std::function<void(const Object&)>& visit) const override {
     visit(font);
     visit(proc);
     visit(widths);
     visit(glyphName);
+    for (const ShownGlyph& g : glyphs) visit(g.font);
   }
 };
 
@@ -72,6 +78,8 @@ ShowJob* innermostType3Job(Interpreter& I) {
   throwError(ErrorCode::undefined);
 }
 
+const ShownGlyph& currentGlyph(const ShowJob& job) { return job.glyphs[job.index]; }
+
 struct GlyphOutline {
   Path path;       // glyph space
   Point advance;   // glyph space
@@ -79,7 +87,7 @@ struct GlyphOutline {
 
 Object glyphNameFor(Interpreter& I, const ShowJob& job, int code) {
   if (job.mode == ShowMode::Glyphshow) return job.glyphName;
-  const Object* enc = fontEntry(I, job.font, "Encoding");
+  const Object* enc = fontEntry(I, currentGlyph(job).font, "Encoding");
   if (!enc || !enc->isArrayLike() || static_cast<uint32_t>(code) >= enc->size) return I.vm.name(".notdef");
   Object n = arrayData(*enc)[code];
   if (n.type == Type::String) n = Object::makeName(I.vm.names.intern(stringView(n)), false);
@@ -136,7 +144,7 @@ Matrix glyphToDevice(Interpreter& I, const ShowJob& job) {
   Matrix ctm = G(I).gs.ctm;
   ctm.tx = job.cursor.x;
   ctm.ty = job.cursor.y;
-  return concat(fontMatrixOf(I, job.font), ctm);
+  return concat(job.glyphSpace, ctm);
 }
 
 // A font glyph's outline on the device, placed as Ghostscript places it (fonts/glyph_placement.h).
@@ -153,12 +161,23 @@ Path placeGlyph(Interpreter& I, const ShowJob& job, const Path& glyph, bool pain
   return placement.place(glyph, origin);
 }
 
+// As Ghostscript, advances are kept in device space in 24.8 fixed point: each glyph's advance
+// is cut to 1/256 device pixel before it is added (stringwidth reports the same sums, cshow the
+// same widths). Returns the user-space advance after the cut and its device form in `device`.
+Point quantisedAdvance(Interpreter& I, Point user, Point& device) {
+  const Matrix& ctm = G(I).gs.ctm;
+  device = ctm.applyDelta(user);
+  device = {std::trunc(device.x * 256) / 256, std::trunc(device.y * 256) / 256};
+  if (auto inverse = ctm.inverted()) user = inverse->applyDelta(device);
+  return user;
+}
+
 bool movesCursor(ShowMode m) { return m != ShowMode::Stringwidth && m != ShowMode::Cshow; }
 
 // Moves on after codes[index] whose advance (glyph space) is `advance`.
 void advance(Interpreter& I, ShowJob& job, Point glyphAdvance) {
-  Point user = fontMatrixOf(I, job.font).applyDelta(glyphAdvance);
-  int code = job.mode == ShowMode::Glyphshow ? -1 : job.codes[job.index];
+  Point user = job.glyphSpace.applyDelta(glyphAdvance);
+  int64_t code = job.mode == ShowMode::Glyphshow ? -1 : currentGlyph(job).fullCode;
   if (job.mode == ShowMode::Ashow || job.mode == ShowMode::Awidthshow) user = user + Point{job.ax, job.ay};
   if ((job.mode == ShowMode::Widthshow || job.mode == ShowMode::Awidthshow) && code == job.widthChar)
     user = user + Point{job.cx, job.cy};
@@ -173,12 +192,8 @@ void advance(Interpreter& I, ShowJob& job, Point glyphAdvance) {
     else if (job.mode == ShowMode::Yshow) user = {0, next()};
     else { double x = next(); user = {x, next()}; }
   }
-  // As Ghostscript, advances are kept in device space in 24.8 fixed point: each glyph's advance
-  // is cut to 1/256 device pixel before it is added (stringwidth reports the same sums).
-  const Matrix& ctm = G(I).gs.ctm;
-  Point device = ctm.applyDelta(user);
-  device = {std::trunc(device.x * 256) / 256, std::trunc(device.y * 256) / 256};
-  if (auto inverse = ctm.inverted()) user = inverse->applyDelta(device);
+  Point device;
+  user = quantisedAdvance(I, user, device);
   job.totalWidth = job.totalWidth + user;
   if (movesCursor(job.mode)) {
     job.cursor = job.cursor + device;
@@ -188,7 +203,7 @@ void advance(Interpreter& I, ShowJob& job, Point glyphAdvance) {
   job.procCalledForIndex = false;
 }
 
-size_t glyphCount(const ShowJob& job) { return job.mode == ShowMode::Glyphshow ? 1 : job.codes.size(); }
+size_t glyphCount(const ShowJob& job) { return job.glyphs.size(); }
 
 void finishShow(Interpreter& I, ShowJob& job) {
   --fontsOf(I).showNesting;
@@ -199,18 +214,21 @@ void finishShow(Interpreter& I, ShowJob& job) {
 }
 
 // Starts the Type 3 procedure for the current glyph; the continuation resumes the job after it.
+// A CIDFontType 1 BuildGlyph gets the CID.
 void startType3Glyph(Interpreter& I, Object jobObject, ShowJob& job) {
   auto& g = G(I);
-  Object buildGlyph = fontEntry(I, job.font, "BuildGlyph") ? *fontEntry(I, job.font, "BuildGlyph") : Object();
-  Object buildChar = fontEntry(I, job.font, "BuildChar") ? *fontEntry(I, job.font, "BuildChar") : Object();
-  int code = job.mode == ShowMode::Glyphshow ? 0 : job.codes[job.index];
+  const ShownGlyph& glyph = currentGlyph(job);
+  Object font = glyph.font;
+  Object buildGlyph = fontEntry(I, font, "BuildGlyph") ? *fontEntry(I, font, "BuildGlyph") : Object();
+  Object buildChar = fontEntry(I, font, "BuildChar") ? *fontEntry(I, font, "BuildChar") : Object();
+  int code = static_cast<int>(glyph.code);
   g.checkRoomToSave();
   job.savedStackDepth = g.stack.size();
   g.stack.push_back(g.gs);  // gsave
   g.stack.back().savedBy = nullptr;
   g.gs.ctm = glyphToDevice(I, job);
   g.gs.path.clear();
-  g.gs.font = job.font;
+  g.gs.font = font;
   job.savedCapture = g.capture;
   job.savedCharpath = g.charpath;
   if (job.mode == ShowMode::Stringwidth || job.mode == ShowMode::Charpath || job.mode == ShowMode::Cshow)
@@ -221,11 +239,11 @@ void startType3Glyph(Interpreter& I, Object jobObject, ShowJob& job) {
   }
   job.inType3 = true;
   job.type3Width = {0, 0};
-  I.push(job.font);
+  I.push(font);
   I.pushExec(jobObject);
   I.pushExec(internalOp(I, InternalOp::ShowContinue));
   if (buildGlyph.isProcedure()) {
-    I.push(glyphNameFor(I, job, code));
+    I.push(glyph.isCid ? Object::makeInt(code) : glyphNameFor(I, job, code));
     I.pushExec(buildGlyph);
   } else {
     I.push(Object::makeInt(code));
@@ -244,28 +262,43 @@ void endType3Glyph(Interpreter& I, ShowJob& job) {
   job.inType3 = false;
 }
 
+// The outline of the current glyph, and its space in job.glyphSpace; nullopt for a glyph that
+// a procedure draws (Type 3, CIDFontType 1).
+std::optional<GlyphOutline> currentOutline(Interpreter& I, ShowJob& job) {
+  const ShownGlyph& glyph = currentGlyph(job);
+  auto handle = fontHandleOf(I, glyph.font);
+  job.glyphSpace = glyph.matrix;
+  if (handle->kind == FontKind::Type3) return std::nullopt;
+  if (handle->kind == FontKind::CidFont) {
+    if (cidFontType(I, glyph.font) == 1) return std::nullopt;
+    CidOutline o = cidFontOutline(I, glyph.font, glyph.code);
+    job.glyphSpace = concat(o.fdMatrix, glyph.matrix);
+    return GlyphOutline{std::move(o.path), o.advance};
+  }
+  if (handle->kind == FontKind::Composite) throwError(ErrorCode::invalidfont);
+  return outlineGlyph(I, *handle, glyph.font, glyphNameFor(I, job, static_cast<int>(glyph.code)));
+}
+
 // Runs glyphs until the job ends or needs PostScript to run.
 void runShow(Interpreter& I, Object jobObject) {
   auto& job = *static_cast<ShowJob*>(jobObject.external);
-  auto handle = fontHandleOf(I, job.font);
   auto& g = G(I);
   while (job.index < glyphCount(job)) {
     if (job.mode == ShowMode::Kshow && job.index > 0 && !job.procCalledForIndex) {
       job.procCalledForIndex = true;
-      I.push(Object::makeInt(job.codes[job.index - 1]));
-      I.push(Object::makeInt(job.codes[job.index]));
+      I.push(Object::makeInt(job.glyphs[job.index - 1].code));
+      I.push(Object::makeInt(currentGlyph(job).code));
       I.pushExec(jobObject);
       I.pushExec(internalOp(I, InternalOp::ShowContinue));
       I.pushExec(job.proc);
       return;
     }
-    int code = job.mode == ShowMode::Glyphshow ? -1 : job.codes[job.index];
-    if (handle->kind == FontKind::Type3) {
+    std::optional<GlyphOutline> outline = currentOutline(I, job);
+    if (!outline) {
       startType3Glyph(I, jobObject, job);
       return;
     }
-    Object name = glyphNameFor(I, job, code);
-    GlyphOutline glyph = outlineGlyph(I, *handle, job.font, name);
+    GlyphOutline& glyph = *outline;
     if (job.mode == ShowMode::Cshow) {
       if (job.procCalledForIndex) {
         job.procCalledForIndex = false;
@@ -273,8 +306,9 @@ void runShow(Interpreter& I, Object jobObject) {
         continue;
       }
       job.procCalledForIndex = true;
-      Point w = fontMatrixOf(I, job.font).applyDelta(glyph.advance);
-      I.push(Object::makeInt(code));
+      Point device, w = quantisedAdvance(I, job.glyphSpace.applyDelta(glyph.advance), device);
+      g.gs.font = currentGlyph(job).font;  // the descendant, for the procedure; rootfont is the root
+      I.push(Object::makeInt(currentGlyph(job).code));
       I.push(realResult(w.x));
       I.push(realResult(w.y));
       I.pushExec(jobObject);
@@ -302,6 +336,8 @@ void opShowContinue(Interpreter& I) {
     advance(I, job, job.type3Width);
   } else if (job.mode == ShowMode::Kshow && G(I).gs.path.hasCurrentPoint()) {
     job.cursor = G(I).gs.path.currentPoint();  // the procedure may have moved it
+  } else if (job.mode == ShowMode::Cshow) {
+    G(I).gs.font = job.font;
   }
   runShow(I, jobObject);
 }
@@ -322,17 +358,24 @@ Object currentFontOrError(Interpreter& I) {
 ShowJob* newJob(Interpreter& I, ShowMode mode, size_t stringAt) {
   auto* job = I.vm.newExternal<ShowJob>();
   job->mode = mode;
+  job->font = currentFontOrError(I);
+  auto handle = fontHandleOf(I, job->font);
   if (mode == ShowMode::Glyphshow) {
     Object n = I.operand(stringAt);
-    if (n.type != Type::Name && n.type != Type::String) throwError(ErrorCode::typecheck);
-    job->glyphName = normalizeKey(I.vm, n);
+    bool byCid = handle->kind == FontKind::CidFont;
+    if (handle->kind == FontKind::Composite) throwError(ErrorCode::invalidfont);
+    if (byCid ? n.type != Type::Integer : n.type != Type::Name && n.type != Type::String)
+      throwError(ErrorCode::typecheck);
+    if (byCid && (n.integer < 0 || n.integer > fonts::kMaxCid)) throwError(ErrorCode::rangecheck);
+    if (!byCid) job->glyphName = normalizeKey(I.vm, n);
+    uint32_t cid = byCid ? static_cast<uint32_t>(n.integer) : 0;
+    job->glyphs.push_back({job->font, fontMatrixOf(I, job->font), cid, cid, byCid});
   } else {
     Object& s = I.stringOperand(stringAt);
     checkReadable(s);
-    job->codes.assign(stringData(s), stringData(s) + s.size);
+    if (mode == ShowMode::Kshow && handle->kind == FontKind::Composite) throwError(ErrorCode::invalidfont);
+    job->glyphs = decodeShownString(I, job->font, {stringData(s), s.size});
   }
-  job->font = currentFontOrError(I);
-  fontHandleOf(I, job->font);
   auto& g = G(I);
   if (mode != ShowMode::Stringwidth && mode != ShowMode::Cshow) {
     if (!g.gs.path.hasCurrentPoint()) throwError(ErrorCode::nocurrentpoint);
@@ -362,33 +405,33 @@ void opAshow(Interpreter& I) {
   startJob(I, job, 3);
 }
 
-int64_t charOperand(Interpreter& I, size_t i) {
-  int64_t c = I.integerOperand(i);
-  return c & 0xFF;
+// The character widthshow adjusts: a byte for a base font, the whole code for a composite one.
+int64_t widthChar(Interpreter& I, const ShowJob& job, int64_t c) {
+  return fontHandleOf(I, job.font)->kind == FontKind::Composite ? c : c & 0xFF;
 }
 
 // cx cy char string widthshow -
 void opWidthshow(Interpreter& I) {
-  int64_t c = charOperand(I, 1);
+  int64_t c = I.integerOperand(1);
   double cy = I.numberOperand(2), cx = I.numberOperand(3);
   ShowJob* job = newJob(I, ShowMode::Widthshow, 0);
   job->cx = cx;
   job->cy = cy;
-  job->widthChar = static_cast<int>(c);
+  job->widthChar = widthChar(I, *job, c);
   startJob(I, job, 4);
 }
 
 // cx cy char ax ay string awidthshow -
 void opAwidthshow(Interpreter& I) {
   double ay = I.numberOperand(1), ax = I.numberOperand(2);
-  int64_t c = charOperand(I, 3);
+  int64_t c = I.integerOperand(3);
   double cy = I.numberOperand(4), cx = I.numberOperand(5);
   ShowJob* job = newJob(I, ShowMode::Awidthshow, 0);
   job->ax = ax;
   job->ay = ay;
   job->cx = cx;
   job->cy = cy;
-  job->widthChar = static_cast<int>(c);
+  job->widthChar = widthChar(I, *job, c);
   startJob(I, job, 6);
 }
 
@@ -419,8 +462,23 @@ void xyShow(Interpreter& I) {
   startJob(I, job, 2);
 }
 
-// name glyphshow -
+// name glyphshow -   /   cid glyphshow -   (the current font a CIDFont)
 void opGlyphshow(Interpreter& I) { startJob(I, newJob(I, ShowMode::Glyphshow, 0), 1); }
+
+// - rootfont font
+// The font a show began with while one of its glyph or cshow procedures runs (where currentfont
+// is the descendant), otherwise the current font.
+void opRootfont(Interpreter& I) {
+  auto& es = I.execStack();
+  for (size_t i = es.size(); i-- > 0;) {
+    auto* job = es[i].type == Type::Internal ? dynamic_cast<ShowJob*>(es[i].external) : nullptr;
+    if (job) {
+      I.push(job->font);
+      return;
+    }
+  }
+  I.push(currentFontOrError(I));
+}
 
 // string stringwidth wx wy
 void opStringwidth(Interpreter& I) { startJob(I, newJob(I, ShowMode::Stringwidth, 0), 1); }
@@ -469,7 +527,7 @@ const OperatorDef kShowOperators[] = {
     {"kshow", opKshow, 2, {Proc, String}}, {"cshow", opCshow, 2, {Proc, String}, CountFirst},
     {"xshow", xyShow<ShowMode::Xshow>, 2}, {"yshow", xyShow<ShowMode::Yshow>, 2},
     {"xyshow", xyShow<ShowMode::Xyshow>, 2},
-    {"glyphshow", opGlyphshow, 1, {Name}}, {"stringwidth", opStringwidth, 1, {String}},
+    {"glyphshow", opGlyphshow, 1}, {"rootfont", opRootfont}, {"stringwidth", opStringwidth, 1, {String}},
     {"charpath", opCharpath, 2, {String, Boolean}},
     {"setcharwidth", opSetcharwidth}, {"setcachedevice", opSetcachedevice},
     {"setcachedevice2", opSetcachedevice2},
