@@ -122,35 +122,61 @@ struct Selection {
   uint32_t code = 0;
   bool viaEncoding = true;  // font numbers index Encoding (all but FMapType 9)
   bool isCid = false;
-  bool modal = false;       // escape and shift mappings: the code byte belongs to a composite child
 };
 
-// Escape (3), double escape (7) and shift (8) mappings: selection bytes, then a code byte.
-// False when the string ends after the selection.
+Object descendantFont(Interpreter& I, const Object& font, const Selection& s) {
+  int64_t index = s.fontNumber;
+  if (s.viaEncoding) {
+    const Object& encoding = arrayEntry(I, font, "Encoding");
+    if (index < 0 || index >= encoding.size) throwError(ErrorCode::rangecheck);
+    const Object& e = arrayData(encoding)[index];
+    if (e.type != Type::Integer) throwError(ErrorCode::invalidfont);
+    index = e.integer;
+  }
+  const Object& fdep = arrayEntry(I, font, "FDepVector");
+  if (index < 0 || index >= fdep.size) throwError(ErrorCode::rangecheck);
+  const Object& d = arrayData(fdep)[index];
+  if (d.type != Type::Dictionary) throwError(ErrorCode::invalidfont);
+  return d;
+}
+
+// Escape (3), double escape (7) and shift (8) mappings: selection bytes, then a code byte for a
+// base font. A composite font selected takes the bytes after its selection, its own escapes
+// among them: as gs reads them, escapes belong to the innermost escape-mapped font of the
+// current selections, and never return to its parents. False when the string ends after a
+// selection of a base font.
 bool selectModal(Interpreter& I, const Object& font, int64_t fmap, StringDecoder& in, Selection& s) {
   int& current = in.selected[font.dict];
   int64_t esc = integerEntry(I, font, "EscChar", 255);
   int64_t shiftIn = integerEntry(I, font, "ShiftIn", 15), shiftOut = integerEntry(I, font, "ShiftOut", 14);
+  // 0: a base font is selected, 1: a composite font, 2: an escape-mapped composite font.
+  auto selectedKind = [&] {
+    // A selection beyond Encoding is refused when it is made, as gs does.
+    if (current >= static_cast<int64_t>(arrayEntry(I, font, "Encoding").size)) throwError(ErrorCode::rangecheck);
+    s.fontNumber = current;
+    Object child = descendantFont(I, font, s);
+    if (fontTypeOf(I, child) != 0) return 0;
+    int64_t childMap = integerEntry(I, child, "FMapType", -1);
+    return childMap == 3 || childMap == 7 || childMap == 8 ? 2 : 1;
+  };
+  if (selectedKind() == 2) return true;  // escapes are the innermost escape-mapped font's
   while (!in.atEnd()) {
     uint8_t b = in.bytes[in.pos];
     if (fmap == 8 && (b == shiftIn || b == shiftOut)) {
+      ++in.pos;
       current = b == shiftOut ? 1 : 0;
     } else if (fmap != 8 && b == esc) {
       ++in.pos;
       int n = in.next();
       current = fmap == 7 && n == esc ? 256 + in.next() : n;
-      continue;
     } else {
       break;
     }
-    ++in.pos;
+    if (selectedKind() == 2) return true;
   }
-  // A selection beyond Encoding is refused when it is made, as gs does.
-  if (current >= static_cast<int64_t>(arrayEntry(I, font, "Encoding").size)) throwError(ErrorCode::rangecheck);
   if (in.atEnd()) return false;
-  s.fontNumber = current;
+  if (selectedKind() == 1) return true;
   s.code = in.next();
-  s.modal = true;
   return true;
 }
 
@@ -200,22 +226,6 @@ bool selectDescendant(Interpreter& I, const Object& font, StringDecoder& in, Sel
   }
 }
 
-Object descendantFont(Interpreter& I, const Object& font, const Selection& s) {
-  int64_t index = s.fontNumber;
-  if (s.viaEncoding) {
-    const Object& encoding = arrayEntry(I, font, "Encoding");
-    if (index < 0 || index >= encoding.size) throwError(ErrorCode::rangecheck);
-    const Object& e = arrayData(encoding)[index];
-    if (e.type != Type::Integer) throwError(ErrorCode::invalidfont);
-    index = e.integer;
-  }
-  const Object& fdep = arrayEntry(I, font, "FDepVector");
-  if (index < 0 || index >= fdep.size) throwError(ErrorCode::rangecheck);
-  const Object& d = arrayData(fdep)[index];
-  if (d.type != Type::Dictionary) throwError(ErrorCode::invalidfont);
-  return d;
-}
-
 // The next glyph of the string from the root composite font `root`; false at the end.
 bool decodeGlyph(Interpreter& I, const Object& root, StringDecoder& in, ShownGlyph& glyph) {
   Object font = root;
@@ -230,7 +240,6 @@ bool decodeGlyph(Interpreter& I, const Object& root, StringDecoder& in, ShownGly
     int64_t type = fontTypeOf(I, child);
     if (type == 0) {
       if (s.isCid) throwError(ErrorCode::invalidfont);
-      if (s.modal) --in.pos;  // the byte after an escape is the descendant's to decode
       font = child;
       continue;
     }
