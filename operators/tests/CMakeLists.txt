@@ -1,4 +1,4 @@
-add_executable(sinew_operators_tests signatures_test.cpp)
+add_executable(sinew_operators_tests composite_font_test.cpp signatures_test.cpp)
 target_link_libraries(sinew_operators_tests PRIVATE sinew_operators GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(sinew_operators_tests DISCOVERY_TIMEOUT 300)

@@ -46,6 +46,11 @@ TEST(OperatorSignatures, EmptyStackGivesStackunderflowWhereOperandsAreDeclared) 
       {"exit", ErrorCode::invalidexit},         {"currentpoint", ErrorCode::nocurrentpoint},
       {"pathbbox", ErrorCode::nocurrentpoint},  {"setcharwidth", ErrorCode::undefined},
       {"setcachedevice", ErrorCode::undefined}, {"setcachedevice2", ErrorCode::undefined},
+      // The CIDInit procedure set's range ends (begincmap, run earlier, made userdict a CMap).
+      {"endcodespacerange", ErrorCode::unmatchedmark}, {"endcidrange", ErrorCode::unmatchedmark},
+      {"endcidchar", ErrorCode::unmatchedmark},      {"endnotdefrange", ErrorCode::unmatchedmark},
+      {"endnotdefchar", ErrorCode::unmatchedmark},   {"endbfchar", ErrorCode::unmatchedmark},
+      {"endbfrange", ErrorCode::unmatchedmark},      {"endusematrix", ErrorCode::unmatchedmark},
   };
   size_t declaring = 0, notDeclaring = 0;
   for (interp::OperatorId id = 0; id < I.operatorCount(); ++id) {
