@@ -200,6 +200,14 @@ std::vector<uint8_t> readStartData(Stream& in, bool hex, int64_t length) {
     data.push_back(static_cast<uint8_t>(high << 4 | v));
     high = -1;
   }
+  // Hex data ends with the '>' of its ASCIIHexDecode form (as pdftops writes it).
+  for (int c; hex && static_cast<int64_t>(data.size()) == length && (c = in.read()) >= 0;) {
+    if (c == '>') break;
+    if (c != ' ' && c != '\n' && c != '\r' && c != '\t') {
+      in.unread(c);
+      break;
+    }
+  }
   return data;
 }
 

@@ -431,6 +431,13 @@ Object glyphDataObject(Interpreter& I, const std::vector<uint8_t>& data) {
 
 Object checkedCidFontResource(Interpreter& I, const Object& instance) {
   if (instance.type != Type::Dictionary) throwError(ErrorCode::typecheck);
+  // CIDFont files give CIDFontType only; defineresource adds the FontType (PLRM 5.11.1).
+  const Object* cidType = entry(I, instance, "CIDFontType");
+  if (!entry(I, instance, "FontType") && cidType && cidType->type == Type::Integer && cidType->integer >= 0 &&
+      cidType->integer <= 2) {
+    checkWritable(instance);
+    dictPut(I.vm, instance.dict, I.vm.name("FontType"), Object::makeInt(9 + cidType->integer));
+  }
   int64_t type = fontTypeOf(I, instance);
   if (!isCidFontType(type)) throwError(ErrorCode::invalidfont);
   if (!entry(I, instance, "FID")) {
