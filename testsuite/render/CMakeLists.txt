@@ -108,3 +108,7 @@ foreach(stem tiger escher)
 endforeach()
 sinew_skippable_test(render.bands.golden_images $<TARGET_FILE:sinew_render_bands>
                      ${render_dir}/golden/images.ps 150)
+
+# CID-keyed fonts as pdftops -level3 writes them, from a PDF made here with cairo (Noto CJK).
+sinew_skippable_test(render.producer.cid_fonts_pdftops ${render_dir}/cid_fonts_from_pdftops.sh
+                     $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${SINEW_CORPUS_MIN_PSNR})
