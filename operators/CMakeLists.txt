@@ -20,6 +20,7 @@ add_library(sinew_operators
   path.cpp
   pattern.cpp
   relational.cpp
+  resource_forall.cpp
   show.cpp
   skeletal.cpp
   stack.cpp

@@ -13,6 +13,7 @@
 #include "operators/cmap.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
+#include "operators/resource_forall.h"
 
 namespace sinew::operators {
 
@@ -513,6 +514,7 @@ void registerCompositeFontOperators(Interpreter& I) {
   for (const char* name : {"StandardEncoding", "ISOLatin1Encoding"})
     defineResourceInstance(I, "Encoding", I.vm.name(name), *dictFind(I.systemdict.dict, I.vm.name(name)));
   registerCMapOperators(I);
+  registerResourceForall(I);
 }
 
 }  // namespace sinew::operators
