@@ -97,32 +97,6 @@ void opEndcodespacerange(Interpreter& I) {
   popToMark(I);
 }
 
-// mark <low> <high> cid ... endcidrange -     (endnotdefrange likewise)
-template <bool Notdef>
-void opEndRange(Interpreter& I) {
-  fonts::CMap& m = cmapBeingBuilt(I);
-  auto items = groupsToMark(I, 3);
-  for (size_t i = 0; i < items.size(); i += 3) {
-    auto low = codeOperand(items[i]), high = codeOperand(items[i + 1]);
-    int64_t cid = cidOperand(items[i + 2]);
-    raiseFor(Notdef ? m.addNotdefRange(low, high, cid) : m.addCidRange(low, high, cid));
-  }
-  popToMark(I);
-}
-
-// mark <code> cid ... endcidchar -     (endnotdefchar likewise)
-template <bool Notdef>
-void opEndChar(Interpreter& I) {
-  fonts::CMap& m = cmapBeingBuilt(I);
-  auto items = groupsToMark(I, 2);
-  for (size_t i = 0; i < items.size(); i += 2) {
-    auto code = codeOperand(items[i]);
-    int64_t cid = cidOperand(items[i + 1]);
-    raiseFor(Notdef ? m.addNotdefRange(code, code, cid) : m.addCidRange(code, code, cid));
-  }
-  popToMark(I);
-}
-
 // The code a bfchar or bfrange destination string names, shown as a CID by a CIDFont (as gs
 // does); false for a destination that is not a code of 1-4 bytes (a glyph name, a ligature's
 // Unicode text), which is accepted and not kept.
@@ -134,26 +108,23 @@ bool destinationCode(const Object& o, int64_t& code) {
   return true;
 }
 
-// mark <code> dst ... endbfchar -
-void opEndbfchar(Interpreter& I) {
-  fonts::CMap& m = cmapBeingBuilt(I);
-  auto items = groupsToMark(I, 2);
-  for (size_t i = 0; i < items.size(); i += 2) {
-    auto code = codeOperand(items[i]);
-    int64_t dst;
-    if (destinationCode(items[i + 1], dst)) raiseFor(m.addCidRange(code, code, dst));
-  }
-  popToMark(I);
-}
+enum class Mapping { Cid, Notdef, Code };
 
-// mark <low> <high> dst ... endbfrange -     (dst a code string, or an array of them)
-void opEndbfrange(Interpreter& I) {
+// mark <low> <high> cid ... endcidrange -     (endnotdefrange likewise)
+// mark <code> cid ... endcidchar -             (endnotdefchar likewise: a range of one code)
+// mark <low> <high> dst ... endbfrange -       (endbfchar likewise; dst a code, or not kept)
+template <Mapping Kind, bool OneCode>
+void opEndMappings(Interpreter& I) {
   fonts::CMap& m = cmapBeingBuilt(I);
-  auto items = groupsToMark(I, 3);
-  for (size_t i = 0; i < items.size(); i += 3) {
-    auto low = codeOperand(items[i]), high = codeOperand(items[i + 1]);
-    int64_t dst;
-    if (destinationCode(items[i + 2], dst)) raiseFor(m.addCidRange(low, high, dst));
+  constexpr size_t width = OneCode ? 2 : 3;
+  auto items = groupsToMark(I, width);
+  for (size_t i = 0; i < items.size(); i += width) {
+    auto low = codeOperand(items[i]), high = codeOperand(items[i + width - 2]);
+    const Object& destination = items[i + width - 1];
+    int64_t cid;
+    if (Kind != Mapping::Code) cid = cidOperand(destination);
+    else if (!destinationCode(destination, cid)) continue;
+    raiseFor(Kind == Mapping::Notdef ? m.addNotdefRange(low, high, cid) : m.addCidRange(low, high, cid));
   }
   popToMark(I);
 }
@@ -243,17 +214,17 @@ const OperatorDef kCIDInitOperators[] = {
     {"begincodespacerange", opBeginGroup, 1, {Integer}},
     {"endcodespacerange", opEndcodespacerange},
     {"begincidrange", opBeginGroup, 1, {Integer}},
-    {"endcidrange", opEndRange<false>},
+    {"endcidrange", opEndMappings<Mapping::Cid, false>},
     {"begincidchar", opBeginGroup, 1, {Integer}},
-    {"endcidchar", opEndChar<false>},
+    {"endcidchar", opEndMappings<Mapping::Cid, true>},
     {"beginnotdefrange", opBeginGroup, 1, {Integer}},
-    {"endnotdefrange", opEndRange<true>},
+    {"endnotdefrange", opEndMappings<Mapping::Notdef, false>},
     {"beginnotdefchar", opBeginGroup, 1, {Integer}},
-    {"endnotdefchar", opEndChar<true>},
+    {"endnotdefchar", opEndMappings<Mapping::Notdef, true>},
     {"beginbfchar", opBeginGroup, 1, {Integer}},
-    {"endbfchar", opEndbfchar},
+    {"endbfchar", opEndMappings<Mapping::Code, true>},
     {"beginbfrange", opBeginGroup, 1, {Integer}},
-    {"endbfrange", opEndbfrange},
+    {"endbfrange", opEndMappings<Mapping::Code, false>},
     {"beginusematrix", opBeginGroup, 1, {Integer}},
     {"endusematrix", opEndIgnored},
     {"StartData", opStartData, 2, {String, Integer}},

@@ -501,7 +501,6 @@ void opComposefont(Interpreter& I) {
   I.pushExec(I.operatorObject("definefont"));  // key font definefont font
 }
 
-using namespace operand;
 const OperatorDef kCompositeFontOperators[] = {
     {"findencoding", opFindencoding, 1},
     {"composefont", opComposefont, 3},
