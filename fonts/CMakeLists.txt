@@ -2,6 +2,7 @@ find_package(Freetype REQUIRED)
 find_package(Fontconfig REQUIRED)
 
 add_library(sinew_fonts
+  cmap.cpp
   encodings.cpp
   font_file.cpp
   font_map.cpp
@@ -19,6 +20,7 @@ target_link_libraries(sinew_fonts PUBLIC sinew_graphics PRIVATE Freetype::Freety
 
 add_executable(sinew_fonts_tests
   tests/cff_face_test.cpp
+  tests/cmap_test.cpp
   tests/encodings_test.cpp
   tests/font_file_test.cpp
   tests/font_map_test.cpp
@@ -45,7 +47,7 @@ if(SINEW_FUZZ)
   target_compile_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(sinew_fonts_charstring_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(sinew_fonts_charstring_fuzzer PRIVATE sinew_fonts)
-  foreach(target sfnt cff)
+  foreach(target sfnt cff cmap)
     add_executable(sinew_fonts_${target}_fuzzer fuzz/${target}_fuzzer.cpp)
     target_compile_options(sinew_fonts_${target}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(sinew_fonts_${target}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

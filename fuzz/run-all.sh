@@ -1,7 +1,7 @@
 #!/bin/sh
 # Runs every libFuzzer target (scanner, interpreter, program, filters, skeletal, charstring, sfnt,
-# cff) for SECONDS (default 60) each, one after the other, seeded from the test suite and the
-# shared corpus (read in place; new inputs go to a scratch directory).
+# cff, cmap) for SECONDS (default 60) each, one after the other, seeded from the test suite and
+# the shared corpus (read in place; new inputs go to a scratch directory).
 # Builds build-fuzz first if needed. Exits non-zero as soon as a target finds a crash.
 set -eu
 seconds=${1:-60}
@@ -16,7 +16,7 @@ if [ ! -f "$build/build.ninja" ]; then
 fi
 ninja -C "$build" -j"${SINEW_FUZZ_JOBS:-1}" sinew_scanner_fuzzer sinew_filters_fuzzer sinew_interpreter_fuzzer \
   sinew_program_fuzzer sinew_program_seeds sinew_skeletal_fuzzer sinew_fonts_charstring_fuzzer \
-  sinew_fonts_sfnt_fuzzer sinew_fonts_cff_fuzzer
+  sinew_fonts_sfnt_fuzzer sinew_fonts_cff_fuzzer sinew_fonts_cmap_fuzzer
 
 ps_seeds="$root/testsuite/ops $root/testsuite/conformance $root/testsuite/security $root/testsuite/hostile"
 [ -d "$corpus_ps" ] && ps_seeds="$ps_seeds $corpus_ps"
@@ -60,3 +60,4 @@ run charstring "$build/fonts/sinew_fonts_charstring_fuzzer"
 # (fonts/fuzz/seeds/, replayed by fonts/tests/fuzz_regressions_test.cpp).
 run sfnt "$build/fonts/sinew_fonts_sfnt_fuzzer" "$root/fonts/fuzz/seeds/sfnt"
 run cff "$build/fonts/sinew_fonts_cff_fuzzer" "$root/fonts/fuzz/seeds/cff"
+run cmap "$build/fonts/sinew_fonts_cmap_fuzzer"

@@ -1,5 +1,7 @@
 add_library(sinew_operators
   array.cpp
+  cmap.cpp
+  composite_font.cpp
   control.cpp
   device.cpp
   dictionary.cpp
@@ -20,6 +22,7 @@ add_library(sinew_operators
   path.cpp
   pattern.cpp
   relational.cpp
+  resource_forall.cpp
   show.cpp
   skeletal.cpp
   stack.cpp
