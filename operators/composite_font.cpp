@@ -351,11 +351,8 @@ CidOutline type1CidOutline(Interpreter& I, const Object& font, uint32_t cid) {
   CidOutline out;
   out.fdMatrix = entry(I, fd, "FontMatrix") ? fontMatrixOf(I, fd) : Matrix::scaling(0.001, 0.001);
   if (loc.bytes.empty()) return out;
-  if (integerEntry(I, fd, "FontType", 1) != 1) {
-    // Integrator: CFF-form FDArray fonts (FontType 2) are the type42-cff helper's to draw; its
-    // Type 2 charstring glyph plugs in here (see cidFontOutline).
-    throwError(ErrorCode::invalidfont);
-  }
+  // CFF-form CIDFonts carry their program (see cidFontOutline), not FontType 2 FDArray entries.
+  if (integerEntry(I, fd, "FontType", 1) != 1) throwError(ErrorCode::invalidfont);
   const Object* priv = entry(I, fd, "Private");
   fonts::CharstringContext ctx;
   if (priv && priv->type == Type::Dictionary) ctx.lenIV = static_cast<int>(integerEntry(I, *priv, "lenIV", fonts::kDefaultLenIV));
@@ -385,6 +382,7 @@ void checkCompositeFont(Interpreter& I, const Object& font, int64_t fontType, Fo
   } else {
     checkCidFont(I, font, fontType);
     handle.kind = FontKind::CidFont;
+    if (fontType == 11) handle.sfnt = openType42Program(I, font);  // CIDFontType 2: TrueType
   }
 }
 
@@ -408,10 +406,19 @@ int64_t cidFontType(Interpreter& I, const Object& cidFont) { return fontTypeOf(I
 
 CidOutline cidFontOutline(Interpreter& I, const Object& cidFont, uint32_t cid) {
   switch (cidFontType(I, cidFont)) {
-    case 0: return type1CidOutline(I, cidFont, cid);
-    // Integrator: CIDFontType 2 (TrueType, CIDMap -> glyph index, GDBytes) is the type42-cff
-    // helper's; its glyph-by-index outline plugs in here, as the CFF form does in
-    // type1CidOutline. operators/tests/composite_font_test.cpp holds the test to enable.
+    case 0: {
+      if (!entry(I, cidFont, ".CFFProgram")) return type1CidOutline(I, cidFont, cid);
+      // A CID-keyed CFF (StartData): its FontMatrix already maps CFF units to glyph space.
+      fonts::Glyph glyph = cffProgramOf(I, cidFont)->loadGlyphByCid(cid);
+      return {std::move(glyph.outline), {glyph.advanceX, 0}, Matrix()};
+    }
+    case 2: {
+      auto handle = fontHandleOf(I, cidFont);
+      if (!handle->sfnt) throwError(ErrorCode::invalidfont);
+      unsigned index = cidToGlyphIndex(I, cidFont, cid);
+      fonts::Glyph glyph = handle->sfnt->loadGlyph(index);
+      return {std::move(glyph.outline), {glyph.advanceX, 0}, Matrix(), handle->sfnt.get(), index};
+    }
     default: throwError(ErrorCode::invalidfont);
   }
 }

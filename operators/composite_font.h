@@ -43,6 +43,9 @@ struct CidOutline {
   graphics::Path path;
   graphics::Point advance;
   graphics::Matrix fdMatrix;
+  // CIDFontType 2: the TrueType glyph, which FreeType scales and hints as Ghostscript has it.
+  const fonts::SfntFace* sfnt = nullptr;
+  unsigned glyphIndex = 0;
 };
 CidOutline cidFontOutline(interp::Interpreter&, const interp::Object& cidFont, uint32_t cid);
 int64_t cidFontType(interp::Interpreter&, const interp::Object& cidFont);

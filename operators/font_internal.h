@@ -78,9 +78,9 @@ unsigned glyphIndexOfName(interp::Interpreter& I, const interp::Object& font, co
 // bearings are not applied (gs moves the outline by them before hinting).
 std::optional<graphics::Point> metricsAdvance(interp::Interpreter& I, const interp::Object& font,
                                               const interp::Object& glyphName);
-// CIDFontType 2: the glyph index of `cid` through the CIDFont's CIDMap (an integer offset, a
-// dictionary, or a string / array of strings of GDBytes-byte big-endian entries); no CIDMap
-// maps a CID to itself, and a CID past the map gives 0.
+// CIDFontType 2: the glyph index of `cid` through the CIDFont's CIDMap (a dictionary, or a
+// string / array of strings of GDBytes-byte big-endian entries); no CIDMap, or an integer one
+// (as in gs, whatever the integer), maps a CID to itself, and a CID past the map gives 0.
 unsigned cidToGlyphIndex(interp::Interpreter& I, const interp::Object& cidFont, unsigned cid);
 // StartData in the FontSetInit ProcSet, and the FontType resource instances.
 void registerFontProgramOperators(interp::Interpreter&);

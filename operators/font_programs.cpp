@@ -98,7 +98,9 @@ std::optional<graphics::Point> metricsAdvance(Interpreter& I, const Object& font
 unsigned cidToGlyphIndex(Interpreter& I, const Object& cidFont, unsigned cid) {
   const Object* map = entry(I, cidFont, "CIDMap");
   if (!map) return cid;
-  if (map->type == Type::Integer) return static_cast<unsigned>(std::max<int64_t>(0, map->integer + cid));
+  // The PLRM adds an integer CIDMap to the CID; Ghostscript 10 maps the CID to itself (checked
+  // by showing through CIDMap 2 and CIDMap 0, testsuite/conformance/cid-truetype.ps), as here.
+  if (map->type == Type::Integer) return cid;
   if (map->type == Type::Dictionary) {
     const Object* gid = dictFind(map->dict, Object::makeInt(cid));
     return gid && gid->type == Type::Integer && gid->integer >= 0 ? static_cast<unsigned>(gid->integer) : 0;

@@ -286,11 +286,12 @@ std::optional<GlyphOutline> currentOutline(Interpreter& I, ShowJob& job) {
   auto handle = fontHandleOf(I, glyph.font);
   job.glyphSpace = glyph.matrix;
   if (handle->kind == FontKind::Type3) return std::nullopt;
-  if (handle->kind == FontKind::CidFont) {
+  // CIDFonts, and the CID-keyed CFF fonts that StartData defines (whose FID is the program's).
+  if (handle->kind == FontKind::CidFont || (handle->kind == FontKind::Cff && handle->cff->isCidKeyed())) {
     if (cidFontType(I, glyph.font) == 1) return std::nullopt;
     CidOutline o = cidFontOutline(I, glyph.font, glyph.code);
     job.glyphSpace = concat(o.fdMatrix, glyph.matrix);
-    return GlyphOutline{std::move(o.path), o.advance};
+    return GlyphOutline{std::move(o.path), o.advance, o.sfnt, o.glyphIndex};
   }
   if (handle->kind == FontKind::Composite) throwError(ErrorCode::invalidfont);
   return outlineGlyph(I, *handle, glyph.font, glyphNameFor(I, job, static_cast<int>(glyph.code)));

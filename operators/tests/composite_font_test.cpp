@@ -1,6 +1,6 @@
-// CIDFonts whose glyphs come from another part of sinew: the hook in cidFontOutline
-// (operators/composite_font.cpp) where CIDFontType 2 (TrueType through /CIDMap) and CFF-form
-// CIDFontType 0 plug in. Until they do, their glyphs are invalidfont, never a crash.
+// CIDFonts whose glyphs come from other font programs, through cidFontOutline
+// (operators/composite_font.cpp): what is malformed is invalidfont, never a crash. The glyphs
+// themselves are compared with gs in testsuite/conformance/cid-truetype.ps.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -36,15 +36,15 @@ std::string errorOf(const std::string& body) {
   return resultOf("{ " + body + " } stopped { $error /errorname get } { /none } ifelse /result exch def");
 }
 
-// Integrator: once the type42-cff branch's TrueType glyphs are reached from cidFontOutline, this
-// font (with a real /sfnts) shows its glyph: change the expectation to "none" and check the advance.
-TEST(CidFontHook, CidFontType2IsInvalidfontUntilTrueTypeGlyphsPlugIn) {
+// A malformed sfnt is refused when the CIDFont is defined, as for FontType 42.
+TEST(CidFontHook, CidFontType2WithABadSfntIsInvalidfont) {
   EXPECT_EQ(errorOf(cidFont(2, "/CIDMap <0000 0001> /GDBytes 2 /sfnts [<00010000>]") + "1 glyphshow"),
             "invalidfont");
 }
 
-// Integrator: the same for CIDFontType 0 whose FDArray fonts are CFF (FontType 2).
-TEST(CidFontHook, CffFdArrayIsInvalidfontUntilType2CharstringsPlugIn) {
+// FDArray fonts of another FontType than 1 carry no Type 1 charstrings: CFF-form CIDFonts come
+// from StartData with their program instead.
+TEST(CidFontHook, NonType1FdArrayIsInvalidfont) {
   EXPECT_EQ(errorOf(cidFont(0, "/FDArray [<< /FontType 2 /FontMatrix [0.001 0 0 0.001 0 0] >>] "
                                "/FDBytes 1 /GDBytes 2 /CIDMapOffset 0 /GlyphData <00000900000A00000B 0E 0E>") +
                     "1 glyphshow"),

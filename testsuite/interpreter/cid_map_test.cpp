@@ -1,6 +1,6 @@
 // CIDFontType 2's CID -> glyph index map (operators::cidToGlyphIndex), the entry point composite
-// fonts call: CIDMap as a string, strings split anywhere, a dictionary, an integer offset, or
-// absent; GDBytes 1 to 4.
+// fonts call: CIDMap as a string, strings split anywhere, a dictionary, an integer (which gs
+// ignores), or absent; GDBytes 1 to 4.
 #include <gtest/gtest.h>
 
 #include "operators/font_internal.h"
@@ -20,7 +20,7 @@ TEST(CidToGlyphIndex, EveryFormOfCIDMap) {
                      "/One << /CIDMap <00090a> /GDBytes 1 >> def "
                      "/Three << /CIDMap <000000010203> /GDBytes 3 >> def "
                      "/D << /CIDMap << 1 40 2 (x) >> >> def "
-                     "/Offset << /CIDMap 10 >> def /None << >> def "
+                     "/Integer << /CIDMap 10 >> def /None << >> def "
                      "/Bad << /CIDMap <00> /GDBytes 5 >> def"),
             "");
   EXPECT_EQ(glyphOf(t, "S", 0), 0u);
@@ -34,7 +34,7 @@ TEST(CidToGlyphIndex, EveryFormOfCIDMap) {
   EXPECT_EQ(glyphOf(t, "D", 1), 40u);
   EXPECT_EQ(glyphOf(t, "D", 2), 0u);  // not an integer
   EXPECT_EQ(glyphOf(t, "D", 3), 0u);
-  EXPECT_EQ(glyphOf(t, "Offset", 5), 15u);
+  EXPECT_EQ(glyphOf(t, "Integer", 5), 5u);  // as gs 10 maps it (conformance/cid-truetype.ps)
   EXPECT_EQ(glyphOf(t, "None", 77), 77u);
   EXPECT_THROW(glyphOf(t, "Bad", 0), interp::PsError);
 }
