@@ -92,6 +92,7 @@ Object dictionaryForFile(Interpreter& I, const std::string& fontName,
   int64_t index = 0;
   for (const auto& g : file->glyphNames()) dictPut(I.vm, cs.dict, nameObject(I, g), Object::makeInt(index++));
   put(I, d, "CharStrings", cs);
+  fc.fileCharStrings[cs.dict] = {cs, file};
   put(I, d, "Private", I.vm.newDict(4));
   auto handle = std::make_shared<FontHandle>();
   handle->kind = FontKind::File;
@@ -190,7 +191,14 @@ void opDefinefont(Interpreter& I) {
     } else if (type->integer == 1) {
       const Object* cs = fontEntry(I, font, "CharStrings");
       if (!cs || cs->type != Type::Dictionary) throwError(ErrorCode::invalidfont);
-      handle->kind = FontKind::EmbeddedType1;
+      auto& files = fontsOf(I).fileCharStrings;
+      auto fromFile = files.find(cs->dict);
+      if (fromFile != files.end()) {
+        handle->kind = FontKind::File;
+        handle->file = fromFile->second.file;
+      } else {
+        handle->kind = FontKind::EmbeddedType1;
+      }
     } else {
       throwError(ErrorCode::invalidfont);
     }
@@ -359,6 +367,7 @@ void FontContext::markRoots(const std::function<void(const Object&)>& mark) {
   mark(fontDirectory);
   mark(resources);
   mark(standardEncoding);
+  for (const auto& [store, entry] : fileCharStrings) mark(entry.charStrings);
 }
 
 void setFontMessagesQuiet(Interpreter& I, bool quiet) { fontsOf(I).quiet = quiet; }
