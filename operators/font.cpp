@@ -379,8 +379,15 @@ void registerFontOperators(Interpreter& I) {
     context->fontDirectory = I.vm.newDict(64);
     context->resources = I.vm.newDict(16);
     context->standardEncoding = encodingArray(I, fonts::standardEncoding());
+    Object isoLatin1 = encodingArray(I, fonts::isoLatin1Encoding());
     dictPut(I.vm, I.systemdict.dict, I.vm.name("StandardEncoding"), context->standardEncoding);
-    dictPut(I.vm, I.systemdict.dict, I.vm.name("ISOLatin1Encoding"), encodingArray(I, fonts::isoLatin1Encoding()));
+    dictPut(I.vm, I.systemdict.dict, I.vm.name("ISOLatin1Encoding"), isoLatin1);
+    // The Encoding resource category holds the two (PLRM 3.9.2): /ISOLatin1Encoding /Encoding
+    // findresource, as ps2write's prologue asks.
+    Object encodings = I.vm.newDict(4);
+    dictPut(I.vm, encodings.dict, I.vm.name("StandardEncoding"), context->standardEncoding);
+    dictPut(I.vm, encodings.dict, I.vm.name("ISOLatin1Encoding"), isoLatin1);
+    dictPut(I.vm, context->resources.dict, I.vm.name("Encoding"), encodings);
     dictPut(I.vm, I.systemdict.dict, I.vm.name("FontDirectory"), context->fontDirectory);
     dictPut(I.vm, I.systemdict.dict, I.vm.name("GlobalFontDirectory"), context->fontDirectory);
   }
