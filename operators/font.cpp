@@ -118,12 +118,27 @@ std::string keyText(Interpreter& I, const Object& key) {
   throwError(ErrorCode::typecheck);
 }
 
+// A defined font by (normalized) key: FontDirectory, which a restore takes back to what it held
+// at the save, then GlobalFontDirectory, which no restore touches.
+const Object* definedFont(FontContext& fc, const Object& key) {
+  if (const Object* f = dictFind(fc.fontDirectory.dict, key)) return f;
+  return dictFind(fc.globalFontDirectory.dict, key);
+}
+
+// Enters a font under a (normalized) key, as Ghostscript's definefont: in FontDirectory, and in
+// GlobalFontDirectory too when the font is in global VM.
+void enterFont(Interpreter& I, const Object& key, const Object& font) {
+  auto& fc = fontsOf(I);
+  dictPut(I.vm, fc.fontDirectory.dict, key, font);
+  if (font.dict->global) dictPut(I.vm, fc.globalFontDirectory.dict, key, font);
+}
+
 }  // namespace
 
 Object findFont(Interpreter& I, const Object& key) {
   auto& fc = fontsOf(I);
   Object k = normalizeKey(I.vm, key);
-  if (const Object* f = dictFind(fc.fontDirectory.dict, k)) return *f;
+  if (const Object* f = definedFont(fc, k)) return *f;
   std::string name = keyText(I, key);
   auto path = fc.fontMap.findFontFile(name);
   std::string loadedName = name;
@@ -134,16 +149,17 @@ Object findFont(Interpreter& I, const Object& key) {
     path = fc.fontMap.findFontFile(substitute);
     if (!path) throwError(ErrorCode::invalidfont);
     Object known = Object::makeName(I.vm.names.intern(substitute), false);
-    if (const Object* f = dictFind(fc.fontDirectory.dict, known)) {
-      dictPut(I.vm, fc.fontDirectory.dict, k, *f);
-      return *f;
+    if (const Object* f = definedFont(fc, known)) {
+      Object font = *f;
+      enterFont(I, k, font);
+      return font;
     }
   }
   auto file = loadFontFile(I, *path);
   if (!file) throwError(ErrorCode::invalidfont);
   Object d = dictionaryForFile(I, loadedName, file);
-  dictPut(I.vm, fc.fontDirectory.dict, Object::makeName(I.vm.names.intern(loadedName), false), d);
-  dictPut(I.vm, fc.fontDirectory.dict, k, d);
+  enterFont(I, Object::makeName(I.vm.names.intern(loadedName), false), d);
+  enterFont(I, k, d);
   return d;
 }
 
@@ -205,8 +221,7 @@ void opDefinefont(Interpreter& I) {
     checkWritable(font);
     dictPut(I.vm, font.dict, nameObject(I, "FID"), fontIdObject(I, handle));
   }
-  auto& fc = fontsOf(I);
-  dictPut(I.vm, fc.fontDirectory.dict, normalizeKey(I.vm, key), font);
+  enterFont(I, normalizeKey(I.vm, key), font);
   font.dict->access = Access::ReadOnly;
   I.pop(2);
   I.push(font);
@@ -215,7 +230,10 @@ void opDefinefont(Interpreter& I) {
 // key undefinefont -
 void opUndefinefont(Interpreter& I) {
   Object key = I.operand(0);
-  dictRemove(I.vm, fontsOf(I).fontDirectory.dict, normalizeKey(I.vm, key));
+  auto& fc = fontsOf(I);
+  Object k = normalizeKey(I.vm, key);
+  dictRemove(I.vm, fc.fontDirectory.dict, k);
+  dictRemove(I.vm, fc.globalFontDirectory.dict, k);
   I.pop();
 }
 
@@ -325,8 +343,12 @@ void opDefineresource(Interpreter& I) {
 // key category undefineresource -
 void opUndefineresource(Interpreter& I) {
   Object category = I.operand(0), key = I.operand(1);
-  Object d = isFontCategory(I, category) ? fontsOf(I).fontDirectory : categoryDict(I, category);
-  dictRemove(I.vm, d.dict, normalizeKey(I.vm, key));
+  if (isFontCategory(I, category)) {
+    I.pop();
+    opUndefinefont(I);
+    return;
+  }
+  dictRemove(I.vm, categoryDict(I, category).dict, normalizeKey(I.vm, key));
   I.pop(2);
 }
 
@@ -336,7 +358,7 @@ void opResourcestatus(Interpreter& I) {
   bool found;
   if (isFontCategory(I, category)) {
     auto& fc = fontsOf(I);
-    found = dictFind(fc.fontDirectory.dict, normalizeKey(I.vm, key)) ||
+    found = definedFont(fc, normalizeKey(I.vm, key)) ||
             (key.type == Type::Name && fc.fontMap.findFontFile(I.vm.names.text(key.name)));
   } else {
     found = dictFind(categoryDict(I, category).dict, normalizeKey(I.vm, key)) != nullptr;
@@ -365,18 +387,32 @@ const OperatorDef kFontOperators[] = {
 
 void FontContext::markRoots(const std::function<void(const Object&)>& mark) {
   mark(fontDirectory);
+  mark(globalFontDirectory);
   mark(resources);
   mark(standardEncoding);
   for (const auto& [store, entry] : fileCharStrings) mark(entry.charStrings);
+}
+
+// A restore has taken FontDirectory back to the save; the fonts in global VM defined since are
+// still defined, and FontDirectory lists them again (as Ghostscript's: a page that finds a
+// standard font inside its save leaves it in FontDirectory).
+void FontContext::onRestore(SaveStore*) {
+  for (const auto& e : globalFontDirectory.dict->entries)
+    if (e.live && !dictFind(fontDirectory.dict, e.key)) dictPut(*vm, fontDirectory.dict, e.key, e.value);
 }
 
 void setFontMessagesQuiet(Interpreter& I, bool quiet) { fontsOf(I).quiet = quiet; }
 
 void registerFontOperators(Interpreter& I) {
   auto context = std::make_unique<FontContext>();
+  context->vm = &I.vm;
   {
     Vm::GlobalScope global(I.vm, true);
-    context->fontDirectory = I.vm.newDict(64);
+    context->globalFontDirectory = I.vm.newDict(64);
+    {
+      Vm::GlobalScope local(I.vm, false);
+      context->fontDirectory = I.vm.newDict(64);
+    }
     context->resources = I.vm.newDict(16);
     context->standardEncoding = encodingArray(I, fonts::standardEncoding());
     Object isoLatin1 = encodingArray(I, fonts::isoLatin1Encoding());
@@ -389,7 +425,7 @@ void registerFontOperators(Interpreter& I) {
     dictPut(I.vm, encodings.dict, I.vm.name("ISOLatin1Encoding"), isoLatin1);
     dictPut(I.vm, context->resources.dict, I.vm.name("Encoding"), encodings);
     dictPut(I.vm, I.systemdict.dict, I.vm.name("FontDirectory"), context->fontDirectory);
-    dictPut(I.vm, I.systemdict.dict, I.vm.name("GlobalFontDirectory"), context->fontDirectory);
+    dictPut(I.vm, I.systemdict.dict, I.vm.name("GlobalFontDirectory"), context->globalFontDirectory);
   }
   I.addExtension(typeid(FontContext), std::move(context));
   I.registerOperators(kFontOperators);

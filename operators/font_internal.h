@@ -42,10 +42,12 @@ struct FontContext final : interp::Extension {
     std::shared_ptr<const fonts::FontFile> file;
   };
   std::unordered_map<const interp::DictStore*, FileCharStrings> fileCharStrings;
-  interp::Object fontDirectory, resources, standardEncoding;
+  interp::Object fontDirectory, globalFontDirectory, resources, standardEncoding;
   bool quiet = false;
   int showNesting = 0;  // shows inside BuildChar procedures
   void markRoots(const std::function<void(const interp::Object&)>& mark) override;
+  void onRestore(interp::SaveStore* save) override;
+  interp::Vm* vm = nullptr;
 };
 
 FontContext& fontsOf(interp::Interpreter& I);

@@ -75,6 +75,7 @@ ShowJob* innermostType3Job(Interpreter& I) {
 struct GlyphOutline {
   Path path;       // glyph space
   Point advance;   // glyph space
+  std::optional<Point> sideBearing;  // glyph space, when the charstring says it (hsbw, sbw)
 };
 
 Object glyphNameFor(Interpreter& I, const ShowJob& job, int code) {
@@ -122,13 +123,49 @@ GlyphOutline embeddedType1Glyph(Interpreter& I, const Object& font, const Object
   }
   fonts::Type1GlyphResult r = fonts::interpretCharstring(*bytes, ctx);
   if (r.status != fonts::Type1Status::Ok) throwError(ErrorCode::invalidfont);
-  return {std::move(r.path), r.advance};
+  // Ghostscript takes the advance from FreeType's Type 1 driver, which rounds the hsbw/sbw
+  // width to whole glyph units (FIXED_TO_INT in t1gload.c): 277.8 (2778 10 div) is 278.
+  Point advance = {std::floor(r.advance.x + 0.5), std::floor(r.advance.y + 0.5)};
+  return {std::move(r.path), advance, r.sideBearing};
+}
+
+// A font's /Metrics entry for the glyph overrides its advance, in glyph space (PLRM 5.9.2
+// "Changes to Existing Fonts"): wx, [sbx wx] or [sbx sby wx wy]. dvips writes the widths TeX
+// set the text with there. A new side bearing moves the outline when its own is known.
+void applyMetrics(Interpreter& I, const Object& font, const Object& name, GlyphOutline& glyph) {
+  const Object* metrics = fontEntry(I, font, "Metrics");
+  if (!metrics || metrics->type != Type::Dictionary) return;
+  const Object* m = dictFind(metrics->dict, normalizeKey(I.vm, name));
+  if (!m) return;
+  if (m->isNumber()) {
+    glyph.advance = {m->number(), 0};
+    return;
+  }
+  if (!m->isArrayLike() || (m->size != 2 && m->size != 4)) throwError(ErrorCode::invalidfont);
+  double v[4] = {0, 0, 0, 0};
+  for (uint32_t i = 0; i < m->size; ++i) {
+    const Object& e = arrayData(*m)[i];
+    if (!e.isNumber()) throwError(ErrorCode::typecheck);
+    v[i] = e.number();
+  }
+  Point sideBearing = m->size == 2 ? Point{v[0], 0} : Point{v[0], v[1]};
+  glyph.advance = m->size == 2 ? Point{v[1], 0} : Point{v[2], v[3]};
+  if (glyph.sideBearing) {
+    Point shift = sideBearing - *glyph.sideBearing;
+    glyph.path = glyph.path.transformed(Matrix::translation(shift.x, shift.y));
+  }
 }
 
 GlyphOutline outlineGlyph(Interpreter& I, const FontHandle& handle, const Object& font, const Object& name) {
-  if (handle.kind == FontKind::EmbeddedType1) return embeddedType1Glyph(I, font, name);
-  auto glyph = fontsOf(I).glyphCache.get(*handle.file, I.vm.names.text(name.name));
-  return {glyph->outline, {glyph->advanceX, 0}};
+  GlyphOutline outline;
+  if (handle.kind == FontKind::EmbeddedType1) {
+    outline = embeddedType1Glyph(I, font, name);
+  } else {
+    auto glyph = fontsOf(I).glyphCache.get(*handle.file, I.vm.names.text(name.name));
+    outline = {glyph->outline, {glyph->advanceX, 0}, std::nullopt};
+  }
+  applyMetrics(I, font, name, outline);
+  return outline;
 }
 
 // The glyph -> device matrix for a glyph drawn at the cursor.
