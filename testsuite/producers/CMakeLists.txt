@@ -1,0 +1,52 @@
+# The producers corpus (issue 13): PostScript made by the programs people use - groff, enscript,
+# a2ps, cairo, matplotlib, LaTeX with dvips, poppler's pdftops, Ghostscript's ps2write - from the
+# sources in sources/, regenerated into the build tree by generate.sh (the fixture test), then
+# every page rendered by sinew and Ghostscript at 100 and 150 dpi (same page count, PSNR at least
+# 28 dB per page) and the metrics of every font the program uses compared (metrics.ps). A file
+# whose producer is not installed is skipped, with the reason; `ctest -L producers` runs them all.
+find_program(GHOSTSCRIPT gs)
+set(producers_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(producers_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+file(STRINGS ${producers_dir}/names.txt producers_names)
+set(SINEW_PRODUCERS_MIN_PSNR 28)
+
+# Expected to fail until the fonts they need are read (other parts of issue 13): tests named
+# producers.expected_failure.* and marked WILL_FAIL, so that a file that starts passing shows up
+# as a failure asking for its entry to go. name:reason (render and metrics alike).
+set(SINEW_PRODUCERS_EXPECTED_TO_FAIL
+    "cairo:its fonts are TrueType as FontType 42 (invalidfont in definefont)"
+    "matplotlib-type42:ps.fonttype 42 embeds FontType 42 fonts (no TrueType rasterizer)"
+    "pdftops-level3:the fonts are CID-keyed, Type 0 over CIDFontType 0/2 (/CIDInit /ProcSet findresource)")
+
+add_test(NAME producers.generate COMMAND ${producers_dir}/generate.sh ${producers_corpus})
+set_tests_properties(producers.generate PROPERTIES FIXTURES_SETUP producers_corpus LABELS producers TIMEOUT 300)
+
+function(producers_test kind name)
+  set(reason)
+  foreach(entry IN LISTS SINEW_PRODUCERS_EXPECTED_TO_FAIL)
+    if(entry MATCHES "^${name}:(.*)$")
+      set(reason ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  if(reason)
+    set(test producers.expected_failure.${kind})
+  else()
+    set(test producers.${kind})
+  endif()
+  add_test(NAME ${test} COMMAND ${ARGN})
+  set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED producers_corpus LABELS producers
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
+  if(reason)
+    set_tests_properties(${test} PROPERTIES WILL_FAIL TRUE)
+  endif()
+endfunction()
+
+foreach(name IN LISTS producers_names)
+  foreach(dpi 100 150)
+    producers_test(render.${name}.${dpi}dpi ${name} ${producers_dir}/render.sh $<TARGET_FILE:sinew>
+                   $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${producers_corpus}/${name}.ps ${dpi}
+                   ${SINEW_PRODUCERS_MIN_PSNR})
+  endforeach()
+  producers_test(metrics.${name} ${name} ${producers_dir}/metrics.sh $<TARGET_FILE:sinew> "${GHOSTSCRIPT}"
+                 ${producers_corpus}/${name}.ps)
+endforeach()
