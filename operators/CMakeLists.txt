@@ -17,6 +17,7 @@ add_library(sinew_operators
   paint.cpp
   path.cpp
   pattern.cpp
+  shading.cpp
   relational.cpp
   show.cpp
   skeletal.cpp

@@ -12,6 +12,7 @@
 #include "interp/interpreter.h"
 #include "paint/graphics_state.h"
 #include "paint/page_painter.h"
+#include "paint/shading.h"
 
 namespace sinew::operators {
 
@@ -147,5 +148,8 @@ void registerUserPathOperators(interp::Interpreter&);
 void registerPaintOperators(interp::Interpreter&);
 void registerDeviceOperators(interp::Interpreter&);
 void registerPatternOperators(interp::Interpreter&);
+void registerShadingOperators(interp::Interpreter&);
+// A shading dictionary (ShadingType 2 or 3) read for painting (operators/shading.cpp).
+std::shared_ptr<const paint::Shading> readShading(interp::Interpreter& I, const interp::Object& shading);
 
 }  // namespace sinew::operators

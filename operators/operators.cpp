@@ -34,6 +34,7 @@ void registerAllOperators(Interpreter& I) {
   registerPaintOperators(I);
   registerDeviceOperators(I);
   registerPatternOperators(I);
+  registerShadingOperators(I);
   registerFontOperators(I);
   registerSkeletalOperators(I);
   registerErrorOperators(I);  // last: errordict procedures refer to operators defined above

@@ -1,4 +1,5 @@
-// Patterns and forms (PLRM 4.9 "Patterns", 4.7 "Forms"): makepattern, setpattern, setcolor and
+// Patterns and forms (PLRM 4.9 "Patterns", 4.7 "Forms"): makepattern (tiling patterns, and
+// shading patterns whose shading operators/shading.cpp reads), setpattern, setcolor and
 // currentcolor in a Pattern colour space, and execform.
 //
 // The tiles themselves are painted by paint/tiling.h. What is PostScript is here: when a pattern
@@ -13,6 +14,7 @@
 #include "interp/dict.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
+#include "paint/shading.h"
 #include "paint/tiling.h"
 
 namespace sinew::operators {
@@ -86,13 +88,9 @@ void readBBox(const Object& a, double out[4], bool lengthIsRange) {
 
 // ---- makepattern ----------------------------------------------------------------------------
 
-// dict matrix makepattern pattern
-void opMakepattern(Interpreter& I) {
-  Object d = I.dictOperand(1);
-  checkReadable(d);
-  auto* store = I.vm.newExternal<PatternStore>();
-  paint::TilePattern& tiles = *store->tiles;
-  integerIn(requiredEntry(I, d, "PatternType"), 1, 1);  // shading patterns (type 2) are Level 3
+// The tiling pattern's entries (PatternType 1) and its PaintProc's starting state.
+void readTilingPattern(Interpreter& I, const Object& d, PatternStore& store) {
+  paint::TilePattern& tiles = *store.tiles;
   tiles.paintType = integerIn(requiredEntry(I, d, "PaintType"), 1, 2);
   tiles.tilingType = integerIn(requiredEntry(I, d, "TilingType"), 1, 3);
   readBBox(requiredEntry(I, d, "BBox"), tiles.bbox, true);
@@ -100,8 +98,24 @@ void opMakepattern(Interpreter& I) {
   tiles.xStep = finiteNumber(requiredEntry(I, d, "XStep"));
   tiles.yStep = finiteNumber(requiredEntry(I, d, "YStep"));
   if (tiles.xStep == 0 || tiles.yStep == 0) throwError(ErrorCode::rangecheck);
-  store->paintProc = requiredEntry(I, d, "PaintProc");
-  if (!store->paintProc.isProcedure()) throwError(ErrorCode::typecheck);
+  store.paintProc = requiredEntry(I, d, "PaintProc");
+  if (!store.paintProc.isProcedure()) throwError(ErrorCode::typecheck);
+}
+
+// dict matrix makepattern pattern
+void opMakepattern(Interpreter& I) {
+  Object d = I.dictOperand(1);
+  checkReadable(d);
+  auto* store = I.vm.newExternal<PatternStore>();
+  paint::TilePattern& tiles = *store->tiles;
+  // A shading pattern (type 2, Level 3) paints its /Shading over what it fills; it has no cells.
+  bool shading = integerIn(requiredEntry(I, d, "PatternType"), 1, 2) == 2;
+  if (shading) {
+    tiles.shading = readShading(I, requiredEntry(I, d, "Shading"));
+    store->recording = Recording::Done;
+  } else {
+    readTilingPattern(I, d, *store);
+  }
   Matrix m = matrixFromArray(I.operand(0));  // after the dictionary, as Ghostscript
 
   auto& g = G(I);

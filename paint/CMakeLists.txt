@@ -6,6 +6,7 @@ add_library(sinew_paint
   graphics_state.cpp
   image_decode.cpp
   page_painter.cpp
+  shading.cpp
   tiling.cpp
 )
 sinew_headers(sinew_paint PUBLIC paint)

@@ -1,5 +1,6 @@
 #include "paint/page_painter.h"
 
+#include "paint/shading.h"
 #include "paint/tiling.h"
 
 namespace sinew::paint {
@@ -58,7 +59,9 @@ void PagePainter::fillPathWithColor(const std::shared_ptr<const ClipChain>& clip
 
 void PagePainter::fillPath(const DeviceGraphicsState& state, const Path& devicePath, graphics::FillRule rule) {
   if (state.color.family == ColorSpaceFamily::Pattern) {
-    if (state.tilePattern) paintTiled(*this, *state.tilePattern, state, devicePath, rule);
+    const TilePattern* p = state.tilePattern.get();
+    if (p && p->shading) paintShading(*this, *p->shading, p->matrix, state, devicePath, rule);
+    else if (p) paintTiled(*this, *p, state, devicePath, rule);
     return;
   }
   fillPathWithColor(state.clip, devicePath, rule, state.deviceColor);

@@ -27,24 +27,6 @@ bool insideBBox(const TilePattern& p, const TileItem& item) {
   return true;
 }
 
-// The device-space box a fill can reach: the path's bounds within the clip (and the page).
-bool paintedBox(const PagePainter& painter, const DeviceGraphicsState& state, const Path& path, Point& lo,
-                Point& hi) {
-  if (!path.bounds(lo, hi)) return false;
-  auto intersect = [&](Point a, Point b) {
-    lo = {std::max(lo.x, a.x), std::max(lo.y, a.y)};
-    hi = {std::min(hi.x, b.x), std::min(hi.y, b.y)};
-  };
-  for (const ClipChain* c = state.clip.get(); c; c = c->parent.get()) {
-    Point a, b;
-    if (c->path.bounds(a, b)) intersect(a, b);
-    else return false;  // an empty clip
-  }
-  if (!painter.capture)
-    intersect({0, 0}, {double(painter.page.widthPixels), double(painter.page.heightPixels)});
-  return lo.x <= hi.x && lo.y <= hi.y;
-}
-
 // A PaintProc clip chain, moved by `offset` and put on top of `base`.
 std::shared_ptr<const ClipChain> translatedChain(
     const std::shared_ptr<const ClipChain>& chain, const Matrix& offset, const std::shared_ptr<const ClipChain>& base,
@@ -65,6 +47,23 @@ std::shared_ptr<const ClipChain> translatedChain(
 }
 
 }  // namespace
+
+bool paintedBox(const PagePainter& painter, const DeviceGraphicsState& state, const Path& path, Point& lo,
+                Point& hi) {
+  if (!path.bounds(lo, hi)) return false;
+  auto intersect = [&](Point a, Point b) {
+    lo = {std::max(lo.x, a.x), std::max(lo.y, a.y)};
+    hi = {std::min(hi.x, b.x), std::min(hi.y, b.y)};
+  };
+  for (const ClipChain* c = state.clip.get(); c; c = c->parent.get()) {
+    Point a, b;
+    if (c->path.bounds(a, b)) intersect(a, b);
+    else return false;  // an empty clip
+  }
+  if (!painter.capture)
+    intersect({0, 0}, {double(painter.page.widthPixels), double(painter.page.heightPixels)});
+  return lo.x <= hi.x && lo.y <= hi.y;
+}
 
 void TilePattern::setTile(std::vector<TileItem> items) {
   tile = std::move(items);

@@ -34,7 +34,12 @@ struct TileItem {
   std::shared_ptr<const ClipChain> clip;  // clips made inside the PaintProc (null: none)
 };
 
+struct Shading;  // paint/shading.h
+
 struct TilePattern {
+  // A shading pattern (PatternType 2) paints this shading instead of tiles; `matrix` maps its
+  // space to the device.
+  std::shared_ptr<const Shading> shading;
   int paintType = 1;   // 1 coloured, 2 uncoloured (painted in the tint setcolor gave)
   int tilingType = 1;
   double bbox[4] = {0, 0, 0, 0};  // pattern space
@@ -66,5 +71,10 @@ bool tileCellRange(double u0, double u1, double b0, double b1, double step, int6
 // state's device colour).
 void paintTiled(PagePainter& painter, const TilePattern& pattern, const DeviceGraphicsState& state,
                 const Path& devicePath, graphics::FillRule rule);
+
+// The device-space box a fill can reach: the path's bounds within the clip (and the page);
+// false when it is empty.
+bool paintedBox(const PagePainter& painter, const DeviceGraphicsState& state, const Path& path, Point& lo,
+                Point& hi);
 
 }  // namespace sinew::paint

@@ -1,0 +1,165 @@
+#include "paint/shading.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "graphics/arc.h"
+#include "graphics/path_ops.h"
+#include "paint/tiling.h"
+
+namespace sinew::paint {
+
+size_t ShadingFunction::outputs() const {
+  if (type == 3) return functions.empty() ? 0 : functions.front().outputs();
+  return c0.size();
+}
+
+void ShadingFunction::evaluate(double t, double* out) const {
+  t = std::clamp(t, std::min(domain[0], domain[1]), std::max(domain[0], domain[1]));
+  if (type == 2) {
+    double p = std::pow(t, exponent);
+    for (size_t i = 0; i < c0.size(); ++i) out[i] = c0[i] + p * (c1[i] - c0[i]);
+  } else {
+    // The subdomain t falls in: [domain0, bounds0), [bounds0, bounds1), ... [boundsk-1, domain1].
+    size_t k = 0;
+    while (k < bounds.size() && t >= bounds[k]) ++k;
+    double lo = k == 0 ? domain[0] : bounds[k - 1];
+    double hi = k == bounds.size() ? domain[1] : bounds[k];
+    double e0 = encode[2 * k], e1 = encode[2 * k + 1];
+    double u = hi > lo ? e0 + (t - lo) * (e1 - e0) / (hi - lo) : e0;
+    functions[k].evaluate(u, out);
+  }
+  for (size_t i = 0; 2 * i + 1 < range.size(); ++i) out[i] = std::clamp(out[i], range[2 * i], range[2 * i + 1]);
+}
+
+Color Shading::colorAt(double t) const {
+  PaintColor c = space;
+  double values[4] = {0, 0, 0, 0};
+  if (functions.size() == 1) {
+    functions[0].evaluate(t, values);
+  } else {
+    for (size_t i = 0; i < functions.size() && i < 4; ++i) functions[i].evaluate(t, &values[i]);
+  }
+  for (int i = 0; i < c.count && i < 4; ++i) c.components[i] = static_cast<float>(values[i]);
+  return toDeviceRgb(c);
+}
+
+namespace {
+
+// What the bands of one shading paint into: the painted path under the current clip.
+struct BandPainter {
+  PagePainter& painter;
+  std::shared_ptr<const ClipChain> region;
+  const Matrix& toDevice;
+  void fill(const Path& shadingSpacePath, Color color) {
+    painter.fillPathWithColor(region, shadingSpacePath.transformed(toDevice), graphics::FillRule::NonZero, color);
+  }
+};
+
+double parameterAt(const Shading& s, double along) { return s.domain[0] + along * (s.domain[1] - s.domain[0]); }
+
+int bandCount(double deviceLength) {
+  if (!std::isfinite(deviceLength)) return kMaxShadingBands;
+  return std::clamp(static_cast<int>(std::ceil(deviceLength)), 1, kMaxShadingBands);
+}
+
+// Axial: the bands are strips across the axis in shading space, from `along` a to b (0 and 1 are
+// the ends of the axis), as wide as the painted box reaches across.
+void paintAxial(BandPainter& out, const Shading& s, Point lo, Point hi) {
+  Point p0{s.coords[0], s.coords[1]}, p1{s.coords[2], s.coords[3]};
+  Point axis = p1 - p0;
+  double length2 = axis.x * axis.x + axis.y * axis.y;
+  if (!(length2 > 0)) return;
+  Point normal{-axis.y, axis.x};
+  double aMin = 1e300, aMax = -1e300, wMin = 1e300, wMax = -1e300;
+  for (Point q : {lo, hi, Point{lo.x, hi.y}, Point{hi.x, lo.y}}) {
+    Point d = q - p0;
+    double a = (d.x * axis.x + d.y * axis.y) / length2, w = (d.x * normal.x + d.y * normal.y) / length2;
+    aMin = std::min(aMin, a), aMax = std::max(aMax, a), wMin = std::min(wMin, w), wMax = std::max(wMax, w);
+  }
+  auto strip = [&](double a, double b) {
+    Path p;
+    auto at = [&](double along, double across) {
+      return Point{p0.x + along * axis.x + across * normal.x, p0.y + along * axis.y + across * normal.y};
+    };
+    p.moveTo(at(a, wMin));
+    p.lineTo(at(b, wMin));
+    p.lineTo(at(b, wMax));
+    p.lineTo(at(a, wMax));
+    p.close();
+    return p;
+  };
+  if (s.extend[0] && aMin < 0) out.fill(strip(aMin, 0), s.colorAt(s.domain[0]));
+  double a0 = std::max(0.0, aMin), a1 = std::min(1.0, aMax);
+  if (a0 < a1) {
+    double deviceLength = (a1 - a0) * std::hypot(out.toDevice.applyDelta(axis).x, out.toDevice.applyDelta(axis).y);
+    int n = bandCount(deviceLength);
+    double step = (a1 - a0) / n;
+    for (int i = 0; i < n; ++i) {
+      double a = a0 + i * step, b = std::min(a1, a + 2 * step);  // into the next band: no seam
+      out.fill(strip(a, b), s.colorAt(parameterAt(s, a + step / 2)));
+    }
+  }
+  if (s.extend[1] && aMax > 1) out.fill(strip(1, aMax), s.colorAt(s.domain[1]));
+}
+
+Path disc(Point center, double radius) {
+  Path p;
+  graphics::appendArc(p, Matrix(), center, radius, 0, 360, graphics::ArcDirection::CounterClockwise);
+  p.close();
+  return p;
+}
+
+// Radial: discs from the largest circle to the smallest, each painted over the last, with the
+// larger end's extension first (the whole box) and the smaller end's last (its disc).
+void paintRadial(BandPainter& out, const Shading& s, Point lo, Point hi) {
+  Point c0{s.coords[0], s.coords[1]}, c1{s.coords[3], s.coords[4]};
+  double r0 = s.coords[2], r1 = s.coords[5];
+  if (r0 < 0 || r1 < 0 || (r0 == 0 && r1 == 0)) return;
+  bool growing = r1 >= r0;  // the circle at along = 1 is the larger
+  double largeEnd = growing ? 1 : 0;
+  auto circle = [&](double along, Point& center) {
+    center = {c0.x + along * (c1.x - c0.x), c0.y + along * (c1.y - c0.y)};
+    return r0 + along * (r1 - r0);
+  };
+  if (s.extend[growing ? 1 : 0]) {
+    Path box;
+    graphics::appendRect(box, Matrix(), lo.x, lo.y, hi.x - lo.x, hi.y - lo.y);
+    out.fill(box, s.colorAt(parameterAt(s, largeEnd)));
+  }
+  Point unit = out.toDevice.applyDelta({1, 0}), unitY = out.toDevice.applyDelta({0, 1});
+  double scale = std::max(std::hypot(unit.x, unit.y), std::hypot(unitY.x, unitY.y));
+  double centerTravel = std::hypot(c1.x - c0.x, c1.y - c0.y);
+  int n = bandCount((std::fabs(r1 - r0) + centerTravel) * scale);
+  for (int i = 0; i < n; ++i) {
+    double along = growing ? 1 - static_cast<double>(i) / n : static_cast<double>(i) / n;
+    double mid = growing ? along - 0.5 / n : along + 0.5 / n;
+    Point center;
+    double r = circle(along, center);
+    if (r > 0) out.fill(disc(center, r), s.colorAt(parameterAt(s, mid)));
+  }
+  Point center;
+  double r = circle(1 - largeEnd, center);
+  if (s.extend[growing ? 0 : 1] && r > 0) out.fill(disc(center, r), s.colorAt(parameterAt(s, 1 - largeEnd)));
+}
+
+}  // namespace
+
+void paintShading(PagePainter& painter, const Shading& shading, const Matrix& toDevice,
+                  const DeviceGraphicsState& state, const Path& devicePath, graphics::FillRule rule) {
+  auto inverse = toDevice.inverted();
+  Point deviceLo, deviceHi;
+  if (!inverse || shading.functions.empty() || !paintedBox(painter, state, devicePath, deviceLo, deviceHi)) return;
+  Point lo, hi;  // the painted box in shading space
+  graphics::mappedBounds(deviceLo, deviceHi, [&](Point d) { return inverse->apply(d); }, lo, hi);
+  auto region = std::make_shared<ClipChain>();
+  region->parent = state.clip;
+  region->path = devicePath;
+  region->rule = rule;
+  region->depth = state.clip ? state.clip->depth + 1 : 1;
+  BandPainter out{painter, region, toDevice};
+  if (shading.type == 2) paintAxial(out, shading, lo, hi);
+  else paintRadial(out, shading, lo, hi);
+}
+
+}  // namespace sinew::paint
