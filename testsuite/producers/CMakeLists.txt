@@ -10,22 +10,27 @@ set(producers_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 file(STRINGS ${producers_dir}/names.txt producers_names)
 set(SINEW_PRODUCERS_MIN_PSNR 28)
 
-# Expected to fail until the fonts they need are read (other parts of issue 13): tests named
-# producers.expected_failure.* and marked WILL_FAIL, so that a file that starts passing shows up
-# as a failure asking for its entry to go. name:reason (render and metrics alike).
+# Expected to fail: tests named producers.expected_failure.* and marked WILL_FAIL, so that a file
+# that starts passing shows up as a failure asking for its entry to go. name:reason; an entry
+# covers the file's render and metrics tests (name.render or name.metrics: only that one).
+# The first three wait for the fonts other parts of issue 13 add.
 set(SINEW_PRODUCERS_EXPECTED_TO_FAIL
     "cairo:its fonts are TrueType as FontType 42 (invalidfont in definefont)"
     "matplotlib-type42:ps.fonttype 42 embeds FontType 42 fonts (no TrueType rasterizer)"
-    "pdftops-level3:the fonts are CID-keyed, Type 0 over CIDFontType 0/2 (/CIDInit /ProcSet findresource)")
+    "pdftops-level3:the fonts are CID-keyed, Type 0 over CIDFontType 0/2 (/CIDInit /ProcSet findresource)"
+    # 20-22 dB: Ghostscript rasterizes pattern tiles without antialiasing (1-pixel aliased hatch
+    # lines, fat dots) where sinew antialiases them; golden/patterns_* see the same (25-27 dB).
+    "latex-tikz-patterns.render:tiling-pattern tiles are antialiased in sinew, not in Ghostscript")
 
 add_test(NAME producers.generate COMMAND ${producers_dir}/generate.sh ${producers_corpus})
 set_tests_properties(producers.generate PROPERTIES FIXTURES_SETUP producers_corpus LABELS producers TIMEOUT 300)
 
 function(producers_test kind name)
+  string(REGEX MATCH "^[a-z]+" check ${kind})  # render or metrics
   set(reason)
   foreach(entry IN LISTS SINEW_PRODUCERS_EXPECTED_TO_FAIL)
-    if(entry MATCHES "^${name}:(.*)$")
-      set(reason ${CMAKE_MATCH_1})
+    if(entry MATCHES "^${name}(\\.${check})?:(.*)$")
+      set(reason ${CMAKE_MATCH_2})
     endif()
   endforeach()
   if(reason)

@@ -70,9 +70,9 @@ for name in "$@"; do
       need_module $name matplotlib &&
         produce $name "$python" "$sources/matplotlib_plot.py" "${name#matplotlib-type}" "$out/$name.ps" ;;
     latex-article) need $name latex dvips && produce $name latex_to_ps article "$out/$name.ps" ;;
-    latex-tikz)
+    latex-tikz-shading|latex-tikz-patterns)
       if need $name latex dvips kpsewhich; then
-        if kpsewhich tikz.sty >/dev/null; then produce $name latex_to_ps tikz "$out/$name.ps"
+        if kpsewhich tikz.sty >/dev/null; then produce $name latex_to_ps "tikz_${name#latex-tikz-}" "$out/$name.ps"
         else missing $name "tikz.sty is not installed (texlive-pictures)"; fi
       fi ;;
     pdftops-level2|pdftops-level3)
