@@ -11,6 +11,16 @@ namespace sinew::operators {
 
 using namespace interp;
 
+const Object* namedEntry(Interpreter& I, const Object& dict, const char* key) {
+  return dictFindName(dict.dict, I.vm.names.intern(key));
+}
+
+const Object& requiredEntry(Interpreter& I, const Object& dict, const char* key) {
+  const Object* v = namedEntry(I, dict, key);
+  if (!v) throwError(ErrorCode::undefined);
+  return *v;
+}
+
 void checkReadable(const Object& o) {
   if (o.type == Type::Dictionary) {
     if (o.dict->access >= Access::ExecuteOnly) throwError(ErrorCode::invalidaccess);

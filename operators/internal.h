@@ -58,6 +58,10 @@ inline Object* arrayData(const Object& a) { return a.array->elements.data() + a.
 // Access checks, as every operator reading or writing a composite makes them.
 void checkReadable(const Object& o);
 void checkWritable(const Object& o);
+// A dictionary's entry under the name `key` (null when absent), and one that must be there
+// (undefined otherwise), as makepattern, shfill and their kin read their dictionaries.
+const Object* namedEntry(Interpreter& I, const Object& dict, const char* key);
+const Object& requiredEntry(Interpreter& I, const Object& dict, const char* key);
 // A global composite may not hold a local one (invalidaccess).
 void checkStoreVm(const Object& container, const Object& value);
 

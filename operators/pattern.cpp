@@ -56,16 +56,6 @@ PatternStore* patternStoreOf(const Object& pattern) {
   return nullptr;
 }
 
-const Object* entry(Interpreter& I, const Object& d, const char* key) {
-  return dictFindName(d.dict, I.vm.names.intern(key));
-}
-
-const Object& requiredEntry(Interpreter& I, const Object& d, const char* key) {
-  const Object* v = entry(I, d, key);
-  if (!v) throwError(ErrorCode::undefined);
-  return *v;
-}
-
 double finiteNumber(const Object& o) {
   if (!o.isNumber()) throwError(ErrorCode::typecheck);
   double v = o.number();

@@ -20,16 +20,6 @@ namespace {
 // Stitching functions nest; deeper than this is a malformed (or hostile) dictionary.
 constexpr int kMaxFunctionDepth = 8;
 
-const Object* entry(Interpreter& I, const Object& d, const char* key) {
-  return dictFindName(d.dict, I.vm.names.intern(key));
-}
-
-const Object& required(Interpreter& I, const Object& d, const char* key) {
-  const Object* v = entry(I, d, key);
-  if (!v) throwError(ErrorCode::undefined);
-  return *v;
-}
-
 std::vector<double> numbers(const Object& a) {
   if (!a.isArrayLike()) throwError(ErrorCode::typecheck);
   checkReadable(a);
@@ -47,7 +37,7 @@ std::vector<double> numbers(const Object& a) {
 
 std::vector<double> numbersOf(Interpreter& I, const Object& d, const char* key, std::vector<double> absent,
                               size_t size = 0) {
-  const Object* v = entry(I, d, key);
+  const Object* v = namedEntry(I, d, key);
   std::vector<double> out = v ? numbers(*v) : std::move(absent);
   if (size && out.size() != size) throwError(ErrorCode::rangecheck);
   return out;
@@ -58,9 +48,9 @@ paint::ShadingFunction readFunction(Interpreter& I, const Object& d, int depth) 
   checkReadable(d);
   if (depth > kMaxFunctionDepth) throwError(ErrorCode::limitcheck);
   paint::ShadingFunction f;
-  const Object& type = required(I, d, "FunctionType");
+  const Object& type = requiredEntry(I, d, "FunctionType");
   if (type.type != Type::Integer) throwError(ErrorCode::typecheck);
-  required(I, d, "Domain");
+  requiredEntry(I, d, "Domain");
   std::vector<double> domain = numbersOf(I, d, "Domain", {}, 2);
   f.domain[0] = domain[0], f.domain[1] = domain[1];
   f.range = numbersOf(I, d, "Range", {});
@@ -70,13 +60,13 @@ paint::ShadingFunction readFunction(Interpreter& I, const Object& d, int depth) 
     f.c0 = numbersOf(I, d, "C0", {0});
     f.c1 = numbersOf(I, d, "C1", {1});
     if (f.c0.size() != f.c1.size() || f.c0.empty() || f.c0.size() > 4) throwError(ErrorCode::rangecheck);
-    const Object& n = required(I, d, "N");
+    const Object& n = requiredEntry(I, d, "N");
     if (!n.isNumber()) throwError(ErrorCode::typecheck);
     f.exponent = n.number();
     if (!std::isfinite(f.exponent)) throwError(ErrorCode::rangecheck);
   } else if (type.integer == 3) {
     f.type = 3;
-    const Object& functions = required(I, d, "Functions");
+    const Object& functions = requiredEntry(I, d, "Functions");
     if (!functions.isArrayLike()) throwError(ErrorCode::typecheck);
     if (functions.size == 0) throwError(ErrorCode::rangecheck);
     checkReadable(functions);
@@ -99,12 +89,12 @@ std::shared_ptr<const paint::Shading> readShading(Interpreter& I, const Object& 
   if (d.type != Type::Dictionary) throwError(ErrorCode::typecheck);
   checkReadable(d);
   auto s = std::make_shared<paint::Shading>();
-  const Object& type = required(I, d, "ShadingType");
+  const Object& type = requiredEntry(I, d, "ShadingType");
   if (type.type != Type::Integer) throwError(ErrorCode::typecheck);
   if (type.integer != 2 && type.integer != 3) throwError(ErrorCode::rangecheck);
   s->type = static_cast<int>(type.integer);
   int components = 0;
-  s->space.family = colorSpaceFamily(I, required(I, d, "ColorSpace"), components);
+  s->space.family = colorSpaceFamily(I, requiredEntry(I, d, "ColorSpace"), components);
   if (s->space.family != paint::ColorSpaceFamily::DeviceGray && s->space.family != paint::ColorSpaceFamily::DeviceRGB &&
       s->space.family != paint::ColorSpaceFamily::DeviceCMYK)
     throwError(ErrorCode::rangecheck);
@@ -113,7 +103,7 @@ std::shared_ptr<const paint::Shading> readShading(Interpreter& I, const Object& 
   std::copy(coords.begin(), coords.end(), s->coords);
   std::vector<double> domain = numbersOf(I, d, "Domain", {0, 1}, 2);
   s->domain[0] = domain[0], s->domain[1] = domain[1];
-  if (const Object* extend = entry(I, d, "Extend")) {
+  if (const Object* extend = namedEntry(I, d, "Extend")) {
     if (!extend->isArrayLike()) throwError(ErrorCode::typecheck);
     if (extend->size != 2) throwError(ErrorCode::rangecheck);
     for (int i = 0; i < 2; ++i) {
@@ -122,7 +112,7 @@ std::shared_ptr<const paint::Shading> readShading(Interpreter& I, const Object& 
       s->extend[i] = e.boolean;
     }
   }
-  const Object& function = required(I, d, "Function");
+  const Object& function = requiredEntry(I, d, "Function");
   if (function.isArrayLike()) {
     checkReadable(function);
     if (function.size != static_cast<uint32_t>(components)) throwError(ErrorCode::rangecheck);
