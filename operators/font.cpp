@@ -92,8 +92,10 @@ Object dictionaryForFile(Interpreter& I, const std::string& fontName,
   int64_t index = 0;
   for (const auto& g : file->glyphNames()) dictPut(I.vm, cs.dict, nameObject(I, g), Object::makeInt(index++));
   put(I, d, "CharStrings", cs);
-  fc.fileCharStrings[cs.dict] = {cs, file};
-  put(I, d, "Private", I.vm.newDict(4));
+  Object priv = I.vm.newDict(4);
+  put(I, d, "Private", priv);
+  fc.fileFontParts[cs.dict] = {cs, file};
+  fc.fileFontParts[priv.dict] = {priv, file};
   auto handle = std::make_shared<FontHandle>();
   handle->kind = FontKind::File;
   handle->file = file;
@@ -187,6 +189,19 @@ void opFindfont(Interpreter& I) {
   I.operand(0) = findFont(I, key);
 }
 
+// The file of the font a Type 1 dictionary was copied from, when it shares that font's
+// CharStrings or Private dictionary; null for a font of the program's own.
+std::shared_ptr<const fonts::FontFile> fileOfCopiedFont(Interpreter& I, const Object& charStrings,
+                                                        const Object* priv) {
+  const auto& parts = fontsOf(I).fileFontParts;
+  for (const Object* d : {&charStrings, priv}) {
+    if (!d || d->type != Type::Dictionary) continue;
+    auto it = parts.find(d->dict);
+    if (it != parts.end()) return it->second.file;
+  }
+  return nullptr;
+}
+
 // key font definefont font
 void opDefinefont(Interpreter& I) {
   Object font = I.dictOperand(0);
@@ -207,11 +222,9 @@ void opDefinefont(Interpreter& I) {
     } else if (type->integer == 1) {
       const Object* cs = fontEntry(I, font, "CharStrings");
       if (!cs || cs->type != Type::Dictionary) throwError(ErrorCode::invalidfont);
-      auto& files = fontsOf(I).fileCharStrings;
-      auto fromFile = files.find(cs->dict);
-      if (fromFile != files.end()) {
+      if (auto file = fileOfCopiedFont(I, *cs, fontEntry(I, font, "Private"))) {
         handle->kind = FontKind::File;
-        handle->file = fromFile->second.file;
+        handle->file = std::move(file);
       } else {
         handle->kind = FontKind::EmbeddedType1;
       }
@@ -390,7 +403,7 @@ void FontContext::markRoots(const std::function<void(const Object&)>& mark) {
   mark(globalFontDirectory);
   mark(resources);
   mark(standardEncoding);
-  for (const auto& [store, entry] : fileCharStrings) mark(entry.charStrings);
+  for (const auto& [store, part] : fileFontParts) mark(part.dict);
 }
 
 // A restore has taken FontDirectory back to the save; the fonts in global VM defined since are

@@ -33,15 +33,16 @@ struct FontContext final : interp::Extension {
   fonts::FontMap fontMap;
   fonts::GlyphCache glyphCache;
   std::unordered_map<std::string, std::shared_ptr<const fonts::FontFile>> filesByPath;
-  // The CharStrings dictionary of every font findfont built from a file (glyph name -> glyph
-  // index in that file), with the file. A program's copy of such a font (re-encoding: every
-  // entry but FID, a new Encoding, definefont) shares the dictionary, and so draws from the file.
-  // The dictionaries are roots, so that their addresses stay theirs.
-  struct FileCharStrings {
-    interp::Object charStrings;
+  // The CharStrings dictionary (glyph name -> glyph index in the file) and the Private
+  // dictionary of every font findfont built from a file, with the file. A program's copy of such
+  // a font (re-encoding: every entry but FID, a new Encoding, definefont) shares them, and so
+  // draws from the file; a copy with its own CharStrings still shares Private. The dictionaries
+  // are roots, so that their addresses stay theirs.
+  struct FileFontPart {
+    interp::Object dict;
     std::shared_ptr<const fonts::FontFile> file;
   };
-  std::unordered_map<const interp::DictStore*, FileCharStrings> fileCharStrings;
+  std::unordered_map<const interp::DictStore*, FileFontPart> fileFontParts;
   interp::Object fontDirectory, globalFontDirectory, resources, standardEncoding;
   bool quiet = false;
   int showNesting = 0;  // shows inside BuildChar procedures
