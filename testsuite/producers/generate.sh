@@ -30,6 +30,11 @@ need_module() {  # name module
   missing "$1" "$python cannot import $2"
   return 1
 }
+need_sty() {  # name file package: true when TeX finds the file
+  kpsewhich "$2" >/dev/null 2>&1 && return 0
+  missing "$1" "$2 is not installed ($3)"
+  return 1
+}
 # name command...: runs the command (in a scratch folder) and keeps NAME.ps when it made one.
 produce() {
   name=$1
@@ -69,12 +74,10 @@ for name in "$@"; do
     matplotlib-type3|matplotlib-type42)
       need_module $name matplotlib &&
         produce $name "$python" "$sources/matplotlib_plot.py" "${name#matplotlib-type}" "$out/$name.ps" ;;
-    latex-article) need $name latex dvips && produce $name latex_to_ps article "$out/$name.ps" ;;
-    latex-tikz-shading|latex-tikz-patterns)
-      if need $name latex dvips kpsewhich; then
-        if kpsewhich tikz.sty >/dev/null; then produce $name latex_to_ps "tikz_${name#latex-tikz-}" "$out/$name.ps"
-        else missing $name "tikz.sty is not installed (texlive-pictures)"; fi
-      fi ;;
+    latex-article) need $name latex dvips kpsewhich && need_sty $name lmodern.sty "lmodern" &&
+      produce $name latex_to_ps article "$out/$name.ps" ;;
+    latex-tikz-shading|latex-tikz-patterns) need $name latex dvips kpsewhich &&
+      need_sty $name tikz.sty texlive-pictures && produce $name latex_to_ps "tikz_${name#latex-tikz-}" "$out/$name.ps" ;;
     pdftops-level2|pdftops-level3)
       need $name pdftops groff gs && produce $name pdftops_of_ms "${name#pdftops-}" "$out/$name.ps" ;;
     ps2write) need $name groff gs &&
