@@ -40,7 +40,8 @@ Color Shading::colorAt(double t) const {
   } else {
     for (size_t i = 0; i < functions.size() && i < 4; ++i) functions[i].evaluate(t, &values[i]);
   }
-  for (int i = 0; i < c.count && i < 4; ++i) c.components[i] = static_cast<float>(values[i]);
+  for (int i = 0; i < c.count && i < 4; ++i)  // 0^-1 and the like make no colour: 0
+    c.components[i] = std::isfinite(values[i]) ? static_cast<float>(values[i]) : 0.0f;
   return toDeviceRgb(c);
 }
 
@@ -51,16 +52,32 @@ struct BandPainter {
   PagePainter& painter;
   std::shared_ptr<const ClipChain> region;
   const Matrix& toDevice;
-  void fill(const Path& shadingSpacePath, Color color) {
-    painter.fillPathWithColor(region, shadingSpacePath.transformed(toDevice), graphics::FillRule::NonZero, color);
+  void fill(const Path& shadingSpacePath, Color color, graphics::FillRule rule = graphics::FillRule::NonZero) {
+    painter.fillPathWithColor(region, shadingSpacePath.transformed(toDevice), rule, color);
   }
 };
 
 double parameterAt(const Shading& s, double along) { return s.domain[0] + along * (s.domain[1] - s.domain[0]); }
 
-int bandCount(double deviceLength) {
-  if (!std::isfinite(deviceLength)) return kMaxShadingBands;
-  return std::clamp(static_cast<int>(std::ceil(deviceLength)), 1, kMaxShadingBands);
+// How many 1/255 steps the colour takes from one end of the domain to the other (the largest
+// channel's, summed over 256 samples): more bands than that would paint no new colour.
+double colorSteps(const Shading& s) {
+  constexpr int kSamples = 256;
+  double steps = 0;
+  Color last = s.colorAt(parameterAt(s, 0));
+  for (int i = 1; i <= kSamples; ++i) {
+    Color c = s.colorAt(parameterAt(s, static_cast<double>(i) / kSamples));
+    steps += 255 * std::max({std::fabs(c.r - last.r), std::fabs(c.g - last.g), std::fabs(c.b - last.b)});
+    last = c;
+  }
+  return steps;
+}
+
+// One band per device pixel of the shading's length, or per step of its colour if fewer.
+int bandCount(const Shading& s, double deviceLength) {
+  double n = std::min(deviceLength, colorSteps(s) + 1);
+  if (!std::isfinite(n)) return kMaxShadingBands;
+  return std::clamp(static_cast<int>(std::ceil(n)), 1, kMaxShadingBands);
 }
 
 // Axial: the bands are strips across the axis in shading space, from `along` a to b (0 and 1 are
@@ -93,7 +110,7 @@ void paintAxial(BandPainter& out, const Shading& s, Point lo, Point hi) {
   double a0 = std::max(0.0, aMin), a1 = std::min(1.0, aMax);
   if (a0 < a1) {
     double deviceLength = (a1 - a0) * std::hypot(out.toDevice.applyDelta(axis).x, out.toDevice.applyDelta(axis).y);
-    int n = bandCount(deviceLength);
+    int n = bandCount(s, deviceLength);
     double step = (a1 - a0) / n;
     for (int i = 0; i < n; ++i) {
       double a = a0 + i * step, b = std::min(a1, a + 2 * step);  // into the next band: no seam
@@ -103,21 +120,21 @@ void paintAxial(BandPainter& out, const Shading& s, Point lo, Point hi) {
   if (s.extend[1] && aMax > 1) out.fill(strip(1, aMax), s.colorAt(s.domain[1]));
 }
 
-Path disc(Point center, double radius) {
-  Path p;
+void appendCircle(Path& p, Point center, double radius) {
   graphics::appendArc(p, Matrix(), center, radius, 0, 360, graphics::ArcDirection::CounterClockwise);
   p.close();
-  return p;
 }
 
-// Radial: discs from the largest circle to the smallest, each painted over the last, with the
-// larger end's extension first (the whole box) and the smaller end's last (its disc).
+// Radial: bands from the largest circle to the smallest, each painted over the last, with the
+// larger end's extension first (the whole box) and the smaller end's last (its disc). A band is
+// the ring between its circle and the circle two bands further in (reaching into the next band:
+// no seam), even-odd filled; where the circles do not nest (a cone), a whole disc.
 void paintRadial(BandPainter& out, const Shading& s, Point lo, Point hi) {
   Point c0{s.coords[0], s.coords[1]}, c1{s.coords[3], s.coords[4]};
   double r0 = s.coords[2], r1 = s.coords[5];
   if (r0 < 0 || r1 < 0 || (r0 == 0 && r1 == 0)) return;
   bool growing = r1 >= r0;  // the circle at along = 1 is the larger
-  double largeEnd = growing ? 1 : 0;
+  double largeEnd = growing ? 1 : 0, smallEnd = 1 - largeEnd;
   auto circle = [&](double along, Point& center) {
     center = {c0.x + along * (c1.x - c0.x), c0.y + along * (c1.y - c0.y)};
     return r0 + along * (r1 - r0);
@@ -130,17 +147,28 @@ void paintRadial(BandPainter& out, const Shading& s, Point lo, Point hi) {
   Point unit = out.toDevice.applyDelta({1, 0}), unitY = out.toDevice.applyDelta({0, 1});
   double scale = std::max(std::hypot(unit.x, unit.y), std::hypot(unitY.x, unitY.y));
   double centerTravel = std::hypot(c1.x - c0.x, c1.y - c0.y);
-  int n = bandCount((std::fabs(r1 - r0) + centerTravel) * scale);
+  int n = bandCount(s, (std::fabs(r1 - r0) + centerTravel) * scale);
+  double step = (smallEnd - largeEnd) / n;  // from the large end towards the small one
   for (int i = 0; i < n; ++i) {
-    double along = growing ? 1 - static_cast<double>(i) / n : static_cast<double>(i) / n;
-    double mid = growing ? along - 0.5 / n : along + 0.5 / n;
-    Point center;
-    double r = circle(along, center);
-    if (r > 0) out.fill(disc(center, r), s.colorAt(parameterAt(s, mid)));
+    double along = largeEnd + i * step;
+    double inner = i + 2 <= n ? along + 2 * step : smallEnd;
+    Point center, innerCenter;
+    double r = circle(along, center), ri = circle(inner, innerCenter);
+    if (r <= 0) continue;
+    Path band;
+    appendCircle(band, center, r);
+    bool ring = ri > 0 && std::hypot(center.x - innerCenter.x, center.y - innerCenter.y) + ri < r;
+    if (ring) appendCircle(band, innerCenter, ri);
+    out.fill(band, s.colorAt(parameterAt(s, along + step / 2)), ring ? graphics::FillRule::EvenOdd
+                                                                      : graphics::FillRule::NonZero);
   }
   Point center;
-  double r = circle(1 - largeEnd, center);
-  if (s.extend[growing ? 0 : 1] && r > 0) out.fill(disc(center, r), s.colorAt(parameterAt(s, 1 - largeEnd)));
+  double r = circle(smallEnd, center);
+  if (s.extend[growing ? 0 : 1] && r > 0) {
+    Path end;
+    appendCircle(end, center, r);
+    out.fill(end, s.colorAt(parameterAt(s, smallEnd)));
+  }
 }
 
 }  // namespace

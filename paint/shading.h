@@ -1,8 +1,9 @@
 // Smooth shadings (PLRM 3rd ed. 4.9.3): axial (ShadingType 2) and radial (ShadingType 3), with
 // their colours from exponential (FunctionType 2) and stitching (FunctionType 3) functions, as
 // shfill and shading patterns (PatternType 2) paint them. The shading is painted as bands of
-// constant colour one device pixel wide or less, each band reaching into the next so that
-// antialiased edges leave no seams; radial shadings as discs from the largest to the smallest.
+// constant colour one device pixel wide or less (or one 1/255 step of colour), each band reaching into the next so that
+// antialiased edges leave no seams; radial shadings as rings from the largest circle to the
+// smallest, likewise.
 #pragma once
 
 #include <memory>
