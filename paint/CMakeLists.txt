@@ -15,6 +15,7 @@ target_link_libraries(sinew_paint PUBLIC sinew_graphics)
 add_executable(sinew_paint_tests
   tests/color_test.cpp
   tests/image_decode_test.cpp
+  tests/shading_test.cpp
   tests/tiling_test.cpp
 )
 target_link_libraries(sinew_paint_tests PRIVATE sinew_paint GTest::gtest_main)

@@ -1,0 +1,108 @@
+// Shadings: the functions' values (exponential, stitching with reversed Encode, Range), and what
+// painting an axial and a radial shading appends: bands of the right colours, no more than the
+// colour has steps, inside the painted box.
+#include <gtest/gtest.h>
+
+#include "graphics/path_ops.h"
+#include "paint/shading.h"
+
+namespace sinew::paint {
+namespace {
+
+ShadingFunction exponential(std::vector<double> c0, std::vector<double> c1, double n) {
+  ShadingFunction f;
+  f.c0 = std::move(c0);
+  f.c1 = std::move(c1);
+  f.exponent = n;
+  return f;
+}
+
+TEST(ShadingFunction, ExponentialInterpolatesWithItsExponent) {
+  double out[2];
+  exponential({0, 1}, {1, 0}, 2).evaluate(0.5, out);
+  EXPECT_DOUBLE_EQ(out[0], 0.25);
+  EXPECT_DOUBLE_EQ(out[1], 0.75);
+  exponential({0}, {1}, 1).evaluate(7, out);  // clipped to the domain
+  EXPECT_DOUBLE_EQ(out[0], 1);
+}
+
+TEST(ShadingFunction, StitchingPicksTheSubdomainAndEncodes) {
+  ShadingFunction f;
+  f.type = 3;
+  f.functions = {exponential({0}, {1}, 1), exponential({10}, {20}, 1)};
+  f.bounds = {0.5};
+  f.encode = {0, 1, 1, 0};  // the second function runs backwards
+  double out[1];
+  f.evaluate(0.25, out);
+  EXPECT_DOUBLE_EQ(out[0], 0.5);
+  f.evaluate(0.75, out);
+  EXPECT_DOUBLE_EQ(out[0], 15);
+  f.evaluate(1, out);
+  EXPECT_DOUBLE_EQ(out[0], 10);
+  f.range = {0, 12};
+  f.evaluate(0.75, out);
+  EXPECT_DOUBLE_EQ(out[0], 12);
+}
+
+Shading grayShading(int type, std::initializer_list<double> coords) {
+  Shading s;
+  s.type = type;
+  std::copy(coords.begin(), coords.end(), s.coords);
+  s.space.family = ColorSpaceFamily::DeviceGray;
+  s.space.count = 1;
+  s.functions = {exponential({0}, {1}, 1)};
+  return s;
+}
+
+struct Painted {
+  PagePainter painter{[](size_t) {}};
+  DeviceGraphicsState state;
+  Painted() {
+    painter.device.widthPixels = painter.device.heightPixels = 100;
+    painter.resetPage();
+  }
+  const graphics::FillItem& fill(size_t i) const { return std::get<graphics::FillItem>(painter.page.items.at(i)); }
+};
+
+TEST(PaintShading, AxialBandsGoFromTheStartColourToTheEnd) {
+  Painted p;
+  Path area;
+  graphics::appendRect(area, Matrix(), 0, 0, 100, 100);
+  paintShading(p.painter, grayShading(2, {0, 0, 100, 0}), Matrix(), p.state, area, graphics::FillRule::NonZero);
+  ASSERT_EQ(p.painter.page.items.size(), 100u);  // one per pixel: fewer than 256 colour steps
+  EXPECT_LT(p.fill(0).color.r, 0.01f);
+  EXPECT_GT(p.fill(99).color.r, 0.99f);
+  Point lo, hi;
+  ASSERT_TRUE(p.fill(50).path.bounds(lo, hi));
+  EXPECT_NEAR(lo.x, 50, 1e-9);
+  EXPECT_NEAR(hi.x, 52, 1e-9);  // reaches into the next band
+}
+
+TEST(PaintShading, NoMoreBandsThanColourSteps) {
+  Painted p;
+  Shading s = grayShading(2, {0, 0, 100, 0});
+  s.functions = {exponential({0.5}, {0.5}, 1)};  // one colour
+  Path area;
+  graphics::appendRect(area, Matrix(), 0, 0, 100, 100);
+  paintShading(p.painter, s, Matrix(), p.state, area, graphics::FillRule::NonZero);
+  EXPECT_EQ(p.painter.page.items.size(), 1u);
+}
+
+TEST(PaintShading, RadialRingsGoFromTheOutsideIn) {
+  Painted p;
+  Path area;
+  graphics::appendRect(area, Matrix(), 0, 0, 100, 100);
+  paintShading(p.painter, grayShading(3, {50, 50, 0, 50, 50, 40}), Matrix(), p.state, area,
+               graphics::FillRule::NonZero);
+  ASSERT_GE(p.painter.page.items.size(), 2u);
+  const auto& outer = p.fill(0);
+  EXPECT_GT(outer.color.r, 0.95f);  // the large circle is the end colour, painted first
+  EXPECT_EQ(outer.rule, graphics::FillRule::EvenOdd);
+  Point lo, hi;
+  ASSERT_TRUE(outer.path.bounds(lo, hi));
+  EXPECT_NEAR(hi.x - lo.x, 80, 0.5);
+  EXPECT_LT(p.fill(p.painter.page.items.size() - 1).color.r, 0.05f);
+}
+
+}  // namespace
+}  // namespace sinew::paint
