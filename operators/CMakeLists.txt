@@ -21,6 +21,7 @@ add_library(sinew_operators
   paint.cpp
   path.cpp
   pattern.cpp
+  shading.cpp
   relational.cpp
   resource_forall.cpp
   show.cpp

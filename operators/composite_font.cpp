@@ -517,8 +517,6 @@ const OperatorDef kCompositeFontOperators[] = {
 
 void registerCompositeFontOperators(Interpreter& I) {
   I.registerOperators(kCompositeFontOperators);
-  for (const char* name : {"StandardEncoding", "ISOLatin1Encoding"})
-    defineResourceInstance(I, "Encoding", I.vm.name(name), *dictFind(I.systemdict.dict, I.vm.name(name)));
   registerCMapOperators(I);
   registerResourceForall(I);
 }

@@ -85,7 +85,10 @@ Object dictionaryForFile(Interpreter& I, const std::string& fontName,
   int64_t index = 0;
   for (const auto& g : file->glyphNames()) dictPut(I.vm, cs.dict, nameObject(I, g), Object::makeInt(index++));
   put(I, d, "CharStrings", cs);
-  put(I, d, "Private", I.vm.newDict(4));
+  Object priv = I.vm.newDict(4);
+  put(I, d, "Private", priv);
+  fc.fileFontParts[cs.dict] = {cs, file};
+  fc.fileFontParts[priv.dict] = {priv, file};
   auto handle = std::make_shared<FontHandle>();
   handle->kind = FontKind::File;
   handle->file = file;
@@ -110,7 +113,23 @@ std::string keyText(Interpreter& I, const Object& key) {
   throwError(ErrorCode::typecheck);
 }
 
+// A defined font by (normalized) key: FontDirectory, which a restore takes back to what it held
+// at the save, then GlobalFontDirectory, which no restore touches.
+const Object* definedFont(FontContext& fc, const Object& key) {
+  if (const Object* f = dictFind(fc.fontDirectory.dict, key)) return f;
+  return dictFind(fc.globalFontDirectory.dict, key);
+}
+
+
 }  // namespace
+
+// Enters a font under a (normalized) key, as Ghostscript's definefont: in FontDirectory, and in
+// GlobalFontDirectory too when the font is in global VM.
+void enterFont(Interpreter& I, const Object& key, const Object& font) {
+  auto& fc = fontsOf(I);
+  dictPut(I.vm, fc.fontDirectory.dict, key, font);
+  if (font.dict->global) dictPut(I.vm, fc.globalFontDirectory.dict, key, font);
+}
 
 Object categoryDict(Interpreter& I, const Object& category) {
   auto& fc = fontsOf(I);
@@ -147,7 +166,7 @@ Object fontIdObject(Interpreter& I, std::shared_ptr<FontHandle> handle) {
 Object findFont(Interpreter& I, const Object& key) {
   auto& fc = fontsOf(I);
   Object k = normalizeKey(I.vm, key);
-  if (const Object* f = dictFind(fc.fontDirectory.dict, k)) return *f;
+  if (const Object* f = definedFont(fc, k)) return *f;
   std::string name = keyText(I, key);
   auto path = fc.fontMap.findFontFile(name);
   std::string loadedName = name;
@@ -158,16 +177,17 @@ Object findFont(Interpreter& I, const Object& key) {
     path = fc.fontMap.findFontFile(substitute);
     if (!path) throwError(ErrorCode::invalidfont);
     Object known = Object::makeName(I.vm.names.intern(substitute), false);
-    if (const Object* f = dictFind(fc.fontDirectory.dict, known)) {
-      dictPut(I.vm, fc.fontDirectory.dict, k, *f);
-      return *f;
+    if (const Object* f = definedFont(fc, known)) {
+      Object font = *f;
+      enterFont(I, k, font);
+      return font;
     }
   }
   auto file = loadFontFile(I, *path);
   if (!file) throwError(ErrorCode::invalidfont);
   Object d = dictionaryForFile(I, loadedName, file);
-  dictPut(I.vm, fc.fontDirectory.dict, Object::makeName(I.vm.names.intern(loadedName), false), d);
-  dictPut(I.vm, fc.fontDirectory.dict, k, d);
+  enterFont(I, Object::makeName(I.vm.names.intern(loadedName), false), d);
+  enterFont(I, k, d);
   return d;
 }
 
@@ -196,6 +216,19 @@ void opFindfont(Interpreter& I) {
   I.operand(0) = findFont(I, key);
 }
 
+// The file of the font a Type 1 dictionary was copied from, when it shares that font's
+// CharStrings or Private dictionary; null for a font of the program's own.
+std::shared_ptr<const fonts::FontFile> fileOfCopiedFont(Interpreter& I, const Object& charStrings,
+                                                        const Object* priv) {
+  const auto& parts = fontsOf(I).fileFontParts;
+  for (const Object* d : {&charStrings, priv}) {
+    if (!d || d->type != Type::Dictionary) continue;
+    auto it = parts.find(d->dict);
+    if (it != parts.end()) return it->second.file;
+  }
+  return nullptr;
+}
+
 // key font definefont font
 void opDefinefont(Interpreter& I) {
   Object font = I.dictOperand(0);
@@ -217,7 +250,12 @@ void opDefinefont(Interpreter& I) {
     } else if (type->integer == 1) {
       const Object* cs = fontEntry(I, font, "CharStrings");
       if (!cs || cs->type != Type::Dictionary) throwError(ErrorCode::invalidfont);
-      handle->kind = FontKind::EmbeddedType1;
+      if (auto file = fileOfCopiedFont(I, *cs, fontEntry(I, font, "Private"))) {
+        handle->kind = FontKind::File;
+        handle->file = std::move(file);
+      } else {
+        handle->kind = FontKind::EmbeddedType1;
+      }
     } else if (type->integer == 42) {
       handle->kind = FontKind::Type42;
       handle->sfnt = openType42Program(I, font);
@@ -232,8 +270,7 @@ void opDefinefont(Interpreter& I) {
     checkWritable(font);
     dictPut(I.vm, font.dict, nameObject(I, "FID"), fontIdObject(I, handle));
   }
-  auto& fc = fontsOf(I);
-  dictPut(I.vm, fc.fontDirectory.dict, normalizeKey(I.vm, key), font);
+  enterFont(I, normalizeKey(I.vm, key), font);
   font.dict->access = Access::ReadOnly;
   I.pop(2);
   I.push(font);
@@ -242,7 +279,10 @@ void opDefinefont(Interpreter& I) {
 // key undefinefont -
 void opUndefinefont(Interpreter& I) {
   Object key = I.operand(0);
-  dictRemove(I.vm, fontsOf(I).fontDirectory.dict, normalizeKey(I.vm, key));
+  auto& fc = fontsOf(I);
+  Object k = normalizeKey(I.vm, key);
+  dictRemove(I.vm, fc.fontDirectory.dict, k);
+  dictRemove(I.vm, fc.globalFontDirectory.dict, k);
   I.pop();
 }
 
@@ -345,8 +385,12 @@ void opDefineresource(Interpreter& I) {
 // key category undefineresource -
 void opUndefineresource(Interpreter& I) {
   Object category = I.operand(0), key = I.operand(1);
-  Object d = isFontCategory(I, category) ? fontsOf(I).fontDirectory : categoryDict(I, category);
-  dictRemove(I.vm, d.dict, normalizeKey(I.vm, key));
+  if (isFontCategory(I, category)) {
+    I.pop();
+    opUndefinefont(I);
+    return;
+  }
+  dictRemove(I.vm, categoryDict(I, category).dict, normalizeKey(I.vm, key));
   I.pop(2);
 }
 
@@ -356,7 +400,7 @@ void opResourcestatus(Interpreter& I) {
   bool found;
   if (isFontCategory(I, category)) {
     auto& fc = fontsOf(I);
-    found = dictFind(fc.fontDirectory.dict, normalizeKey(I.vm, key)) ||
+    found = definedFont(fc, normalizeKey(I.vm, key)) ||
             (key.type == Type::Name && fc.fontMap.findFontFile(I.vm.names.text(key.name)));
   } else {
     found = dictFind(categoryDict(I, category).dict, normalizeKey(I.vm, key)) != nullptr;
@@ -385,8 +429,18 @@ const OperatorDef kFontOperators[] = {
 
 void FontContext::markRoots(const std::function<void(const Object&)>& mark) {
   mark(fontDirectory);
+  mark(globalFontDirectory);
   mark(resources);
   mark(standardEncoding);
+  for (const auto& [store, part] : fileFontParts) mark(part.dict);
+}
+
+// A restore has taken FontDirectory back to the save; the fonts in global VM defined since are
+// still defined, and FontDirectory lists them again (as Ghostscript's: a page that finds a
+// standard font inside its save leaves it in FontDirectory).
+void FontContext::onRestore(SaveStore*) {
+  for (const auto& e : globalFontDirectory.dict->entries)
+    if (e.live && !dictFind(fontDirectory.dict, e.key)) dictPut(*vm, fontDirectory.dict, e.key, e.value);
 }
 
 void setFontMessagesQuiet(Interpreter& I, bool quiet) { fontsOf(I).quiet = quiet; }
@@ -397,15 +451,27 @@ void setFontSearchPath(Interpreter& I, std::vector<std::string> directories) {
 
 void registerFontOperators(Interpreter& I) {
   auto context = std::make_unique<FontContext>();
+  context->vm = &I.vm;
   {
     Vm::GlobalScope global(I.vm, true);
-    context->fontDirectory = I.vm.newDict(64);
+    context->globalFontDirectory = I.vm.newDict(64);
+    {
+      Vm::GlobalScope local(I.vm, false);
+      context->fontDirectory = I.vm.newDict(64);
+    }
     context->resources = I.vm.newDict(16);
     context->standardEncoding = encodingArray(I, fonts::standardEncoding());
+    Object isoLatin1 = encodingArray(I, fonts::isoLatin1Encoding());
     dictPut(I.vm, I.systemdict.dict, I.vm.name("StandardEncoding"), context->standardEncoding);
-    dictPut(I.vm, I.systemdict.dict, I.vm.name("ISOLatin1Encoding"), encodingArray(I, fonts::isoLatin1Encoding()));
+    dictPut(I.vm, I.systemdict.dict, I.vm.name("ISOLatin1Encoding"), isoLatin1);
+    // The Encoding resource category holds the two (PLRM 3.9.2): /ISOLatin1Encoding /Encoding
+    // findresource, as ps2write's prologue asks.
+    Object encodings = I.vm.newDict(4);
+    dictPut(I.vm, encodings.dict, I.vm.name("StandardEncoding"), context->standardEncoding);
+    dictPut(I.vm, encodings.dict, I.vm.name("ISOLatin1Encoding"), isoLatin1);
+    dictPut(I.vm, context->resources.dict, I.vm.name("Encoding"), encodings);
     dictPut(I.vm, I.systemdict.dict, I.vm.name("FontDirectory"), context->fontDirectory);
-    dictPut(I.vm, I.systemdict.dict, I.vm.name("GlobalFontDirectory"), context->fontDirectory);
+    dictPut(I.vm, I.systemdict.dict, I.vm.name("GlobalFontDirectory"), context->globalFontDirectory);
   }
   I.addExtension(typeid(FontContext), std::move(context));
   I.registerOperators(kFontOperators);

@@ -43,10 +43,22 @@ struct FontContext final : interp::Extension {
   fonts::FontMap fontMap;
   fonts::GlyphCache glyphCache;
   std::unordered_map<std::string, std::shared_ptr<const fonts::FontFile>> filesByPath;
-  interp::Object fontDirectory, resources, standardEncoding;
+  // The CharStrings dictionary (glyph name -> glyph index in the file) and the Private
+  // dictionary of every font findfont built from a file, with the file. A program's copy of such
+  // a font (re-encoding: every entry but FID, a new Encoding, definefont) shares them, and so
+  // draws from the file; a copy with its own CharStrings still shares Private. The dictionaries
+  // are roots, so that their addresses stay theirs.
+  struct FileFontPart {
+    interp::Object dict;
+    std::shared_ptr<const fonts::FontFile> file;
+  };
+  std::unordered_map<const interp::DictStore*, FileFontPart> fileFontParts;
+  interp::Object fontDirectory, globalFontDirectory, resources, standardEncoding;
   bool quiet = false;
   int showNesting = 0;  // shows inside BuildChar procedures
   void markRoots(const std::function<void(const interp::Object&)>& mark) override;
+  void onRestore(interp::SaveStore* save) override;
+  interp::Vm* vm = nullptr;
 };
 
 FontContext& fontsOf(interp::Interpreter& I);
@@ -56,6 +68,9 @@ graphics::Matrix fontMatrixOf(interp::Interpreter& I, const interp::Object& font
 std::shared_ptr<FontHandle> fontHandleOf(interp::Interpreter& I, const interp::Object& font);
 
 interp::Object fontIdObject(interp::Interpreter& I, std::shared_ptr<FontHandle> handle);
+// Enters a font under a (normalized) key, as definefont does: in FontDirectory, and in
+// GlobalFontDirectory too when the font is in global VM.
+void enterFont(interp::Interpreter& I, const interp::Object& key, const interp::Object& font);
 
 // Resources (PLRM 3.9) by category name: the category's dictionary (made on first use), an
 // instance (undefinedresource when there is none), and a definition without checks.
@@ -74,10 +89,14 @@ std::shared_ptr<const fonts::SfntFace> openType42Program(interp::Interpreter& I,
 std::shared_ptr<const fonts::CffFace> cffProgramOf(interp::Interpreter& I, const interp::Object& font);
 // CharStrings name -> glyph index of a Type 42 or FontType 2 font; 0 (.notdef) when absent.
 unsigned glyphIndexOfName(interp::Interpreter& I, const interp::Object& font, const interp::Object& glyphName);
-// The advance the font's Metrics dictionary gives the glyph (glyph space), if any. Its side
-// bearings are not applied (gs moves the outline by them before hinting).
-std::optional<graphics::Point> metricsAdvance(interp::Interpreter& I, const interp::Object& font,
-                                              const interp::Object& glyphName);
+// What the font's /Metrics dictionary says of a glyph (glyph space): its advance, and for the
+// array forms ([sbx wx], [sbx sby wx wy]) its side bearing; nullopt when it says nothing.
+struct GlyphMetrics {
+  graphics::Point advance;
+  std::optional<graphics::Point> sideBearing;
+};
+std::optional<GlyphMetrics> metricsOverride(interp::Interpreter& I, const interp::Object& font,
+                                            const interp::Object& glyphName);
 // CIDFontType 2: the glyph index of `cid` through the CIDFont's CIDMap (a dictionary, or a
 // string / array of strings of GDBytes-byte big-endian entries); no CIDMap, or an integer one
 // (as in gs, whatever the integer), maps a CID to itself, and a CID past the map gives 0.

@@ -81,18 +81,21 @@ unsigned glyphIndexOfName(Interpreter& I, const Object& font, const Object& glyp
   return static_cast<unsigned>(value->integer);
 }
 
-std::optional<graphics::Point> metricsAdvance(Interpreter& I, const Object& font, const Object& glyphName) {
+std::optional<GlyphMetrics> metricsOverride(Interpreter& I, const Object& font, const Object& glyphName) {
   const Object* metrics = entry(I, font, "Metrics");
   if (!metrics || metrics->type != Type::Dictionary) return std::nullopt;
   const Object* m = dictFind(metrics->dict, normalizeKey(I.vm, glyphName));
   if (!m) return std::nullopt;
   // A number is the width; [sbx wx] carries it second, [sbx sby wx wy] third and fourth.
-  if (m->isNumber()) return graphics::Point{m->number(), 0};
+  if (m->isNumber()) return GlyphMetrics{{m->number(), 0}, std::nullopt};
   if (!m->isArrayLike() || (m->size != 2 && m->size != 4)) throwError(ErrorCode::invalidfont);
-  for (uint32_t i = 0; i < m->size; ++i)
+  double v[4] = {0, 0, 0, 0};
+  for (uint32_t i = 0; i < m->size; ++i) {
     if (!arrayData(*m)[i].isNumber()) throwError(ErrorCode::typecheck);
-  if (m->size == 2) return graphics::Point{arrayData(*m)[1].number(), 0};
-  return graphics::Point{arrayData(*m)[2].number(), arrayData(*m)[3].number()};
+    v[i] = arrayData(*m)[i].number();
+  }
+  if (m->size == 2) return GlyphMetrics{{v[1], 0}, graphics::Point{v[0], 0}};
+  return GlyphMetrics{{v[2], v[3]}, graphics::Point{v[0], v[1]}};
 }
 
 unsigned cidToGlyphIndex(Interpreter& I, const Object& cidFont, unsigned cid) {
@@ -192,15 +195,6 @@ Object cffFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::CffF
   return d;
 }
 
-Object resourceCategory(Interpreter& I, std::string_view name) {
-  auto& fc = fontsOf(I);
-  Object key = I.vm.name(name);
-  if (const Object* d = dictFind(fc.resources.dict, key)) return *d;
-  Object d = I.vm.newDict(16);
-  dictPut(I.vm, fc.resources.dict, key, d);
-  return d;
-}
-
 // A CID-keyed font of a CFF FontSet as a CIDFontType 0 CIDFont (the CIDFont resource the
 // descendant of a FontType 0 composite font finds): glyphs come by CID from the CffFace.
 Object cffCidFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::CffFace>& face) {
@@ -256,12 +250,12 @@ void opStartData(Interpreter& I) {
     if (opened.face->isCidKeyed()) {
       Object cidFont = cffCidFontDictionary(I, opened.face);
       cidFont.dict->access = Access::ReadOnly;
-      dictPut(I.vm, resourceCategory(I, "CIDFont").dict, name, cidFont);
+      defineResourceInstance(I, "CIDFont", name, cidFont);
       continue;
     }
     Object font = cffFontDictionary(I, opened.face);
     font.dict->access = Access::ReadOnly;
-    dictPut(I.vm, fontsOf(I).fontDirectory.dict, name, font);
+    enterFont(I, name, font);
   }
   I.endDict();
 }
@@ -287,10 +281,10 @@ void registerFontProgramOperators(Interpreter& I) {
   Object fontSetInit = I.vm.newDict(4);
   put(I, fontSetInit, "StartData", startData);
   fontSetInit.dict->access = Access::ReadOnly;
-  put(I, resourceCategory(I, "ProcSet"), "FontSetInit", fontSetInit);
+  put(I, categoryDict(I, I.vm.name("ProcSet")), "FontSetInit", fontSetInit);
   // The font types this interpreter builds: `42 /FontType resourcestatus` is how matplotlib's
   // prologue asks for a TrueType rasterizer.
-  Object fontTypes = resourceCategory(I, "FontType");
+  Object fontTypes = categoryDict(I, I.vm.name("FontType"));
   for (int64_t type : {1, 2, 3, 42}) dictPut(I.vm, fontTypes.dict, Object::makeInt(type), Object::makeInt(type));
 }
 

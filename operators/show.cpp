@@ -86,6 +86,7 @@ struct GlyphOutline {
   // A TrueType glyph, which FreeType scales and hints at each glyph matrix as Ghostscript has it.
   const fonts::SfntFace* sfnt = nullptr;
   unsigned glyphIndex = 0;
+  std::optional<Point> sideBearing;  // glyph space, when the charstring says it (hsbw, sbw)
 };
 
 Object glyphNameFor(Interpreter& I, const ShowJob& job, int code) {
@@ -133,23 +134,46 @@ GlyphOutline embeddedType1Glyph(Interpreter& I, const Object& font, const Object
   }
   fonts::Type1GlyphResult r = fonts::interpretCharstring(*bytes, ctx);
   if (r.status != fonts::Type1Status::Ok) throwError(ErrorCode::invalidfont);
-  return {std::move(r.path), r.advance};
-}
-
-// Type 42 and FontType 2: CharStrings gives the glyph index, Metrics may replace the width.
-GlyphOutline indexedGlyph(Interpreter& I, const FontHandle& handle, const Object& font, const Object& name) {
-  unsigned index = glyphIndexOfName(I, font, name);
-  fonts::Glyph glyph = handle.sfnt ? handle.sfnt->loadGlyph(index) : handle.cff->loadGlyph(index);
-  GlyphOutline outline{std::move(glyph.outline), {glyph.advanceX, 0}, handle.sfnt.get(), index};
-  if (std::optional<Point> advance = metricsAdvance(I, font, name)) outline.advance = *advance;
+  // Ghostscript takes the advance from FreeType's Type 1 driver, which rounds the hsbw/sbw
+  // width to whole glyph units (FIXED_TO_INT in t1gload.c): 277.8 (2778 10 div) is 278.
+  Point advance = {std::floor(r.advance.x + 0.5), std::floor(r.advance.y + 0.5)};
+  GlyphOutline outline{std::move(r.path), advance};
+  outline.sideBearing = r.sideBearing;
   return outline;
 }
 
+// A font's /Metrics entry for the glyph overrides its advance, in glyph space (PLRM 5.9.2
+// "Changes to Existing Fonts"); dvips writes the widths TeX set the text with there. A new side
+// bearing moves the outline when its own is known (Type 1 charstrings; not TrueType or CFF).
+void applyMetrics(Interpreter& I, const Object& font, const Object& name, GlyphOutline& glyph) {
+  std::optional<GlyphMetrics> metrics = metricsOverride(I, font, name);
+  if (!metrics) return;
+  glyph.advance = metrics->advance;
+  if (metrics->sideBearing && glyph.sideBearing) {
+    Point shift = *metrics->sideBearing - *glyph.sideBearing;
+    glyph.path = glyph.path.transformed(Matrix::translation(shift.x, shift.y));
+  }
+}
+
+// Type 42 and FontType 2: CharStrings gives the glyph index.
+GlyphOutline indexedGlyph(Interpreter& I, const FontHandle& handle, const Object& font, const Object& name) {
+  unsigned index = glyphIndexOfName(I, font, name);
+  fonts::Glyph glyph = handle.sfnt ? handle.sfnt->loadGlyph(index) : handle.cff->loadGlyph(index);
+  return {std::move(glyph.outline), {glyph.advanceX, 0}, handle.sfnt.get(), index};
+}
+
 GlyphOutline outlineGlyph(Interpreter& I, const FontHandle& handle, const Object& font, const Object& name) {
-  if (handle.kind == FontKind::EmbeddedType1) return embeddedType1Glyph(I, font, name);
-  if (handle.kind == FontKind::Type42 || handle.kind == FontKind::Cff) return indexedGlyph(I, handle, font, name);
-  auto glyph = fontsOf(I).glyphCache.get(*handle.file, I.vm.names.text(name.name));
-  return {glyph->outline, {glyph->advanceX, 0}};
+  GlyphOutline outline;
+  if (handle.kind == FontKind::EmbeddedType1) {
+    outline = embeddedType1Glyph(I, font, name);
+  } else if (handle.kind == FontKind::Type42 || handle.kind == FontKind::Cff) {
+    outline = indexedGlyph(I, handle, font, name);
+  } else {
+    auto glyph = fontsOf(I).glyphCache.get(*handle.file, I.vm.names.text(name.name));
+    outline = {glyph->outline, {glyph->advanceX, 0}};
+  }
+  applyMetrics(I, font, name, outline);
+  return outline;
 }
 
 // The glyph -> device matrix for a glyph drawn at the cursor.
