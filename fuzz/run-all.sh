@@ -9,6 +9,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${SINEW_FUZZ_BUILD:-$root/build-fuzz}
 work=${SINEW_FUZZ_WORK:-$build/fuzz-work}
 corpus_ps=${SINEW_CORPUS_PS:-$(cd "$(dirname "$0")/../.." && pwd)/shared/corpus/ps}
+# The same allowed third-party leaks as the sanitizer test run (fontconfig's configuration).
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tools/lsan.supp:print_suppressions=0}
 
 if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
