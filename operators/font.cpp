@@ -157,6 +157,8 @@ void defineResourceInstance(Interpreter& I, const char* category, const Object& 
 Object fontIdObject(Interpreter& I, std::shared_ptr<FontHandle> handle) {
   auto* store = I.vm.newExternal<FontIdStore>();
   store->handle = std::move(handle);
+  // A TrueType or CFF program counts against the memory budget with its FID (byteSize).
+  I.vm.account(store->handle->programBytes());
   Object o;
   o.type = Type::FontID;
   o.external = store;

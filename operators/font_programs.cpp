@@ -138,16 +138,6 @@ unsigned cidToGlyphIndex(Interpreter& I, const Object& cidFont, unsigned cid) {
 
 namespace {
 
-Object newFontId(Interpreter& I, std::shared_ptr<FontHandle> handle) {
-  auto* store = I.vm.newExternal<FontIdStore>();
-  store->handle = std::move(handle);
-  I.vm.account(store->handle->programBytes());
-  Object o;
-  o.type = Type::FontID;
-  o.external = store;
-  return o;
-}
-
 void put(Interpreter& I, const Object& d, std::string_view key, const Object& value) {
   dictPut(I.vm, d.dict, I.vm.name(key), value);
 }
@@ -170,7 +160,7 @@ void putCffProgram(Interpreter& I, const Object& d, const std::shared_ptr<const 
   auto handle = std::make_shared<FontHandle>();
   handle->kind = FontKind::Cff;
   handle->cff = face;
-  Object fid = newFontId(I, handle);
+  Object fid = fontIdObject(I, handle);
   put(I, d, "FID", fid);
   // Kept apart from FID, which a re-encoded copy drops: definefont finds the program here.
   put(I, d, ".CFFProgram", fid);
