@@ -12,6 +12,7 @@ add_library(sinew_fonts
   memory_face.cpp
   sfnt.cpp
   system_fonts.cpp
+  truetype_file.cpp
   type1_charstring.cpp
   type1_decrypt.cpp
 )

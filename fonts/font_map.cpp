@@ -8,6 +8,7 @@
 
 #include "fonts/fontmap_file.h"
 #include "fonts/system_fonts.h"
+#include "fonts/truetype_file.h"
 
 namespace sinew::fonts {
 
@@ -263,8 +264,10 @@ std::optional<std::string> FontMap::findByFileName(std::string_view fontName) co
   }
   if (auto scanned = findByFontName(stem)) return scanned;
   if (!useSystemFonts_ || stem.find('\0') != std::string_view::npos) return std::nullopt;
+  // Type 1 files sort first; a TrueType file (not one face of a collection) loads as Type 42.
   for (const SystemFontFile& file : systemFontFiles(stem)) {
-    if (file.format == "Type 1") return file.path;
+    if (file.format == "Type 1" || (file.format == "TrueType" && file.faceIndex == 0 && looksLikeTrueTypeFile(file.path)))
+      return file.path;
   }
   return std::nullopt;
 }

@@ -1,4 +1,4 @@
-// Where the fonts are: PostScript font names -> Type 1 files on disk.
+// Where the fonts are: PostScript font names -> Type 1 (or TrueType) files on disk.
 //
 // The 35 standard PostScript fonts are served by the URW clones (fonts-urw-base35),
 // mapped exactly as Ghostscript 10's Resource/Init/Fontmap.GS maps them (Courier ->
@@ -33,8 +33,9 @@ std::optional<std::string_view> urwNameFor(std::string_view fontName);
 //     in each search directory, or else any Type 1 file there whose /FontName is the font's
 //     (Ghostscript scans FONTPATH folders for FontNames, so a file's own name does not matter);
 //  3. the fonts installed on the system, through fontconfig, by PostScript name (unless turned
-//     off): that is where the URW standard fonts are found on an ordinary install.
-// Only Type 1 font files are returned for now: the loader reads no other format.
+//     off): that is where the URW standard fonts are found on an ordinary install. Type 1
+//     files are preferred; a TrueType file is returned too (findfont makes it a Type 42 font,
+//     as gs does); other formats (CFF OpenType, collections) are not.
 class FontMap {
  public:
   FontMap() = default;

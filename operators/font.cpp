@@ -11,6 +11,7 @@
 #include "fonts/encodings.h"
 #include "fonts/font_file.h"
 #include "fonts/font_map.h"
+#include "fonts/truetype_file.h"
 #include "interp/dict.h"
 #include "operators/cmap.h"
 #include "operators/composite_font.h"
@@ -185,9 +186,14 @@ Object findFont(Interpreter& I, const Object& key) {
       return font;
     }
   }
-  auto file = loadFontFile(I, *path);
-  if (!file) throwError(ErrorCode::invalidfont);
-  Object d = dictionaryForFile(I, loadedName, file);
+  Object d;
+  if (fonts::looksLikeTrueTypeFile(*path)) {
+    d = trueTypeFileFont(I, *path);
+  } else {
+    auto file = loadFontFile(I, *path);
+    if (!file) throwError(ErrorCode::invalidfont);
+    d = dictionaryForFile(I, loadedName, file);
+  }
   enterFont(I, Object::makeName(I.vm.names.intern(loadedName), false), d);
   enterFont(I, k, d);
   return d;

@@ -85,6 +85,9 @@ void registerShowOperators(interp::Interpreter&);
 // The TrueType program of a Type 42 font dictionary (sfnts, GlyphDirectory); invalidfont when
 // it is missing or malformed.
 std::shared_ptr<const fonts::SfntFace> openType42Program(interp::Interpreter& I, const interp::Object& font);
+// The Type 42 font dictionary of a TrueType file, as gs's findfont builds one (gs_ttf.ps):
+// sfnts, CharStrings and Encoding from the post and cmap tables, FontInfo from the name table.
+interp::Object trueTypeFileFont(interp::Interpreter& I, const std::string& path);
 // The CFF program a FontType 2 dictionary made by StartData carries (also in copies without FID).
 std::shared_ptr<const fonts::CffFace> cffProgramOf(interp::Interpreter& I, const interp::Object& font);
 // CharStrings name -> glyph index of a Type 42 or FontType 2 font; 0 (.notdef) when absent.

@@ -1,12 +1,15 @@
 // Font programs sinew reads through FreeType from memory (fonts/memory_face.h): FontType 42
 // (TrueType in an sfnts array, PLRM 5.8 and Adobe Technical Note 5012) as definefont meets
 // it, and CFF FontSets (FontType 2, Technical Note 5176) as the FontSetInit ProcSet's
-// StartData reads them. Also the glyph lookups of these fonts: CharStrings name -> glyph
+// StartData reads them, and TrueType files that findfont finds on the system, which become
+// Type 42 fonts as in Ghostscript. Also the glyph lookups of these fonts: CharStrings name -> glyph
 // index, Metrics, and the CIDMap of CIDFontType 2 fonts for composite fonts.
 #include <algorithm>
 
 #include "fonts/memory_face.h"
+#include "fonts/encodings.h"
 #include "fonts/sfnt.h"
+#include "fonts/truetype_file.h"
 #include "interp/dict.h"
 #include "interp/stream.h"
 #include "operators/font_internal.h"
@@ -204,6 +207,50 @@ Object cffCidFontDictionary(Interpreter& I, const std::shared_ptr<const fonts::C
   return d;
 }
 
+// The sfnts strings of a whole sfnt: pieces of even length under the 65535-byte string limit,
+// the last one padded to even length (joinSfntStrings drops that byte again).
+Object sfntsArray(Interpreter& I, const std::vector<uint8_t>& sfnt) {
+  constexpr size_t kPiece = 65534;
+  size_t pieces = (sfnt.size() + kPiece - 1) / kPiece;
+  Object sfnts = I.vm.newArray(pieces);
+  for (size_t i = 0; i < pieces; ++i) {
+    size_t begin = i * kPiece, length = std::min(kPiece, sfnt.size() - begin);
+    std::string piece(reinterpret_cast<const char*>(sfnt.data() + begin), length);
+    if (piece.size() % 2) piece.push_back('\0');
+    sfnts.array->elements[i] = I.vm.newString(piece);
+  }
+  return sfnts;
+}
+
+// CharStrings and Encoding as gs's .charkeys makes them: with post names, CharStrings inverts
+// them and code c is the name of the glyph the cmap gives it; without, the Encoding is
+// ISOLatin1Encoding (StandardEncoding for a cmap other than Microsoft Unicode, where gs takes
+// a symbol encoding) and each name maps to the glyph of its code.
+void putTrueTypeGlyphNames(Interpreter& I, const Object& d, const fonts::TrueTypeFileFont& tt) {
+  Object encoding = I.vm.newArray(256);
+  Object charStrings = I.vm.newDict(std::max<size_t>(tt.glyphNames.size(), 256) + 1);
+  if (!tt.glyphNames.empty()) {
+    int64_t index = 0;
+    for (const std::string& name : tt.glyphNames) dictPut(I.vm, charStrings.dict, I.vm.name(name), Object::makeInt(index++));
+    for (int code = 0; code < 256; ++code) {
+      unsigned glyph = tt.codeGlyphs[code];
+      encoding.array->elements[code] = I.vm.name(glyph < tt.glyphNames.size() ? tt.glyphNames[glyph] : ".notdef");
+    }
+  } else {
+    const fonts::Encoding& names = tt.unicodeCmap ? fonts::isoLatin1Encoding() : fonts::standardEncoding();
+    for (int code = 0; code < 256; ++code) {
+      Object name = I.vm.name(names[code]);
+      encoding.array->elements[code] = name;
+      if (!dictFind(charStrings.dict, name)) dictPut(I.vm, charStrings.dict, name, Object::makeInt(tt.codeGlyphs[code]));
+    }
+  }
+  Object notdef = I.vm.name(".notdef");
+  if (!dictFind(charStrings.dict, notdef)) dictPut(I.vm, charStrings.dict, notdef, Object::makeInt(0));
+  charStrings.dict->access = Access::ReadOnly;
+  put(I, d, "CharStrings", charStrings);
+  put(I, d, "Encoding", encoding);
+}
+
 // Reads `count` bytes of the current file (the binary after StartData).
 std::vector<uint8_t> readCurrentFile(Interpreter& I, int64_t count) {
   Object file = I.currentFile();
@@ -253,6 +300,40 @@ void opStartData(Interpreter& I) {
 const OperatorDef kFontProgramOperators[] = {{"StartData", opStartData, 2}};
 
 }  // namespace
+
+Object trueTypeFileFont(Interpreter& I, const std::string& path) {
+  std::string error;
+  std::optional<fonts::TrueTypeFileFont> tt = fonts::readTrueTypeFile(path, error);
+  if (!tt) throwError(ErrorCode::invalidfont);
+  Vm::GlobalScope global(I.vm, true);
+  Object d = I.vm.newDict(16);
+  put(I, d, "FontName", I.vm.newString(tt->postScriptName));
+  put(I, d, "FontType", Object::makeInt(42));
+  put(I, d, "PaintType", Object::makeInt(0));
+  put(I, d, "FontMatrix", realArray(I, {1, 0, 0, 1, 0, 0}));
+  put(I, d, "FontBBox", realArray(I, {tt->bbox[0], tt->bbox[1], tt->bbox[2], tt->bbox[3]}));
+  Object info = I.vm.newDict(8);
+  put(I, info, "FamilyName", I.vm.newString(tt->familyName));
+  put(I, info, "FullName", I.vm.newString(tt->fullName));
+  put(I, info, "Notice", I.vm.newString(tt->notice));
+  put(I, info, "Version", I.vm.newString(tt->version));
+  put(I, info, "ItalicAngle", Object::makeReal(static_cast<float>(tt->italicAngle)));
+  put(I, info, "isFixedPitch", Object::makeBool(tt->isFixedPitch));
+  put(I, info, "UnderlinePosition", Object::makeReal(static_cast<float>(tt->underlinePosition)));
+  put(I, info, "UnderlineThickness", Object::makeReal(static_cast<float>(tt->underlineThickness)));
+  put(I, d, "FontInfo", info);
+  putTrueTypeGlyphNames(I, d, *tt);
+  put(I, d, "sfnts", sfntsArray(I, tt->sfnt));
+  put(I, d, "PathLoad", I.vm.newString(path));
+  auto handle = std::make_shared<FontHandle>();
+  handle->kind = FontKind::Type42;
+  fonts::SfntFace::Result opened = fonts::SfntFace::fromMemory(std::move(tt->sfnt));
+  if (!opened.face) throwError(ErrorCode::invalidfont);
+  handle->sfnt = std::move(opened.face);
+  put(I, d, "FID", fontIdObject(I, handle));
+  d.dict->access = Access::ReadOnly;
+  return d;
+}
 
 std::shared_ptr<const fonts::CffFace> cffProgramOf(Interpreter& I, const Object& font) {
   const Object* program = entry(I, font, ".CFFProgram");
