@@ -42,6 +42,7 @@ struct ImageItem {
   std::vector<uint8_t> samples;
   Matrix imageToDevice;
   bool isMask = false;         // imagemask: samples are 0/255 alpha, painted in `color`
+  bool glyphMask = false;      // an imagemask a Type 3 glyph painted (antialiased as text)
   Color color;
   bool interpolate = false;
   ClipId clip = 0;

@@ -80,6 +80,9 @@ void defineResourceInstance(interp::Interpreter& I, const char* category, const 
                             const interp::Object& instance);
 
 void registerShowOperators(interp::Interpreter&);
+// True while a Type 3 font's BuildGlyph or BuildChar paints a glyph (image.cpp marks such an
+// imagemask so that the rasterizer antialiases it as text).
+bool insideType3Glyph(interp::Interpreter& I);
 
 // ---- font programs read through FreeType (font_programs.cpp) ----
 // The TrueType program of a Type 42 font dictionary (sfnts, GlyphDirectory); invalidfont when

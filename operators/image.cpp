@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "interp/dict.h"
+#include "operators/font_internal.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
 #include "operators/paint.h"
@@ -73,6 +74,7 @@ void finishImage(Interpreter& I, ImageJob& j) {
   }
   item.imageToDevice = *toDevice;
   item.interpolate = j.interpolate;
+  item.glyphMask = j.isMask && insideType3Glyph(I);
   item.color = g.gs.deviceColor;
   g.addImage(std::move(item));
 }

@@ -66,17 +66,29 @@ class DiscardCapture final : public PaintCapture {
   void fill(const Path&, graphics::FillRule, Color, const std::shared_ptr<const ClipChain>&) override {}
 } discardCapture;
 
-// The show job whose BuildGlyph or BuildChar runs innermost: setcharwidth and setcachedevice
-// give its glyph's width. Found on the execution stack, so each interpreter has its own.
-ShowJob* innermostType3Job(Interpreter& I) {
+// The show job whose BuildGlyph or BuildChar runs innermost, or null: setcharwidth and
+// setcachedevice give its glyph's width. Found on the execution stack, so each interpreter has
+// its own.
+ShowJob* findInnermostType3Job(Interpreter& I) {
   auto& es = I.execStack();
   for (size_t i = es.size(); i-- > 0;) {
     if (es[i].type != Type::Internal) continue;
     auto* job = dynamic_cast<ShowJob*>(es[i].external);
     if (job && job->inType3) return job;
   }
+  return nullptr;
+}
+
+ShowJob* innermostType3Job(Interpreter& I) {
+  if (ShowJob* job = findInnermostType3Job(I)) return job;
   throwError(ErrorCode::undefined);
 }
+
+}  // namespace
+
+bool insideType3Glyph(Interpreter& I) { return findInnermostType3Job(I) != nullptr; }
+
+namespace {
 
 const ShownGlyph& currentGlyph(const ShowJob& job) { return job.glyphs[job.index]; }
 

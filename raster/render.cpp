@@ -169,8 +169,29 @@ class ImageSampler {
   BlendSpace space_;
 };
 
+// The samples per axis of a Type 3 glyph's imagemask under antialiasing: Ghostscript's text
+// antialiasing (TextAlphaBits=4) draws a glyph into its cache at 4 times the resolution and
+// reduces it to 4-bit alpha, so a thin stroke of a bitmap font shows grey where centre
+// sampling would drop it (dvips's PK fonts).
+constexpr int kGlyphMaskSamples = 4;
+
+// The share of the kGlyphMaskSamples² points of device pixel (x, y) that fall on painting
+// samples of the mask, 0-255.
+unsigned glyphMaskAlpha(const ImageSampler& sampler, const graphics::Matrix& inverse, int x, int y,
+                        double width, double height) {
+  unsigned painted = 0;
+  for (int j = 0; j < kGlyphMaskSamples; ++j) {
+    for (int i = 0; i < kGlyphMaskSamples; ++i) {
+      graphics::Point uv = inverse.apply({x + (i + 0.5) / kGlyphMaskSamples, y + (j + 0.5) / kGlyphMaskSamples});
+      if (uv.x >= 0 && uv.x < width && uv.y >= 0 && uv.y < height && sampler.nearestAlpha(uv.x, uv.y) >= 128)
+        ++painted;
+    }
+  }
+  return (painted * 255 + kGlyphMaskSamples * kGlyphMaskSamples / 2) / (kGlyphMaskSamples * kGlyphMaskSamples);
+}
+
 // Every device pixel whose centre maps inside the image takes the sample there (as Ghostscript
-// does, images are not antialiased at their edges).
+// does, images are not antialiased at their edges); a glyph's mask is sampled finer, above.
 void paintImage(const PreparedPage& prepared, const ImageItem& image, IntRect area,
                 BandWorker& worker) {
   const ClipMask* mask = worker.masks.mask(image.clip, area, worker.rasterizer);
@@ -180,11 +201,17 @@ void paintImage(const PreparedPage& prepared, const ImageItem& image, IntRect ar
   const ImageSampler sampler(image, prepared.space);
   const Pixel16 maskColor = toBlendSpace(image.color, prepared.space);
   const double width = image.width, height = image.height;
+  const bool sampleGlyph = image.isMask && image.glyphMask && !image.interpolate && prepared.options.antialias;
   for (int y = area.y0; y < area.y1; ++y) {
     const uint8_t* clip = mask ? mask->rowAt(area.x0, y) : nullptr;
     for (int x = area.x0; x < area.x1; ++x) {
       unsigned clipCoverage = clip ? clip[x - area.x0] : 255;
       if (clipCoverage == 0) continue;
+      if (sampleGlyph) {
+        unsigned alpha = glyphMaskAlpha(sampler, inverse, x, y, width, height);
+        if (alpha) worker.canvas.blendPixel(y, x, maskColor, (alpha * clipCoverage + 127) / 255);
+        continue;
+      }
       graphics::Point uv = inverse.apply({x + 0.5, y + 0.5});
       if (!(uv.x >= 0 && uv.x < width && uv.y >= 0 && uv.y < height)) continue;
       if (image.isMask) {

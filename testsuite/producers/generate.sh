@@ -55,6 +55,10 @@ latex_to_ps() {  # source output: latex twice (references), then dvips with Type
   cp "$sources/$1.tex" . && latex -interaction=batchmode "$1.tex" && latex -interaction=batchmode "$1.tex" &&
     dvips -q -Ppdf -o "$2" "$1.dvi"
 }
+pk_fonts_to_ps() {  # output: dvips with an empty font map, so every font is a 600-dpi PK font
+  cp "$sources/pk_fonts.tex" . && latex -interaction=batchmode pk_fonts.tex && : > empty.map &&
+    dvips -q -D 600 -u empty.map -o "$1" pk_fonts.dvi
+}
 # A PDF for poppler: Ghostscript's pdfwrite of the groff -ms article.
 pdftops_of_ms() {  # level output
   groff -ms -Tps "$sources/article.ms" > article.ps &&
@@ -78,6 +82,7 @@ for name in "$@"; do
       produce $name latex_to_ps article "$out/$name.ps" ;;
     latex-tikz-shading|latex-tikz-patterns) need $name latex dvips kpsewhich &&
       need_sty $name tikz.sty texlive-pictures && produce $name latex_to_ps "tikz_${name#latex-tikz-}" "$out/$name.ps" ;;
+    latex-pk-fonts) need $name latex dvips mktexpk mf && produce $name pk_fonts_to_ps "$out/$name.ps" ;;
     pdftops-level2|pdftops-level3)
       need $name pdftops groff gs && produce $name pdftops_of_ms "${name#pdftops-}" "$out/$name.ps" ;;
     ps2write) need $name groff gs &&
