@@ -203,6 +203,8 @@ StrokeError Applier::apply(const Request& request, std::vector<FleshItem>& out) 
   // which the slide runs off into the curvature of a neighbouring sliver (the fern in deep
   // recursion), so there only on segments at least as long as the sub-stroke is wide.
   options.followParallelCurves = true;
+  // The band of the reference thickness (|v| <= 1/2) keeps its corner tilts only where they fit.
+  options.lateralReach = request.width.maxMagnitude() / 2;
   if (&request.path != &application_.path) {
     options.parallelCurveMinLength = request.width.maxMagnitude();
   }

@@ -30,11 +30,6 @@ Point bezier(Point p0, Point c1, Point c2, Point p3, double t) {
   return p0 * (s * s * s) + c1 * (3 * s * s * t) + c2 * (3 * s * t * t) + p3 * (t * t * t);
 }
 
-Point rotate(Point v, double radians) {
-  double c = std::cos(radians), s = std::sin(radians);
-  return {v.x * c - v.y * s, v.x * s + v.y * c};
-}
-
 }  // namespace
 
 Point DefinitionFrame::toUV(Point p) const {
@@ -298,41 +293,57 @@ std::vector<Interval> crossSection(const std::vector<Polyline>& uvLines, double 
   return intervals;
 }
 
-// The part of a joint at radius r beyond the chord between the two normals (the flesh itself
-// already spans the chord), with the given orientation (+1 counter-clockwise). At the closing
-// corner of a closed subpath, the whole sector from the corner point.
-void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientation) {
+enum class WedgeHalf { In, Out };
+
+// The half, on the in- or out-segment's side of the bisector, of the part of a joint at radius r
+// beyond the chord between the two normals (the flesh itself already spans the chord), with the
+// given orientation (+1 counter-clockwise). At the closing corner of a closed subpath, the half
+// of the whole sector from the corner point. The two halves add up to the whole joint.
+void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientation,
+                    WedgeHalf half) {
   if (wedge.shape == Join::Bevel && !wedge.closing) return;
   Point nIn = leftNormal(wedge.inTangent) * wedge.outerSide;
   Point nOut = leftNormal(wedge.outTangent) * wedge.outerSide;
-  double turn = std::atan2(cross(nIn, nOut), dot(nIn, nOut));
-  // Traversed from `from` to `to` in the turn's direction, the cap winds like sign(turn).
-  bool forward = (turn > 0) == (orientation > 0);
-  Point from = forward ? nIn : nOut, to = forward ? nOut : nIn;
-  double sweep = forward ? turn : -turn;
-  if (wedge.closing) {
-    out.moveTo(wedge.at);
-    out.lineTo(wedge.at + from * r);
-  } else {
-    out.moveTo(wedge.at + from * r);
-  }
-  if (wedge.shape == Join::Bevel) {
-    out.lineTo(wedge.at + to * r);
-  } else if (wedge.shape == Join::Miter) {
-    out.lineTo(wedge.at + (from + to) * (r / (1 + dot(from, to))));
-    out.lineTo(wedge.at + to * r);
-  } else {
-    int pieces = std::max(1, static_cast<int>(std::ceil(std::fabs(sweep) / (M_PI / 2) - 1e-9)));
-    double angle = sweep / pieces;
-    double handle = 4.0 / 3.0 * std::tan(angle / 4);
-    Point a = from * r;
-    for (int i = 0; i < pieces; ++i) {
-      Point b = rotate(a, angle);
-      out.cubicTo(wedge.at + a + leftNormal(a) * handle, wedge.at + b - leftNormal(b) * handle,
+  Point bisector = (nIn + nOut) * (1 / graphics::length(nIn + nOut));
+  Point chordMiddle = wedge.at + (nIn + nOut) * (r / 2);
+  Point tip = wedge.at + (nIn + nOut) * (r / (1 + dot(nIn, nOut)));
+  bool in = half == WedgeHalf::In;
+  // Traced from nIn round the corner toward nOut, then back to the chord's middle (or the corner).
+  Path piece;
+  if (wedge.shape == Join::Round) {
+    Point from = in ? nIn : bisector, to = in ? bisector : nOut;
+    piece.moveTo(wedge.at + from * r);
+    double sweep = std::atan2(cross(from, to), dot(from, to));
+    double handle = 4.0 / 3.0 * std::tan(sweep / 4);  // a quarter turn at most: one cubic
+    Point a = from * r, b = to * r;
+    piece.cubicTo(wedge.at + a + leftNormal(a) * handle, wedge.at + b - leftNormal(b) * handle,
                   wedge.at + b);
-      a = b;
-    }
+  } else {
+    Point corner = wedge.shape == Join::Miter ? tip : chordMiddle;
+    piece.moveTo(in ? wedge.at + nIn * r : corner);
+    piece.lineTo(in ? corner : wedge.at + nOut * r);
   }
+  piece.lineTo(wedge.closing ? wedge.at : chordMiddle);
+  piece.close();
+  bool counterClockwise = cross(nIn, nOut) > 0;
+  out.append(counterClockwise == (orientation > 0) ? piece : graphics::reversePath(piece));
+}
+
+// Where the inner side folds, the flesh crosses the corner on chords between the two segments'
+// normals, which wind against the flesh and cancel the band between radii r1 and r2 that both
+// segments' flesh covers there: this half of that band, wound like the flesh, puts it back.
+void appendInnerJoint(Path& out, const JointWedge& wedge, double r1, double r2, int orientation,
+                      WedgeHalf half) {
+  Point nIn = leftNormal(wedge.inTangent) * -wedge.outerSide;
+  Point nOut = leftNormal(wedge.outTangent) * -wedge.outerSide;
+  Point middle = (nIn + nOut) * 0.5;
+  Point from = half == WedgeHalf::In ? nIn : middle, to = half == WedgeHalf::In ? middle : nOut;
+  Point quad[4] = {wedge.at + from * r1, wedge.at + from * r2, wedge.at + to * r2,
+                   wedge.at + to * r1};
+  double area = cross(quad[1] - quad[0], quad[2] - quad[0]) + cross(quad[2] - quad[0], quad[3] - quad[0]);
+  if ((area > 0) != (orientation > 0)) std::swap(quad[1], quad[3]);
+  out.moveTo(quad[0]);
+  for (int i = 1; i < 4; ++i) out.lineTo(quad[i]);
   out.close();
 }
 
@@ -347,21 +358,32 @@ bool FleshFitter::appendJointWedges(const Path& definitionPath, graphics::FillRu
   for (Polyline& line : lines) {
     for (Point& p : line) p = frame.toUV(p);
   }
+  // Each half of the joint is painted from the flesh on its side of the corner.
+  constexpr double kBesideCorner = 1e-6;  // in u
   double length = deformation_.skeleton().length();
   for (const JointWedge& wedge : wedges) {
-    double uc = std::clamp(wedge.sigma / length, 1e-9, 1 - 1e-9);
-    double lateral = deformation_.widthAt(uc) * deformation_.skeleton().lateralAxisFactor();
-    for (Interval interval : crossSection(lines, uc, rule)) {
-      double n1 = interval.from * lateral * wedge.outerSide;
-      double n2 = interval.to * lateral * wedge.outerSide;
-      double r1 = std::max(0.0, std::min(n1, n2)), r2 = std::max(n1, n2);
-      if (!(r2 > r1)) continue;
-      if (!budget_.spend(8)) return false;
-      // The mapped flesh winds like the item times the sign of the width. The outer radius
-      // adds its cap, the inner one removes its own (which the chords had included).
-      int orientation = interval.winding * (lateral < 0 ? -1 : 1);
-      appendJointCap(out, wedge, r2, orientation);
-      if (r1 > 0) appendJointCap(out, wedge, r1, -orientation);
+    for (WedgeHalf half : {WedgeHalf::In, WedgeHalf::Out}) {
+      double side = half == WedgeHalf::In ? -kBesideCorner : kBesideCorner;
+      double uc = std::clamp(wedge.sigma / length + side, 1e-9, 1 - 1e-9);
+      double lateral = deformation_.widthAt(uc) * deformation_.skeleton().lateralAxisFactor();
+      for (Interval interval : crossSection(lines, uc, rule)) {
+        if (!budget_.spend(8)) return false;
+        // The mapped flesh winds like the item times the sign of the width.
+        int orientation = interval.winding * (lateral < 0 ? -1 : 1);
+        double n1 = interval.from * lateral * wedge.outerSide;
+        double n2 = interval.to * lateral * wedge.outerSide;
+        // The outer radius adds its cap, the inner one removes its own (which the chords had
+        // included).
+        double r1 = std::max(0.0, std::min(n1, n2)), r2 = std::max(n1, n2);
+        if (wedge.outerCap && r2 > r1) {
+          appendJointCap(out, wedge, r2, orientation, half);
+          if (r1 > 0) appendJointCap(out, wedge, r1, -orientation, half);
+        }
+        double inner1 = std::max(0.0, std::min(-n1, -n2)), inner2 = std::max(-n1, -n2);
+        if (wedge.innerFolds && !wedge.closing && inner2 > inner1) {
+          appendInnerJoint(out, wedge, inner1, inner2, orientation, half);
+        }
+      }
     }
   }
   return true;

@@ -129,13 +129,16 @@ class SkeletonBuilder {
     skeleton.length_ = total;
     skeleton.segments_ = std::move(segments_);
     auto& segs = skeleton.segments_;
-    for (size_t i = 0; i + 1 < segs.size(); ++i) skeleton.addJoint(segs[i], segs[i + 1], options_);
-    if (closed && segs.size() > 1) skeleton.addJoint(segs.back(), segs.front(), options_);
-    if (closed && !skeleton.wedges_.empty() && skeleton.wedges_.back().sigma == 0) {
-      skeleton.wedges_.back().sigma = total;  // the closing corner is reached at the end
-      skeleton.wedges_.back().closing = true;
-    }
+    std::vector<Skeleton::TiltedCorner> tilted;
+    for (size_t i = 0; i + 1 < segs.size(); ++i) skeleton.addJoint(i, i + 1, false, options_, tilted);
+    if (closed && segs.size() > 1) skeleton.addJoint(segs.size() - 1, 0, true, options_, tilted);
+    if (options_.lateralReach > 0) skeleton.fitTiltsToSegments(tilted, options_.lateralReach);
+    auto& wedges = skeleton.wedges_;
+    wedges.erase(std::remove_if(wedges.begin(), wedges.end(),
+                                [](const JointWedge& w) { return !w.outerCap && !w.innerFolds; }),
+                 wedges.end());
     skeleton.style_ = options_.style;
+    skeleton.overlap_ = options_.overlap;
     for (auto& s : segs) {
       s.slides = options_.followParallelCurves && s.length >= options_.parallelCurveMinLength;
     }
@@ -194,12 +197,15 @@ std::vector<Skeleton> Skeleton::fromPath(const Path& path, const SkeletonOptions
   return out;
 }
 
-// A corner between `in` and `out`. The lateral lines of both segments meet on the bisector of
-// the corner; on the inner side with /Avoid, on the outer side (with /Avoid or /Allow) when the
-// joint is a mitre within the limit. Otherwise the outer side keeps the plain normals and the wedge
-// between them is filled by the joint.
-void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& options) {
+// A corner between segments `in` and `out`. The lateral lines of both segments meet on the
+// bisector of the corner; on the inner side with /Avoid, on the outer side (with /Avoid or
+// /Allow) when the joint is a mitre within the limit. Otherwise the outer side keeps the plain
+// normals and the wedge between them is filled by the joint.
+void Skeleton::addJoint(size_t inIndex, size_t outIndex, bool closing,
+                        const SkeletonOptions& options, std::vector<TiltedCorner>& tilted) {
   if (options.style == StrokeStyle::Ribbon) return;  // one fixed lateral axis needs no joints
+  Segment& in = segments_[inIndex];
+  Segment& out = segments_[outIndex];
   double scale = std::fabs(in.p3.x) + std::fabs(in.p3.y) + 1e-300;
   Point dIn = in.cubic ? firstDirection({in.p3 - in.c2, in.p3 - in.c1, in.p3 - in.p0}, scale)
                        : unit(in.p3 - in.p0);
@@ -212,33 +218,79 @@ void Skeleton::addJoint(Segment& in, Segment& out, const SkeletonOptions& option
   double halfTan = std::clamp(std::tan(turn / 2), -kMaxTilt, kMaxTilt);
   int inner = turn > 0 ? 0 : 1;
   int outer = 1 - inner;
+  JointWedge wedge;  // kept in wedges_ while the tilts may still be dropped
+  wedge.at = in.p3;
+  wedge.inTangent = dIn;
+  wedge.outTangent = dOut;
+  wedge.sigma = closing ? length_ : out.start;  // the closing corner is reached at the end
+  wedge.outerSide = turn > 0 ? -1 : 1;
+  wedge.closing = closing;
   // Past a near U-turn the bisectors meet within a small fraction of the segments' length
   // of the corner: converging there would squeeze the whole inner half of the flesh into a
   // point (and on a curve throw it along the tangent), so the inner side folds as with /Allow.
   bool nearUTurn = std::fabs(turn) > kNearUTurn;
+  bool mitreWithinLimit =
+      options.join == Join::Miter && std::cos(turn / 2) * options.miterLimit >= 1;
+  wedge.shape = options.join == Join::Miter ? (mitreWithinLimit ? Join::Miter : Join::Bevel)
+                                            : options.join;
+  size_t index = wedges_.size();
   if (options.overlap == Overlap::Avoid && !nearUTurn) {
     in.tiltEnd[inner] = -halfTan;
     out.tiltStart[inner] = halfTan;
+    tilted.push_back({inIndex, outIndex, inner, false, index});
+  } else {
+    wedge.innerFolds = true;
   }
-  bool mitreWithinLimit =
-      options.join == Join::Miter && std::cos(turn / 2) * options.miterLimit >= 1;
   // The outer side never folds, so a mitre is made by the map whatever /Overlap says; a
   // wedge swept round the corner would paint the whole mitre with whatever flesh lies on
   // the corner's lateral line, however thin it is along the path.
   if (mitreWithinLimit) {
     in.tiltEnd[outer] = -halfTan;
     out.tiltStart[outer] = halfTan;
-    return;
+    tilted.push_back({inIndex, outIndex, outer, true, index});
+  } else {
+    wedge.outerCap = true;
   }
-  JointWedge wedge;
-  wedge.at = in.p3;
-  wedge.inTangent = dIn;
-  wedge.outTangent = dOut;
-  wedge.sigma = out.start;
-  wedge.outerSide = turn > 0 ? -1 : 1;
-  wedge.shape =
-      options.join == Join::Miter ? (mitreWithinLimit ? Join::Miter : Join::Bevel) : options.join;
   wedges_.push_back(wedge);
+}
+
+// Along one side of a segment the lateral lines run out to s + n tilt(s), with the tilt linear
+// between the corners' values: they cross (the flesh would be squeezed to a point, leaving the
+// rest of what stroke paints bare) where 1 + n (tiltEnd - tiltStart) / length < 0. On a segment
+// too short for its corners' tilts within the flesh's reach, the tilts on that side are dropped:
+// a mitre's first (its wedge fills the mitre instead), then the inner side's convergence (which
+// then folds as with /Allow: a one-colour flesh paints the union of the segments' bands, as
+// stroke does). Dropping a corner's tilt changes the neighbouring segment too, so the check runs
+// until nothing changes.
+void Skeleton::fitTiltsToSegments(std::vector<TiltedCorner>& tilted, double reach) {
+  auto fits = [&](const Segment& s, int side) {
+    double n = side == 0 ? reach : -reach;
+    return 1 + n * (s.tiltEnd[side] - s.tiltStart[side]) / s.length >= 0;
+  };
+  auto drop = [&](TiltedCorner& corner) {
+    segments_[corner.in].tiltEnd[corner.side] = 0;
+    segments_[corner.out].tiltStart[corner.side] = 0;
+    (corner.mitre ? wedges_[corner.wedge].outerCap : wedges_[corner.wedge].innerFolds) = true;
+    corner.side = -1;  // dropped
+  };
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (size_t i = 0; i < segments_.size(); ++i) {
+      for (int side = 0; side < 2; ++side) {
+        for (bool mitres : {true, false}) {
+          if (fits(segments_[i], side)) break;
+          for (TiltedCorner& corner : tilted) {
+            if (corner.side == side && corner.mitre == mitres &&
+                (corner.in == i || corner.out == i)) {
+              drop(corner);
+              changed = true;
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 Skeleton::Frame Skeleton::frameAt(const Segment& segment, double s) const {
@@ -313,8 +365,9 @@ Point Skeleton::map(double sigma, double n) const {
   double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
   // The map's Jacobian is 1 - n (curvature (1 + tilt^2) - tiltRate): where it would turn
   // negative the flesh would fold, so the offset stops at the centre of curvature.
+  // With /Allow the offset is the naive one, folds and all.
   double fold = foldRate(f.curvature, tilt, tiltRate, n);
-  if (n * fold > 1) n = 1 / fold;
+  if (overlap_ == Overlap::Avoid && n * fold > 1) n = 1 / fold;
   return f.point + (leftNormal(f.tangent) + f.tangent * tilt) * n;
 }
 
@@ -329,7 +382,9 @@ Point Skeleton::shearedFramePoint(double sigma, double n) const {
     f.point = f.point + f.tangent * (sigma - clamped);
     f.curvature = 0;
   }
-  if (shearedConvergence(f.curvature, n) < 0) n = shearCos_ / f.curvature;
+  if (overlap_ == Overlap::Avoid && shearedConvergence(f.curvature, n) < 0) {
+    n = shearCos_ / f.curvature;
+  }
   return f.point + (leftNormal(f.tangent) * shearCos_ + f.tangent * shearSin_) * n;
 }
 
@@ -379,6 +434,10 @@ Point Skeleton::slidLateralPoint(const Segment& s, double local, double n) const
   double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * (local / s.length);
   double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
   double offset = n;
+  if (overlap_ == Overlap::Allow) {  // the naive offset, folds and all
+    Frame f = frameAlong(s, local + offset * tilt);
+    return f.point + leftNormal(f.tangent) * offset;
+  }
   if (offset * tiltRate < -1) offset = -1 / tiltRate;
   // The centre of curvature where the lateral line starts bounds it too: slid off the end of
   // the segment, the frame is straight and would not.

@@ -19,14 +19,20 @@ struct SkeletonOptions {
   StrokeStyle style = StrokeStyle::Normal;
   double shearDegrees = 0;
   double negligibleLength = 0;  // segments no longer than this (user space) are dropped
+  // How far the flesh reaches on either side (user space; half the width for a band): the
+  // corner tilts of a segment too short for their lateral lines not to cross within this reach
+  // are dropped (see Skeleton::fitTiltsToSegments). 0: no tilt is dropped.
+  double lateralReach = 0;
   // A joint's tilt slides the flesh along the parallel curve rather than out on a straight
   // lateral line (see Skeleton::slidLateralPoint), on segments at least this long.
   bool followParallelCurves = false;
   double parallelCurveMinLength = 0;
 };
 
-// A corner of the subpath where the flesh's outer side leaves a wedge to fill: the wedge runs
-// from outerSide * leftNormal(inTangent) to outerSide * leftNormal(outTangent) around `at`.
+// A corner of the subpath where the map jumps from one segment's normals to the other's, on one
+// side or both, so the flesh leaves something to fill. The outer side runs from
+// outerSide * leftNormal(inTangent) to outerSide * leftNormal(outTangent) around `at`; the inner
+// side is the opposite one.
 struct JointWedge {
   Point at;
   Point inTangent, outTangent;  // unit
@@ -36,6 +42,10 @@ struct JointWedge {
   // The closing corner of a closed subpath: the flesh ends there and starts again, so no flesh
   // spans the chord between the two normals and the joint fills the whole sector.
   bool closing = false;
+  bool outerCap = false;    // the outer side is filled with `shape` (no mitre made by the map)
+  // The inner side does not converge (/Allow, a near U-turn, a segment too short for the
+  // convergence): the flesh's chord across it cancels what it crosses, so the joint paints it.
+  bool innerFolds = false;
 };
 
 // A stretch of the path along which a /Ribbon map keeps one orientation: it ends at arc length
@@ -91,8 +101,18 @@ class Skeleton {
   Frame frameAlong(const Segment& segment, double s) const;
   // map() with followParallelCurves, on a segment.
   Point slidLateralPoint(const Segment& segment, double local, double n) const;
+  // A corner whose tilts put one side's lateral lines of both segments on the bisector; a mitre
+  // keeps the wedge that fills it should its tilt be dropped.
+  struct TiltedCorner {
+    size_t in, out;
+    int side;
+    bool mitre;
+    size_t wedge;  // the corner's entry in wedges_
+  };
   size_t segmentAt(double sigma) const;
-  void addJoint(Segment& in, Segment& out, const SkeletonOptions& options);
+  void addJoint(size_t in, size_t out, bool closing, const SkeletonOptions& options,
+                std::vector<TiltedCorner>& tilted);
+  void fitTiltsToSegments(std::vector<TiltedCorner>& tilted, double reach);
   // sigma and n after shear: on a path with corners the shear slides the flesh along the path.
   void shear(double& sigma, double& n) const;
   // map() on a smooth path under a shear: the lateral axis is the normal turned by the angle.
@@ -105,6 +125,7 @@ class Skeleton {
   double length_ = 0;
   bool closed_ = false;
   StrokeStyle style_ = StrokeStyle::Normal;
+  Overlap overlap_ = Overlap::Avoid;
   double shearSin_ = 0, shearCos_ = 1;
   // A shear on a path without corners turns the lateral axis in the frame itself, as the
   // contract says; with corners it slides the flesh along the path (see shear()).

@@ -30,6 +30,21 @@ foreach(file IN LISTS skeletal_pages)
   endif()
 endforeach()
 
+# One-colour bands against plain stroke by ink (ink/*.ps draw each band with a skeletal stroke
+# under sinew and with stroke under Ghostscript): at most 1 % of the ink pixels may differ.
+set(SINEW_SKELETAL_MAX_INK_DIFFERENCE 0.01)
+file(GLOB ink_pages ${skeletal_dir}/ink/*.ps)
+foreach(file IN LISTS ink_pages)
+  get_filename_component(stem ${file} NAME_WE)
+  foreach(dpi 100 150)
+    add_test(NAME skeletal.ink.${stem}.${dpi}dpi
+             COMMAND ${skeletal_dir}/compare_ink_with_gs.sh $<TARGET_FILE:sinew>
+                     $<TARGET_FILE:sinew_ink_difference> "${GHOSTSCRIPT}" ${file} ${dpi}
+                     ${SINEW_SKELETAL_MAX_INK_DIFFERENCE})
+    set_tests_properties(skeletal.ink.${stem}.${dpi}dpi PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endforeach()
+
 add_test(NAME skeletal.operators
          COMMAND $<TARGET_FILE:sinew> -q -dNOSAFER harness.ps skeletal/operators.ps
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/testsuite)
