@@ -304,7 +304,10 @@ void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientatio
   if (wedge.shape == Join::Bevel && !wedge.closing) return;
   Point nIn = leftNormal(wedge.inTangent) * wedge.outerSide;
   Point nOut = leftNormal(wedge.outTangent) * wedge.outerSide;
-  Point bisector = (nIn + nOut) * (1 / graphics::length(nIn + nOut));
+  // The outer side lies ahead of the corner: at a U-turn, straight ahead.
+  Point ahead = nIn + nOut;
+  if (!(graphics::length(ahead) > 1e-6)) ahead = wedge.inTangent;
+  Point bisector = ahead * (1 / graphics::length(ahead));
   Point chordMiddle = wedge.at + (nIn + nOut) * (r / 2);
   Point tip = wedge.at + (nIn + nOut) * (r / (1 + dot(nIn, nOut)));
   bool in = half == WedgeHalf::In;
@@ -325,7 +328,7 @@ void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientatio
   }
   piece.lineTo(wedge.closing ? wedge.at : chordMiddle);
   piece.close();
-  bool counterClockwise = cross(nIn, nOut) > 0;
+  bool counterClockwise = wedge.outerSide < 0;  // a left turn: the normals turn left too
   out.append(counterClockwise == (orientation > 0) ? piece : graphics::reversePath(piece));
 }
 

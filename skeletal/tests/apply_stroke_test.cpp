@@ -63,6 +63,28 @@ StrokeDefinition leftHalfStroke() {
   return d;
 }
 
+// Regression (issue 15, D9): a round joint took the colour of the one cross-section line at the
+// corner, so flesh that changes colour there painted the whole joint in the second colour. Each
+// half of the joint, split at the bisector, now takes the flesh on its own side.
+TEST(ApplyStroke, D9JointHalvesTakeTheFleshOnTheirSideOfTheCorner) {
+  StrokeDefinition d;
+  d.picture.push_back(item(rectanglePath({0, -0.5}, {0.5, 0.5}), {1, 0, 0}));
+  d.picture.push_back(item(rectanglePath({0.5, -0.5}, {1, 0.5}), {0, 0, 1}));
+  auto library = libraryWith("halves", d);
+  Application app = along(polyline({{0, 0}, {100, 0}, {100, 100}}), 30);
+  app.join = Join::Round;
+  auto out = apply(library, "halves", app);
+  ASSERT_EQ(out.size(), 2u);
+  // The outer side is the right one; the in-half of the joint is next to the first segment.
+  // Points of the round cap beyond the chord between the normals (which the flesh spans).
+  Point inHalf{100 + 14 * std::cos(-67.5 * M_PI / 180), 14 * std::sin(-67.5 * M_PI / 180)};
+  Point outHalf{100 + 14 * std::cos(-22.5 * M_PI / 180), 14 * std::sin(-22.5 * M_PI / 180)};
+  EXPECT_TRUE(coversPoint({out[0]}, inHalf));
+  EXPECT_FALSE(coversPoint({out[0]}, outHalf));
+  EXPECT_TRUE(coversPoint({out[1]}, outHalf));
+  EXPECT_FALSE(coversPoint({out[1]}, inHalf));
+}
+
 TEST(ApplyStroke, NegativeWidthFlipsAndASignChangeTwists) {
   auto library = libraryWith("half", leftHalfStroke());
   auto flipped = apply(library, "half", along(polyline({{0, 0}, {200, 0}}), -20));

@@ -104,6 +104,45 @@ TEST(Skeleton, InnerSideOfAShortSegmentConvergesInsteadOfFolding) {
   expectNear(naive[0].map(110, 50), {50, 10});
 }
 
+// Regression (issue 15, D3): along a zig-zag of segments shorter than the width the inner
+// side's convergence squeezed the flesh to a point and left slits where stroke paints. Where the
+// tilts do not fit the segment within the flesh's reach they are dropped: the side folds, and
+// the corner's joint says so.
+TEST(Skeleton, D3ShortSegmentsDropTheTiltsThatWouldCross) {
+  Path zigzag = polyline({{0, 0}, {10, 17}, {20, 0}, {30, 17}});
+  SkeletonOptions options;
+  options.join = Join::Round;
+  options.lateralReach = 15;
+  auto s = Skeleton::fromPath(zigzag, options);
+  ASSERT_EQ(s.size(), 1u);
+  double first = std::hypot(10.0, 17.0);
+  // Just after the first corner (a right turn) the inner, right side is the naive normal.
+  Point normal = Point{17, 10} * (1 / first);
+  expectNear(s[0].map(first + 1e-9, -15), Point{10, 17} - normal * 15, 1e-6);
+  ASSERT_EQ(s[0].wedges().size(), 2u);
+  EXPECT_TRUE(s[0].wedges()[0].innerFolds);
+  EXPECT_TRUE(s[0].wedges()[0].outerCap);
+  // Without a reach to fit (or with segments long enough) the inner side converges.
+  options.lateralReach = 0;
+  EXPECT_FALSE(Skeleton::fromPath(zigzag, options)[0].wedges()[0].innerFolds);
+}
+
+// Regression (issue 15, D4): /Allow clamped the offset at the centre of curvature as /Avoid
+// does; it is the naive normal offset everywhere, past the centre too.
+TEST(Skeleton, D4AllowFoldsOnCurves) {
+  constexpr double kHandle = 100 * 0.5522847498;
+  Path arc;
+  arc.moveTo({100, 0});
+  arc.cubicTo({100, kHandle}, {kHandle, 100}, {0, 100});
+  SkeletonOptions allow;
+  allow.overlap = Overlap::Allow;
+  auto s = Skeleton::fromPath(arc, allow);
+  double beyond = -50 / std::sqrt(2.0);  // 150 toward the centre from radius 100
+  expectNear(s[0].map(s[0].length() / 2, 150), {beyond, beyond}, 0.1);
+  auto avoid = Skeleton::fromPath(arc, {});
+  expectNear(avoid[0].map(avoid[0].length() / 2, 150), {0, 0}, 0.5);
+}
+
 TEST(Skeleton, ShearSlidesTheLateralAxisTowardTheDirectionOfTravel) {
   SkeletonOptions options;
   options.shearDegrees = 30;
