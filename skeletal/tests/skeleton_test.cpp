@@ -17,6 +17,15 @@ void expectNear(Point actual, Point expected, double tolerance = 1e-9) {
   EXPECT_NEAR(actual.y, expected.y, tolerance);
 }
 
+// A quarter circle of radius 100 round the origin, counter-clockwise from (100, 0), as one cubic.
+Path quarterCircle() {
+  constexpr double kHandle = 100 * 0.5522847498;
+  Path arc;
+  arc.moveTo({100, 0});
+  arc.cubicTo({100, kHandle}, {kHandle, 100}, {0, 100});
+  return arc;
+}
+
 TEST(Skeleton, StraightLineMapsArcLengthAndOffset) {
   auto skeletons = Skeleton::fromPath(polyline({{10, 20}, {110, 20}}), {});
   ASSERT_EQ(skeletons.size(), 1u);
@@ -33,11 +42,7 @@ TEST(Skeleton, ExtrapolatesAlongTheEndTangents) {
 }
 
 TEST(Skeleton, CubicIsParametrisedByArcLength) {
-  // A quarter circle of radius 100 as one cubic.
-  constexpr double kHandle = 100 * 0.5522847498;
-  Path arc;
-  arc.moveTo({100, 0});
-  arc.cubicTo({100, kHandle}, {kHandle, 100}, {0, 100});
+  Path arc = quarterCircle();
   auto s = Skeleton::fromPath(arc, {});
   ASSERT_EQ(s.size(), 1u);
   EXPECT_NEAR(s[0].length(), M_PI * 50, 0.05);
@@ -130,10 +135,7 @@ TEST(Skeleton, D3ShortSegmentsDropTheTiltsThatWouldCross) {
 // Regression (issue 15, D4): /Allow clamped the offset at the centre of curvature as /Avoid
 // does; it is the naive normal offset everywhere, past the centre too.
 TEST(Skeleton, D4AllowFoldsOnCurves) {
-  constexpr double kHandle = 100 * 0.5522847498;
-  Path arc;
-  arc.moveTo({100, 0});
-  arc.cubicTo({100, kHandle}, {kHandle, 100}, {0, 100});
+  Path arc = quarterCircle();
   SkeletonOptions allow;
   allow.overlap = Overlap::Allow;
   auto s = Skeleton::fromPath(arc, allow);
@@ -154,10 +156,7 @@ TEST(Skeleton, ShearOnACurveTurnsTheLateralAxisInTheFrame) {
   // A quarter circle of radius 100 round the origin, counter-clockwise: the left normal points
   // to the centre. The point at offset n lies R - n cos a along the radius from the centre and
   // n sin a along the tangent: at a fixed distance from the centre, whatever the arc length.
-  constexpr double kHandle = 100 * 0.5522847498;
-  Path arc;
-  arc.moveTo({100, 0});
-  arc.cubicTo({100, kHandle}, {kHandle, 100}, {0, 100});
+  Path arc = quarterCircle();
   SkeletonOptions options;
   options.shearDegrees = 30;
   auto s = Skeleton::fromPath(arc, options);
