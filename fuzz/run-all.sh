@@ -51,7 +51,7 @@ if [ ! -d "$program_seeds" ]; then
 fi
 
 # shellcheck disable=SC2086
-run scanner "$build/fuzz/sinew_scanner_fuzzer" $ps_seeds
+run scanner "$build/fuzz/sinew_scanner_fuzzer" $ps_seeds "$root/fuzz/seeds/scanner"
 # shellcheck disable=SC2086
 run interpreter "$build/fuzz/sinew_interpreter_fuzzer" $ps_seeds
 run program "$build/fuzz/sinew_program_fuzzer" "$program_seeds"

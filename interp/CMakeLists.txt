@@ -9,6 +9,7 @@ add_library(sinew_interp
   format.cpp
   interpreter.cpp
   scanner.cpp
+  binary_token.cpp
   stream.cpp
   vm.cpp
 )

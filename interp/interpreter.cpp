@@ -378,7 +378,7 @@ bool Interpreter::stepFileOrString(Object& top) {
                        const Object* v = lookupName(id);
                        if (!v) command_ = Object::makeName(id, true);  // reported as the name, as gs
                        return v ? std::optional<Object>(*v) : std::nullopt;
-                     }, budgets.maxProcedureNesting, packing};
+                     }, budgets.maxProcedureNesting, packing, &userNames};
   Object source = top;
   bool got;
   if (source.type == Type::File) {
@@ -410,7 +410,7 @@ bool Interpreter::stepFileOrString(Object& top) {
     Object v = *value;
     command_ = token;
     execute(v);
-  } else if (token.isProcedure()) {
+  } else if (token.isProcedure() && !ctx.scannedSequence) {
     push(token);
   } else {
     execute(token);

@@ -249,6 +249,9 @@ class Interpreter {
   bool runJob(const Object& program);
   int64_t randomState = 1;  // rand, srand, rrand
   bool packing = false;     // setpacking: procedures scanned become packed arrays
+  int objectFormat = 2;     // setobjectformat; Ghostscript starts at 2 (IEEE, low byte first)
+  // defineusername: the names binary tokens refer to by index. Not undone by restore.
+  std::vector<std::optional<NameId>> userNames;
   bool quitRequested = false;
   int exitStatus = 0;
   void requestQuit(int status) { quitRequested = true; exitStatus = status; }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "interp/binary_token.h"
 #include "interp/errors.h"
 
 namespace sinew::interp {
@@ -230,7 +231,7 @@ std::string scanRegular(ByteSource& in, int first) {
       }
       break;
     }
-    if (isPsDelimiter(c)) { in.unget(c); break; }
+    if (isPsDelimiter(c) || isBinaryTokenByte(c)) { in.unget(c); break; }
     if (text.size() >= 65535) throwError(ErrorCode::limitcheck);
     text.push_back(static_cast<char>(c));
   }
@@ -255,6 +256,7 @@ bool scanToken(ScannerContext& ctx, ByteSource& in, Object& token) {
   // Procedures under construction; a token completes when this is empty.
   std::vector<std::vector<Object>> open;
   size_t openElements = 0;  // in all of `open`
+  ctx.scannedSequence = false;
   for (;;) {
     int c = in.get();
     if (c < 0) {
@@ -303,7 +305,8 @@ bool scanToken(ScannerContext& ctx, ByteSource& in, Object& token) {
         if (!immediate) in.unget(n);
         int first = in.get();
         std::string text;
-        if (first >= 0 && !isPsWhitespace(first) && !isPsDelimiter(first)) text = scanRegular(in, first);
+        bool regular = !isPsWhitespace(first) && !isPsDelimiter(first) && !isBinaryTokenByte(first);
+        if (first >= 0 && regular) text = scanRegular(in, first);
         else if (first >= 0 && isPsWhitespace(first)) {}  // "/" alone is the empty name
         else in.unget(first);
         NameId id = vm.names.intern(text);
@@ -317,6 +320,10 @@ bool scanToken(ScannerContext& ctx, ByteSource& in, Object& token) {
         break;
       }
       default: {
+        if (isBinaryTokenByte(c)) {
+          item = scanBinaryToken(ctx, in, c);
+          break;
+        }
         std::string text = scanRegular(in, c);
         if (!parseNumber(text, item)) item = Object::makeName(vm.names.intern(text), true);
         break;
@@ -329,6 +336,7 @@ bool scanToken(ScannerContext& ctx, ByteSource& in, Object& token) {
     reserveWithinBudget(vm, open.back(), (openElements - open.back().size()) * sizeof(Object));
     open.back().push_back(item);
     ++openElements;
+    ctx.scannedSequence = false;  // a sequence inside a procedure is one of its elements
   }
 }
 

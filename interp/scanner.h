@@ -1,10 +1,11 @@
 // The PostScript scanner: turns bytes into tokens - numbers (with radix and exponent forms),
 // names (/literal, //immediate), strings ((...) with escapes, <hex>, <~ASCII85~>), procedures
-// and the self-delimiting [ ] << >> names.
+// the self-delimiting [ ] << >> names, and the binary tokens (interp/binary_token.h).
 #pragma once
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "interp/object.h"
 #include "interp/stream.h"
@@ -49,6 +50,12 @@ struct ScannerContext {
   std::function<std::optional<Object>(NameId)> immediateLookup;
   size_t maxProcedureNesting = 1000;
   bool packing = false;  // procedures become packed arrays
+  // User names by index (defineusername), for binary tokens 147/148 and binary object
+  // sequences; an index without a name is undefined.
+  const std::vector<std::optional<NameId>>* userNames = nullptr;
+  // Set by scanToken: the token is a binary object sequence, which a file or string being
+  // executed runs at once (a procedure it would push).
+  bool scannedSequence = false;
 };
 
 // Reads one token. Returns false at end of input. Raises syntaxerror (or undefined for //name).

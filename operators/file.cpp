@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "interp/binary_token.h"
 #include "interp/format.h"
 #include "interp/interpreter.h"
 #include "interp/line_input.h"
@@ -483,11 +484,59 @@ void opPstack(Interpreter& I) {
   writeOut(I, text);
 }
 
-// int setobjectformat -   (binary object output is not produced; the setting is accepted)
+// int setobjectformat -
 void opSetobjectformat(Interpreter& I) {
   int64_t f = I.integerOperand(0);
-  if (f < 0 || f > 4) throwError(ErrorCode::rangecheck);
+  if (f < 0 || f > kMaxObjectFormat) throwError(ErrorCode::rangecheck);
+  I.objectFormat = static_cast<int>(f);
   I.pop();
+}
+
+// restore brings back the object format that save saw, as Ghostscript's does.
+class ObjectFormatSaves final : public Extension {
+ public:
+  explicit ObjectFormatSaves(Interpreter& I) : interpreter_(I) {}
+  void onSave(SaveStore* save) override { saved_.push_back({save, interpreter_.objectFormat}); }
+  void onRestore(SaveStore* save) override {
+    while (!saved_.empty()) {  // entries of inner saves, which restore also undoes, go too
+      auto [by, format] = saved_.back();
+      saved_.pop_back();
+      if (by == save) {
+        interpreter_.objectFormat = format;
+        return;
+      }
+    }
+  }
+
+ private:
+  Interpreter& interpreter_;
+  std::vector<std::pair<SaveStore*, int>> saved_;
+};
+
+// - currentobjectformat int
+void opCurrentobjectformat(Interpreter& I) { I.push(Object::makeInt(I.objectFormat)); }
+
+// The operands `obj tag` at the top of the stack as a binary object sequence in the current
+// format. In Ghostscript's order: format 0 (undefined), the tag, then the object.
+std::string objectSequenceOperand(Interpreter& I) {
+  if (I.objectFormat == 0) throwError(ErrorCode::undefined);
+  int64_t tag = I.integerOperand(0);
+  if (tag < 0 || tag > 255) throwError(ErrorCode::rangecheck);
+  return encodeObjectSequence(I.vm, I.operand(1), static_cast<uint8_t>(tag), I.objectFormat);
+}
+
+// obj tag printobject -
+void opPrintobject(Interpreter& I) {
+  writeOut(I, objectSequenceOperand(I));
+  I.pop(2);
+}
+
+// file obj tag writeobject -
+void opWriteobject(Interpreter& I) {
+  std::string bytes = objectSequenceOperand(I);
+  Stream& s = writableFile(I, 2);
+  if (!s.write(bytes)) throwError(ErrorCode::ioerror);
+  I.pop(3);
 }
 
 using namespace operand;
@@ -511,12 +560,15 @@ const OperatorDef kFileOperators[] = {
     {"==", opEqualsEquals, 1},              {"==only", opEqualsEqualsOnly, 1}, {"stack", opStack},
     {"pstack", opPstack},                   {"setobjectformat", opSetobjectformat, 1, {Integer}},
     {"=print", opEqualsOnly, 1},
+    {"currentobjectformat", opCurrentobjectformat}, {"printobject", opPrintobject, 2},
+    {"writeobject", opWriteobject, 3},
 };
 
 }  // namespace
 
 void registerFileOperators(Interpreter& I) {
   I.registerOperators(kFileOperators);
+  I.addExtension(typeid(ObjectFormatSaves), std::make_unique<ObjectFormatSaves>(I));
   registerInternal(I, InternalOp::FilenameforallMark, "%filenameforall_mark", opFilenameforallMark, MarkerKind::Loop);
   registerInternal(I, InternalOp::FilenameforallNext, "%filenameforall_next", opFilenameforallNext);
 }

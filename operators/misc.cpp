@@ -125,6 +125,20 @@ void opUndefineuserobject(Interpreter& I) {
   I.pop();
 }
 
+// ---- User names (PLRM 3.14.3): the names binary tokens and sequences refer to by index.
+
+constexpr int64_t kMaxUserNameIndex = 65535;
+
+// index name defineusername -
+void opDefineusername(Interpreter& I) {
+  int64_t index = I.integerOperand(1);
+  if (index < 0 || index > kMaxUserNameIndex) throwError(ErrorCode::rangecheck);
+  NameId name = I.operand(0).name;
+  if (I.userNames.size() <= static_cast<size_t>(index)) I.userNames.resize(index + 1);
+  I.userNames[index] = name;
+  I.pop(2);
+}
+
 // ---- User parameters: the interpreter's stack limits.
 
 // - currentuserparams dict
@@ -188,6 +202,7 @@ const OperatorDef kMiscOperators[] = {
     {"defineuserobject", opDefineuserobject, 2, {Integer, Any}},
     {"execuserobject", opExecuseruserobject, 1, {Integer}},
     {"undefineuserobject", opUndefineuserobject, 1, {Integer}},
+    {"defineusername", opDefineusername, 2, {Integer, Name}},
     {"currentuserparams", opCurrentuserparams}, {"setuserparams", opSetuserparams, 1, {Dict}},
     {"currentsystemparams", opCurrentsystemparams}, {"setsystemparams", opSetsystemparams, 1, {Dict}},
     {"bind", opBind, 1},      {"version", opVersion},       {"product", opProduct},

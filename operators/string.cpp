@@ -67,7 +67,7 @@ ScannerContext scannerFor(Interpreter& I) {
                           const Object* v = I.lookupName(id);
                           return v ? std::optional<Object>(*v) : std::nullopt;
                         },
-                        I.budgets.maxProcedureNesting, I.packing};
+                        I.budgets.maxProcedureNesting, I.packing, &I.userNames};
 }
 
 // string token post any true | false ; file token any true | false
