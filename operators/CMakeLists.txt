@@ -23,6 +23,7 @@ add_library(sinew_operators
   pattern.cpp
   shading.cpp
   relational.cpp
+  resource.cpp
   resource_forall.cpp
   show.cpp
   skeletal.cpp

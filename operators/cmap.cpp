@@ -13,6 +13,7 @@
 #include "operators/composite_font.h"
 #include "operators/font_internal.h"
 #include "operators/internal.h"
+#include "operators/resource.h"
 
 namespace sinew::operators {
 
@@ -274,6 +275,7 @@ void registerCMapOperators(Interpreter& I) {
     dictRemove(I.vm, I.systemdict.dict, key);
   }
   procSet.dict->access = Access::ReadOnly;
+  setResourceCheck(I, "CMap", checkedCMapResource);
   defineResourceInstance(I, "ProcSet", I.vm.name("CIDInit"), procSet);
   defineResourceInstance(I, "CMap", I.vm.name("Identity-H"), identityCMapDict(I, "Identity-H", 0));
   defineResourceInstance(I, "CMap", I.vm.name("Identity-V"), identityCMapDict(I, "Identity-V", 1));

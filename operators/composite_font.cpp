@@ -13,7 +13,7 @@
 #include "operators/cmap.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
-#include "operators/resource_forall.h"
+#include "operators/resource.h"
 
 namespace sinew::operators {
 
@@ -476,7 +476,7 @@ Object composedDescendant(Interpreter& I, const Object& o) {
   if (o.type == Type::Dictionary) return o;
   if (o.type != Type::Name && o.type != Type::String) throwError(ErrorCode::typecheck);
   Object key = normalizeKey(I.vm, o);
-  if (dictFind(categoryDict(I, I.vm.name("CIDFont")).dict, key)) return findResourceInstance(I, key, "CIDFont");
+  if (const Object* cidFont = resourceInstance(I, key, "CIDFont")) return *cidFont;
   return findFont(I, key);
 }
 
@@ -517,8 +517,8 @@ const OperatorDef kCompositeFontOperators[] = {
 
 void registerCompositeFontOperators(Interpreter& I) {
   I.registerOperators(kCompositeFontOperators);
+  setResourceCheck(I, "CIDFont", checkedCidFontResource);
   registerCMapOperators(I);
-  registerResourceForall(I);
 }
 
 }  // namespace sinew::operators

@@ -17,6 +17,7 @@
 #include "operators/font_internal.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
+#include "operators/resource.h"
 
 namespace sinew::operators {
 
@@ -92,6 +93,7 @@ Object dictionaryForFile(Interpreter& I, const std::string& fontName,
   auto handle = std::make_shared<FontHandle>();
   handle->kind = FontKind::File;
   handle->file = file;
+  handle->loadedByFindfont = true;
   put(I, d, "FID", fontIdObject(I, handle));
   d.dict->access = Access::ReadOnly;
   return d;
@@ -129,29 +131,6 @@ void enterFont(Interpreter& I, const Object& key, const Object& font) {
   auto& fc = fontsOf(I);
   dictPut(I.vm, fc.fontDirectory.dict, key, font);
   if (font.dict->global) dictPut(I.vm, fc.globalFontDirectory.dict, key, font);
-}
-
-Object categoryDict(Interpreter& I, const Object& category) {
-  auto& fc = fontsOf(I);
-  Object k = normalizeKey(I.vm, category);
-  if (k.type != Type::Name) throwError(ErrorCode::typecheck);
-  if (const Object* d = dictFind(fc.resources.dict, k)) return *d;
-  Vm::GlobalScope global(I.vm, true);
-  Object d = I.vm.newDict(16);
-  dictPut(I.vm, fc.resources.dict, k, d);
-  return d;
-}
-
-Object findResourceInstance(Interpreter& I, const Object& key, const char* category) {
-  if (std::string_view(category) == "Font") return findFont(I, key);
-  Object d = categoryDict(I, I.vm.name(category));
-  const Object* v = dictFind(d.dict, normalizeKey(I.vm, key));
-  if (!v) throwError(ErrorCode::undefinedresource);
-  return *v;
-}
-
-void defineResourceInstance(Interpreter& I, const char* category, const Object& key, const Object& instance) {
-  dictPut(I.vm, categoryDict(I, I.vm.name(category)).dict, normalizeKey(I.vm, key), instance);
 }
 
 Object fontIdObject(Interpreter& I, std::shared_ptr<FontHandle> handle) {
@@ -343,76 +322,42 @@ void opCurrentfont(Interpreter& I) {
   I.push(f);
 }
 
-// ---- resources (PLRM 3.9): every category is a dictionary in the resource directory ----
-// CMaps and CIDFonts are checked as they are defined (operators/cmap.cpp, composite_font.cpp).
+// ---- the Font resource category (PLRM 3.9): FontDirectory and the font map ----
 
-bool isFontCategory(Interpreter& I, const Object& category) {
-  return category.type == Type::Name && I.vm.names.text(category.name) == "Font";
+// key FindResource font  (the Font category's procedures, run with it as current dictionary)
+void opFontFind(Interpreter& I) { opFindfont(I); }
+
+// key ResourceStatus status size true | false
+// A font defined by definefont has status 0, one findfont loaded from a file 1, one the font
+// map knows of but nobody has loaded 2 (as gs); nobody measures their size (-1).
+void opFontStatus(Interpreter& I) {
+  auto& fc = fontsOf(I);
+  Object key = I.operand(0);
+  int64_t status = -1;
+  if (const Object* font = definedFont(fc, normalizeKey(I.vm, key))) {
+    const Object* fid = fontEntry(I, *font, "FID");
+    auto* store = fid && fid->type == Type::FontID ? dynamic_cast<FontIdStore*>(fid->external) : nullptr;
+    status = store && store->handle->loadedByFindfont ? 1 : 0;
+  } else if (key.type == Type::Name && fc.fontMap.findFontFile(I.vm.names.text(key.name))) {
+    status = 2;
+  }
+  I.pop();
+  if (status >= 0) {
+    I.push(Object::makeInt(status));
+    I.push(Object::makeInt(-1));
+  }
+  I.push(Object::makeBool(status >= 0));
 }
 
-// key category findresource instance
-void opFindresource(Interpreter& I) {
-  Object category = I.operand(0), key = I.operand(1);
-  if (isFontCategory(I, category)) {
-    Object f = findFont(I, key);
-    I.pop(2);
-    I.push(f);
-    return;
-  }
-  Object d = categoryDict(I, category);
-  const Object* v = dictFind(d.dict, normalizeKey(I.vm, key));
-  if (!v) throwError(ErrorCode::undefinedresource);
-  Object r = *v;
-  I.pop(2);
-  I.push(r);
-}
-
-// key instance category defineresource instance
-void opDefineresource(Interpreter& I) {
-  Object category = I.operand(0), instance = I.operand(1), key = I.operand(2);
-  if (isFontCategory(I, category)) {
-    I.pop();
-    opDefinefont(I);
-    return;
-  }
-  Object d = categoryDict(I, category);
-  std::string_view name = category.type == Type::Name ? I.vm.names.text(category.name) : "";
-  if (name == "CMap") instance = checkedCMapResource(I, instance);
-  if (name == "CIDFont") instance = checkedCidFontResource(I, instance);
-  dictPut(I.vm, d.dict, normalizeKey(I.vm, key), instance);
-  I.pop(3);
-  I.push(instance);
-}
-
-// key category undefineresource -
-void opUndefineresource(Interpreter& I) {
-  Object category = I.operand(0), key = I.operand(1);
-  if (isFontCategory(I, category)) {
-    I.pop();
-    opUndefinefont(I);
-    return;
-  }
-  dictRemove(I.vm, categoryDict(I, category).dict, normalizeKey(I.vm, key));
-  I.pop(2);
-}
-
-// key category resourcestatus status size true | false
-void opResourcestatus(Interpreter& I) {
-  Object category = I.operand(0), key = I.operand(1);
-  bool found;
-  if (isFontCategory(I, category)) {
-    auto& fc = fontsOf(I);
-    found = definedFont(fc, normalizeKey(I.vm, key)) ||
-            (key.type == Type::Name && fc.fontMap.findFontFile(I.vm.names.text(key.name)));
-  } else {
-    found = dictFind(categoryDict(I, category).dict, normalizeKey(I.vm, key)) != nullptr;
-  }
-  I.pop(2);
-  if (found) {
-    I.push(Object::makeInt(1));
-    I.push(Object::makeInt(0));
-  }
-  I.push(Object::makeBool(found));
+// template proc scratch ResourceForAll -
+void opFontForall(Interpreter& I) {
+  auto& fc = fontsOf(I);
+  std::vector<Object> keys;
+  for (const auto& e : fc.fontDirectory.dict->entries)
+    if (e.live) keys.push_back(e.key);
+  for (const auto& e : fc.globalFontDirectory.dict->entries)
+    if (e.live && !dictFind(fc.fontDirectory.dict, e.key)) keys.push_back(e.key);
+  forallMatchingKeys(I, keys);
 }
 
 using namespace operand;
@@ -422,9 +367,6 @@ const OperatorDef kFontOperators[] = {
     {"undefinefont", opUndefinefont, 1}, {"scalefont", opScalefont, 2, {Dict, Number}},
     {"makefont", opMakefont, 1}, {"setfont", opSetfont, 1, {Dict}},
     {"selectfont", opSelectfont, 2},  {"currentfont", opCurrentfont},
-    {"findresource", opFindresource, 2}, {"defineresource", opDefineresource, 3},
-    {"undefineresource", opUndefineresource, 2, {Any, Name}},
-    {"resourcestatus", opResourcestatus, 2, {Any, Name}},
 };
 
 }  // namespace
@@ -432,7 +374,6 @@ const OperatorDef kFontOperators[] = {
 void FontContext::markRoots(const std::function<void(const Object&)>& mark) {
   mark(fontDirectory);
   mark(globalFontDirectory);
-  mark(resources);
   mark(standardEncoding);
   for (const auto& [store, part] : fileFontParts) mark(part.dict);
 }
@@ -461,22 +402,20 @@ void registerFontOperators(Interpreter& I) {
       Vm::GlobalScope local(I.vm, false);
       context->fontDirectory = I.vm.newDict(64);
     }
-    context->resources = I.vm.newDict(16);
     context->standardEncoding = encodingArray(I, fonts::standardEncoding());
     Object isoLatin1 = encodingArray(I, fonts::isoLatin1Encoding());
     dictPut(I.vm, I.systemdict.dict, I.vm.name("StandardEncoding"), context->standardEncoding);
     dictPut(I.vm, I.systemdict.dict, I.vm.name("ISOLatin1Encoding"), isoLatin1);
     // The Encoding resource category holds the two (PLRM 3.9.2): /ISOLatin1Encoding /Encoding
     // findresource, as ps2write's prologue asks.
-    Object encodings = I.vm.newDict(4);
-    dictPut(I.vm, encodings.dict, I.vm.name("StandardEncoding"), context->standardEncoding);
-    dictPut(I.vm, encodings.dict, I.vm.name("ISOLatin1Encoding"), isoLatin1);
-    dictPut(I.vm, context->resources.dict, I.vm.name("Encoding"), encodings);
+    defineResourceInstance(I, "Encoding", I.vm.name("StandardEncoding"), context->standardEncoding);
+    defineResourceInstance(I, "Encoding", I.vm.name("ISOLatin1Encoding"), isoLatin1);
     dictPut(I.vm, I.systemdict.dict, I.vm.name("FontDirectory"), context->fontDirectory);
     dictPut(I.vm, I.systemdict.dict, I.vm.name("GlobalFontDirectory"), context->globalFontDirectory);
   }
   I.addExtension(typeid(FontContext), std::move(context));
   I.registerOperators(kFontOperators);
+  defineSpecialCategory(I, "Font", {opDefinefont, opFontFind, opUndefinefont, opFontStatus, opFontForall});
   registerShowOperators(I);
   registerFontProgramOperators(I);
   registerCompositeFontOperators(I);

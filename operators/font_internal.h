@@ -29,6 +29,7 @@ struct FontHandle {
   std::shared_ptr<const fonts::FontFile> file;
   std::shared_ptr<const fonts::SfntFace> sfnt;  // Type42
   std::shared_ptr<const fonts::CffFace> cff;    // Cff
+  bool loadedByFindfont = false;  // the font dictionary findfont built from a file
   // The font program held outside VM, counted against the memory budget with the FID.
   size_t programBytes() const { return (sfnt ? sfnt->programSize() : 0) + (cff ? cff->programSize() : 0); }
 };
@@ -53,7 +54,7 @@ struct FontContext final : interp::Extension {
     std::shared_ptr<const fonts::FontFile> file;
   };
   std::unordered_map<const interp::DictStore*, FileFontPart> fileFontParts;
-  interp::Object fontDirectory, globalFontDirectory, resources, standardEncoding;
+  interp::Object fontDirectory, globalFontDirectory, standardEncoding;
   bool quiet = false;
   int showNesting = 0;  // shows inside BuildChar procedures
   void markRoots(const std::function<void(const interp::Object&)>& mark) override;
@@ -71,13 +72,6 @@ interp::Object fontIdObject(interp::Interpreter& I, std::shared_ptr<FontHandle> 
 // Enters a font under a (normalized) key, as definefont does: in FontDirectory, and in
 // GlobalFontDirectory too when the font is in global VM.
 void enterFont(interp::Interpreter& I, const interp::Object& key, const interp::Object& font);
-
-// Resources (PLRM 3.9) by category name: the category's dictionary (made on first use), an
-// instance (undefinedresource when there is none), and a definition without checks.
-interp::Object categoryDict(interp::Interpreter& I, const interp::Object& category);
-interp::Object findResourceInstance(interp::Interpreter& I, const interp::Object& key, const char* category);
-void defineResourceInstance(interp::Interpreter& I, const char* category, const interp::Object& key,
-                            const interp::Object& instance);
 
 void registerShowOperators(interp::Interpreter&);
 

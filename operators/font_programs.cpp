@@ -11,6 +11,7 @@
 #include "interp/stream.h"
 #include "operators/font_internal.h"
 #include "operators/internal.h"
+#include "operators/resource.h"
 
 namespace sinew::operators {
 
@@ -271,11 +272,7 @@ void registerFontProgramOperators(Interpreter& I) {
   Object fontSetInit = I.vm.newDict(4);
   put(I, fontSetInit, "StartData", startData);
   fontSetInit.dict->access = Access::ReadOnly;
-  put(I, categoryDict(I, I.vm.name("ProcSet")), "FontSetInit", fontSetInit);
-  // The font types this interpreter builds: `42 /FontType resourcestatus` is how matplotlib's
-  // prologue asks for a TrueType rasterizer.
-  Object fontTypes = categoryDict(I, I.vm.name("FontType"));
-  for (int64_t type : {1, 2, 3, 42}) dictPut(I.vm, fontTypes.dict, Object::makeInt(type), Object::makeInt(type));
+  defineResourceInstance(I, "ProcSet", I.vm.name("FontSetInit"), fontSetInit);
 }
 
 }  // namespace sinew::operators

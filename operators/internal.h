@@ -18,6 +18,7 @@ enum class InternalOp : uint8_t {
   ForallStringContinue, ForallDictContinue, PathforallMark, PathforallContinue, ShowContinue,
   ImageContinue, ImageColorContinue, PatternContinue, FormContinue, DefstrokeContinue, SpeedlinesContinue,
   FilenameforallMark, FilenameforallNext, ColorConverted, InitialColorDone, EexecEnd, EpsRun, EpsEnd,
+  ResourceEnd,
 };
 
 // Registers the internal operator `name` (which starts with '%') in `slot`.

@@ -3,6 +3,7 @@
 #include "operators/font.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
+#include "operators/resource.h"
 
 namespace sinew::operators {
 
@@ -28,6 +29,7 @@ void registerAllOperators(Interpreter& I) {
   registerFilterOperators(I);
   registerEpsOperators(I);
   registerMiscOperators(I);
+  registerResourceOperators(I);  // before the families that define instances
   registerGraphicsStateOperators(I);  // first of the graphics families: installs the GraphicsContext
   registerMatrixOperators(I);
   registerPathOperators(I);

@@ -1,15 +1,11 @@
-// resourceforall (PLRM 3.9): the instances of a resource category whose names match a template.
-// The matching keys are collected first, then `forall` runs the procedure over them (so `exit`
-// works as in Ghostscript, whose resourceforall is a forall too), each key copied into the
-// scratch string as the procedure is called. Font is FontDirectory; other categories are their
-// dictionaries in the resource directory (CMap, CIDFont, Encoding, ProcSet, defined ones).
-#include "operators/resource_forall.h"
-
+// The loop of resourceforall (PLRM 3.9): the matching keys are collected first, then `forall`
+// runs the procedure over them (so `exit` works as in Ghostscript, whose resourceforall is a
+// forall too), each name copied into the scratch string as the procedure is called.
+#include <string>
 #include <string_view>
 
-#include "interp/dict.h"
-#include "operators/font_internal.h"
 #include "operators/internal.h"
+#include "operators/resource.h"
 
 namespace sinew::operators {
 
@@ -43,50 +39,52 @@ bool matchesTemplate(std::string_view pattern, std::string_view text) {
   return p == pattern.size();
 }
 
-std::string_view keyText(Interpreter& I, const Object& key) {
-  if (key.type == Type::Name) return I.vm.names.text(key.name);
-  if (key.type == Type::String) return stringView(key);
-  return {};
-}
+}  // namespace
 
-// template proc scratch category resourceforall -
-void opResourceforall(Interpreter& I) {
-  Object category = I.operand(0), scratch = I.operand(1), proc = I.operand(2), pattern = I.operand(3);
-  if (category.type != Type::Name || pattern.type != Type::String || scratch.type != Type::String)
+// template proc scratch (keys) -
+void forallMatchingKeys(Interpreter& I, const std::vector<Object>& keys) {
+  Object scratch = I.operand(0), proc = I.operand(1), pattern = I.operand(2);
+  if (pattern.type != Type::String || scratch.type != Type::String || !proc.isProcedure())
     throwError(ErrorCode::typecheck);
-  if (!proc.isProcedure()) throwError(ErrorCode::typecheck);
   checkWritable(scratch);
-  bool fonts = I.vm.names.text(category.name) == "Font";
-  Object d = fonts ? fontsOf(I).fontDirectory : categoryDict(I, category);
-  std::vector<Object> keys;
-  for (const auto& e : d.dict->entries) {
-    std::string_view k = keyText(I, e.key);
-    if (!e.live || k.empty() || !matchesTemplate(stringView(pattern), k)) continue;
-    if (k.size() > scratch.size) throwError(ErrorCode::rangecheck);
-    keys.push_back(I.vm.newString(k));
+  std::vector<Object> matching;
+  for (const Object& key : keys) {
+    std::string integerText;
+    std::string_view text;
+    if (key.type == Type::Name) text = I.vm.names.text(key.name);
+    else if (key.type == Type::String) text = stringView(key);
+    else if (key.type == Type::Integer) text = integerText = std::to_string(key.integer);
+    else continue;
+    if (!matchesTemplate(stringView(pattern), text)) continue;
+    if (key.type == Type::Integer) {
+      matching.push_back(key);
+      continue;
+    }
+    if (text.size() > scratch.size) throwError(ErrorCode::rangecheck);
+    matching.push_back(I.vm.newString(text));
   }
-  Object list = I.vm.newArray(keys.size());
-  for (size_t i = 0; i < keys.size(); ++i) arrayData(list)[i] = keys[i];
-  // { scratch copy proc }, run by forall over the keys
-  Object body = I.vm.newArray(4);
+  Object list = I.vm.newArray(matching.size());
+  for (size_t i = 0; i < matching.size(); ++i) arrayData(list)[i] = matching[i];
+  // { dup type /stringtype eq { scratch copy } if proc exec }, run by forall over the keys
+  Object copy = I.vm.newArray(2);
+  arrayData(copy)[0] = scratch;
+  arrayData(copy)[1] = I.operatorObject("copy");
+  copy.setExecutable(true);
+  Object body = I.vm.newArray(8);
   Object* b = arrayData(body);
-  b[0] = scratch;
-  b[1] = I.operatorObject("copy");
-  b[2] = proc;
-  b[3] = I.operatorObject("exec");
+  b[0] = I.operatorObject("dup");
+  b[1] = I.operatorObject("type");
+  b[2] = I.vm.name("stringtype");
+  b[3] = I.operatorObject("eq");
+  b[4] = copy;
+  b[5] = I.operatorObject("if");
+  b[6] = proc;
+  b[7] = I.operatorObject("exec");
   body.setExecutable(true);
-  I.pop(4);
+  I.pop(3);
   I.push(list);
   I.push(body);
   I.pushExec(I.operatorObject("forall"));
 }
-
-const OperatorDef kResourceForallOperators[] = {
-    {"resourceforall", opResourceforall, 4},
-};
-
-}  // namespace
-
-void registerResourceForall(Interpreter& I) { I.registerOperators(kResourceForallOperators); }
 
 }  // namespace sinew::operators
