@@ -1,11 +1,13 @@
 // The sinew program: runs PostScript files in one interpreter and writes the pages they show.
 // The command line is the contract in ../shared/spec/command-line.md (docs/command-line.md).
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <unistd.h>
 
 #include "cli/options.h"
@@ -33,6 +35,63 @@ bool readBoundingBox(const std::string& path, double box[4]) {
     if (s >> box[0] >> box[1] >> box[2] >> box[3] && box[2] > box[0] && box[3] > box[1]) return true;
   }
   return false;
+}
+
+// The bounding box of an EPS file, as gs_epsf.ps reads it for -dEPSFitPage: the file must
+// say it is EPS on its first line (after a DOS EPS header, in the PostScript section), and
+// %%HiResBoundingBox wins over %%BoundingBox, and gs fits the page when it reaches
+// %%EndComments (a file without one is not fitted).
+bool readEpsBoundingBox(const std::string& path, double box[4]) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char dos[12] = {};
+  in.read(reinterpret_cast<char*>(dos), sizeof dos);
+  std::streamoff start = 0;
+  if (dos[0] == 0xC5 && dos[1] == 0xD0 && dos[2] == 0xD3 && dos[3] == 0xC6)
+    start = dos[4] | dos[5] << 8 | dos[6] << 16 | static_cast<std::streamoff>(dos[7]) << 24;
+  in.clear();
+  in.seekg(start);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("%!PS-Adobe-", 0) != 0 || line.find("EPSF") == std::string::npos)
+    return false;
+  bool found = false, hiResFound = false;
+  for (int n = 0; n < 2000 && std::getline(in, line); ++n) {
+    if (line.rfind("%%EndComments", 0) == 0) return found;
+    bool hiRes = line.rfind("%%HiResBoundingBox:", 0) == 0;
+    if (hiResFound || (!hiRes && line.rfind("%%BoundingBox:", 0) != 0)) continue;
+    std::istringstream s(line.substr(hiRes ? 19 : 14));
+    double b[4];
+    if (s >> b[0] >> b[1] >> b[2] >> b[3] && b[2] > b[0] && b[3] > b[1]) {
+      std::copy_n(b, 4, box);
+      found = true;
+      hiResFound = hiRes;
+    }
+  }
+  return false;
+}
+
+// -dEPSFitPage as gs_epsf.ps does it: the box's centre to the page's, turned a quarter when the
+// two differ in orientation, scaled to fit the tighter direction.
+void fitBoxToPage(operators::GraphicsContext& g, const double box[4]) {
+  double pageWidth = g.page.widthPixels * 72.0 / g.device.xResolution;
+  double pageHeight = g.page.heightPixels * 72.0 / g.device.yResolution;
+  double boxWidth = box[2] - box[0], boxHeight = box[3] - box[1];
+  graphics::Matrix m = graphics::Matrix::translation(pageWidth / 2, pageHeight / 2);
+  if ((pageWidth - pageHeight) * (boxWidth - boxHeight) < 0) {
+    m = graphics::concat(graphics::Matrix::rotation(90), m);
+    std::swap(pageWidth, pageHeight);
+  }
+  double scale = std::min(pageWidth / boxWidth, pageHeight / boxHeight);
+  m = graphics::concat(graphics::Matrix::scaling(scale, scale), m);
+  m = graphics::concat(graphics::Matrix::translation(-(box[0] + box[2]) / 2, -(box[1] + box[3]) / 2), m);
+  g.gs.ctm = graphics::concat(m, g.gs.ctm);
+}
+
+// A PDF file (which sinew does not read) is named for what it is, not left to fail as PostScript.
+bool isPdfFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[5] = {};
+  in.read(head, sizeof head);
+  return std::string_view(head, sizeof head) == "%PDF-";
 }
 
 void configureDevice(operators::GraphicsContext& g, const cli::Options& o) {
@@ -138,6 +197,7 @@ int main(int argc, char** argv) {
     return status;
   }
   if (opt.files.empty()) opt.files.push_back("-");
+  bool refused = false;  // a file of a kind sinew does not read ends the run, with status 1
   for (const auto& name : opt.files) {
     interp::Object program;
     if (name == "-") {
@@ -148,6 +208,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "sinew: cannot open %s: %s\n", name.c_str(), std::strerror(errno));
         return 2;
       }
+      if (isPdfFile(name)) {
+        std::fclose(f);
+        std::fprintf(stderr, "sinew: %s: PDF files are not supported (sinew reads PostScript and EPS)\n", name.c_str());
+        refused = true;
+        break;
+      }
+      double box[4];
+      if (opt.epsFitPage && readEpsBoundingBox(name, box)) fitBoxToPage(graphics, box);
       program = operators::programFromFile(I, f, name);
     }
     program.setExecutable(true);
@@ -159,6 +227,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sinew: %s\n", writeError.c_str());
     return 2;
   }
+  if (refused) return 1;
   if (I.exitStatus == 1) std::fprintf(stderr, "sinew: unrecoverable error, exit code 1\n");
   return I.exitStatus;
 }

@@ -67,6 +67,7 @@ bool applySwitch(Options& o, const std::string& name, const std::string& value, 
     error = "unknown paper size " + value;
     return false;
   } else if (name == "EPSCrop") o.epsCrop = true;
+  else if (name == "EPSFitPage") o.epsFitPage = true;
   else if (name == "FirstPage") { if (!intValue(1, 1 << 30)) return false; o.firstPage = static_cast<int>(n); }
   else if (name == "LastPage") { if (!intValue(1, 1 << 30)) return false; o.lastPage = static_cast<int>(n); }
   else if (name == "FONTPATH") appendSearchPath(o.fontSearchPath, value);
@@ -96,6 +97,7 @@ void printUsage() {
       "  -gWxH                        page size in device pixels\n"
       "  -sPAPERSIZE=a4|letter|...    page size by name (default a4)\n"
       "  -dEPSCrop                    crop each page to the %%BoundingBox\n"
+      "  -dEPSFitPage                 scale and centre each EPS file's %%BoundingBox on the page\n"
       "  -dFirstPage=N -dLastPage=N   write only those pages\n"
       "  -q                           quiet\n"
       "  -sFONTPATH=DIR:DIR, -IDIR    search these folders for fonts and Fontmap files first\n"

@@ -15,6 +15,7 @@ struct Options {
   int widthPixels = 0, heightPixels = 0;
   double pageWidthPoints = 595, pageHeightPoints = 842;
   bool epsCrop = false;
+  bool epsFitPage = false;  // scale and centre each EPS file's bounding box on the page
   int firstPage = 1, lastPage = 0;  // 0: to the end
   bool quiet = false;
   bool safer = true;

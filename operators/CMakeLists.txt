@@ -12,6 +12,7 @@ add_library(sinew_operators
   font.cpp
   font_programs.cpp
   generic.cpp
+  gs_systemdict.cpp
   graphics_state.cpp
   image.cpp
   math.cpp

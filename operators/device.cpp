@@ -1,4 +1,5 @@
 // Device setup and output operators (PLRM 8.1 "Device Setup and Output Operators").
+#include <algorithm>
 #include <cmath>
 
 #include "interp/dict.h"
@@ -31,12 +32,14 @@ void opShowpage(Interpreter& I) {
 // - copypage -
 void opCopypage(Interpreter& I) { emitPage(I); }
 
-bool numberPair(const Object* v, double& a, double& b) {
+bool numberPair(const Object* v, double& a, double& b, bool (&integers)[2]) {
   if (!v || !v->isArrayLike() || v->size != 2) return false;
   const Object* e = arrayData(*v);
   if (!e[0].isNumber() || !e[1].isNumber()) return false;
   a = e[0].number();
   b = e[1].number();
+  integers[0] = e[0].type == Type::Integer;
+  integers[1] = e[1].type == Type::Integer;
   return true;
 }
 
@@ -46,18 +49,21 @@ void opSetpagedevice(Interpreter& I) {
   checkReadable(d);
   auto& g = G(I);
   double w, h;
+  bool integers[2];
   const Object* size = dictFindName(d.dict, I.vm.names.intern("PageSize"));
   if (size) {
-    if (!numberPair(size, w, h)) throwError(ErrorCode::typecheck);
+    if (!numberPair(size, w, h, integers)) throwError(ErrorCode::typecheck);
     if (!(w > 0 && h > 0 && w < 1e6 && h < 1e6)) throwError(ErrorCode::rangecheck);
+    std::copy_n(integers, 2, g.pageSizeIntegers);
     g.device.pageWidthPoints = w;
     g.device.pageHeightPoints = h;
     g.device.widthPixels = g.device.heightPixels = 0;
   }
   const Object* res = dictFindName(d.dict, I.vm.names.intern("HWResolution"));
   if (res) {
-    if (!numberPair(res, w, h)) throwError(ErrorCode::typecheck);
+    if (!numberPair(res, w, h, integers)) throwError(ErrorCode::typecheck);
     if (!(w > 0 && h > 0 && w <= 10000 && h <= 10000)) throwError(ErrorCode::rangecheck);
+    std::copy_n(integers, 2, g.resolutionIntegers);
     g.device.xResolution = w;
     g.device.yResolution = h;
   }
@@ -67,10 +73,14 @@ void opSetpagedevice(Interpreter& I) {
   g.initGraphics();
 }
 
-Object numberArray(Interpreter& I, double a, double b) {
+// [a b], each an integer where it was given as one and still is one.
+Object numberArray(Interpreter& I, double a, double b, const bool (&integers)[2]) {
   Object arr = I.vm.newArray(2);
-  arr.array->elements[0] = Object::makeReal(static_cast<float>(a));
-  arr.array->elements[1] = Object::makeReal(static_cast<float>(b));
+  double values[2] = {a, b};
+  for (int i = 0; i < 2; ++i)
+    arr.array->elements[i] = integers[i] && values[i] == std::round(values[i])
+                                 ? Object::makeInt(static_cast<int64_t>(values[i]))
+                                 : Object::makeReal(static_cast<float>(values[i]));
   return arr;
 }
 
@@ -80,8 +90,8 @@ void opCurrentpagedevice(Interpreter& I) {
   Object d = I.vm.newDict(8);
   auto put = [&](const char* k, const Object& v) { dictPut(I.vm, d.dict, I.vm.name(k), v); };
   put("PageSize", numberArray(I, g.page.widthPixels * 72.0 / g.device.xResolution,
-                              g.page.heightPixels * 72.0 / g.device.yResolution));
-  put("HWResolution", numberArray(I, g.device.xResolution, g.device.yResolution));
+                              g.page.heightPixels * 72.0 / g.device.yResolution, g.pageSizeIntegers));
+  put("HWResolution", numberArray(I, g.device.xResolution, g.device.yResolution, g.resolutionIntegers));
   Object size = I.vm.newArray(2);
   size.array->elements[0] = Object::makeInt(g.page.widthPixels);
   size.array->elements[1] = Object::makeInt(g.page.heightPixels);

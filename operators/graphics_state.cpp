@@ -48,7 +48,7 @@ namespace {
 
 void markState(const GState& s, const std::function<void(const Object&)>& mark) {
   for (const Object* o : {&s.colorSpace, &s.pattern, &s.font, &s.skeletalStroke, &s.skeletalWidth, &s.transfer,
-                          &s.screenProc, &s.halftone, &s.blackGeneration, &s.undercolorRemoval})
+                          &s.screenProc, &s.halftone, &s.blackGeneration, &s.undercolorRemoval, &s.dashPattern})
     mark(*o);
 }
 
@@ -236,15 +236,25 @@ void opSetdash(Interpreter& I) {
   if (!lengths.empty() && allZero) throwError(ErrorCode::rangecheck);
   auto& g = G(I);
   g.gs.stroke.dashArray = std::move(lengths);
+  g.gs.dashPattern = a;
   g.gs.stroke.dashOffset = offset;
   I.pop(2);
 }
 
 // - currentdash array offset
+// The array setdash was given while it still says what the dash is (initgraphics and the
+// like reset the lengths only), else a new array of reals.
 void opCurrentdash(Interpreter& I) {
   auto& s = G(I).gs.stroke;
-  Object a = I.vm.newArray(s.dashArray.size());
-  for (size_t i = 0; i < s.dashArray.size(); ++i) a.array->elements[i] = realObject(s.dashArray[i]);
+  const Object& given = G(I).gs.dashPattern;
+  bool current = given.isArrayLike() && given.size == s.dashArray.size();
+  for (size_t i = 0; current && i < s.dashArray.size(); ++i)
+    current = arrayData(given)[i].isNumber() && arrayData(given)[i].number() == s.dashArray[i];
+  Object a = given;
+  if (!current) {
+    a = I.vm.newArray(s.dashArray.size());
+    for (size_t i = 0; i < s.dashArray.size(); ++i) a.array->elements[i] = realObject(s.dashArray[i]);
+  }
   I.push(a);
   I.push(realObject(s.dashOffset));
 }

@@ -43,6 +43,7 @@ struct GState : paint::DeviceGraphicsState {
   double skeletalShear = 0;
   // Accepted device-dependent parameters, returned by their current... operators.
   interp::Object transfer, screenProc, halftone, blackGeneration, undercolorRemoval;
+  interp::Object dashPattern;  // the array setdash was given, which currentdash returns (as gs)
   interp::SaveStore* savedBy = nullptr;  // non-null: this entry was pushed by save
 };
 
@@ -71,6 +72,10 @@ class GraphicsContext final : public interp::Extension, public paint::PagePainte
   };
   CharpathCollector* charpath = nullptr;
   int pagesShown = 0;
+  // Which numbers of setpagedevice's PageSize and HWResolution were integers: currentpagedevice
+  // gives them back as they were given (as gs: [300 400], not [300.0 400.0]).
+  bool pageSizeIntegers[2] = {false, false};
+  bool resolutionIntegers[2] = {false, false};
   // Installed by the skeletal family: stroke (strokepath = false) and strokepath call it when a
   // skeletal stroke is selected.
   void (*skeletalStrokeHook)(interp::Interpreter&, bool strokepath) = nullptr;

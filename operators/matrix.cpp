@@ -183,9 +183,10 @@ void opConcat(Interpreter& I) {
 }
 
 // matrix1 matrix2 matrix3 concatmatrix matrix3
+// As gs, the operands are read from the bottom up: matrix1, matrix2, then the result.
 void opConcatmatrix(Interpreter& I) {
+  Matrix m1 = matrixFromArray(I.operand(2)), m2 = matrixFromArray(I.operand(1));
   Object dst = matrixOperand(I, 0);
-  Matrix m2 = matrixFromArray(I.operand(1)), m1 = matrixFromArray(I.operand(2));
   storeMatrix(I, dst, concat(m1, m2));
   I.pop(3);
   I.push(dst);
@@ -207,6 +208,9 @@ void mapPoint(Interpreter& I) {
   Matrix m;
   size_t at = 0;
   bool ofCtm = !topIsMatrix(I);
+  // As gs: with a matrix on top, three operands are counted, then the matrix is read, then the
+  // point (so `(a) (b) [1 2] transform` is a rangecheck).
+  if (I.count() < (ofCtm ? 2u : 3u)) throwError(ErrorCode::stackunderflow);
   if (ofCtm) {
     m = G(I).gs.ctm;
   } else {
@@ -228,19 +232,19 @@ void mapPoint(Interpreter& I) {
 
 // translate, scale and rotate take an optional matrix, so they declare the count of their short
 // form and count again when the top is not a number (as Ghostscript); transform and its kin
-// (x y [matrix]) check from the top down.
+// (x y [matrix]): the top is a number or a matrix; the body counts and checks the rest.
 using namespace operand;
-constexpr OperandTypes kPointOrMatrix = {Number, Number | Array};
+constexpr OperandTypes kPointOrMatrix = {Number | Array};
 const OperatorDef kMatrixOperators[] = {
     {"matrix", opMatrix}, {"initmatrix", opInitmatrix}, {"identmatrix", opIdentmatrix, 1},
     {"defaultmatrix", opDefaultmatrix, 1}, {"currentmatrix", opCurrentmatrix, 1},
     {"setmatrix", opSetmatrix, 1}, {"translate", opTranslate, 2}, {"scale", opScale, 2},
     {"rotate", opRotate, 1}, {"concat", opConcat, 1}, {"concatmatrix", opConcatmatrix, 3},
     {"invertmatrix", opInvertmatrix, 2},
-    {"transform", mapPoint<PointMap::Transform>, 2, kPointOrMatrix},
-    {"dtransform", mapPoint<PointMap::DTransform>, 2, kPointOrMatrix},
-    {"itransform", mapPoint<PointMap::ITransform>, 2, kPointOrMatrix},
-    {"idtransform", mapPoint<PointMap::IDTransform>, 2, kPointOrMatrix},
+    {"transform", mapPoint<PointMap::Transform>, 1, kPointOrMatrix},
+    {"dtransform", mapPoint<PointMap::DTransform>, 1, kPointOrMatrix},
+    {"itransform", mapPoint<PointMap::ITransform>, 1, kPointOrMatrix},
+    {"idtransform", mapPoint<PointMap::IDTransform>, 1, kPointOrMatrix},
 };
 
 }  // namespace

@@ -29,6 +29,7 @@ void registerAllOperators(Interpreter& I) {
   registerFilterOperators(I);
   registerEpsOperators(I);
   registerMiscOperators(I);
+  registerGsSystemdictOperators(I);
   registerResourceOperators(I);  // before the families that define instances
   registerGraphicsStateOperators(I);  // first of the graphics families: installs the GraphicsContext
   registerMatrixOperators(I);

@@ -22,6 +22,7 @@ void registerFileOperators(Interpreter&);
 void registerFilterOperators(Interpreter&);
 void registerEpsOperators(Interpreter&);
 void registerMiscOperators(Interpreter&);
+void registerGsSystemdictOperators(Interpreter&);  // gs_systemdict.cpp
 void registerErrorOperators(Interpreter&);
 void registerSkeletalOperators(Interpreter&);
 // --draft: every skeletal stroke is drawn as its deformed reference rectangle.

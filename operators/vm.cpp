@@ -73,15 +73,18 @@ void opGcheck(Interpreter& I) {
 }
 
 // int vmreclaim -
+// -2 and -1 turn collection off and on in gs, 0 to 2 collect; others are a rangecheck.
 void opVmreclaim(Interpreter& I) {
-  I.integerOperand(0);
+  int64_t level = I.integerOperand(0);
+  if (level < -2 || level > 2) throwError(ErrorCode::rangecheck);
   I.pop();
   I.collectGarbage();
 }
 
 // int setvmthreshold -
+// -1 is gs's default threshold; below it is a rangecheck.
 void opSetvmthreshold(Interpreter& I) {
-  I.integerOperand(0);
+  if (I.integerOperand(0) < -1) throwError(ErrorCode::rangecheck);
   I.pop();
 }
 
