@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
     return status;
   }
   if (opt.files.empty()) opt.files.push_back("-");
-  bool refused = false;  // a file of a kind sinew does not read ends the run, with status 1
+  bool refused = false;  // a file of a kind sinew does not read ends the run, with status 2
   for (const auto& name : opt.files) {
     interp::Object program;
     if (name == "-") {
@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sinew: %s\n", writeError.c_str());
     return 2;
   }
-  if (refused) return 1;
+  if (refused) return 2;
   if (I.exitStatus == 1) std::fprintf(stderr, "sinew: unrecoverable error, exit code 1\n");
   return I.exitStatus;
 }

@@ -88,7 +88,8 @@ const OperatorDef kGsSystemdictOperators[] = {
 void registerGsSystemdictOperators(Interpreter& I) {
   auto context = std::make_unique<CacheParams>();
   {
-    Vm::GlobalScope global(I.vm, true);
+    // In local VM, as gs's: Type 1 fonts' OtherSubrs put procedures there (FlxProc).
+    Vm::GlobalScope local(I.vm, false);
     context->internal = I.vm.newDict(16);
   }
   I.addExtension(typeid(CacheParams), std::move(context));

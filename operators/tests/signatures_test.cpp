@@ -42,7 +42,8 @@ TEST(OperatorSignatures, EmptyStackGivesStackunderflowWhereOperandsAreDeclared) 
   const std::map<std::string, ErrorCode> otherError = {
       {"]", ErrorCode::unmatchedmark},          {">>", ErrorCode::unmatchedmark},
       {"cleartomark", ErrorCode::unmatchedmark}, {"counttomark", ErrorCode::unmatchedmark},
-      {"setucacheparams", ErrorCode::unmatchedmark}, {"end", ErrorCode::dictstackunderflow},
+      {"setucacheparams", ErrorCode::unmatchedmark}, {"setcacheparams", ErrorCode::unmatchedmark},
+      {"end", ErrorCode::dictstackunderflow},
       {"exit", ErrorCode::invalidexit},         {"currentpoint", ErrorCode::nocurrentpoint},
       {"pathbbox", ErrorCode::nocurrentpoint},  {"setcharwidth", ErrorCode::undefined},
       {"setcachedevice", ErrorCode::undefined}, {"setcachedevice2", ErrorCode::undefined},
