@@ -5,6 +5,7 @@
 // PostScript. /Picture procedures run through continuations on the execution stack while a
 // PaintCapture records what they paint.
 #include <cmath>
+#include <cstdio>
 
 #include "interp/dict.h"
 #include "operators/graphics_state.h"
@@ -25,10 +26,12 @@ namespace {
 
 GraphicsContext& G(Interpreter& I) { return graphicsOf(I); }
 
-// Records a picture: fills as flesh items, skeletal strokes as sub-stroke applications.
+// Records a picture: fills as flesh items, skeletal strokes as sub-stroke applications (or, for
+// the object of speedlines, which is painted rather than applied, as the flesh they paint).
 class PictureRecorder final : public PaintCapture {
  public:
   sk::Picture picture;
+  bool keepsSubStrokes = true;
   void fill(const Path& devicePath, graphics::FillRule rule, Color color,
             const std::shared_ptr<const ClipChain>&) override {
     picture.emplace_back(sk::FleshItem{devicePath, rule, color});
@@ -38,6 +41,7 @@ class PictureRecorder final : public PaintCapture {
 struct SkeletalContext final : Extension {
   sk::StrokeLibrary library;
   bool draft = false;
+  bool toldOfRecursionCut = false;  // the stderr note of a cut recursion is given once a job
   std::vector<std::string> definitionsInProgress;  // names whose /Picture is running
 };
 
@@ -292,6 +296,11 @@ void readOptions(Interpreter& I, DefinitionJob& job) {
     def.minSize = numberValue(*m);
     if (def.minSize < 0) throwError(ErrorCode::rangecheck);
   }
+  if (const Object* n = dictKey(I, d, "Points")) {
+    if (n->type != Type::Integer) throwError(ErrorCode::typecheck);
+    if (n->integer <= 0) throwError(ErrorCode::rangecheck);
+    def.randomPoints = static_cast<size_t>(n->integer);
+  }
   if (const Object* t = dictKey(I, d, "Terminal")) {
     if (t->type == Type::Null) def.terminal.clear();
     else def.terminal = nameText(I, *t);
@@ -401,6 +410,17 @@ void raiseStrokeError(Interpreter& I, const sk::Budget& budget, sk::StrokeError 
   throwError(e == sk::StrokeError::None ? ErrorCode::limitcheck : strokeErrorCode(e));
 }
 
+// A recursive stroke drawn less deep than it asks, to fit the budget: said once on stderr.
+void noteRecursionCut(Interpreter& I, const sk::Budget& budget, const std::string& name) {
+  auto& s = S(I);
+  if (budget.recursionCutTo < 0 || s.toldOfRecursionCut) return;
+  s.toldOfRecursionCut = true;
+  std::fprintf(stderr,
+               "sinew: the expansion of the recursive stroke /%s exceeds the budget; drawn %d "
+               "levels deep instead\n",
+               name.c_str(), budget.recursionCutTo);
+}
+
 // The stroke name in effect: self inside a picture is the stroke being defined.
 std::string appliedStrokeName(Interpreter& I) {
   std::string name(I.vm.names.text(G(I).gs.skeletalStroke.name));
@@ -409,7 +429,8 @@ std::string appliedStrokeName(Interpreter& I) {
   return name;
 }
 
-// The built-in stroke of --draft: the deformed reference rectangle in the current colour.
+// The built-in stroke of --draft: the deformed reference rectangle, colourised with the colour of
+// the replaced stroke's first flesh item (skeletalStroke sets it as the current colour).
 const std::string kDraftStrokeName = "%draft";
 
 void defineDraftStroke(SkeletalContext& s) {
@@ -439,7 +460,8 @@ void skeletalStroke(Interpreter& I, bool strokepath) {
   std::string name = appliedStrokeName(I);
   sk::WidthSpec width = widthFromObject(I, g.gs.skeletalWidth);
   auto inverse = g.gs.ctm.inverted();
-  if (auto* recorder = dynamic_cast<PictureRecorder*>(g.capture); recorder && !strokepath) {
+  if (auto* recorder = dynamic_cast<PictureRecorder*>(g.capture);
+      recorder && recorder->keepsSubStrokes && !strokepath) {
     // Inside a picture: a sub-stroke application, kept by name (definition space = device space
     // of the capture; the width is scaled by the capture's CTM).
     double scale = std::sqrt(std::fabs(g.gs.ctm.determinant()));
@@ -462,15 +484,20 @@ void skeletalStroke(Interpreter& I, bool strokepath) {
   app.tolerance = std::min(0.1, g.flatnessTolerance());
   app.currentColor = g.gs.deviceColor;
   sk::Budget budget = jobBudget(I);
-  if (s.draft) name = kDraftStrokeName;
+  if (s.draft) {
+    app.currentColor = sk::firstFleshColor(s.library, name, app.currentColor);
+    name = kDraftStrokeName;
+  }
   if (strokepath) {
     Path outline;
     raiseStrokeError(I, budget, sk::strokeOutline(s.library, name, app, budget, outline));
+    noteRecursionCut(I, budget, name);
     g.gs.path = outline.transformed(g.gs.ctm);
     return;
   }
   std::vector<sk::FleshItem> items;
   raiseStrokeError(I, budget, sk::applyStroke(s.library, name, app, budget, items));
+  noteRecursionCut(I, budget, name);
   for (const auto& item : items) g.fillPathWithColor(item.path.transformed(g.gs.ctm), item.rule, item.color);
   g.gs.path.clear();
 }
@@ -535,34 +562,36 @@ void cleanupSpeedLines(Interpreter& I) {
   endSpeedCapture(I, continuationState<SpeedLinesJob>(I));
 }
 
+// Each line in the colour of the object's part (the flesh item) whose edge it starts from.
 void paintSpeedLines(Interpreter& I, SpeedLinesJob& job) {
   auto& g = G(I);
-  Path outline;
-  Color objectColor = g.gs.deviceColor;
-  bool first = true;
+  std::vector<Path> parts;
+  std::vector<Color> colors;
   for (const auto& e : job.recorder.picture) {
     if (const auto* item = std::get_if<sk::FleshItem>(&e)) {
-      outline.append(item->path);
-      if (first) { objectColor = item->color; first = false; }
+      parts.push_back(item->path);
+      colors.push_back(item->color);
     }
   }
   // One budget for every line of the call, as for the expansion of one application.
   sk::Budget budget = jobBudget(I);
-  auto lines = sk::speedLines(outline, job.configurations, job.options, budget);
+  auto lines = sk::speedLines(parts, job.configurations, job.options, budget);
   raiseStrokeError(I, budget, sk::StrokeError::None);
   Matrix newest = concat(job.configurations.back(), g.gs.ctm);
   for (const auto& line : lines) {
+    Color lineColor = colors[line.part];
     if (job.strokeName.empty()) {
-      g.fillPathWithColor(line.triangle.transformed(g.gs.ctm), graphics::FillRule::NonZero, objectColor);
+      g.fillPathWithColor(line.triangle.transformed(g.gs.ctm), graphics::FillRule::NonZero, lineColor);
       continue;
     }
     sk::Application app;
     app.path = line.trail;
     app.width = widthFromObject(I, g.gs.skeletalWidth);
     app.ctm = g.gs.ctm;
-    app.currentColor = objectColor;
+    app.currentColor = lineColor;
     std::vector<sk::FleshItem> items;
     raiseStrokeError(I, budget, sk::applyStroke(S(I).library, job.strokeName, app, budget, items));
+    noteRecursionCut(I, budget, job.strokeName);
     for (const auto& item : items) g.fillPathWithColor(item.path.transformed(g.gs.ctm), item.rule, item.color);
   }
   for (const auto& e : job.recorder.picture)
@@ -586,6 +615,7 @@ void opSpeedlines(Interpreter& I) {
   checkReadable(configs);
   if (configs.size < 2) throwError(ErrorCode::rangecheck);
   auto* job = I.vm.newExternal<SpeedLinesJob>();
+  job->recorder.keepsSubStrokes = false;
   for (uint32_t i = 0; i < configs.size; ++i) job->configurations.push_back(matrixFromArray(arrayData(configs)[i]));
   auto number = [&](const char* key, double& out) {
     if (const Object* v = dictKey(I, d, key)) out = numberValue(*v);

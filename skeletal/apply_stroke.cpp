@@ -52,6 +52,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "graphics/path_ops.h"
@@ -155,14 +156,18 @@ class Applier {
     graphics::Matrix toDevice;
   };
 
-  Applier(const StrokeLibrary& library, const Application& application, Budget& budget)
-      : library_(library), application_(application), budget_(budget) {
+  // `depthCap` bounds every recursive stroke's depth below its /MaxDepth.
+  Applier(const StrokeLibrary& library, const Application& application, Budget& budget,
+          int depthCap = std::numeric_limits<int>::max())
+      : library_(library), application_(application), budget_(budget), depthCap_(depthCap) {
     tolerance_ = application.tolerance > 0 && std::isfinite(application.tolerance)
                      ? std::max(application.tolerance, 1e-6)
                      : 0.1;
   }
 
   StrokeError apply(const Request& request, std::vector<FleshItem>& out);
+  // The deepest `self` level the applications so far expanded a recursive stroke to.
+  int deepestRecursion() const { return deepestRecursion_; }
 
  private:
   StrokeError applyAlong(const Request& request, const StrokeDefinition& definition,
@@ -180,6 +185,8 @@ class Applier {
   const Application& application_;
   Budget& budget_;
   double tolerance_;
+  int depthCap_;
+  int deepestRecursion_ = 0;
 };
 
 StrokeError Applier::apply(const Request& request, std::vector<FleshItem>& out) {
@@ -214,7 +221,9 @@ StrokeError Applier::apply(const Request& request, std::vector<FleshItem>& out) 
     double length = 0;
     for (const Skeleton& s : skeletons) length += s.length();
     double size = std::max(length, request.width.maxMagnitude()) * deviceScale(request.toDevice);
-    if (request.selfDepth >= definition->maxDepth || size < definition->minSize) {
+    deepestRecursion_ = std::max(deepestRecursion_, request.selfDepth);
+    if (request.selfDepth >= std::min(definition->maxDepth, depthCap_) ||
+        size < definition->minSize) {
       if (definition->terminal.empty()) return StrokeError::None;
       Request terminal{
           definition->terminal, request.path,    request.width, request.shearDegrees, 0,
@@ -314,9 +323,72 @@ StrokeError Applier::applySubStroke(const Request& request, const StrokeDefiniti
   return StrokeError::None;
 }
 
+// The condensation set of a /Random stroke: the picture's flesh items (a tree's stem). The
+// random iteration restarts from a random point of one of them now and then, so that the maps
+// carry copies of them to every level of the attractor, each dot in its item's colour.
+class CondensationSet {
+ public:
+  CondensationSet(const Picture& picture, double tolerance, bool colorize, Color current) {
+    for (const PictureElement& element : picture) {
+      const auto* item = std::get_if<FleshItem>(&element);
+      Point min, max;
+      if (!item || !item->path.bounds(min, max)) continue;
+      double weight = (max.x - min.x) * (max.y - min.y);
+      if (!(weight > 0) || !std::isfinite(weight)) continue;
+      parts_.push_back({flattenForFill(item->path, tolerance), item->rule, min, max, weight,
+                        colorize ? colorizeTint(item->color, current) : item->color});
+      totalWeight_ += weight;
+    }
+  }
+  size_t size() const { return parts_.size(); }
+  Color color(size_t part) const { return parts_[part].color; }
+
+  // A point inside one of the items, chosen with the probability of its bounding box's area
+  // and uniformly inside it (by rejection; an outline point after kMaxTries misses).
+  Point sample(std::mt19937& random, size_t& part) const {
+    constexpr int kMaxTries = 64;
+    auto uniform = [&random] { return static_cast<double>(random()) / 4294967296.0; };
+    double pick = uniform() * totalWeight_;
+    part = 0;
+    while (part + 1 < parts_.size() && pick >= parts_[part].weight) pick -= parts_[part++].weight;
+    const Part& chosen = parts_[part];
+    for (int i = 0; i < kMaxTries; ++i) {
+      Point p{chosen.min.x + uniform() * (chosen.max.x - chosen.min.x),
+              chosen.min.y + uniform() * (chosen.max.y - chosen.min.y)};
+      int winding = windingNumber(chosen.outline, p);
+      if (chosen.rule == FillRule::EvenOdd ? winding % 2 != 0 : winding != 0) return p;
+    }
+    for (const Polyline& l : chosen.outline) {
+      if (!l.empty()) return l.front();
+    }
+    return chosen.min;
+  }
+
+ private:
+  struct Part {
+    std::vector<Polyline> outline;
+    FillRule rule;
+    Point min, max;
+    double weight;
+    Color color;
+  };
+  std::vector<Part> parts_;
+  double totalWeight_ = 0;
+};
+
+void appendDot(Path& path, Point q, double half) {
+  path.moveTo({q.x - half, q.y - half});
+  path.lineTo({q.x + half, q.y - half});
+  path.lineTo({q.x + half, q.y + half});
+  path.lineTo({q.x - half, q.y + half});
+  path.close();
+}
+
 // /Random: the `self` applications are the maps of an iterated function system on definition
-// space; a point moved by randomly chosen maps visits the attractor, and each visit (after a
-// burn-in) is mapped by the outer application and painted as a dot of one device pixel.
+// space; a point moved by randomly chosen maps visits the attractor, and each of the /Points
+// visits (after a burn-in) is mapped by the outer application and painted as a dot of one device
+// pixel. With flesh items in the picture, one more choice restarts the point in them (see
+// CondensationSet); the flesh itself, level 0, is painted as flesh by the caller.
 StrokeError Applier::paintAttractor(const Request& request, const StrokeDefinition& definition,
                                     const Picture& picture, const Deformation& deformation,
                                     std::vector<FleshItem>& out) {
@@ -340,25 +412,37 @@ StrokeError Applier::paintAttractor(const Request& request, const StrokeDefiniti
   std::vector<Deformation> maps;
   for (size_t i = 0; i < skeletons.size(); ++i) maps.emplace_back(base, skeletons[i], *widths[i]);
 
-  size_t count = budget_.maxRandomPoints;
+  size_t count = std::min(definition.randomPoints, budget_.maxRandomPoints);
   if (!budget_.spend(count * 5)) return StrokeError::LimitCheck;
+  CondensationSet condensation(picture, base.thickness * 1e-3, definition.colorize,
+                               application_.currentColor);
+  bool condensed = condensation.size() > 0;
+  std::vector<FleshItem> dots;
+  for (size_t i = 0; i < (condensed ? condensation.size() : 1); ++i) {
+    dots.push_back({Path{}, FillRule::NonZero,
+                    condensed ? condensation.color(i) : application_.currentColor});
+  }
   double half = 0.5 / scale;
-  FleshItem dots{Path{}, FillRule::NonZero, application_.currentColor};
   std::mt19937 random(kRandomSeed);
-  Point p = base.fromUV({0.5, 0});
+  size_t part = 0;
+  Point p = condensed ? condensation.sample(random, part) : base.fromUV({0.5, 0});
+  size_t choices = maps.size() + (condensed ? 1 : 0);
   for (size_t i = 0; i < count + kRandomBurnIn; ++i) {
-    p = maps[random() % maps.size()].map(p);
+    size_t choice = random() % choices;
+    if (choice == maps.size()) {
+      p = condensation.sample(random, part);  // on level 0, which the flesh itself paints
+      continue;
+    }
+    p = maps[choice].map(p);
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) break;
     if (i < kRandomBurnIn) continue;
     Point q = deformation.map(p);
     if (!std::isfinite(q.x) || !std::isfinite(q.y)) continue;
-    dots.path.moveTo({q.x - half, q.y - half});
-    dots.path.lineTo({q.x + half, q.y - half});
-    dots.path.lineTo({q.x + half, q.y + half});
-    dots.path.lineTo({q.x - half, q.y + half});
-    dots.path.close();
+    appendDot(dots[part].path, q, half);
   }
-  if (!dots.path.empty()) out.push_back(std::move(dots));
+  for (FleshItem& d : dots) {
+    if (!d.path.empty()) out.push_back(std::move(d));
+  }
   return StrokeError::None;
 }
 
@@ -369,14 +453,67 @@ Color colorizeTint(Color tint, Color current) {
           tint.b + (1 - tint.b) * current.b};
 }
 
+Color firstFleshColor(const StrokeLibrary& library, const std::string& name, Color current) {
+  constexpr int kMaxLookups = 64;  // a picture that starts with itself paints nothing first
+  std::string stroke = name;
+  for (int lookup = 0; lookup < kMaxLookups; ++lookup) {
+    std::shared_ptr<const StrokeDefinition> definition = library.find(stroke);
+    if (!definition || definition->picture.empty()) return current;
+    const PictureElement& first = definition->picture.front();
+    if (const auto* item = std::get_if<FleshItem>(&first)) {
+      return definition->colorize ? colorizeTint(item->color, current) : item->color;
+    }
+    stroke = std::get<SubStrokeApplication>(first).strokeName;  // a sub-stroke's flesh comes first
+  }
+  return current;
+}
+
+namespace {
+
+// The deepest uniform cut of a recursive expansion that did not fit: every recursive stroke
+// expanded at most `cap` levels, for cap = 0, 1, ... while the expansion fits; the last that fit
+// replaces `items` and `budget`. False when not even depth 0 fits (or time ran out).
+bool applyCutToFit(const StrokeLibrary& library, const Application& application,
+                   const Applier::Request& request, int deepestTried, Budget& budget,
+                   std::vector<FleshItem>& items) {
+  const Budget start = budget;
+  bool found = false;
+  for (int cap = 0; cap < deepestTried; ++cap) {
+    Budget trial = start;
+    std::vector<FleshItem> attempt;
+    Applier capped(library, application, trial, cap);
+    if (capped.apply(request, attempt) != StrokeError::None) {
+      if (!found || trial.outOfTime) budget = trial;  // what made it fail, for the caller
+      return found && !trial.outOfTime;
+    }
+    items = std::move(attempt);
+    budget = trial;
+    budget.recursionCutTo = cap;
+    found = true;
+  }
+  return found;
+}
+
+}  // namespace
+
 StrokeError applyStroke(const StrokeLibrary& library, const std::string& name,
                         const Application& application, Budget& budget,
                         std::vector<FleshItem>& out) {
+  const Budget start = budget;
   Applier applier(library, application, budget);
   std::vector<FleshItem> items;
   Applier::Request request{name, application.path, application.width, application.shearDegrees, 0,
                            0,    application.ctm};
   StrokeError error = applier.apply(request, items);
+  // A recursive stroke whose full expansion does not fit is drawn as deep as fits.
+  if (error == StrokeError::LimitCheck && !budget.outOfTime && applier.deepestRecursion() > 0) {
+    Budget cut = start;
+    items.clear();
+    if (applyCutToFit(library, application, request, applier.deepestRecursion(), cut, items)) {
+      error = StrokeError::None;
+    }
+    budget = cut;
+  }
   if (error != StrokeError::None) return error;
   out.insert(out.end(), std::make_move_iterator(items.begin()),
              std::make_move_iterator(items.end()));

@@ -45,4 +45,9 @@ StrokeError strokeOutline(const StrokeLibrary& library, const std::string& name,
 // /Colorize: the item colour read as a tint, black -> current, white -> white.
 Color colorizeTint(Color tint, Color current);
 
+// The colour the stroke's first flesh item paints when applied in `current` (after /Colorize),
+// looking into sub-strokes when the picture starts with one; `current` when it paints nothing.
+// The colour of the --draft band.
+Color firstFleshColor(const StrokeLibrary& library, const std::string& name, Color current);
+
 }  // namespace sinew::skeletal

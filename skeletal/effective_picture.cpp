@@ -28,6 +28,16 @@ Path withPoints(const Path& shape, const std::vector<Point>& points) {
   return out;
 }
 
+const Path& elementPath(const PictureElement& e) {
+  return std::holds_alternative<FleshItem>(e) ? std::get<FleshItem>(e).path
+                                              : std::get<SubStrokeApplication>(e).path;
+}
+
+Path& elementPath(PictureElement& e) {
+  return std::holds_alternative<FleshItem>(e) ? std::get<FleshItem>(e).path
+                                              : std::get<SubStrokeApplication>(e).path;
+}
+
 Path blendPaths(const std::vector<const Path*>& paths, const std::vector<double>& weights) {
   std::vector<Point> points(paths.front()->points().size(), Point{0, 0});
   for (size_t j = 0; j < paths.size(); ++j) {
@@ -41,9 +51,7 @@ PictureElement blendElement(const Picture& base, const std::vector<const Picture
                             size_t index, const std::vector<double>& weights) {
   std::vector<const Path*> paths;
   for (const Picture* p : pictures) {
-    const PictureElement& e = (*p)[index];
-    paths.push_back(std::holds_alternative<FleshItem>(e) ? &std::get<FleshItem>(e).path
-                                                         : &std::get<SubStrokeApplication>(e).path);
+    paths.push_back(&elementPath((*p)[index]));
   }
   // Paint and names come from the base picture; geometry, widths and shears are blended.
   PictureElement out = base[index];
@@ -106,13 +114,35 @@ void anchorPath(Path& path, const std::vector<std::vector<Polyline>>& regions,
   if (moved) path = withPoints(path, points);
 }
 
+// With examples, the picture is blended in a box k times as long. A point that the base picture
+// has inside an anchor region ignores the examples: it keeps its base position relative to the
+// region's origin, and the origin moves as the box stretches (its distance along the backbone
+// from B0 times k). Outside the regions the examples decide.
+void anchorInBlend(Path& blended, const Path& base, const std::vector<std::vector<Polyline>>& regions,
+                   const StrokeDefinition& definition, double k) {
+  Point direction = definition.backbone1 - definition.backbone0;
+  direction = direction * (1 / graphics::length(direction));
+  std::vector<Point> points = blended.points();
+  const std::vector<Point>& basePoints = base.points();
+  bool moved = false;
+  for (size_t i = 0; i < points.size() && i < basePoints.size(); ++i) {
+    for (size_t r = 0; r < regions.size(); ++r) {
+      if (windingNumber(regions[r], basePoints[i]) == 0) continue;
+      double originAlong = graphics::dot(definition.anchors[r].origin - definition.backbone0, direction);
+      points[i] = basePoints[i] + direction * (originAlong * (k - 1));
+      moved = true;
+      break;
+    }
+  }
+  if (moved) blended = withPoints(blended, points);
+}
+
 }  // namespace
 
 EffectivePictureResult effectivePicture(const StrokeDefinition& definition, double k) {
   EffectivePictureResult result;
   bool blend = !definition.examples.empty();
-  double remaining = blend ? 1.0 : k;  // the blended box already has the application's length
-  bool anchor = !definition.anchors.empty() && std::fabs(remaining - 1) > 1e-12;
+  bool anchor = !definition.anchors.empty() && std::fabs(k - 1) > 1e-12;
   if (!blend && !anchor) return result;
   result.usesBase = false;
   result.effective.backboneScale = blend ? k : 1;
@@ -122,10 +152,13 @@ EffectivePictureResult effectivePicture(const StrokeDefinition& definition, doub
   for (const Anchor& a : definition.anchors) {
     regions.push_back(flattenForFill(a.region, definition.thickness * 1e-4));
   }
-  for (PictureElement& e : result.effective.picture) {
-    Path& path = std::holds_alternative<FleshItem>(e) ? std::get<FleshItem>(e).path
-                                                      : std::get<SubStrokeApplication>(e).path;
-    anchorPath(path, regions, definition, remaining);
+  for (size_t i = 0; i < result.effective.picture.size(); ++i) {
+    Path& path = elementPath(result.effective.picture[i]);
+    if (blend) {
+      anchorInBlend(path, elementPath(definition.picture[i]), regions, definition, k);
+    } else {
+      anchorPath(path, regions, definition, k);
+    }
   }
   return result;
 }

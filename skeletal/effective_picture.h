@@ -1,5 +1,6 @@
 // The picture a definition shows at aspect factor k: examples blended at k (§4, higher order),
-// then anchored regions squeezed back to their own proportions (§4, zeroth order).
+// then anchored regions squeezed back to their own proportions (§4, zeroth order). With both,
+// the anchors decide inside their regions and the examples elsewhere.
 #pragma once
 
 #include "skeletal/stroke_definition.h"

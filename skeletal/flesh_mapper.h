@@ -25,12 +25,15 @@ struct Budget {
   size_t maxSegments = kDefaultMaxSegments;
   static constexpr size_t kApplicationCost = 32;
   int maxNesting = 64;              // sub-stroke applications inside one another
-  size_t maxRandomPoints = 50'000;  // dots of one /Random attractor
+  size_t maxRandomPoints = 10'000'000;  // dots of one /Random attractor, whatever its /Points
   size_t segments = 0;              // used so far
   // The caller's time budget: polled every few thousand units; once it has passed, spending
   // fails and `outOfTime` says why.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   bool outOfTime = false;
+  // Set by applyStroke when a recursive stroke's full expansion did not fit and it was drawn
+  // to a lesser depth instead: that depth (-1: no cut).
+  int recursionCutTo = -1;
 
   bool spend(size_t n) {
     size_t before = segments;

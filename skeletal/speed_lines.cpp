@@ -71,6 +71,49 @@ double signedArea(const std::vector<Polyline>& lines) {
   return area / 2;
 }
 
+// The trail as a polyline: the ends of its cubics, and kSamplesPerCubic points along each when
+// it bends (with two configurations the trail is straight: its two ends).
+Polyline trailPoints(const Path& trail, bool straight) {
+  Polyline out{trail.points().empty() ? Point{} : trail.points().front()};
+  for (const graphics::Segment& s : graphics::segmentsOf(trail)) {
+    if (s.verb != graphics::Verb::Cubic) continue;
+    Point c[4] = {s.start, s.points[0], s.points[1], s.points[2]};
+    for (int i = straight ? kSamplesPerCubic : 1; i <= kSamplesPerCubic; ++i) {
+      out.push_back(bezier(c, double(i) / kSamplesPerCubic));
+    }
+  }
+  return out;
+}
+
+// A line's shape: `width` across the trail at its base, narrowing linearly with the length
+// along the trail to a point at its end, so it bends with the trajectory.
+Path taperedTrail(const Polyline& points, double width) {
+  std::vector<double> along{0};
+  for (size_t i = 1; i < points.size(); ++i) {
+    along.push_back(along.back() + graphics::length(points[i] - points[i - 1]));
+  }
+  Path out;
+  double total = along.back();
+  if (!(total > 0)) return out;
+  std::vector<Point> left, right;
+  for (size_t i = 0; i + 1 < points.size(); ++i) {
+    Point before = points[i == 0 ? 0 : i - 1], after = points[i + 1];
+    Point direction = after - before;
+    double l = graphics::length(direction);
+    if (!(l > 0)) continue;
+    Point across = graphics::leftNormal(direction) * (0.5 * width * (1 - along[i] / total) / l);
+    left.push_back(points[i] + across);
+    right.push_back(points[i] - across);
+  }
+  if (left.empty()) return out;
+  out.moveTo(left.front());
+  for (size_t i = 1; i < left.size(); ++i) out.lineTo(left[i]);
+  out.lineTo(points.back());
+  for (size_t i = right.size(); i-- > 0;) out.lineTo(right[i]);
+  out.close();
+  return out;
+}
+
 SpeedLine makeLine(Point objectPoint, const std::vector<Matrix>& configurations,
                    const SpeedLineOptions& options, double lengthFraction) {
   std::vector<Point> positions;
@@ -80,15 +123,7 @@ SpeedLine makeLine(Point objectPoint, const std::vector<Matrix>& configurations,
   SpeedLine line;
   line.base = positions.front();
   line.trail = cutByLength(catmullRomPath(positions), lengthFraction);
-  Point apex = line.trail.currentPoint();
-  Point back = apex - line.base;
-  double l = graphics::length(back);
-  if (!(l > 0)) return line;
-  Point across = graphics::leftNormal(back) * (0.5 * options.width / l);
-  line.triangle.moveTo(line.base + across);
-  line.triangle.lineTo(apex);
-  line.triangle.lineTo(line.base - across);
-  line.triangle.close();
+  line.triangle = taperedTrail(trailPoints(line.trail, positions.size() == 2), options.width);
   return line;
 }
 
@@ -109,7 +144,8 @@ Path catmullRomPath(const std::vector<Point>& points) {
 // Walks the flattened outline at the newest configuration; where the outward normal faces
 // away from the motion (the trailing edge) it accumulates the distance covered across the
 // motion, |step| sin(angle to the motion), and drops a base point every `spacing`.
-std::vector<SpeedLine> speedLines(const Path& outline, const std::vector<Matrix>& configurations,
+std::vector<SpeedLine> speedLines(const std::vector<Path>& parts,
+                                  const std::vector<Matrix>& configurations,
                                   const SpeedLineOptions& options, Budget& budget) {
   std::vector<SpeedLine> out;
   if (configurations.size() < 2 || !(options.spacing > 0) || !std::isfinite(options.spacing)) {
@@ -117,12 +153,22 @@ std::vector<SpeedLine> speedLines(const Path& outline, const std::vector<Matrix>
   }
   const Matrix& newest = configurations.back();
   const Matrix& previous = configurations[configurations.size() - 2];
-  std::vector<Polyline> lines = flattenForFill(outline, 0.01);
-  std::vector<Polyline> placed = lines;
-  for (Polyline& l : placed) {
-    for (Point& p : l) p = newest.apply(p);
+  std::vector<Polyline> lines;
+  std::vector<size_t> partOf;
+  std::vector<double> orientationOf;  // outward normal = -orientation * left, per part
+  for (size_t part = 0; part < parts.size(); ++part) {
+    std::vector<Polyline> flattened = flattenForFill(parts[part], 0.01);
+    std::vector<Polyline> placed = flattened;
+    for (Polyline& l : placed) {
+      for (Point& p : l) p = newest.apply(p);
+    }
+    double orientation = signedArea(placed) >= 0 ? 1 : -1;
+    for (Polyline& l : flattened) {
+      lines.push_back(std::move(l));
+      partOf.push_back(part);
+      orientationOf.push_back(orientation);
+    }
   }
-  double orientation = signedArea(placed) >= 0 ? 1 : -1;  // outward normal = -orientation * left
   std::mt19937 random(options.seed);
   auto uniform = [&random] { return static_cast<double>(random()) / 4294967296.0; };
   double jitter = std::clamp(options.jitter, 0.0, 1.0);
@@ -132,12 +178,12 @@ std::vector<SpeedLine> speedLines(const Path& outline, const std::vector<Matrix>
     const Polyline& object = lines[li];
     for (size_t i = 0; i < object.size(); ++i) {
       size_t j = (i + 1) % object.size();
-      Point a = placed[li][i], b = placed[li][j];
+      Point a = newest.apply(object[i]), b = newest.apply(object[j]);
       Point mid = graphics::lerp(object[i], object[j], 0.5);
       Point motion = newest.apply(mid) - previous.apply(mid);
       double speed = graphics::length(motion);
       Point step = b - a;
-      Point outward = graphics::leftNormal(step) * -orientation;
+      Point outward = graphics::leftNormal(step) * -orientationOf[li];
       if (!(speed > 0) || graphics::dot(outward, motion) >= 0) continue;
       double acrossLength = std::fabs(graphics::cross(step, motion)) / speed;
       double covered = 0;
@@ -149,6 +195,7 @@ std::vector<SpeedLine> speedLines(const Path& outline, const std::vector<Matrix>
         double fraction = options.length * (1 - jitter * uniform());
         out.push_back(
             makeLine(graphics::lerp(object[i], object[j], t), configurations, options, fraction));
+        out.back().part = partOf[li];
         untilNext = nextSpacing();
       }
       untilNext -= acrossLength - covered;

@@ -21,23 +21,26 @@ struct SpeedLineOptions {
 };
 
 struct SpeedLine {
-  graphics::Point base;     // on the trailing edge, at the newest configuration
-  graphics::Path trail;     // Catmull-Rom curve from the base back through the older positions
-  graphics::Path triangle;  // base `width` across the motion, apex at the trail's end
+  graphics::Point base;  // on the trailing edge, at the newest configuration
+  graphics::Path trail;  // Catmull-Rom curve from the base back through the older positions
+  // Base `width` across the trail's start, narrowing to a point at the trail's end along the
+  // trail (with two configurations, a triangle).
+  graphics::Path triangle;
+  size_t part = 0;  // the index of the object part whose edge the line starts from
 };
 
-// `outline` is the object in its own coordinates; `configurations` (at least two, oldest first)
-// place it over time. Fewer than two configurations, or no motion, give no lines. Each line
-// spends its trail's segments from `budget`; when it runs out (budget.spent()) the lines made
-// so far are returned.
-std::vector<SpeedLine> speedLines(const graphics::Path& outline,
+// `parts` are the pieces of the object (each a filled path, e.g. one per colour) in its own
+// coordinates; `configurations` (at least two, oldest first) place it over time. Fewer than two
+// configurations, or no motion, give no lines. Each line spends its trail's segments from
+// `budget`; when it runs out (budget.spent()) the lines made so far are returned.
+std::vector<SpeedLine> speedLines(const std::vector<graphics::Path>& parts,
                                   const std::vector<graphics::Matrix>& configurations,
                                   const SpeedLineOptions& options, Budget& budget);
 inline std::vector<SpeedLine> speedLines(const graphics::Path& outline,
                                          const std::vector<graphics::Matrix>& configurations,
                                          const SpeedLineOptions& options) {
   Budget budget;
-  return speedLines(outline, configurations, options, budget);
+  return speedLines(std::vector<graphics::Path>{outline}, configurations, options, budget);
 }
 
 // A uniform Catmull-Rom curve through the points (end points duplicated), as cubics.

@@ -102,6 +102,7 @@ struct StrokeDefinition {
   double minSize = 0.5;  // device pixels
   std::string terminal;  // empty: no terminal stroke
   RecursionMethod method = RecursionMethod::Recurse;
+  size_t randomPoints = 50'000;  // /Random: the points the random iteration visits
 
   DefinitionError validate() const;
 };

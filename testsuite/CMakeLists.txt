@@ -1,6 +1,8 @@
 add_executable(sinew_psnr tools/psnr.cpp)
 # Linked with the image module's objects, so that it runs from any directory.
 target_link_libraries(sinew_psnr PRIVATE sinew_raster sinew_imageio_objects)
+add_executable(sinew_color_pixels tools/color_pixels.cpp)
+target_link_libraries(sinew_color_pixels PRIVATE sinew_raster sinew_imageio_objects)
 
 # The PostScript operator tests: each file of ops/ runs after harness.ps under sinew and, when
 # Ghostscript is installed, under gs too (which proves the expectations). The conformance test

@@ -411,8 +411,7 @@ TEST(ApplyStroke, RandomMethodPlotsTheAttractorDeterministically) {
   auto first = apply(library, "tree", app);
   auto second = apply(library, "tree", app);
   ASSERT_EQ(first.size(), 1u);
-  Budget budget;
-  EXPECT_EQ(first[0].path.verbs().size(), budget.maxRandomPoints * 5);
+  EXPECT_EQ(first[0].path.verbs().size(), d.randomPoints * 5);
   EXPECT_EQ(first[0].path.points(), second[0].path.points());
   // The attractor of two half-length maps lies on the path's span.
   Point min, max;

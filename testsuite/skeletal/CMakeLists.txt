@@ -34,3 +34,15 @@ add_test(NAME skeletal.operators
          COMMAND $<TARGET_FILE:sinew> -q -dNOSAFER harness.ps skeletal/operators.ps
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/testsuite)
 set_tests_properties(skeletal.operators PROPERTIES TIMEOUT 120)
+
+# Regression tests named after the defects of issue 15: each regressions/NAME.ps declares in
+# %check lines how it must render (colours counted in boxes, stderr notes; check.sh).
+file(GLOB skeletal_regressions CONFIGURE_DEPENDS ${skeletal_dir}/regressions/*.ps)
+foreach(file IN LISTS skeletal_regressions)
+  get_filename_component(stem ${file} NAME_WE)
+  add_test(NAME skeletal.regression.${stem}
+           COMMAND ${skeletal_dir}/regressions/check.sh $<TARGET_FILE:sinew>
+                   $<TARGET_FILE:sinew_color_pixels> ${file}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(skeletal.regression.${stem} PROPERTIES TIMEOUT 300)
+endforeach()
