@@ -47,7 +47,10 @@
 // the stroke itself makes an iterated function system: /Recurse expands it to /MaxDepth levels
 // (or until an application is smaller than /MinSize device pixels) and then draws /Terminal along
 // the applications of the last level; /Random plots the attractor by random iteration instead.
-// Work is bounded by a Budget; running out is limitcheck, and then nothing is output.
+// /Random restarts the iteration in the picture's flesh items (the condensation set), so they
+// appear at every level. Work is bounded by a Budget; running out is limitcheck, and then
+// nothing is output - except for a recursive stroke, which is then drawn at the deepest depth
+// that fits (applyCutToFit).
 #include "skeletal/apply_stroke.h"
 
 #include <algorithm>
