@@ -211,6 +211,25 @@ TEST(ApplyStroke, AnchoringKeepsASquareSquareAtAspectFactorThree) {
   EXPECT_NEAR(max.x - min.x, 60, 1e-9);
 }
 
+// D7: with examples, the anchors decide inside their regions and the examples elsewhere.
+TEST(ApplyStroke, AnchorsAndExamplesCombine) {
+  StrokeDefinition d = squareAtTheEnd(true);
+  // At k = 2 the shaft is thinner and the head stretched (in a box twice as long).
+  d.examples.push_back({2,
+                        {item(rectanglePath({0, -0.04}, {1.7, 0.04})),
+                         item(rectanglePath({1.6, -0.1}, {2, 0.1}))}});
+  Application app = along(polyline({{0, 0}, {300, 0}}), 100);  // k = 3
+  auto out = apply(libraryWith("arrow", d), "arrow", app);
+  ASSERT_EQ(out.size(), 2u);
+  Point min, max;
+  bounds({out[1]}, min, max);  // the anchored head keeps its base shape at the end
+  EXPECT_NEAR(max.x - min.x, 20, 1e-6);
+  EXPECT_NEAR(max.x, 300, 1e-6);
+  bounds({out[0]}, min, max);  // the shaft follows the examples: 0.1 -> 0.08 -> 0.06 thick
+  EXPECT_NEAR(max.y - min.y, 6, 1e-6);
+  EXPECT_NEAR(max.x, 270, 1e-6);
+}
+
 TEST(ApplyStroke, ExamplesAreInterpolatedAtTheApplicationsAspectFactor) {
   StrokeDefinition d = rectangleStroke();
   // At k = 3 the rectangle is half as thick, in a box three times as long.
@@ -277,7 +296,7 @@ TEST(ApplyStroke, RecursionStopsBelowMinSize) {
 TEST(ApplyStroke, BudgetExceededIsLimitcheckAndOutputsNothing) {
   StrokeLibrary library = treeLibrary(40, true);
   Budget budget;
-  budget.maxSegments = 100000;
+  budget.maxSegments = 10;  // not even one application
   std::vector<FleshItem> out(1);
   EXPECT_EQ(applyStroke(library, "tree", along(polyline({{0, 0}, {800, 0}}), 100), budget, out),
             StrokeError::LimitCheck);
@@ -295,6 +314,69 @@ TEST(ApplyStroke, BudgetExceededIsLimitcheckAndOutputsNothing) {
   Budget fresh;
   EXPECT_EQ(applyStroke(cycle, "a", along(polyline({{0, 0}, {100, 0}}), 10), fresh, out),
             StrokeError::LimitCheck);
+}
+
+// D10: a recursion whose full expansion does not fit is drawn as deep as fits, uniformly.
+TEST(ApplyStroke, RecursionBeyondTheBudgetIsDrawnAtTheDeepestDepthThatFits) {
+  Application app = along(polyline({{0, 0}, {800, 0}}), 100);
+  Budget budget;
+  budget.maxSegments = 100000;
+  std::vector<FleshItem> out;
+  ASSERT_EQ(applyStroke(treeLibrary(40, true), "tree", app, budget, out), StrokeError::None);
+  int n = budget.recursionCutTo;
+  ASSERT_GT(n, 2);
+  EXPECT_EQ(out.size(), (size_t{2} << n) - 1);  // every branch to depth n, the leaves there
+  // Depth n fits whole (no cut), depth n + 1 does not (cut to n).
+  Budget exact;
+  exact.maxSegments = 100000;
+  out.clear();
+  ASSERT_EQ(applyStroke(treeLibrary(n, true), "tree", app, exact, out), StrokeError::None);
+  EXPECT_EQ(exact.recursionCutTo, -1);
+  Budget deeper;
+  deeper.maxSegments = 100000;
+  out.clear();
+  ASSERT_EQ(applyStroke(treeLibrary(n + 1, true), "tree", app, deeper, out), StrokeError::None);
+  EXPECT_EQ(deeper.recursionCutTo, n);
+}
+
+// /Random: the trunk (the condensation set) appears at every level, dots in its colour.
+TEST(ApplyStroke, RandomMethodDrawsTheCondensationSetAtEveryLevel) {
+  StrokeDefinition d = binaryRecursion(6, true);
+  d.method = RecursionMethod::Random;
+  d.randomPoints = 2000;
+  Color brown{0.5, 0.3, 0.1};
+  std::get<FleshItem>(d.picture[0]).color = brown;
+  StrokeLibrary library = treeLibrary(6, true);
+  library.define("tree", d);
+  auto items = apply(library, "tree", along(polyline({{0, 0}, {800, 0}}), 100));
+  ASSERT_EQ(items.size(), 2u);  // the trunk as flesh, then its copies as dots
+  EXPECT_EQ(items[1].color.r, brown.r);
+  EXPECT_LE(items[1].path.verbs().size(), d.randomPoints * 5);
+  EXPECT_GT(items[1].path.verbs().size(), d.randomPoints * 5 / 2);
+  // Copies lie on the branches, beyond the trunk's own band (|y| <= 10).
+  Point min, max;
+  bounds({items[1]}, min, max);
+  EXPECT_GT(max.y, 15);
+  EXPECT_LT(min.y, -15);
+}
+
+TEST(ApplyStroke, FirstFleshColorIsWhatTheFirstItemPaints) {
+  StrokeLibrary library;
+  StrokeDefinition plain = rectangleStroke();
+  std::get<FleshItem>(plain.picture[0]).color = Color{1, 0, 0};
+  library.define("plain", plain);
+  StrokeDefinition tinted = rectangleStroke();
+  tinted.colorize = true;
+  library.define("tinted", tinted);
+  StrokeDefinition outer;
+  outer.picture.push_back(
+      SubStrokeApplication{"plain", polyline({{0, 0}, {1, 0}}), WidthSpec::constant(1), 0});
+  library.define("outer", outer);
+  Color blue{0, 0, 1};
+  EXPECT_EQ(firstFleshColor(library, "plain", blue).r, 1);
+  EXPECT_EQ(firstFleshColor(library, "tinted", blue).b, 1);  // black tinted to the current
+  EXPECT_EQ(firstFleshColor(library, "outer", blue).r, 1);   // through the sub-stroke
+  EXPECT_EQ(firstFleshColor(library, "missing", blue).b, 1);
 }
 
 TEST(ApplyStroke, UndefinedNamesAndBadWidths) {

@@ -82,7 +82,7 @@ TEST(SpeedLines, StopWhenTheBudgetRunsOut) {
   options.spacing = 0.01;  // a thousand lines wanted
   Budget budget;
   budget.maxSegments = 3 * (movingRight().size() + 4);  // room for three
-  auto lines = speedLines(square, movingRight(), options, budget);
+  auto lines = speedLines({square}, movingRight(), options, budget);
   EXPECT_EQ(lines.size(), 3u);
   EXPECT_TRUE(budget.spent());
 }
@@ -93,9 +93,31 @@ TEST(SpeedLines, StopAtTheDeadline) {
   options.spacing = 1e-4;
   Budget budget;
   budget.deadline = std::chrono::steady_clock::now();  // already past
-  auto lines = speedLines(square, movingRight(), options, budget);
+  auto lines = speedLines({square}, movingRight(), options, budget);
   EXPECT_TRUE(budget.outOfTime);
   EXPECT_LT(lines.size(), 4096u);  // the deadline is polled every 4096 units
+}
+
+// D6: each line knows the part it starts from, and bends with the trajectory.
+TEST(SpeedLines, EachLineStartsFromOnePartAndFollowsTheTrajectory) {
+  std::vector<Path> parts{testing::rectanglePath({0, 5}, {10, 10}),
+                          testing::rectanglePath({0, 0}, {10, 5})};
+  std::vector<Matrix> bend{Matrix::translation(0, 0), Matrix::translation(50, -50),
+                           Matrix::translation(100, 0)};
+  SpeedLineOptions options;
+  options.spacing = 1;
+  Budget budget;
+  auto lines = speedLines(parts, bend, options, budget);
+  ASSERT_FALSE(lines.empty());
+  bool seen[2] = {false, false};
+  for (const SpeedLine& l : lines) {
+    ASSERT_LT(l.part, 2u);
+    seen[l.part] = true;
+    Point min, max;
+    ASSERT_TRUE(l.triangle.bounds(min, max));
+    EXPECT_LT(min.y, l.base.y - 40);  // dips through the middle position, 50 below
+  }
+  EXPECT_TRUE(seen[0] && seen[1]);
 }
 
 TEST(CatmullRomPath, PassesThroughItsPoints) {
