@@ -169,6 +169,10 @@ std::vector<SpeedLine> speedLines(const std::vector<Path>& parts,
       orientationOf.push_back(orientation);
     }
   }
+  // A trail is a cubic per configuration; its tapered shape a triangle, or along a bending
+  // trail two sides of kSamplesPerCubic segments per cubic.
+  size_t cubics = configurations.size() - 1;
+  size_t lineCost = cubics + 5 + (cubics > 1 ? 2 * kSamplesPerCubic * cubics : 0);
   std::mt19937 random(options.seed);
   auto uniform = [&random] { return static_cast<double>(random()) / 4294967296.0; };
   double jitter = std::clamp(options.jitter, 0.0, 1.0);
@@ -188,8 +192,7 @@ std::vector<SpeedLine> speedLines(const std::vector<Path>& parts,
       double acrossLength = std::fabs(graphics::cross(step, motion)) / speed;
       double covered = 0;
       while (covered + untilNext <= acrossLength && out.size() < kMaxLines) {
-        // A trail is a cubic per configuration, and a triangle.
-        if (!budget.spend(configurations.size() + 4)) return out;
+        if (!budget.spend(lineCost)) return out;
         covered += untilNext;
         double t = covered / acrossLength;
         double fraction = options.length * (1 - jitter * uniform());

@@ -81,7 +81,8 @@ TEST(SpeedLines, StopWhenTheBudgetRunsOut) {
   SpeedLineOptions options;
   options.spacing = 0.01;  // a thousand lines wanted
   Budget budget;
-  budget.maxSegments = 3 * (movingRight().size() + 4);  // room for three
+  // Room for three: each two cubics of trail, 5 more, and two tapered sides of 16 per cubic.
+  budget.maxSegments = 3 * (2 + 5 + 2 * 16 * 2);
   auto lines = speedLines({square}, movingRight(), options, budget);
   EXPECT_EQ(lines.size(), 3u);
   EXPECT_TRUE(budget.spent());
