@@ -5,6 +5,9 @@ add_library(sinew_interp
   filters_dct.cpp
   filters_encode.cpp
   filters_extra.cpp
+  filters_lzw.cpp
+  filters_predictor.cpp
+  filters_ccitt.cpp
   line_input.cpp
   format.cpp
   interpreter.cpp

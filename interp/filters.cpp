@@ -171,91 +171,6 @@ class FlateDecode final : public DecodeStream {
   Predictor predictor_;
 };
 
-// Variable-width codes (9 to 12 bits), 256 clears the table, 257 ends the data.
-class LzwDecode final : public DecodeStream {
- public:
-  LzwDecode(std::shared_ptr<Stream> source, bool closeSource, const FilterParams& p)
-      : DecodeStream(std::move(source), closeSource), predictor_(p), earlyChange_(p.earlyChange) {
-    reset();
-  }
-
- protected:
-  bool produce(std::vector<uint8_t>& out) override {
-    std::vector<uint8_t> decoded;
-    while (decoded.size() < kChunk) {
-      int code = nextCode();
-      if (code < 0 || code == 257) {
-        predictor_.feed(decoded.data(), decoded.size(), out);
-        predictor_.finish(out);
-        return false;
-      }
-      if (code == 256) {
-        reset();
-        continue;
-      }
-      if (!decodeCode(code, decoded)) return fail();
-    }
-    predictor_.feed(decoded.data(), decoded.size(), out);
-    return true;
-  }
-
- private:
-  struct Entry {
-    int prefix;
-    uint8_t last, first;
-    uint16_t length;
-  };
-
-  void reset() {
-    table_.resize(258);
-    for (int i = 0; i < 256; ++i) table_[i] = {-1, static_cast<uint8_t>(i), static_cast<uint8_t>(i), 1};
-    width_ = 9;
-    previous_ = -1;
-  }
-
-  int nextCode() {
-    while (bitCount_ < width_) {
-      int c = source_->read();
-      if (c < 0) return -1;
-      bits_ = (bits_ << 8) | static_cast<uint32_t>(c);
-      bitCount_ += 8;
-    }
-    bitCount_ -= width_;
-    return static_cast<int>((bits_ >> bitCount_) & ((1u << width_) - 1));
-  }
-
-  void append(int code, std::vector<uint8_t>& out) const {
-    size_t start = out.size();
-    out.resize(start + table_[code].length);
-    for (int c = code; c >= 0; c = table_[c].prefix) out[start + table_[c].length - 1] = table_[c].last;
-  }
-
-  bool decodeCode(int code, std::vector<uint8_t>& out) {
-    int size = static_cast<int>(table_.size());
-    if (code > size || (code == size && previous_ < 0)) return false;
-    if (previous_ >= 0 && size < 4096) {
-      uint8_t first = code < size ? table_[code].first : table_[previous_].first;
-      const Entry& p = table_[previous_];
-      table_.push_back({previous_, first, p.first, static_cast<uint16_t>(p.length + 1)});
-    }
-    append(code, out);
-    previous_ = code;
-    int next = static_cast<int>(table_.size()) + earlyChange_;
-    if (next >= 2048) width_ = 12;
-    else if (next >= 1024) width_ = 11;
-    else if (next >= 512) width_ = 10;
-    return true;
-  }
-
-  Predictor predictor_;
-  int earlyChange_;
-  std::vector<Entry> table_;
-  int width_ = 9;
-  int previous_ = -1;
-  uint32_t bits_ = 0;
-  int bitCount_ = 0;
-};
-
 }  // namespace
 
 // ---- Decoder base ---------------------------------------------------------------------------
@@ -331,7 +246,7 @@ bool StringTargetStream::write(const uint8_t* data, size_t n) {
 bool isDecodeFilter(std::string_view name) {
   return name == "ASCIIHexDecode" || name == "ASCII85Decode" || name == "RunLengthDecode" ||
          name == "FlateDecode" || name == "LZWDecode" || name == "SubFileDecode" || name == "eexecDecode" ||
-         name == "DCTDecode";
+         name == "DCTDecode" || name == "CCITTFaxDecode";
 }
 
 int filterDepthOver(const Stream& below) {
@@ -349,10 +264,11 @@ std::shared_ptr<Stream> makeDecodeFilter(std::string_view name, std::shared_ptr<
   else if (name == "ASCII85Decode") s = std::make_shared<Ascii85Decode>(std::move(source), cs);
   else if (name == "RunLengthDecode") s = std::make_shared<RunLengthDecode>(std::move(source), cs);
   else if (name == "FlateDecode") s = std::make_shared<FlateDecode>(std::move(source), cs, p);
-  else if (name == "LZWDecode") s = std::make_shared<LzwDecode>(std::move(source), cs, p);
+  else if (name == "LZWDecode") s = makeLzwDecode(std::move(source), p);
   else if (name == "SubFileDecode") s = makeSubFileDecode(std::move(source), p);
   else if (name == "eexecDecode") s = makeEexecDecode(std::move(source), p);
   else if (name == "DCTDecode") s = makeDctDecode(std::move(source), p);
+  else if (name == "CCITTFaxDecode") s = makeCcittFaxDecode(std::move(source), p);
   if (s) s->filterDepth = depth;
   return s;
 }

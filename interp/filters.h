@@ -43,6 +43,13 @@ struct FilterParams {
   // quantization (1.0, also for 0, is libjpeg's quality 75).
   int rows = 0;
   double qFactor = 0;
+  // CCITTFaxDecode (Rows is `rows` above).
+  struct Ccitt {
+    int k = 0;
+    int columns = 1728;
+    bool endOfLine = false, encodedByteAlign = false, endOfBlock = true, blackIs1 = false;
+    int damagedRows = 0;
+  } ccitt;
   // Closing the filter closes its source (decoders) or target (encoders) too.
   bool closeSource = false;
   bool closeTarget = false;

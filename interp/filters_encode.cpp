@@ -142,14 +142,23 @@ class RunLengthEncode final : public EncodeStream {
 
 class FlateEncode final : public EncodeStream {
  public:
-  FlateEncode(std::shared_ptr<Stream> target, bool closeTarget) : EncodeStream(std::move(target), closeTarget) {
+  FlateEncode(std::shared_ptr<Stream> target, const FilterParams& p)
+      : EncodeStream(std::move(target), p.closeTarget), predictor_(p, true) {
     if (deflateInit(&zs_, Z_DEFAULT_COMPRESSION) != Z_OK) failed_ = true;
   }
   ~FlateEncode() override { deflateEnd(&zs_); }
 
  protected:
-  void encode(const uint8_t* data, size_t n, std::vector<uint8_t>& out) override { run(data, n, Z_NO_FLUSH, out); }
-  void finish(std::vector<uint8_t>& out) override { run(nullptr, 0, Z_FINISH, out); }
+  void encode(const uint8_t* data, size_t n, std::vector<uint8_t>& out) override {
+    predicted_.clear();
+    predictor_.feed(data, n, predicted_);
+    run(predicted_.data(), predicted_.size(), Z_NO_FLUSH, out);
+  }
+  void finish(std::vector<uint8_t>& out) override {
+    predicted_.clear();
+    predictor_.finish(predicted_);
+    run(predicted_.data(), predicted_.size(), Z_FINISH, out);
+  }
 
  private:
   void run(const uint8_t* data, size_t n, int mode, std::vector<uint8_t>& out) {
@@ -166,6 +175,8 @@ class FlateEncode final : public EncodeStream {
     } while (rc == Z_OK && (zs_.avail_in > 0 || zs_.avail_out == 0 || mode == Z_FINISH));
   }
   z_stream zs_{};
+  Predictor predictor_;
+  std::vector<uint8_t> predicted_;
 };
 
 }  // namespace
@@ -201,7 +212,7 @@ void EncodeStream::close() {
 
 bool isEncodeFilter(std::string_view name) {
   return name == "NullEncode" || name == "ASCIIHexEncode" || name == "ASCII85Encode" ||
-         name == "RunLengthEncode" || name == "FlateEncode" || name == "DCTEncode";
+         name == "RunLengthEncode" || name == "FlateEncode" || name == "LZWEncode" || name == "DCTEncode";
 }
 
 std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<Stream> target,
@@ -215,7 +226,10 @@ std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<
   else if (name == "RunLengthEncode") {
     if (p.recordSize < 0) throwError(ErrorCode::rangecheck);
     s = std::make_shared<RunLengthEncode>(std::move(target), ct, p.recordSize);
-  } else if (name == "FlateEncode") s = std::make_shared<FlateEncode>(std::move(target), ct);
+  } else if (name == "FlateEncode") {
+    if (!Predictor::valid(p)) throwError(ErrorCode::rangecheck);
+    s = std::make_shared<FlateEncode>(std::move(target), p);
+  } else if (name == "LZWEncode") s = makeLzwEncode(std::move(target), p);
   else if (name == "DCTEncode") s = makeDctEncode(std::move(target), p);
   if (s) s->filterDepth = depth;
   return s;

@@ -60,22 +60,29 @@ class EncodeStream : public Stream {
   std::vector<uint8_t> out_;
 };
 
-// Undoes a TIFF (2) or PNG (10-15) predictor row by row; predictor 1 passes bytes through.
+// A TIFF (2) or PNG (10-15) predictor, row by row: a decoder's undoes it, an encoder's applies
+// it (predictor 1 passes bytes through). Rows are Columns samples of Colors components of
+// BitsPerComponent bits; as in Ghostscript, the bits that pad a row to a byte are left as they
+// are, and a last partial row is processed as far as it goes.
 class Predictor {
  public:
-  explicit Predictor(const FilterParams& p);
+  Predictor(const FilterParams& p, bool encode = false);
   static bool valid(const FilterParams& p);
   void feed(const uint8_t* data, size_t n, std::vector<uint8_t>& out);
-  void finish(std::vector<uint8_t>& out);  // a last partial row is decoded as far as it goes
+  void finish(std::vector<uint8_t>& out);
 
  private:
-  void decodeRow(std::vector<uint8_t>& out);
-  void decodeTiffRow();
-  void decodePngRow(int type);
+  void processRow(std::vector<uint8_t>& out);
+  void tiffRow(uint8_t* row);
+  void pngDecodeRow(int type);
+  void pngEncodeRow(int type);
 
+  bool encode_;
   int predictor_, colors_, bpc_;
+  size_t components_;            // samples x colours in a row
   size_t rowBytes_, pixelBytes_;
-  std::vector<uint8_t> row_, previous_;
+  std::vector<uint8_t> row_;     // a decoder's PNG rows start with the row's predictor tag
+  std::vector<uint8_t> previous_;
   size_t filled_ = 0;
 };
 
@@ -83,5 +90,8 @@ std::shared_ptr<Stream> makeSubFileDecode(std::shared_ptr<Stream> source, const 
 std::shared_ptr<Stream> makeEexecDecode(std::shared_ptr<Stream> source, const FilterParams& p);
 std::shared_ptr<Stream> makeDctDecode(std::shared_ptr<Stream> source, const FilterParams& p);
 std::shared_ptr<Stream> makeDctEncode(std::shared_ptr<Stream> target, const FilterParams& p);
+std::shared_ptr<Stream> makeLzwDecode(std::shared_ptr<Stream> source, const FilterParams& p);
+std::shared_ptr<Stream> makeLzwEncode(std::shared_ptr<Stream> target, const FilterParams& p);
+std::shared_ptr<Stream> makeCcittFaxDecode(std::shared_ptr<Stream> source, const FilterParams& p);
 
 }  // namespace sinew::interp

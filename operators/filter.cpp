@@ -124,6 +124,13 @@ void readParams(Interpreter& I, const Object& dict, FilterParams& p) {
   integer("Colors", p.colors);
   integer("BitsPerComponent", p.bitsPerComponent);
   integer("Columns", p.columns);
+  integer("Columns", p.ccitt.columns);
+  integer("K", p.ccitt.k);
+  integer("DamagedRowsBeforeError", p.ccitt.damagedRows);
+  boolean("EndOfLine", p.ccitt.endOfLine);
+  boolean("EncodedByteAlign", p.ccitt.encodedByteAlign);
+  boolean("EndOfBlock", p.ccitt.endOfBlock);
+  boolean("BlackIs1", p.ccitt.blackIs1);
   integer("EarlyChange", p.earlyChange);
   integer("EODCount", p.eodCount);
   integer("RecordSize", p.recordSize);
