@@ -273,6 +273,16 @@ std::shared_ptr<Stream> makeDecodeFilter(std::string_view name, std::shared_ptr<
   return s;
 }
 
+namespace {
+constexpr const char* kReusableName = "%reusable";
+}
+
+std::shared_ptr<Stream> makeReusableStream(std::vector<uint8_t> data) {
+  return std::make_shared<MemoryStream>(std::move(data), kReusableName);
+}
+
+bool isReusableStream(const Stream& s) { return s.name() == kReusableName; }
+
 bool decodeAll(std::string_view filter, const std::vector<uint8_t>& in, std::vector<uint8_t>& out,
                const FilterParams& params) {
   auto s = makeDecodeFilter(filter, std::make_shared<MemoryStream>(in), params);

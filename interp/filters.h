@@ -70,6 +70,13 @@ std::shared_ptr<Stream> makeDecodeFilter(std::string_view name, std::shared_ptr<
 std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<Stream> target,
                                          const FilterParams& params);
 
+// ReusableStreamDecode's stream: data read in advance, which setfileposition and resetfile
+// move back into (as in Ghostscript).
+std::shared_ptr<Stream> makeReusableStream(std::vector<uint8_t> data);
+bool isReusableStream(const Stream& s);
+// The most a ReusableStreamDecode keeps (more is limitcheck).
+inline constexpr size_t kMaxReusableBytes = size_t{1} << 28;
+
 // A data source that is a procedure: `next` runs it and stores the string it returned; false
 // (or an empty string) is the end of the data.
 class ProcedureSourceStream final : public Stream {

@@ -1,8 +1,9 @@
 // CCITTFaxDecode (PLRM 3.13.3): Group 3 one-dimensional (K = 0), mixed one- and
 // two-dimensional (K > 0, a tag bit before each row) and Group 4 (K < 0) facsimile data, rows
 // of Columns pixels, 0 for black unless BlackIs1. End-of-line codes, fill bits before them and
-// the end-of-block pattern are recognised wherever they may be. Malformed data is an ioerror,
-// except that with EndOfLine, up to DamagedRowsBeforeError damaged rows are replaced by the row
+// the end-of-block pattern are recognised wherever they may be. Data that ends in the middle of
+// a row ends the rows (as in Ghostscript); other malformed data is an ioerror, except that with
+// EndOfLine, up to DamagedRowsBeforeError damaged rows are replaced by the row
 // above and decoding goes on after the next end-of-line code.
 #include <array>
 
@@ -69,7 +70,8 @@ class CcittFaxDecode final : public DecodeStream {
 
  protected:
   bool produce(std::vector<uint8_t>& out) override {
-    if (rows_ > 0 && rowsDone_ >= rows_) return false;
+    // As in Ghostscript, Rows counts only where no end-of-block pattern is expected.
+    if (!endOfBlock_ && rows_ > 0 && rowsDone_ >= rows_) return false;
     bool twoDimensional = k_ < 0;
     switch (startRow(twoDimensional)) {
       case RowStart::End: return false;
@@ -79,7 +81,7 @@ class CcittFaxDecode final : public DecodeStream {
     coding_.clear();
     bool ok = twoDimensional ? decode2D() : decode1D();
     if (!ok) {
-      if (atEnd_ && coding_.empty()) return false;  // the data ended between rows
+      if (atEnd_) return false;  // the data ended: a partial last row is dropped, as by gs
       if (!endOfLine_ || k_ < 0 || damaged_ >= damagedAllowed_) return fail();
       ++damaged_;
       coding_.assign(reference_.begin(), reference_.end() - 2);

@@ -119,7 +119,8 @@ class LzwEncode final : public EncodeStream {
     encodeBytes(out);
     if (!started_) put(kClear, out);
     if (current_ >= 0) put(current_, out);
-    put(kEod, out);
+    // The decoder has added an entry for the last code when it reads this one.
+    put(kEod, out, nextCode_);
     if (bitCount_ > 0) out.push_back(static_cast<uint8_t>(bits_ << (8 - bitCount_)));
   }
 
@@ -151,8 +152,9 @@ class LzwEncode final : public EncodeStream {
     }
   }
   // The width is the one the decoder will use: it adds each entry one code after the encoder.
-  void put(int code, std::vector<uint8_t>& out) {
-    int width = codeWidth(nextCode_ - (nextCode_ > kFirstCode ? 1 : 0), earlyChange_);
+  void put(int code, std::vector<uint8_t>& out) { put(code, out, nextCode_ - (nextCode_ > kFirstCode ? 1 : 0)); }
+  void put(int code, std::vector<uint8_t>& out, int decoderEntries) {
+    int width = codeWidth(decoderEntries, earlyChange_);
     bits_ = bits_ << width | static_cast<uint32_t>(code);
     bitCount_ += width;
     while (bitCount_ >= 8) {

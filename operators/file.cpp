@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "interp/filters.h"
 #include "interp/format.h"
 #include "interp/interpreter.h"
 #include "interp/line_input.h"
@@ -53,7 +54,7 @@ int readByte(Interpreter& I, Stream& s, size_t i) {
   int c = s.read();
   if (c < 0) {
     if (s.failed()) throwError(ErrorCode::ioerror);
-    if (!isStandardFile(I, I.operand(i))) s.close();
+    if (!isStandardFile(I, I.operand(i)) && !isReusableStream(s)) s.close();  // gs lets those be repositioned
   }
   return c;
 }
@@ -288,8 +289,12 @@ void opFlushfile(Interpreter& I) {
   I.pop();
 }
 
-// file resetfile -
-void opResetfile(Interpreter& I) { I.operandOfType(0, Type::File); I.pop(); }
+// file resetfile -   (a ReusableStreamDecode goes back to its start, as in Ghostscript)
+void opResetfile(Interpreter& I) {
+  Stream& s = streamOf(I.operandOfType(0, Type::File));
+  if (isReusableStream(s) && !s.closed()) s.seek(0);
+  I.pop();
+}
 
 // file status bool ; filename status pages bytes referenced created true | false
 void opStatus(Interpreter& I) {

@@ -168,10 +168,54 @@ size_t filterParams(Interpreter& I, std::string_view name, FilterParams& p) {
     n = 1;
   }
   if (I.operand(n).type == Type::Dictionary) {
-    readParams(I, I.operand(n), p);
+    const Object& dict = I.operand(n);
+    readParams(I, dict, p);
+    // Ghostscript's SubFileDecode needs the string in its dictionary.
+    if (name == "SubFileDecode" && n == 0 && !dictFindName(dict.dict, I.vm.names.intern("EODString")))
+      throwError(ErrorCode::rangecheck);
     ++n;
   }
   return n;
+}
+
+// ReusableStreamDecode: the source through the filters its dictionary names (/Filter, a name
+// or an array, with /DecodeParms, a dictionary, null or an array of them), read to its end
+// now. Malformed data is an ioerror here, as in Ghostscript.
+std::shared_ptr<Stream> reusableStream(Interpreter& I, const Object* dict, std::shared_ptr<Stream> source) {
+  auto find = [&](const char* key) {
+    const Object* v = dict ? dictFindName(dict->dict, I.vm.names.intern(key)) : nullptr;
+    return v && v->type != Type::Null ? v : nullptr;
+  };
+  const Object* filters = find("Filter");
+  const Object* parms = find("DecodeParms");
+  auto element = [&](const Object* o, uint32_t i) -> const Object* {
+    if (!o) return nullptr;
+    if (!o->isArrayLike()) return i == 0 ? o : nullptr;
+    if (i >= o->size) throwError(ErrorCode::rangecheck);
+    const Object* e = &arrayData(*o)[i];
+    return e->type == Type::Null ? nullptr : e;
+  };
+  if (filters && filters->type != Type::Name && !filters->isArrayLike()) throwError(ErrorCode::typecheck);
+  uint32_t count = !filters ? 0 : filters->type == Type::Name ? 1 : filters->size;
+  for (uint32_t i = 0; i < count; ++i) {
+    FilterParams p;
+    if (const Object* parm = element(parms, i)) {
+      if (parm->type != Type::Dictionary) throwError(ErrorCode::typecheck);
+      readParams(I, *parm, p);
+    }
+    const Object* name = element(filters, i);
+    if (!name || name->type != Type::Name) throwError(ErrorCode::typecheck);
+    std::string text(I.vm.names.text(name->name));
+    if (!isDecodeFilter(text)) throwError(ErrorCode::rangecheck);
+    source = makeDecodeFilter(text, std::move(source), p);
+  }
+  std::vector<uint8_t> data;
+  for (int c; (c = source->read()) >= 0;) {
+    if (data.size() >= kMaxReusableBytes) throwError(ErrorCode::limitcheck);
+    data.push_back(static_cast<uint8_t>(c));
+  }
+  if (source->failed()) throwError(ErrorCode::ioerror);
+  return makeReusableStream(std::move(data));
 }
 
 Object makeFilterFile(Interpreter& I, std::shared_ptr<Stream> stream, const Object& reference) {
@@ -187,7 +231,8 @@ void opFilter(Interpreter& I) {
   Object& nameObj = I.operand(0);
   if (nameObj.type != Type::Name && nameObj.type != Type::String) throwError(ErrorCode::undefined);
   std::string name(nameObj.type == Type::Name ? I.vm.names.text(nameObj.name) : stringView(nameObj));
-  bool decode = isDecodeFilter(name);
+  const bool reusable = name == "ReusableStreamDecode";
+  bool decode = reusable || isDecodeFilter(name);
   if (!decode && !isEncodeFilter(name)) throwError(ErrorCode::undefined);
   // From here on the name is consumed, as by Ghostscript's filter procedures: errors in the
   // parameters or the source leave the stack without it.
@@ -198,8 +243,10 @@ void opFilter(Interpreter& I) {
   // A procedure target belongs to this filter alone, and hears of its closing (Ghostscript
   // calls it with false then).
   if (!decode && end.isProcedure()) p.closeTarget = true;
-  std::shared_ptr<Stream> s = decode ? makeDecodeFilter(name, sourceStream(I, end), p)
-                                     : makeEncodeFilter(name, targetStream(I, end), p);
+  std::shared_ptr<Stream> s;
+  if (reusable) s = reusableStream(I, n > 0 ? &I.operand(n - 1) : nullptr, sourceStream(I, end));
+  else if (decode) s = makeDecodeFilter(name, sourceStream(I, end), p);
+  else s = makeEncodeFilter(name, targetStream(I, end), p);
   Object f = makeFilterFile(I, std::move(s), end);
   if (decode) f.setAccess(Access::ReadOnly);
   I.pop(1 + n);
