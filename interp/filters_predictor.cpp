@@ -46,9 +46,15 @@ void Predictor::finish(std::vector<uint8_t>& out) {
   std::fill(row_.begin() + static_cast<std::ptrdiff_t>(filled_), row_.end(), 0);
   filled_ = row_.size();
   size_t before = out.size();
+  // A TIFF predictor predicts the components that arrived whole; half of a 16-bit one is
+  // dropped (Ghostscript's results for partial rows vary with its buffering).
+  const size_t whole = predictor_ == 2 ? have * 8 / static_cast<size_t>(bpc_) : components_;
+  const size_t all = components_;
+  components_ = std::min(all, whole);
   processRow(out);
+  components_ = all;
   // Only as many bytes as arrived are data (a PNG encoder adds the tag, a decoder drops it).
-  size_t produced = predictor_ < 10 ? have : encode_ ? have + 1 : have - 1;
+  size_t produced = predictor_ >= 10 ? (encode_ ? have + 1 : have - 1) : bpc_ == 16 ? have & ~size_t{1} : have;
   out.resize(before + produced);
 }
 
