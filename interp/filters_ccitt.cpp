@@ -92,6 +92,12 @@ class CcittFaxDecode final : public DecodeStream {
     coding_.push_back(columns_);
     reference_.swap(coding_);
     ++rowsDone_;
+    // Group 4's end-of-block pattern is taken with the row before it, as Ghostscript does: a
+    // program reading its image from the current file goes on after it.
+    if (k_ < 0 && endOfBlock_ && peek(12) == kEndOfLine.bits && peek(24) == (kEndOfLine.bits << 12 | kEndOfLine.bits)) {
+      skip(24);
+      return false;
+    }
     return true;
   }
 

@@ -62,6 +62,20 @@ pdftops_of_ms() {  # level output
     pdftops "-$1" article.pdf "$2"
 }
 
+# ImageMagick EPS of built-in images: a photograph (rose:) and a bilevel logo (logo:) for fax.
+imagemagick_eps() {  # level compression image output
+  case $3 in
+    photo) convert rose: -resize 300% source.png ;;
+    bilevel) convert logo: -resize 40% -monochrome source.png ;;
+  esac && convert source.png -compress "$2" "$1:$4"
+}
+# A DOS-binary EPS: ImageMagick's EPS of the photograph with a TIFF preview, wrapped by a script.
+dos_eps() {  # output
+  convert rose: -resize 300% source.png && convert source.png -compress lzw eps3:plain.eps &&
+    convert source.png -resize 25% -compress none preview.tif &&
+    "$python" "$sources/wrap_dos_eps.py" plain.eps preview.tif "$1"
+}
+
 status=0
 for name in "$@"; do
   case $name in
@@ -82,6 +96,12 @@ for name in "$@"; do
       need $name pdftops groff gs && produce $name pdftops_of_ms "${name#pdftops-}" "$out/$name.ps" ;;
     ps2write) need $name groff gs &&
       produce $name sh -c "groff -man -Tps '$sources/manual.1' > man.ps && gs -q -dSAFER -dBATCH -dNOPAUSE -sDEVICE=ps2write -sOutputFile='$out/$name.ps' man.ps" ;;
+    imagemagick-eps3-lzw) need $name convert && produce $name imagemagick_eps eps3 lzw photo "$out/$name.ps" ;;
+    imagemagick-eps2-rle) need $name convert && produce $name imagemagick_eps eps2 rle photo "$out/$name.ps" ;;
+    imagemagick-eps3-jpeg) need $name convert && produce $name imagemagick_eps eps3 jpeg photo "$out/$name.ps" ;;
+    imagemagick-eps2-group4) need $name convert && produce $name imagemagick_eps eps2 group4 bilevel "$out/$name.ps" ;;
+    imagemagick-eps3-fax) need $name convert && produce $name imagemagick_eps eps3 fax bilevel "$out/$name.ps" ;;
+    dos-eps) need $name convert && produce $name dos_eps "$out/$name.ps" ;;
     *) echo "generate.sh: no producer called $name" >&2; status=2 ;;
   esac
 done
