@@ -43,6 +43,13 @@ struct FilterParams {
   // quantization (1.0, also for 0, is libjpeg's quality 75).
   int rows = 0;
   double qFactor = 0;
+  // CCITTFaxDecode (Rows is `rows` above).
+  struct Ccitt {
+    int k = 0;
+    int columns = 1728;
+    bool endOfLine = false, encodedByteAlign = false, endOfBlock = true, blackIs1 = false;
+    int damagedRows = 0;
+  } ccitt;
   // Closing the filter closes its source (decoders) or target (encoders) too.
   bool closeSource = false;
   bool closeTarget = false;
@@ -62,6 +69,13 @@ std::shared_ptr<Stream> makeDecodeFilter(std::string_view name, std::shared_ptr<
                                          const FilterParams& params);
 std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<Stream> target,
                                          const FilterParams& params);
+
+// ReusableStreamDecode's stream: data read in advance, which setfileposition and resetfile
+// move back into (as in Ghostscript).
+std::shared_ptr<Stream> makeReusableStream(std::vector<uint8_t> data);
+bool isReusableStream(const Stream& s);
+// The most a ReusableStreamDecode keeps (more is limitcheck).
+inline constexpr size_t kMaxReusableBytes = size_t{1} << 28;
 
 // A data source that is a procedure: `next` runs it and stores the string it returned; false
 // (or an empty string) is the end of the data.
