@@ -26,6 +26,7 @@ sinew_fuzzer(filters sinew_interp)
 sinew_fuzzer(interpreter sinew_fuzz_support)
 sinew_fuzzer(program sinew_fuzz_support)
 sinew_fuzzer(skeletal sinew_skeletal)
+sinew_fuzzer(shading sinew_fuzz_support)
 
 # Translates PostScript files into seeds for the program fuzzer (fuzz/run-all.sh runs it).
 add_executable(sinew_program_seeds program_seeds.cpp)

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Runs every libFuzzer target (scanner, interpreter, program, filters, skeletal, charstring, sfnt,
+# Runs every libFuzzer target (scanner, interpreter, program, filters, skeletal, shading, charstring, sfnt,
 # cff, cmap) for SECONDS (default 60) each, one after the other, seeded from the test suite and
 # the shared corpus (read in place; new inputs go to a scratch directory).
 # Builds build-fuzz first if needed. Exits non-zero as soon as a target finds a crash.
@@ -17,7 +17,7 @@ if [ ! -f "$build/build.ninja" ]; then
         -DSINEW_FUZZ=ON -DSINEW_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 fi
 ninja -C "$build" -j"${SINEW_FUZZ_JOBS:-1}" sinew_scanner_fuzzer sinew_filters_fuzzer sinew_interpreter_fuzzer \
-  sinew_program_fuzzer sinew_program_seeds sinew_skeletal_fuzzer sinew_fonts_charstring_fuzzer \
+  sinew_program_fuzzer sinew_program_seeds sinew_skeletal_fuzzer sinew_shading_fuzzer sinew_fonts_charstring_fuzzer \
   sinew_fonts_sfnt_fuzzer sinew_fonts_cff_fuzzer sinew_fonts_cmap_fuzzer
 
 ps_seeds="$root/testsuite/ops $root/testsuite/conformance $root/testsuite/security $root/testsuite/hostile"
@@ -57,6 +57,7 @@ run interpreter "$build/fuzz/sinew_interpreter_fuzzer" $ps_seeds
 run program "$build/fuzz/sinew_program_fuzzer" "$program_seeds"
 run filters "$build/fuzz/sinew_filters_fuzzer"
 run skeletal "$build/fuzz/sinew_skeletal_fuzzer"
+run shading "$build/fuzz/sinew_shading_fuzzer"
 run charstring "$build/fonts/sinew_fonts_charstring_fuzzer"
 # Font programs: seeded with the test fonts' sfnt and CFF and the findings kept beside them
 # (fonts/fuzz/seeds/, replayed by fonts/tests/fuzz_regressions_test.cpp).

@@ -11,6 +11,7 @@ add_library(sinew_operators
   filter.cpp
   font.cpp
   font_programs.cpp
+  function_reader.cpp
   generic.cpp
   graphics_state.cpp
   image.cpp

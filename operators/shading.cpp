@@ -1,14 +1,16 @@
-// Smooth shadings (PLRM 3rd ed. 4.9.3): the shading and function dictionaries read into
-// paint::Shading, shfill, and the shading that a PatternType 2 pattern paints (operators/
-// pattern.cpp). Axial and radial shadings (ShadingType 2, 3) in the device colour spaces, with
-// exponential and stitching functions (FunctionType 2, 3): what TikZ/pgf and cairo write. The
-// other shading and function types raise rangecheck.
+// Smooth shadings (PLRM 3rd ed. 4.9.3): the shading dictionaries of ShadingType 1-7 read into
+// paint::Shading (their functions by operators/function_reader.cpp, mesh data decoded by
+// paint/mesh_decode.cpp), shfill, and the shading that a PatternType 2 pattern paints
+// (operators/pattern.cpp). Shadings are in the device colour spaces (others raise rangecheck).
+#include <algorithm>
 #include <cmath>
 
 #include "graphics/path_ops.h"
 #include "interp/dict.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
+#include "operators/function_reader.h"
+#include "paint/mesh_decode.h"
 #include "paint/shading.h"
 
 namespace sinew::operators {
@@ -17,70 +19,96 @@ using namespace interp;
 
 namespace {
 
-// Stitching functions nest; deeper than this is a malformed (or hostile) dictionary.
-constexpr int kMaxFunctionDepth = 8;
+// The most bytes a mesh's or a sampled function's file data source is read for.
+constexpr size_t kMaxDataSourceBytes = size_t{1} << 26;
+// The most triangles (types 4, 5) or patches (6, 7) one mesh shading is read with.
+constexpr size_t kMaxMeshElements = size_t{1} << 20;
 
-std::vector<double> numbers(const Object& a) {
-  if (!a.isArrayLike()) throwError(ErrorCode::typecheck);
-  checkReadable(a);
-  std::vector<double> out;
-  out.reserve(a.size);
-  for (uint32_t i = 0; i < a.size; ++i) {
-    const Object& e = arrayData(a)[i];
-    if (!e.isNumber()) throwError(ErrorCode::typecheck);
-    double v = e.number();
-    if (!std::isfinite(v)) throwError(ErrorCode::rangecheck);
-    out.push_back(v);
-  }
-  return out;
-}
-
-std::vector<double> numbersOf(Interpreter& I, const Object& d, const char* key, std::vector<double> absent,
-                              size_t size = 0) {
-  const Object* v = namedEntry(I, d, key);
-  std::vector<double> out = v ? numbers(*v) : std::move(absent);
-  if (size && out.size() != size) throwError(ErrorCode::rangecheck);
-  return out;
-}
-
-paint::ShadingFunction readFunction(Interpreter& I, const Object& d, int depth) {
-  if (d.type != Type::Dictionary) throwError(ErrorCode::typecheck);
-  checkReadable(d);
-  if (depth > kMaxFunctionDepth) throwError(ErrorCode::limitcheck);
-  paint::ShadingFunction f;
-  const Object& type = requiredEntry(I, d, "FunctionType");
-  if (type.type != Type::Integer) throwError(ErrorCode::typecheck);
-  requiredEntry(I, d, "Domain");
-  std::vector<double> domain = numbersOf(I, d, "Domain", {}, 2);
-  f.domain[0] = domain[0], f.domain[1] = domain[1];
-  f.range = numbersOf(I, d, "Range", {});
-  if (f.range.size() % 2) throwError(ErrorCode::rangecheck);
-  if (type.integer == 2) {
-    f.type = 2;
-    f.c0 = numbersOf(I, d, "C0", {0});
-    f.c1 = numbersOf(I, d, "C1", {1});
-    if (f.c0.size() != f.c1.size() || f.c0.empty() || f.c0.size() > 4) throwError(ErrorCode::rangecheck);
-    const Object& n = requiredEntry(I, d, "N");
-    if (!n.isNumber()) throwError(ErrorCode::typecheck);
-    f.exponent = n.number();
-    if (!std::isfinite(f.exponent)) throwError(ErrorCode::rangecheck);
-  } else if (type.integer == 3) {
-    f.type = 3;
-    const Object& functions = requiredEntry(I, d, "Functions");
-    if (!functions.isArrayLike()) throwError(ErrorCode::typecheck);
-    if (functions.size == 0) throwError(ErrorCode::rangecheck);
-    checkReadable(functions);
-    for (uint32_t i = 0; i < functions.size; ++i) f.functions.push_back(readFunction(I, arrayData(functions)[i], depth + 1));
-    for (const auto& g : f.functions)
-      if (g.outputs() != f.functions.front().outputs()) throwError(ErrorCode::rangecheck);
-    f.bounds = numbersOf(I, d, "Bounds", {}, 0);
-    f.encode = numbersOf(I, d, "Encode", {}, 0);
-    if (f.bounds.size() + 1 != f.functions.size() || f.encode.size() != 2 * f.functions.size())
-      throwError(ErrorCode::rangecheck);
+// /Function: one function of `components` outputs, or an array of `components` functions of one
+// output; each of `inputs` inputs.
+std::vector<paint::Function> readShadingFunctions(Interpreter& I, const Object& function, int components,
+                                                  size_t inputs) {
+  std::vector<paint::Function> out;
+  if (function.isArrayLike()) {
+    checkReadable(function);
+    if (function.size != static_cast<uint32_t>(components)) throwError(ErrorCode::rangecheck);
+    for (uint32_t i = 0; i < function.size; ++i) {
+      out.push_back(readFunction(I, arrayData(function)[i], 0));
+      if (out.back().outputs() != 1) throwError(ErrorCode::rangecheck);
+    }
   } else {
-    throwError(ErrorCode::rangecheck);  // sampled (0) and calculator (4) functions: not yet
+    out.push_back(readFunction(I, function, 0));
+    if (out.back().outputs() != static_cast<size_t>(components)) throwError(ErrorCode::rangecheck);
   }
-  return f;
+  for (const auto& f : out)
+    if (f.inputs() != inputs) throwError(ErrorCode::rangecheck);
+  return out;
+}
+
+// Types 2 and 3: Coords, Domain, Extend and the function of t.
+void readAxialOrRadial(Interpreter& I, const Object& d, paint::Shading& s) {
+  std::vector<double> coords = numbersOf(I, d, "Coords", {}, s.type == 2 ? 4 : 6);
+  std::copy(coords.begin(), coords.end(), s.coords);
+  std::vector<double> domain = numbersOf(I, d, "Domain", {0, 1}, 2);
+  s.domain[0] = domain[0], s.domain[1] = domain[1];
+  if (const Object* extend = namedEntry(I, d, "Extend")) {
+    if (!extend->isArrayLike()) throwError(ErrorCode::typecheck);
+    if (extend->size != 2) throwError(ErrorCode::rangecheck);
+    for (int i = 0; i < 2; ++i) {
+      const Object& e = arrayData(*extend)[i];
+      if (e.type != Type::Boolean) throwError(ErrorCode::typecheck);
+      s.extend[i] = e.boolean;
+    }
+  }
+  s.functions = readShadingFunctions(I, requiredEntry(I, d, "Function"), s.space.count, 1);
+}
+
+// Type 1: the (x, y) Domain, the Matrix to shading space and the function of (x, y).
+void readFunctionBased(Interpreter& I, const Object& d, paint::Shading& s) {
+  std::vector<double> domain = numbersOf(I, d, "Domain", {0, 1, 0, 1}, 4);
+  std::copy(domain.begin(), domain.end(), s.functionDomain);
+  std::vector<double> m = numbersOf(I, d, "Matrix", {1, 0, 0, 1, 0, 0}, 6);
+  s.matrix = {m[0], m[1], m[2], m[3], m[4], m[5]};
+  s.functions = readShadingFunctions(I, requiredEntry(I, d, "Function"), s.space.count, 2);
+}
+
+int bitsEntry(Interpreter& I, const Object& d, const char* key, std::initializer_list<int> allowed) {
+  const Object& v = requiredEntry(I, d, key);
+  if (v.type != Type::Integer) throwError(ErrorCode::typecheck);
+  for (int a : allowed)
+    if (v.integer == a) return a;
+  throwError(ErrorCode::rangecheck);
+}
+
+// Types 4-7: the optional function of t, and the vertices from DataSource.
+void readMesh(Interpreter& I, const Object& d, paint::Shading& s) {
+  if (const Object* function = namedEntry(I, d, "Function"))
+    s.functions = readShadingFunctions(I, *function, s.space.count, 1);
+  int verticesPerRow = 0;
+  if (s.type == 5) {
+    const Object& v = requiredEntry(I, d, "VerticesPerRow");
+    if (v.type != Type::Integer) throwError(ErrorCode::typecheck);
+    if (v.integer < 2 || v.integer > INT32_MAX) throwError(ErrorCode::rangecheck);
+    verticesPerRow = static_cast<int>(v.integer);
+  }
+  paint::MeshSource source;
+  const Object& data = requiredEntry(I, d, "DataSource");
+  if (data.isArrayLike()) {
+    source.numbers = numbers(data);
+  } else {
+    source.packed = true;
+    source.bitsPerCoordinate = bitsEntry(I, d, "BitsPerCoordinate", {1, 2, 4, 8, 12, 16, 24, 32});
+    source.bitsPerComponent = bitsEntry(I, d, "BitsPerComponent", {1, 2, 4, 8, 12, 16});
+    if (s.type != 5) source.bitsPerFlag = bitsEntry(I, d, "BitsPerFlag", {2, 4, 8});
+    source.decode = numbersOf(I, d, "Decode", {}, 4 + 2 * static_cast<size_t>(s.vertexValues()));
+    source.bytes = dataSourceBytes(data, kMaxDataSourceBytes);
+  }
+  // Data that makes no whole triangle or patch: gs's rangecheck (when painting on a device).
+  switch (paint::decodeMesh(s, source, verticesPerRow, kMaxMeshElements)) {
+    case paint::MeshDecodeResult::Complete: break;
+    case paint::MeshDecodeResult::LeftOver: throwError(ErrorCode::rangecheck);
+    case paint::MeshDecodeResult::TooMany: throwError(ErrorCode::limitcheck);
+  }
 }
 
 }  // namespace
@@ -91,7 +119,7 @@ std::shared_ptr<const paint::Shading> readShading(Interpreter& I, const Object& 
   auto s = std::make_shared<paint::Shading>();
   const Object& type = requiredEntry(I, d, "ShadingType");
   if (type.type != Type::Integer) throwError(ErrorCode::typecheck);
-  if (type.integer != 2 && type.integer != 3) throwError(ErrorCode::rangecheck);
+  if (type.integer < 1 || type.integer > 7) throwError(ErrorCode::rangecheck);
   s->type = static_cast<int>(type.integer);
   int components = 0;
   s->space.family = colorSpaceFamily(I, requiredEntry(I, d, "ColorSpace"), components);
@@ -99,31 +127,23 @@ std::shared_ptr<const paint::Shading> readShading(Interpreter& I, const Object& 
       s->space.family != paint::ColorSpaceFamily::DeviceCMYK)
     throwError(ErrorCode::rangecheck);
   s->space.count = components;
-  std::vector<double> coords = numbersOf(I, d, "Coords", {}, s->type == 2 ? 4 : 6);
-  std::copy(coords.begin(), coords.end(), s->coords);
-  std::vector<double> domain = numbersOf(I, d, "Domain", {0, 1}, 2);
-  s->domain[0] = domain[0], s->domain[1] = domain[1];
-  if (const Object* extend = namedEntry(I, d, "Extend")) {
-    if (!extend->isArrayLike()) throwError(ErrorCode::typecheck);
-    if (extend->size != 2) throwError(ErrorCode::rangecheck);
-    for (int i = 0; i < 2; ++i) {
-      const Object& e = arrayData(*extend)[i];
-      if (e.type != Type::Boolean) throwError(ErrorCode::typecheck);
-      s->extend[i] = e.boolean;
-    }
+  if (const Object* background = namedEntry(I, d, "Background")) {
+    std::vector<double> values = numbers(*background);
+    if (values.size() != static_cast<size_t>(components)) throwError(ErrorCode::rangecheck);
+    paint::PaintColor c = s->space;
+    for (int i = 0; i < components; ++i) c.components[i] = static_cast<float>(values[i]);
+    s->hasBackground = true;
+    s->background = paint::toDeviceRgb(c);
   }
-  const Object& function = requiredEntry(I, d, "Function");
-  if (function.isArrayLike()) {
-    checkReadable(function);
-    if (function.size != static_cast<uint32_t>(components)) throwError(ErrorCode::rangecheck);
-    for (uint32_t i = 0; i < function.size; ++i) {
-      s->functions.push_back(readFunction(I, arrayData(function)[i], 0));
-      if (s->functions.back().outputs() != 1) throwError(ErrorCode::rangecheck);
-    }
-  } else {
-    s->functions.push_back(readFunction(I, function, 0));
-    if (s->functions.back().outputs() != static_cast<size_t>(components)) throwError(ErrorCode::rangecheck);
+  if (namedEntry(I, d, "BBox")) {
+    std::vector<double> box = numbersOf(I, d, "BBox", {}, 4);
+    s->hasBBox = true;
+    s->bbox[0] = std::min(box[0], box[2]), s->bbox[1] = std::min(box[1], box[3]);
+    s->bbox[2] = std::max(box[0], box[2]), s->bbox[3] = std::max(box[1], box[3]);
   }
+  if (s->type == 1) readFunctionBased(I, d, *s);
+  else if (s->type <= 3) readAxialOrRadial(I, d, *s);
+  else readMesh(I, d, *s);
   return s;
 }
 

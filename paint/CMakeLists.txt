@@ -6,7 +6,11 @@ add_library(sinew_paint
   graphics_state.cpp
   image_decode.cpp
   page_painter.cpp
+  calculator.cpp
+  function.cpp
+  mesh_decode.cpp
   shading.cpp
+  shading_image.cpp
   tiling.cpp
 )
 sinew_headers(sinew_paint PUBLIC paint)
@@ -14,6 +18,7 @@ target_link_libraries(sinew_paint PUBLIC sinew_graphics)
 
 add_executable(sinew_paint_tests
   tests/color_test.cpp
+  tests/function_test.cpp
   tests/image_decode_test.cpp
   tests/shading_test.cpp
   tests/tiling_test.cpp

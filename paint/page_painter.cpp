@@ -60,7 +60,7 @@ void PagePainter::fillPathWithColor(const std::shared_ptr<const ClipChain>& clip
 void PagePainter::fillPath(const DeviceGraphicsState& state, const Path& devicePath, graphics::FillRule rule) {
   if (state.color.family == ColorSpaceFamily::Pattern) {
     const TilePattern* p = state.tilePattern.get();
-    if (p && p->shading) paintShading(*this, *p->shading, p->matrix, state, devicePath, rule);
+    if (p && p->shading) paintShading(*this, *p->shading, p->matrix, state, devicePath, rule, true);
     else if (p) paintTiled(*this, *p, state, devicePath, rule);
     return;
   }

@@ -9,36 +9,17 @@
 
 namespace sinew::paint {
 
-size_t ShadingFunction::outputs() const {
-  if (type == 3) return functions.empty() ? 0 : functions.front().outputs();
-  return c0.size();
-}
+Color Shading::colorAt(double t) const { return colorOf(&t); }
 
-void ShadingFunction::evaluate(double t, double* out) const {
-  t = std::clamp(t, std::min(domain[0], domain[1]), std::max(domain[0], domain[1]));
-  if (type == 2) {
-    double p = std::pow(t, exponent);
-    for (size_t i = 0; i < c0.size(); ++i) out[i] = c0[i] + p * (c1[i] - c0[i]);
-  } else {
-    // The subdomain t falls in: [domain0, bounds0), [bounds0, bounds1), ... [boundsk-1, domain1].
-    size_t k = 0;
-    while (k < bounds.size() && t >= bounds[k]) ++k;
-    double lo = k == 0 ? domain[0] : bounds[k - 1];
-    double hi = k == bounds.size() ? domain[1] : bounds[k];
-    double e0 = encode[2 * k], e1 = encode[2 * k + 1];
-    double u = hi > lo ? e0 + (t - lo) * (e1 - e0) / (hi - lo) : e0;
-    functions[k].evaluate(u, out);
-  }
-  for (size_t i = 0; 2 * i + 1 < range.size(); ++i) out[i] = std::clamp(out[i], range[2 * i], range[2 * i + 1]);
-}
-
-Color Shading::colorAt(double t) const {
+Color Shading::colorOf(const double* inputs) const {
   PaintColor c = space;
   double values[4] = {0, 0, 0, 0};
-  if (functions.size() == 1) {
-    functions[0].evaluate(t, values);
+  if (functions.empty()) {
+    std::copy(inputs, inputs + std::min(space.count, 4), values);
+  } else if (functions.size() == 1) {
+    functions[0].evaluate(inputs, values);
   } else {
-    for (size_t i = 0; i < functions.size() && i < 4; ++i) functions[i].evaluate(t, &values[i]);
+    for (size_t i = 0; i < functions.size() && i < 4; ++i) functions[i].evaluate(inputs, &values[i]);
   }
   for (int i = 0; i < c.count && i < 4; ++i)  // 0^-1 and the like make no colour: 0
     c.components[i] = std::isfinite(values[i]) ? static_cast<float>(values[i]) : 0.0f;
@@ -120,6 +101,7 @@ void paintAxial(BandPainter& out, const Shading& s, Point lo, Point hi) {
   if (s.extend[1] && aMax > 1) out.fill(strip(1, aMax), s.colorAt(s.domain[1]));
 }
 
+
 void appendCircle(Path& p, Point center, double radius) {
   graphics::appendArc(p, Matrix(), center, radius, 0, 360, graphics::ArcDirection::CounterClockwise);
   p.close();
@@ -171,20 +153,55 @@ void paintRadial(BandPainter& out, const Shading& s, Point lo, Point hi) {
   }
 }
 
+std::shared_ptr<ClipChain> clipInside(std::shared_ptr<const ClipChain> parent, Path devicePath, graphics::FillRule rule) {
+  auto region = std::make_shared<ClipChain>();
+  region->depth = parent ? parent->depth + 1 : 1;
+  region->parent = std::move(parent);
+  region->path = std::move(devicePath);
+  region->rule = rule;
+  return region;
+}
+
+// Types 1 and 4-7: the image of the shading over the painted box, under its outline.
+void paintAsImage(PagePainter& painter, const Shading& shading, const Matrix& toDevice,
+                  std::shared_ptr<const ClipChain> region, Point lo, Point hi) {
+  int x0 = static_cast<int>(std::floor(lo.x)), y0 = static_cast<int>(std::floor(lo.y));
+  int x1 = static_cast<int>(std::ceil(hi.x)), y1 = static_cast<int>(std::ceil(hi.y));
+  if (x1 <= x0 || y1 <= y0) return;
+  painter.checkMemory(static_cast<size_t>(x1 - x0) * static_cast<size_t>(y1 - y0) * 4);
+  ShadingImage picture = shadingImage(shading, toDevice, x0, y0, x1, y1);
+  if (picture.outline.empty() || picture.image.width == 0) return;
+  painter.addImage(clipInside(std::move(region), std::move(picture.outline), graphics::FillRule::NonZero),
+                   std::move(picture.image));
+}
+
 }  // namespace
 
 void paintShading(PagePainter& painter, const Shading& shading, const Matrix& toDevice,
-                  const DeviceGraphicsState& state, const Path& devicePath, graphics::FillRule rule) {
+                  const DeviceGraphicsState& state, const Path& devicePath, graphics::FillRule rule,
+                  bool withBackground) {
   auto inverse = toDevice.inverted();
   Point deviceLo, deviceHi;
-  if (!inverse || shading.functions.empty() || !paintedBox(painter, state, devicePath, deviceLo, deviceHi)) return;
+  if (!inverse || !paintedBox(painter, state, devicePath, deviceLo, deviceHi)) return;
+  std::shared_ptr<const ClipChain> region = clipInside(state.clip, devicePath, rule);
+  if (shading.hasBBox) {
+    Path box;
+    const double* b = shading.bbox;
+    graphics::appendRect(box, Matrix(), b[0], b[1], b[2] - b[0], b[3] - b[1]);
+    region = clipInside(region, box.transformed(toDevice), graphics::FillRule::NonZero);
+  }
+  if (withBackground && shading.hasBackground) {  // within the BBox too, as gs paints it
+    Path all;
+    graphics::appendRect(all, Matrix(), deviceLo.x, deviceLo.y, deviceHi.x - deviceLo.x, deviceHi.y - deviceLo.y);
+    painter.fillPathWithColor(region, all, graphics::FillRule::NonZero, shading.background);
+  }
+  if (shading.type == 1 || shading.type >= 4) {
+    paintAsImage(painter, shading, toDevice, region, deviceLo, deviceHi);
+    return;
+  }
+  if (shading.functions.empty()) return;
   Point lo, hi;  // the painted box in shading space
   graphics::mappedBounds(deviceLo, deviceHi, [&](Point d) { return inverse->apply(d); }, lo, hi);
-  auto region = std::make_shared<ClipChain>();
-  region->parent = state.clip;
-  region->path = devicePath;
-  region->rule = rule;
-  region->depth = state.clip ? state.clip->depth + 1 : 1;
   BandPainter out{painter, region, toDevice};
   if (shading.type == 2) paintAxial(out, shading, lo, hi);
   else paintRadial(out, shading, lo, hi);

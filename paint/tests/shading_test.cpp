@@ -9,15 +9,15 @@
 namespace sinew::paint {
 namespace {
 
-ShadingFunction exponential(std::vector<double> c0, std::vector<double> c1, double n) {
-  ShadingFunction f;
+Function exponential(std::vector<double> c0, std::vector<double> c1, double n) {
+  Function f;
   f.c0 = std::move(c0);
   f.c1 = std::move(c1);
   f.exponent = n;
   return f;
 }
 
-TEST(ShadingFunction, ExponentialInterpolatesWithItsExponent) {
+TEST(Function, ExponentialInterpolatesWithItsExponent) {
   double out[2];
   exponential({0, 1}, {1, 0}, 2).evaluate(0.5, out);
   EXPECT_DOUBLE_EQ(out[0], 0.25);
@@ -26,8 +26,8 @@ TEST(ShadingFunction, ExponentialInterpolatesWithItsExponent) {
   EXPECT_DOUBLE_EQ(out[0], 1);
 }
 
-TEST(ShadingFunction, StitchingPicksTheSubdomainAndEncodes) {
-  ShadingFunction f;
+TEST(Function, StitchingPicksTheSubdomainAndEncodes) {
+  Function f;
   f.type = 3;
   f.functions = {exponential({0}, {1}, 1), exponential({10}, {20}, 1)};
   f.bounds = {0.5};

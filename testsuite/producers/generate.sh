@@ -55,7 +55,8 @@ latex_to_ps() {  # source output: latex twice (references), then dvips with Type
   cp "$sources/$1.tex" . && latex -interaction=batchmode "$1.tex" && latex -interaction=batchmode "$1.tex" &&
     dvips -q -Ppdf -o "$2" "$1.dvi"
 }
-# A PDF for poppler: Ghostscript's pdfwrite of the groff -ms article.
+# A PDF for poppler: Ghostscript's pdfwrite of the groff -ms article (the shadings' PDF is
+# cairo's, from sources/cairo_gradients.py).
 pdftops_of_ms() {  # level output
   groff -ms -Tps "$sources/article.ms" > article.ps &&
     gs -q -dSAFER -dBATCH -dNOPAUSE -sDEVICE=pdfwrite -sOutputFile=article.pdf article.ps &&
@@ -82,6 +83,12 @@ for name in "$@"; do
       need $name pdftops groff gs && produce $name pdftops_of_ms "${name#pdftops-}" "$out/$name.ps" ;;
     ps2write) need $name groff gs &&
       produce $name sh -c "groff -man -Tps '$sources/manual.1' > man.ps && gs -q -dSAFER -dBATCH -dNOPAUSE -sDEVICE=ps2write -sOutputFile='$out/$name.ps' man.ps" ;;
+    cairo-gradients) need_module $name cairo &&
+      produce $name "$python" "$sources/cairo_gradients.py" ps "$out/$name.ps" ;;
+    pdftocairo-shadings|pdftops-level3-shadings)
+      if [ $name = pdftocairo-shadings ]; then convert="pdftocairo -ps"; else convert="pdftops -level3"; fi
+      need $name ${convert%% *} && need_module $name cairo &&
+        produce $name sh -c "'$python' '$sources/cairo_gradients.py' pdf gradients.pdf && $convert gradients.pdf '$out/$name.ps'" ;;
     *) echo "generate.sh: no producer called $name" >&2; status=2 ;;
   esac
 done

@@ -60,6 +60,12 @@ foreach(file IN LISTS golden_files)
                        $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${file} 72 ${min_psnr} ${gs_file})
 endforeach()
 
+# Smooth shadings of every type (issue 14) also at the producers' resolutions.
+foreach(dpi 100 150)
+  sinew_skippable_test(render.golden.shadings.${dpi}dpi ${render_dir}/compare_with_gs.sh $<TARGET_FILE:sinew>
+                       $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${render_dir}/golden/shadings.ps ${dpi} 28)
+endforeach()
+
 # Text in font programs read through FreeType (Type 42, CFF; testsuite/fonts/make_test_fonts.py
 # makes these pages) also at the resolutions issue 13 asks for.
 foreach(stem type42_text cff_text cairo_type42)
