@@ -22,7 +22,7 @@ constexpr int kMaxFunctionDepth = 8;
 constexpr int kMaxProcedureDepth = 32;
 // The most samples a sampled function may hold (inputs' sizes times outputs).
 constexpr size_t kMaxSamples = size_t{1} << 24;
-constexpr size_t kMaxCalculatorOps = 1 << 16;
+constexpr size_t kMaxCalculatorOps = 1 << 13;
 
 struct CalculatorName {
   std::string_view name;

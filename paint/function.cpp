@@ -75,6 +75,19 @@ size_t Function::outputs() const {
   return range.size() / 2;
 }
 
+size_t Function::cost() const {
+  switch (type) {
+    case 0: return (size_t{1} << inputs()) * outputs();
+    case 3: {
+      size_t most = 1;
+      for (const Function& f : functions) most = std::max(most, f.cost());
+      return most + bounds.size();
+    }
+    case 4: return program.size() + 1;
+    default: return outputs();
+  }
+}
+
 void Function::evaluate(const double* in, double* out) const {
   size_t m = inputs();
   double clipped[kMaxFunctionInputs];

@@ -57,10 +57,12 @@ struct Function {
   // Writes outputs() values for the inputs() values at `in` (each clipped to the domain).
   void evaluate(const double* in, double* out) const;
   void evaluate(double t, double* out) const { evaluate(&t, out); }
+  // About how many steps one evaluation takes (the painters' budgets weigh pixels by it).
+  size_t cost() const;
 };
 
 // The most inputs a function may have (type 0 interpolates between 2^inputs samples).
-inline constexpr size_t kMaxFunctionInputs = 12;
+inline constexpr size_t kMaxFunctionInputs = 8;
 
 // Runs a calculator program on `stack` (the inputs on entry, the results on exit); false when it
 // fails (too few operands, a wrong type, overflow): the caller then takes zeros.

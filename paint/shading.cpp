@@ -171,6 +171,7 @@ void paintAsImage(PagePainter& painter, const Shading& shading, const Matrix& to
   painter.checkMemory(static_cast<size_t>(x1 - x0) * static_cast<size_t>(y1 - y0) * 4);
   ShadingImage picture = shadingImage(shading, toDevice, x0, y0, x1, y1);
   if (picture.outline.empty() || picture.image.width == 0) return;
+  painter.checkMemory(picture.image.samples.size() + pathBytes(picture.outline));
   painter.addImage(clipInside(std::move(region), std::move(picture.outline), graphics::FillRule::NonZero),
                    std::move(picture.image));
 }

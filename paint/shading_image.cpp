@@ -14,11 +14,21 @@ namespace sinew::paint {
 
 namespace {
 
+// The most pixels the triangles of one shading may visit (their boxes' areas summed): beyond,
+// painting stops with PaintLimitExceeded (limitcheck), as a mesh of many page-sized triangles
+// would otherwise take minutes.
+constexpr uint64_t kMaxShadingPixelVisits = uint64_t{1} << 27;
+// A function-based shading whose functions cost more than this a page is evaluated at block
+// centres (k x k pixels the same colour) rather than at every pixel.
+constexpr uint64_t kMaxFunctionSteps = uint64_t{1} << 27;
+
 class ShadingCanvas {
  public:
   ShadingCanvas(const Shading& shading, int x0, int y0, int x1, int y1)
       : shading_(shading), x0_(x0), y0_(y0), width_(x1 - x0), height_(y1 - y0),
-        rgb_(static_cast<size_t>(width_) * height_ * 3), covered_(static_cast<size_t>(width_) * height_) {}
+        rgb_(static_cast<size_t>(width_) * height_ * 3), covered_(static_cast<size_t>(width_) * height_) {
+    for (const Function& f : shading.functions) pixelCost_ += f.cost() / 16;
+  }
 
   int x0() const { return x0_; }
   int y0() const { return y0_; }
@@ -32,10 +42,17 @@ class ShadingCanvas {
     covered_[at] = 1;
   }
 
-  // Gouraud: the pixels whose centre lies in the device-space triangle.
-  void triangle(const MeshVertex& a, const MeshVertex& b, const MeshVertex& c) {
+  void copy(int fromColumn, int fromRow, int column, int row) {
+    size_t from = static_cast<size_t>(fromRow) * width_ + fromColumn, at = static_cast<size_t>(row) * width_ + column;
+    std::copy_n(&rgb_[3 * from], 3, &rgb_[3 * at]);
+    covered_[at] = 1;
+  }
+
+  // Gouraud: the pixels whose centre lies in the device-space triangle. Returns which way it
+  // turns: 1 counter-clockwise, -1 clockwise (device space), 0 degenerate.
+  int triangle(const MeshVertex& a, const MeshVertex& b, const MeshVertex& c) {
     double area = cross(a.point, b.point, c.point);
-    if (!(std::fabs(area) > 1e-12) || !std::isfinite(area)) return;
+    if (!(std::fabs(area) > 1e-12) || !std::isfinite(area)) return 0;
     double left = std::min({a.point.x, b.point.x, c.point.x}), right = std::max({a.point.x, b.point.x, c.point.x});
     double top = std::min({a.point.y, b.point.y, c.point.y}), bottom = std::max({a.point.y, b.point.y, c.point.y});
     int c0 = std::max(0, static_cast<int>(std::floor(left - x0_ - 0.5)));
@@ -44,6 +61,10 @@ class ShadingCanvas {
     int r1 = std::min(height_ - 1, static_cast<int>(std::ceil(bottom - y0_ - 0.5)));
     int n = shading_.vertexValues();
     double values[4];
+    if (r1 >= r0 && c1 >= c0) {
+      visits_ += static_cast<uint64_t>(r1 - r0 + 1) * static_cast<uint64_t>(c1 - c0 + 1) * pixelCost_;
+      if (visits_ > kMaxShadingPixelVisits) throw PaintLimitExceeded("shading mesh too large to paint");
+    }
     for (int row = r0; row <= r1; ++row) {
       for (int column = c0; column <= c1; ++column) {
         Point p{x0_ + column + 0.5, y0_ + row + 0.5};
@@ -55,6 +76,7 @@ class ShadingCanvas {
         set(column, row, values);
       }
     }
+    return area > 0 ? 1 : -1;
   }
 
   // Uncovered pixels next to covered ones take their colour (twice: two pixels of reach).
@@ -71,8 +93,7 @@ class ShadingCanvas {
             if (c < 0 || r < 0 || c >= width_ || r >= height_) continue;
             size_t from = static_cast<size_t>(r) * width_ + c;
             if (!was[from]) continue;
-            std::copy_n(&rgb_[3 * from], 3, &rgb_[3 * at]);
-            covered_[at] = 1;
+            copy(c, r, column, row);
             break;
           }
         }
@@ -94,6 +115,8 @@ class ShadingCanvas {
 
   const Shading& shading_;
   int x0_, y0_, width_, height_;
+  uint64_t visits_ = 0;  // the pixels the triangles' boxes have covered, times pixelCost_
+  uint64_t pixelCost_ = 1;
   std::vector<uint8_t> rgb_, covered_;
 };
 
@@ -124,12 +147,18 @@ void paintFunctionBased(ShadingCanvas& canvas, const Shading& s, const Matrix& t
   const double* d = s.functionDomain;
   appendPolygon(outline, {domainToDevice.apply({d[0], d[2]}), domainToDevice.apply({d[1], d[2]}),
                           domainToDevice.apply({d[1], d[3]}), domainToDevice.apply({d[0], d[3]})});
-  for (int row = 0; row < canvas.height(); ++row) {
-    for (int column = 0; column < canvas.width(); ++column) {
-      Point p = inverse->apply({canvas.x0() + column + 0.5, canvas.y0() + row + 0.5});
+  uint64_t cost = 1;
+  for (const Function& f : s.functions) cost += f.cost();
+  double steps = static_cast<double>(cost) * canvas.width() * canvas.height();
+  int block = std::max(1, static_cast<int>(std::ceil(std::sqrt(steps / kMaxFunctionSteps))));
+  for (int row = 0; row < canvas.height(); row += block) {
+    for (int column = 0; column < canvas.width(); column += block) {
+      Point p = inverse->apply({canvas.x0() + column + block / 2.0, canvas.y0() + row + block / 2.0});
       double inputs[2] = {std::clamp(p.x, std::min(d[0], d[1]), std::max(d[0], d[1])),
                           std::clamp(p.y, std::min(d[2], d[3]), std::max(d[2], d[3]))};
       canvas.set(column, row, inputs);
+      for (int r = row; r < std::min(row + block, canvas.height()); ++r)
+        for (int c = column; c < std::min(column + block, canvas.width()); ++c) canvas.copy(column, row, c, r);
     }
   }
 }
@@ -191,11 +220,21 @@ size_t paintPatch(ShadingCanvas& canvas, const Shading& s, const MeshPatch& patc
     }
   }
   auto at = [&](int i, int j) -> const MeshVertex& { return grid[static_cast<size_t>(i) * (n + 1) + j]; };
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      canvas.triangle(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      canvas.triangle(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+  // Where a patch folds over itself, larger v and then larger u is painted over (PDF 1.7
+  // 8.7.4.5.7): v is the outer loop.
+  int turns[3] = {0, 0, 0};  // clockwise, degenerate, counter-clockwise
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      turns[1 + canvas.triangle(at(i, j), at(i + 1, j), at(i + 1, j + 1))]++;
+      turns[1 + canvas.triangle(at(i, j), at(i + 1, j + 1), at(i, j + 1))]++;
     }
+  }
+  if (turns[0] && turns[2]) {  // folded: its boundary does not outline it; its pieces do
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i)
+        appendPolygon(outline, {at(i, j).point, at(i + 1, j).point, at(i + 1, j + 1).point, at(i, j + 1).point});
+    }
+    return static_cast<size_t>(2) * n * n;
   }
   std::vector<Point> boundary;
   for (int j = 0; j < n; ++j) boundary.push_back(at(0, j).point);

@@ -11,15 +11,24 @@ namespace {
 
 using Code = CalculatorOp::Code;
 
-TEST(SampledFunction, InterpolatesBetweenSamplesOfOneInput) {
+// A sampled function on [0 1]^m with one output in [0 1] and the default Encode.
+Function sampled(std::vector<int> size, std::vector<uint32_t> samples, int bits = 8) {
   Function f;
   f.type = 0;
-  f.range = {0, 1};
-  f.decode = {0, 1};
-  f.size = {3};
-  f.encode = {0, 2};
-  f.bitsPerSample = 8;
-  f.samples = {0, 255, 51};
+  f.domain.clear();
+  for (int n : size) {
+    f.domain.insert(f.domain.end(), {0, 1});
+    f.encode.insert(f.encode.end(), {0, n - 1.0});
+  }
+  f.range = f.decode = {0, 1};
+  f.size = std::move(size);
+  f.samples = std::move(samples);
+  f.bitsPerSample = bits;
+  return f;
+}
+
+TEST(SampledFunction, InterpolatesBetweenSamplesOfOneInput) {
+  Function f = sampled({3}, {0, 255, 51});
   double out;
   f.evaluate(0.25, &out);
   EXPECT_DOUBLE_EQ(out, 0.5);
@@ -30,15 +39,8 @@ TEST(SampledFunction, InterpolatesBetweenSamplesOfOneInput) {
 }
 
 TEST(SampledFunction, TwoInputsBilinearWithDecode) {
-  Function f;
-  f.type = 0;
-  f.domain = {0, 1, 0, 1};
-  f.range = {0, 10};
-  f.decode = {0, 10};
-  f.size = {2, 2};
-  f.encode = {0, 1, 0, 1};
-  f.bitsPerSample = 1;
-  f.samples = {0, 1, 1, 1};  // (0,0) (1,0) (0,1) (1,1)
+  Function f = sampled({2, 2}, {0, 1, 1, 1}, 1);  // (0,0) (1,0) (0,1) (1,1)
+  f.range = f.decode = {0, 10};
   double in[2] = {0.5, 0.5}, out;
   f.evaluate(in, &out);
   EXPECT_DOUBLE_EQ(out, 7.5);
@@ -48,13 +50,7 @@ TEST(SampledFunction, TwoInputsBilinearWithDecode) {
 }
 
 TEST(SampledFunction, ShortDataReadsAsZero) {
-  Function f;
-  f.type = 0;
-  f.range = {0, 1};
-  f.decode = {0, 1};
-  f.size = {2};
-  f.encode = {0, 1};
-  f.samples = {255};  // the second sample is missing
+  Function f = sampled({2}, {255});  // the second sample is missing
   double out;
   f.evaluate(1, &out);
   EXPECT_DOUBLE_EQ(out, 0);

@@ -104,5 +104,41 @@ TEST(PaintShading, RadialRingsGoFromTheOutsideIn) {
   EXPECT_LT(p.fill(p.painter.page.items.size() - 1).color.r, 0.05f);
 }
 
+MeshVertex vertex(double x, double y, float gray) {
+  MeshVertex v;
+  v.point = {x, y};
+  v.values[0] = gray;
+  return v;
+}
+
+TEST(ShadingImage, GouraudTriangleInterpolatesAndOutlines) {
+  Shading s = grayShading(4, {});
+  s.functions.clear();
+  s.triangles = {vertex(0, 0, 0), vertex(20, 0, 1), vertex(0, 20, 0)};
+  ShadingImage picture = shadingImage(s, Matrix(), 0, 0, 20, 20);
+  ASSERT_EQ(picture.image.width, 20);
+  auto gray = [&](int x, int y) { return picture.image.samples[3 * (y * 20 + x)]; };
+  EXPECT_NEAR(gray(10, 2), 10.5 / 20 * 255, 1);  // the centre (10.5, 2.5): 10.5 / 20 of the way
+  EXPECT_EQ(gray(19, 19), gray(18, 19));         // outside: a neighbour's colour (or none)
+  Point lo, hi;
+  ASSERT_TRUE(picture.outline.bounds(lo, hi));
+  EXPECT_DOUBLE_EQ(hi.x, 20);
+}
+
+TEST(ShadingImage, PatchesSplitIntoTrianglesWithinTheBudget) {
+  Shading s = grayShading(6, {});
+  s.functions.clear();
+  MeshPatch patch;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) patch.points[i][j] = {i * 10.0, j * 10.0};
+  patch.corners[2][0] = patch.corners[3][0] = 1;  // u = 1 is white
+  s.patches = {patch};
+  ShadingImage picture = shadingImage(s, Matrix(), 0, 0, 30, 30);
+  auto gray = [&](int x, int y) { return picture.image.samples[3 * (y * 30 + x)]; };
+  EXPECT_LT(gray(1, 15), 20);
+  EXPECT_GT(gray(28, 15), 235);
+  EXPECT_NEAR(gray(15, 3), 15.5 / 30 * 255, 3);
+}
+
 }  // namespace
 }  // namespace sinew::paint

@@ -56,6 +56,10 @@ foreach(file IN LISTS golden_files)
   if(stem MATCHES "^patterns_")
     set(min_psnr 25)
   endif()
+  # Shadings: gs paints them aliased (any pixel they touch), sinew antialiased at their edges.
+  if(stem STREQUAL "shadings")
+    set(min_psnr 28)
+  endif()
   sinew_skippable_test(render.golden.${stem} ${render_dir}/compare_with_gs.sh $<TARGET_FILE:sinew>
                        $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${file} 72 ${min_psnr} ${gs_file})
 endforeach()
