@@ -21,7 +21,7 @@ class MeshReader {
       return true;
     }
     if (!number(v)) return false;
-    out = std::isfinite(v) ? static_cast<int>(std::fmod(std::trunc(v), 4.0)) : 0;
+    out = v >= 0 && v <= 3 ? static_cast<int>(v) : -1;  // -1: no flag the decoders accept
     return true;
   }
   bool point(Point& p) {
@@ -73,12 +73,14 @@ class MeshReader {
 };
 
 // Type 4: each vertex has a flag; 0 starts a triangle, 1 and 2 continue from the last one's
-// (b, c) and (a, c) edges. The decoders return false when the data ends inside an element.
+// (b, c) and (a, c) edges. The decoders return false when the data ends inside an element or
+// a flag is out of range (gs: rangecheck).
 bool decodeFreeForm(Shading& s, MeshReader& in, size_t maxElements) {
   MeshVertex a, b, c;
   int f;
   bool started = false;
   while (s.triangles.size() / 3 < maxElements && in.flag(f)) {
+    if (f < 0 || f > 2) return false;
     if (f == 0 || !started) {
       int ignored;
       if (!in.vertex(a) || !in.flag(ignored) || !in.vertex(b) || !in.flag(ignored) || !in.vertex(c)) return false;
@@ -128,6 +130,7 @@ bool decodePatches(Shading& s, MeshReader& in, size_t maxElements) {
   bool started = false;
   int f;
   while (s.patches.size() < maxElements && in.flag(f)) {
+    if (f < 0 || f > 3) return false;
     MeshPatch p;
     int first = 0, firstCorner = 0;
     if (f != 0 && started) {

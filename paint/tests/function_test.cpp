@@ -202,6 +202,22 @@ TEST(MeshDecode, CoonsPatchesShareAnEdge) {
   EXPECT_FLOAT_EQ(s.patches[1].corners[3][0], 0.8f);
 }
 
+TEST(MeshDecode, FlagsOutOfRangeAreReported) {
+  Shading s = meshShading(6);
+  MeshSource source;
+  source.numbers = {0};
+  for (int k = 0; k < 12; ++k) source.numbers.insert(source.numbers.end(), {double(k), 0});
+  source.numbers.insert(source.numbers.end(), {0, 0, 0, 0});
+  EXPECT_EQ(decodeMesh(s, source, 0, 100), MeshDecodeResult::Complete);
+  source.numbers.push_back(187);  // the fuzzer's finding: no edge 187
+  for (int k = 0; k < 10; ++k) source.numbers.push_back(1);
+  s.patches.clear();
+  EXPECT_EQ(decodeMesh(s, source, 0, 100), MeshDecodeResult::LeftOver);
+  Shading t = meshShading(4);
+  source.numbers = {3, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+  EXPECT_EQ(decodeMesh(t, source, 0, 100), MeshDecodeResult::LeftOver);
+}
+
 TEST(MeshDecode, CoonsInteriorOfAFlatSquareIsBilinear) {
   MeshPatch p;
   for (int i = 0; i < 4; ++i)
