@@ -9,15 +9,15 @@
 namespace sinew::paint {
 namespace {
 
-ShadingFunction exponential(std::vector<double> c0, std::vector<double> c1, double n) {
-  ShadingFunction f;
+Function exponential(std::vector<double> c0, std::vector<double> c1, double n) {
+  Function f;
   f.c0 = std::move(c0);
   f.c1 = std::move(c1);
   f.exponent = n;
   return f;
 }
 
-TEST(ShadingFunction, ExponentialInterpolatesWithItsExponent) {
+TEST(Function, ExponentialInterpolatesWithItsExponent) {
   double out[2];
   exponential({0, 1}, {1, 0}, 2).evaluate(0.5, out);
   EXPECT_DOUBLE_EQ(out[0], 0.25);
@@ -26,8 +26,8 @@ TEST(ShadingFunction, ExponentialInterpolatesWithItsExponent) {
   EXPECT_DOUBLE_EQ(out[0], 1);
 }
 
-TEST(ShadingFunction, StitchingPicksTheSubdomainAndEncodes) {
-  ShadingFunction f;
+TEST(Function, StitchingPicksTheSubdomainAndEncodes) {
+  Function f;
   f.type = 3;
   f.functions = {exponential({0}, {1}, 1), exponential({10}, {20}, 1)};
   f.bounds = {0.5};
@@ -102,6 +102,42 @@ TEST(PaintShading, RadialRingsGoFromTheOutsideIn) {
   ASSERT_TRUE(outer.path.bounds(lo, hi));
   EXPECT_NEAR(hi.x - lo.x, 80, 0.5);
   EXPECT_LT(p.fill(p.painter.page.items.size() - 1).color.r, 0.05f);
+}
+
+MeshVertex vertex(double x, double y, float gray) {
+  MeshVertex v;
+  v.point = {x, y};
+  v.values[0] = gray;
+  return v;
+}
+
+TEST(ShadingImage, GouraudTriangleInterpolatesAndOutlines) {
+  Shading s = grayShading(4, {});
+  s.functions.clear();
+  s.triangles = {vertex(0, 0, 0), vertex(20, 0, 1), vertex(0, 20, 0)};
+  ShadingImage picture = shadingImage(s, Matrix(), 0, 0, 20, 20);
+  ASSERT_EQ(picture.image.width, 20);
+  auto gray = [&](int x, int y) { return picture.image.samples[3 * (y * 20 + x)]; };
+  EXPECT_NEAR(gray(10, 2), 10.5 / 20 * 255, 1);  // the centre (10.5, 2.5): 10.5 / 20 of the way
+  EXPECT_EQ(gray(19, 19), gray(18, 19));         // outside: a neighbour's colour (or none)
+  Point lo, hi;
+  ASSERT_TRUE(picture.outline.bounds(lo, hi));
+  EXPECT_DOUBLE_EQ(hi.x, 20);
+}
+
+TEST(ShadingImage, PatchesSplitIntoTrianglesWithinTheBudget) {
+  Shading s = grayShading(6, {});
+  s.functions.clear();
+  MeshPatch patch;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) patch.points[i][j] = {i * 10.0, j * 10.0};
+  patch.corners[2][0] = patch.corners[3][0] = 1;  // u = 1 is white
+  s.patches = {patch};
+  ShadingImage picture = shadingImage(s, Matrix(), 0, 0, 30, 30);
+  auto gray = [&](int x, int y) { return picture.image.samples[3 * (y * 30 + x)]; };
+  EXPECT_LT(gray(1, 15), 20);
+  EXPECT_GT(gray(28, 15), 235);
+  EXPECT_NEAR(gray(15, 3), 15.5 / 30 * 255, 3);
 }
 
 }  // namespace

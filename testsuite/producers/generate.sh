@@ -59,7 +59,8 @@ pk_fonts_to_ps() {  # output: dvips with an empty font map, so every font is a 6
   cp "$sources/pk_fonts.tex" . && latex -interaction=batchmode pk_fonts.tex && : > empty.map &&
     dvips -q -D 600 -u empty.map -o "$1" pk_fonts.dvi
 }
-# A PDF for poppler: Ghostscript's pdfwrite of the groff -ms article.
+# A PDF for poppler: Ghostscript's pdfwrite of the groff -ms article (the shadings' PDF is
+# cairo's, from sources/cairo_gradients.py).
 pdftops_of_ms() {  # level output
   groff -ms -Tps "$sources/article.ms" > article.ps &&
     gs -q -dSAFER -dBATCH -dNOPAUSE -sDEVICE=pdfwrite -sOutputFile=article.pdf article.ps &&
@@ -107,6 +108,12 @@ for name in "$@"; do
     imagemagick-eps2-group4) need $name convert && produce $name imagemagick_eps eps2 group4 bilevel "$out/$name.ps" ;;
     imagemagick-eps3-fax) need $name convert && produce $name imagemagick_eps eps3 fax bilevel "$out/$name.ps" ;;
     dos-eps) need $name convert && produce $name dos_eps "$out/$name.ps" ;;
+    cairo-gradients) need_module $name cairo &&
+      produce $name "$python" "$sources/cairo_gradients.py" ps "$out/$name.ps" ;;
+    pdftocairo-shadings|pdftops-level3-shadings)
+      if [ $name = pdftocairo-shadings ]; then convert="pdftocairo -ps"; else convert="pdftops -level3"; fi
+      need $name ${convert%% *} && need_module $name cairo &&
+        produce $name sh -c "'$python' '$sources/cairo_gradients.py' pdf gradients.pdf && $convert gradients.pdf '$out/$name.ps'" ;;
     *) echo "generate.sh: no producer called $name" >&2; status=2 ;;
   esac
 done

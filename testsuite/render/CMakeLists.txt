@@ -56,8 +56,18 @@ foreach(file IN LISTS golden_files)
   if(stem MATCHES "^patterns_")
     set(min_psnr 25)
   endif()
+  # Shadings: gs paints them aliased (any pixel they touch), sinew antialiased at their edges.
+  if(stem STREQUAL "shadings")
+    set(min_psnr 28)
+  endif()
   sinew_skippable_test(render.golden.${stem} ${render_dir}/compare_with_gs.sh $<TARGET_FILE:sinew>
                        $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${file} 72 ${min_psnr} ${gs_file})
+endforeach()
+
+# Smooth shadings of every type (issue 14) also at the producers' resolutions.
+foreach(dpi 100 150)
+  sinew_skippable_test(render.golden.shadings.${dpi}dpi ${render_dir}/compare_with_gs.sh $<TARGET_FILE:sinew>
+                       $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${render_dir}/golden/shadings.ps ${dpi} 28)
 endforeach()
 
 # Text in font programs read through FreeType (Type 42, CFF; testsuite/fonts/make_test_fonts.py
