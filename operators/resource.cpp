@@ -328,8 +328,8 @@ const int64_t kFormTypes[] = {1};
 const int64_t kHalftoneTypes[] = {1, 2, 3, 4, 5, 6, 10, 16};
 const int64_t kImageTypes[] = {1};
 const int64_t kPatternTypes[] = {1, 2};
-const int64_t kFunctionTypes[] = {2, 3};
-const int64_t kShadingTypes[] = {2, 3};
+const int64_t kFunctionTypes[] = {0, 2, 3, 4};
+const int64_t kShadingTypes[] = {1, 2, 3, 4, 5, 6, 7};
 const char* const kColorSpaceFamilies[] = {"DeviceGray", "DeviceRGB", "DeviceCMYK", "Indexed", "Separation",
                                            "DeviceN", "Pattern", "CIEBasedA", "CIEBasedABC", "ICCBased"};
 const char* const kEmulators[] = {"PostScript", "PostScriptLevel1", "PostScriptLevel2", "PostScriptLevel3"};
