@@ -22,9 +22,6 @@ set(SINEW_PRODUCERS_EXPECTED_TO_FAIL
     # 20-22 dB: Ghostscript rasterizes pattern tiles without antialiasing (1-pixel aliased hatch
     # lines, fat dots) where sinew antialiases them; golden/patterns_* see the same (25-27 dB).
     "latex-tikz-patterns.render:tiling-pattern tiles are antialiased in sinew, not in Ghostscript"
-    # pdftocairo's PostScript keeps its images in ReusableStreamDecode filters (the filters part
-    # of issue 14); its shadings (axial, radial, tensor patches) are read.
-    "pdftocairo-shadings.render:ReusableStreamDecode is not yet a filter"
     # 25 dB at 100 dpi, 27 at 150: pdftops draws radial gradients as hundreds of antialiased ring
     # fills (no shfill), whose shared edges let the background show through in sinew.
     "pdftops-level3-shadings.render:radial gradients drawn as abutting antialiased ring fills")
