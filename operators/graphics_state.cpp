@@ -557,6 +557,71 @@ void opCurrentcolor(Interpreter& I) {
   for (int i = 0; i < g.gs.color.count; ++i) I.push(realObject(g.gs.color.components[i]));
 }
 
+// ---- custom colours: Adobe TN 5044's pseudo-operators, as Ghostscript defines them ----
+
+// c m y k key findcmykcustomcolor array ; r g b key findrgbcustomcolor array
+// (the operands in an array, unchecked, as gs: `5 array astore`)
+template <int N>
+void opFindCustomColor(Interpreter& I) {
+  Object color = I.vm.newArray(N);
+  for (int i = 0; i < N; ++i) color.array->elements[i] = I.operand(N - 1 - i);
+  I.pop(N);
+  I.push(color);
+}
+
+// The tint transform of a custom colour: { dup c mul exch dup m mul exch ... k mul }.
+Object customTintTransform(Interpreter& I, const Object& color, uint32_t components) {
+  Object dup = I.operatorObject("dup"), mul = I.operatorObject("mul"), exch = I.operatorObject("exch");
+  std::vector<Object> body;
+  for (uint32_t i = 0; i < components; ++i) {
+    bool last = i + 1 == components;
+    if (!last) body.push_back(dup);
+    body.push_back(arrayData(color)[i]);
+    body.push_back(mul);
+    if (!last) body.push_back(exch);
+  }
+  Object proc = I.vm.newArray(body.size());
+  std::copy(body.begin(), body.end(), proc.array->elements.begin());
+  proc.setExecutable(true);
+  return proc;
+}
+
+// customcolor tint setcustomcolor -   (customcolor from findcmykcustomcolor or
+// findrgbcustomcolor: a Separation space named by its key with a DeviceCMYK or DeviceRGB
+// alternate, then the tint, clamped to 0..1, as its colour; a null tint sets nothing)
+void opSetcustomcolor(Interpreter& I) {
+  Object tint = I.operand(0);
+  if (tint.type == Type::Null) {
+    I.pop(2);
+    return;
+  }
+  if (!tint.isNumber()) throwError(ErrorCode::typecheck);
+  if (tint.number() > 1) tint = Object::makeInt(1);
+  if (tint.number() < 0) tint = Object::makeInt(0);
+  Object color = I.operand(1);
+  if (!color.isArrayLike() || (color.size != 4 && color.size != 5)) throwError(ErrorCode::typecheck);
+  uint32_t components = color.size - 1;
+  for (uint32_t i = 0; i < components; ++i) {
+    const Object& c = arrayData(color)[i];
+    if (!c.isNumber()) throwError(ErrorCode::typecheck);
+    if (!(c.number() >= 0 && c.number() <= 1)) throwError(ErrorCode::rangecheck);
+  }
+  const Object& key = arrayData(color)[components];
+  if (key.type != Type::String) throwError(ErrorCode::typecheck);
+  Object space = I.vm.newArray(4);
+  space.array->elements[0] = I.vm.name("Separation");
+  space.array->elements[1] = key;
+  space.array->elements[2] = I.vm.name(components == 4 ? "DeviceCMYK" : "DeviceRGB");
+  space.array->elements[3] = customTintTransform(I, color, components);
+  I.pop(2);
+  // space setcolorspace tint setcolor, on the execution stack (setcolorspace may run the
+  // tint transform for the initial colour first).
+  I.push(space);
+  I.pushExec(I.operatorObject("setcolor"));
+  I.pushExec(tint);
+  I.pushExec(I.operatorObject("setcolorspace"));
+}
+
 // ---- device-dependent parameters: accepted, no effect on continuous-tone output ----
 
 // proc settransfer -
@@ -685,6 +750,8 @@ const OperatorDef kGraphicsStateOperators[] = {
     {"setoverprint", opSetoverprint, 1, {Boolean}}, {"currentoverprint", opCurrentoverprint},
     {"setsmoothness", opSetsmoothness, 1, {Number}}, {"currentsmoothness", opCurrentsmoothness},
     {"clipsave", opClipsave}, {"cliprestore", opCliprestore},
+    {"findcmykcustomcolor", opFindCustomColor<5>, 5}, {"findrgbcustomcolor", opFindCustomColor<4>, 4},
+    {"setcustomcolor", opSetcustomcolor, 2},
 };
 
 }  // namespace
