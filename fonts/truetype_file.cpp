@@ -86,23 +86,27 @@ void mapCharacterCodes(FT_Face face, TrueTypeFileFont& font) {
   }
 }
 
+// The sfnt version of a file of TrueType outlines: 1.0, or Apple's 'true'.
+bool hasTrueTypeMagic(std::string_view start) {
+  return start.substr(0, 4) == std::string_view("\0\1\0\0", 4) || start.substr(0, 4) == "true";
+}
+
 }  // namespace
 
 bool looksLikeTrueTypeFile(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   char magic[4] = {};
-  if (!file.read(magic, 4)) return false;
-  return std::string_view(magic, 4) == std::string_view("\0\1\0\0", 4) || std::string_view(magic, 4) == "true";
+  return file.read(magic, 4) && hasTrueTypeMagic(std::string_view(magic, 4));
 }
 
 std::optional<TrueTypeFileFont> readTrueTypeFile(const std::string& path, std::string& error) {
-  if (!looksLikeTrueTypeFile(path)) {
-    error = "not a TrueType file";
-    return std::nullopt;
-  }
   TrueTypeFileFont font;
   std::ifstream file(path, std::ios::binary);
   font.sfnt.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  if (!hasTrueTypeMagic(std::string_view(reinterpret_cast<const char*>(font.sfnt.data()), font.sfnt.size()))) {
+    error = "not a TrueType file";
+    return std::nullopt;
+  }
   FreeTypeFace ft;
   if (FT_Init_FreeType(&ft.library) != 0 ||
       FT_New_Memory_Face(ft.library, font.sfnt.data(), static_cast<FT_Long>(font.sfnt.size()), 0, &ft.face) != 0) {

@@ -9,6 +9,7 @@
 #include "interp/dict.h"
 #include "interp/stream.h"
 #include "operators/internal.h"
+#include "paint/bit_reader.h"
 
 namespace sinew::operators {
 
@@ -148,13 +149,10 @@ void readSampled(Interpreter& I, const Object& d, paint::Function& f) {
   if (source.type != Type::String && source.type != Type::File) throwError(ErrorCode::rangecheck);
   size_t bytes = (count * static_cast<size_t>(f.bitsPerSample) + 7) / 8;
   std::vector<uint8_t> data = dataSourceBytes(source, bytes);
-  size_t available = std::min(count, data.size() * 8 / static_cast<size_t>(f.bitsPerSample));
   f.samples.resize(count, 0);  // short data: the rest reads as 0, as gs does
-  for (size_t i = 0; i < available; ++i) {
-    uint64_t v = 0;
-    size_t bit = i * static_cast<size_t>(f.bitsPerSample);
-    for (int b = 0; b < f.bitsPerSample; ++b, ++bit) v = (v << 1) | ((data[bit / 8] >> (7 - bit % 8)) & 1);
-    f.samples[i] = static_cast<uint32_t>(v);
+  paint::MsbBitReader bits(data);
+  for (uint32_t& sample : f.samples) {
+    if (!bits.read(f.bitsPerSample, sample)) break;
   }
 }
 

@@ -9,6 +9,8 @@
 #include "interp/dict.h"
 #include "interp/filters.h"
 #include "operators/internal.h"
+#include "paint/function.h"
+#include "paint/shading.h"
 
 namespace sinew::operators {
 
@@ -328,8 +330,6 @@ const int64_t kFormTypes[] = {1};
 const int64_t kHalftoneTypes[] = {1, 2, 3, 4, 5, 6, 10, 16};
 const int64_t kImageTypes[] = {1};
 const int64_t kPatternTypes[] = {1, 2};
-const int64_t kFunctionTypes[] = {0, 2, 3, 4};
-const int64_t kShadingTypes[] = {1, 2, 3, 4, 5, 6, 7};
 const char* const kColorSpaceFamilies[] = {"DeviceGray", "DeviceRGB", "DeviceCMYK", "Indexed", "Separation",
                                            "DeviceN", "Pattern", "CIEBasedA", "CIEBasedABC", "ICCBased"};
 const char* const kEmulators[] = {"PostScript", "PostScriptLevel1", "PostScriptLevel2", "PostScriptLevel3"};
@@ -387,8 +387,8 @@ void registerResourceOperators(Interpreter& I) {
   // The Category category's instances are the categories.
   putEntry(I, category, ".Instances", rc.categories);
   for (const GenericCategory& c : kGenericCategories) newCategory(I, c.name, kGeneric, c.instanceType);
-  addIntegers(I, categoryNamed(I, I.vm.name("FunctionType")), kFunctionTypes);
-  addIntegers(I, categoryNamed(I, I.vm.name("ShadingType")), kShadingTypes);
+  addIntegers(I, categoryNamed(I, I.vm.name("FunctionType")), paint::kFunctionTypes);
+  addIntegers(I, categoryNamed(I, I.vm.name("ShadingType")), paint::kShadingTypes);
   defineImplicitCategories(I);
 }
 

@@ -31,6 +31,9 @@ struct CalculatorOp {
 // A calculator function's operand stack holds at most this many values (PLRM: 100).
 inline constexpr size_t kCalculatorStackLimit = 100;
 
+// The FunctionTypes evaluated: every type of PostScript LanguageLevel 3.
+inline constexpr int kFunctionTypes[] = {0, 2, 3, 4};
+
 struct Function {
   int type = 2;                        // 0 sampled, 2 exponential, 3 stitching, 4 calculator
   std::vector<double> domain{0, 1};    // 2 per input

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "paint/bit_reader.h"
+
 namespace sinew::paint {
 
 namespace {
@@ -9,14 +11,14 @@ namespace {
 // Reads the data's values in order; each read fails (false) once the data is exhausted.
 class MeshReader {
  public:
-  MeshReader(const MeshSource& source, int values) : source_(source), values_(values) {}
+  MeshReader(const MeshSource& source, int values) : source_(source), values_(values), bits_(source.bytes) {}
 
   bool flag(int& out) {
     double v;
     if (source_.packed) {
-      bitOffset_ = (bitOffset_ + 7) / 8 * 8;  // a flag starts a new byte (gs: shade_next_flag)
+      bits_.alignToByte();  // a flag starts a new byte (gs: shade_next_flag)
       uint32_t raw;
-      if (!bits(source_.bitsPerFlag, raw)) return false;
+      if (!bits_.read(source_.bitsPerFlag, raw)) return false;
       out = static_cast<int>(raw);
       return true;
     }
@@ -38,7 +40,7 @@ class MeshReader {
   bool vertex(MeshVertex& v) { return point(v.point) && values(v.values); }
   // Whether data is left: a number, or a byte beyond the one being read.
   bool leftOver() const {
-    return source_.packed ? (bitOffset_ + 7) / 8 < source_.bytes.size() : next_ < source_.numbers.size();
+    return source_.packed ? bits_.hasByteLeft() : next_ < source_.numbers.size();
   }
 
  private:
@@ -47,20 +49,11 @@ class MeshReader {
     v = source_.numbers[next_++];
     return true;
   }
-  bool bits(int count, uint32_t& out) {
-    if (bitOffset_ + static_cast<size_t>(count) > source_.bytes.size() * 8) return false;
-    uint64_t v = 0;
-    for (int i = 0; i < count; ++i, ++bitOffset_) {
-      v = (v << 1) | ((source_.bytes[bitOffset_ / 8] >> (7 - bitOffset_ % 8)) & 1);
-    }
-    out = static_cast<uint32_t>(v);
-    return true;
-  }
   // The next value, through the Decode pair `pair` when packed.
   bool decoded(int count, int pair, double& out) {
     if (!source_.packed) return number(out);
     uint32_t raw;
-    if (!bits(count, raw)) return false;
+    if (!bits_.read(count, raw)) return false;
     double lo = 0, hi = 1;
     if (2 * static_cast<size_t>(pair) + 1 < source_.decode.size()) lo = source_.decode[2 * pair], hi = source_.decode[2 * pair + 1];
     out = lo + raw * (hi - lo) / (std::ldexp(1.0, count) - 1);
@@ -69,7 +62,8 @@ class MeshReader {
 
   const MeshSource& source_;
   int values_;
-  size_t next_ = 0, bitOffset_ = 0;
+  MsbBitReader bits_;
+  size_t next_ = 0;
 };
 
 // Type 4: each vertex has a flag; 0 starts a triangle, 1 and 2 continue from the last one's

@@ -33,6 +33,9 @@ struct MeshPatch {
   float corners[4][4] = {};
 };
 
+// The ShadingTypes painted: every type of PostScript LanguageLevel 3.
+inline constexpr int kShadingTypes[] = {1, 2, 3, 4, 5, 6, 7};
+
 struct Shading {
   int type = 2;                   // 1 function-based, 2 axial, 3 radial, 4-7 meshes
   double coords[6] = {0, 0, 0, 0, 0, 0};  // x0 y0 x1 y1, or x0 y0 r0 x1 y1 r1 (shading space)
