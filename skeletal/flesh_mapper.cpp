@@ -302,29 +302,41 @@ enum class WedgeHalf { In, Out };
 void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientation,
                     WedgeHalf half) {
   if (wedge.shape == Join::Bevel && !wedge.closing) return;
-  Point nIn = leftNormal(wedge.inTangent) * wedge.outerSide;
-  Point nOut = leftNormal(wedge.outTangent) * wedge.outerSide;
+  // The lateral axes' directions, and the radius along each: a shear turns the axis on curved
+  // segments and shortens it on straight ones (Skeleton::applyShear).
+  double rIn = r * graphics::length(wedge.outerIn), rOut = r * graphics::length(wedge.outerOut);
+  if (!(rIn > 0 && rOut > 0)) return;
+  Point nIn = wedge.outerIn * (r / rIn), nOut = wedge.outerOut * (r / rOut);
+  double rMiddle = 0.5 * (rIn + rOut);
   // The outer side lies ahead of the corner: at a U-turn, straight ahead.
   Point ahead = nIn + nOut;
-  if (!(graphics::length(ahead) > 1e-6)) ahead = wedge.inTangent;
+  if (!(graphics::length(ahead) > 1e-6)) ahead = Point{nIn.y, -nIn.x} * wedge.outerSide;  // the in-tangent, turned
   Point bisector = ahead * (1 / graphics::length(ahead));
-  Point chordMiddle = wedge.at + (nIn + nOut) * (r / 2);
-  Point tip = wedge.at + (nIn + nOut) * (r / (1 + dot(nIn, nOut)));
+  Point chordMiddle = wedge.at + (nIn * rIn + nOut * rOut) * 0.5;
+  Point tip = wedge.at + (nIn + nOut) * (rMiddle / (1 + dot(nIn, nOut)));
   bool in = half == WedgeHalf::In;
   // Traced from nIn round the corner toward nOut, then back to the chord's middle (or the corner).
   Path piece;
   if (wedge.shape == Join::Round) {
+    // The arc leaves and meets the flesh's edges along their own directions (the circle's
+    // tangents unsheared; under a shear the turned normals are not perpendicular to the edges,
+    // and a circle through their ends would bulge past them).
+    Point edgeIn = wedge.inTangent * -wedge.outerSide, edgeOut = wedge.outTangent * -wedge.outerSide;
+    Point edgeMiddle = edgeIn + edgeOut;
+    edgeMiddle = graphics::length(edgeMiddle) > 1e-6 ? edgeMiddle * (1 / graphics::length(edgeMiddle))
+                                                     : leftNormal(bisector);
     Point from = in ? nIn : bisector, to = in ? bisector : nOut;
-    piece.moveTo(wedge.at + from * r);
+    double rFrom = in ? rIn : rMiddle, rTo = in ? rMiddle : rOut;
+    Point fromEdge = in ? edgeIn : edgeMiddle, toEdge = in ? edgeMiddle : edgeOut;
+    piece.moveTo(wedge.at + from * rFrom);
     double sweep = std::atan2(cross(from, to), dot(from, to));
     double handle = 4.0 / 3.0 * std::tan(sweep / 4);  // a quarter turn at most: one cubic
-    Point a = from * r, b = to * r;
-    piece.cubicTo(wedge.at + a + leftNormal(a) * handle, wedge.at + b - leftNormal(b) * handle,
-                  wedge.at + b);
+    piece.cubicTo(wedge.at + from * rFrom + fromEdge * (handle * rFrom),
+                  wedge.at + to * rTo - toEdge * (handle * rTo), wedge.at + to * rTo);
   } else {
     Point corner = wedge.shape == Join::Miter ? tip : chordMiddle;
-    piece.moveTo(in ? wedge.at + nIn * r : corner);
-    piece.lineTo(in ? corner : wedge.at + nOut * r);
+    piece.moveTo(in ? wedge.at + nIn * rIn : corner);
+    piece.lineTo(in ? corner : wedge.at + nOut * rOut);
   }
   piece.lineTo(wedge.closing ? wedge.at : chordMiddle);
   piece.close();
@@ -337,8 +349,7 @@ void appendJointCap(Path& out, const JointWedge& wedge, double r, int orientatio
 // segments' flesh covers there: this half of that band, wound like the flesh, puts it back.
 void appendInnerJoint(Path& out, const JointWedge& wedge, double r1, double r2, int orientation,
                       WedgeHalf half) {
-  Point nIn = leftNormal(wedge.inTangent) * -wedge.outerSide;
-  Point nOut = leftNormal(wedge.outTangent) * -wedge.outerSide;
+  Point nIn = wedge.outerIn * -1, nOut = wedge.outerOut * -1;
   Point middle = (nIn + nOut) * 0.5;
   Point from = half == WedgeHalf::In ? nIn : middle, to = half == WedgeHalf::In ? middle : nOut;
   Point quad[4] = {wedge.at + from * r1, wedge.at + from * r2, wedge.at + to * r2,
@@ -368,7 +379,7 @@ bool FleshFitter::appendJointWedges(const Path& definitionPath, graphics::FillRu
     for (WedgeHalf half : {WedgeHalf::In, WedgeHalf::Out}) {
       double side = half == WedgeHalf::In ? -kBesideCorner : kBesideCorner;
       double uc = std::clamp(wedge.sigma / length + side, 1e-9, 1 - 1e-9);
-      double lateral = deformation_.widthAt(uc) * deformation_.skeleton().lateralAxisFactor();
+      double lateral = deformation_.widthAt(uc);
       for (Interval interval : crossSection(lines, uc, rule)) {
         if (!budget_.spend(8)) return false;
         // The mapped flesh winds like the item times the sign of the width.

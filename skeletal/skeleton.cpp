@@ -14,9 +14,6 @@ using graphics::leftNormal;
 constexpr int kArcSamples = 48;   // chords per cubic in its arc-length table
 constexpr double kMaxTilt = 1e8;  // tan of a half-turn that is all but a U-turn
 constexpr double kNearUTurn = 175 * M_PI / 180;  // turns sharper than this: no convergence
-// Joints turning less than this (radians) are the rounding between the pieces of one smooth
-// curve (an arc's cubics): a shear treats the path as smooth there.
-constexpr double kSmoothTurn = 1e-4;
 
 Point bezierPoint(Point p0, Point c1, Point c2, Point p3, double t) {
   double s = 1 - t;
@@ -49,13 +46,34 @@ Point firstDirection(std::initializer_list<Point> candidates, double scale) {
   return {1, 0};
 }
 
-// How fast the map folds with the offset: its Jacobian is 1 - n fold. Lateral lines whose tilt
+// How fast the map folds with the offset: its Jacobian relative to a straight application is
+// 1 - n fold. For the lateral axis N + tilt T turned by the shear a, the Jacobian is
+// (cos a - sin a tilt) - n (curvature (1 + tilt^2) - tiltRate). Lateral lines whose tilt
 // converges never get past the point where a straight segment's would meet, however the
-// curvature bends them the other way: with the tilt of a near U-turn (up to kMaxTilt) that
-// bend would throw the flesh thousands of widths along the tangent.
-double foldRate(double curvature, double tilt, double tiltRate, double n) {
-  double curved = curvature * (1 + tilt * tilt) - tiltRate;
-  return n * curved >= n * -tiltRate ? curved : -tiltRate;
+// curvature bends them the other way: with the tilt of a near U-turn (up to kMaxTilt) that bend
+// would throw the flesh thousands of widths along the tangent.
+double foldRate(double curvature, double tilt, double tiltRate, double n, Skeleton::FrameTurn turn) {
+  double straight = turn.cos - turn.sin * tilt;  // 0 at a shear of 90 degrees: no width left
+  if (std::fabs(straight) < 1e-12) straight = 1e-12;
+  double curved = (curvature * (1 + tilt * tilt) - tiltRate) / straight;
+  double tiltOnly = -tiltRate / straight;
+  return n * curved >= n * tiltOnly ? curved : tiltOnly;
+}
+
+// Whether a corner's lateral lines can meet on its bisector under the shear: the bisector, turned
+// by the shear, must stay as far from both segments' tangents as that of a corner just short of
+// a near U-turn does unsheared (the lateral axis across a segment is (cos a - sin a tilt) of it,
+// for tilt -halfTan on the in-segment and halfTan on the out-segment).
+bool bisectorClearOfTangents(double halfTan, double shearDegrees) {
+  double radians = shearDegrees * M_PI / 180.0;
+  double c = std::cos(radians), s = std::sin(radians);
+  if (s == 0) return true;  // the bisector itself: nearUTurn decides
+  double least = std::cos(kNearUTurn / 2) * std::fabs(c) * std::sqrt(1 + halfTan * halfTan);
+  for (double tilt : {-halfTan, halfTan}) {
+    double across = c - s * tilt;
+    if (!(across * (c < 0 ? -1 : 1) >= least) || c == 0) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -146,8 +164,10 @@ class SkeletonBuilder {
     skeleton.shearSin_ = std::sin(radians);
     skeleton.shearCos_ = std::cos(radians);
     skeleton.ribbonAxis_ = {skeleton.shearSin_, skeleton.shearCos_};
-    skeleton.shearTurnsFrame_ = options_.style == StrokeStyle::Normal &&
-                                skeleton.shearSin_ != 0 && skeleton.sharpestTurn_ < kSmoothTurn;
+    for (JointWedge& wedge : wedges) {
+      wedge.outerIn = skeleton.cornerLateral(wedge.inTangent, wedge.outerSide, wedge.sigma - 1e-9 * total);
+      wedge.outerOut = skeleton.cornerLateral(wedge.outTangent, wedge.outerSide, wedge.closing ? 0 : wedge.sigma);
+    }
     out.push_back(std::move(skeleton));
     segments_.clear();
   }
@@ -213,7 +233,6 @@ void Skeleton::addJoint(size_t inIndex, size_t outIndex, bool closing,
                    ? firstDirection({out.c1 - out.p0, out.c2 - out.p0, out.p3 - out.p0}, scale)
                    : unit(out.p3 - out.p0);
   double turn = std::atan2(cross(dIn, dOut), dot(dIn, dOut));
-  sharpestTurn_ = std::max(sharpestTurn_, std::fabs(turn));
   if (std::fabs(turn) < 1e-9) return;
   double halfTan = std::clamp(std::tan(turn / 2), -kMaxTilt, kMaxTilt);
   int inner = turn > 0 ? 0 : 1;
@@ -229,12 +248,14 @@ void Skeleton::addJoint(size_t inIndex, size_t outIndex, bool closing,
   // of the corner: converging there would squeeze the whole inner half of the flesh into a
   // point (and on a curve throw it along the tangent), so the inner side folds as with /Allow.
   bool nearUTurn = std::fabs(turn) > kNearUTurn;
+  // Only curved segments turn their frames (see Skeleton::applyShear).
+  bool bisectorClear = bisectorClearOfTangents(halfTan, in.cubic || out.cubic ? options.shearDegrees : 0);
   bool mitreWithinLimit =
       options.join == Join::Miter && std::cos(turn / 2) * options.miterLimit >= 1;
   wedge.shape = options.join == Join::Miter ? (mitreWithinLimit ? Join::Miter : Join::Bevel)
                                             : options.join;
   size_t index = wedges_.size();
-  if (options.overlap == Overlap::Avoid && !nearUTurn) {
+  if (options.overlap == Overlap::Avoid && !nearUTurn && bisectorClear) {
     in.tiltEnd[inner] = -halfTan;
     out.tiltStart[inner] = halfTan;
     tilted.push_back({inIndex, outIndex, inner, false, index});
@@ -244,7 +265,7 @@ void Skeleton::addJoint(size_t inIndex, size_t outIndex, bool closing,
   // The outer side never folds, so a mitre is made by the map whatever /Overlap says; a
   // wedge swept round the corner would paint the whole mitre with whatever flesh lies on
   // the corner's lateral line, however thin it is along the path.
-  if (mitreWithinLimit) {
+  if (mitreWithinLimit && bisectorClear) {
     in.tiltEnd[outer] = -halfTan;
     out.tiltStart[outer] = halfTan;
     tilted.push_back({inIndex, outIndex, outer, true, index});
@@ -332,10 +353,28 @@ size_t Skeleton::segmentAt(double sigma) const {
   return std::min(index, segments_.size() - 1);
 }
 
-void Skeleton::shear(double& sigma, double& n) const {
-  if (style_ == StrokeStyle::Ribbon || shearTurnsFrame_) return;
+Point Skeleton::FrameTurn::turned(Point v) const {
+  return v * cos + Point{v.y, -v.x} * sin;
+}
+
+Point Skeleton::FrameTurn::lateralAxis(Point tangent, double tilt) const {
+  return turned(leftNormal(tangent) + tangent * tilt);
+}
+
+Point Skeleton::cornerLateral(Point tangent, double outerSide, double sigma) const {
+  Point normal = leftNormal(tangent) * outerSide;
+  double n = 1;
+  FrameTurn turn = applyShear(sigma, n);
+  return turn.turned(normal) * n;
+}
+
+Skeleton::FrameTurn Skeleton::applyShear(double& sigma, double& n) const {
+  if (style_ == StrokeStyle::Ribbon) return {};
+  const Segment& s = segments_[segmentAt(std::clamp(sigma, 0.0, length_))];
+  if (s.cubic) return {shearSin_, shearCos_};
   sigma += n * shearSin_;
   n *= shearCos_;
+  return {};
 }
 
 Point Skeleton::map(double sigma, double n) const {
@@ -345,8 +384,7 @@ Point Skeleton::map(double sigma, double n) const {
     Frame f = frameAt(s, clamped - s.start);
     return f.point + f.tangent * (sigma - clamped) + ribbonAxis_ * n;
   }
-  if (shearTurnsFrame_) return shearedFramePoint(sigma, n);
-  shear(sigma, n);
+  FrameTurn turn = applyShear(sigma, n);
   int side = n >= 0 ? 0 : 1;
   if (sigma <= 0 || sigma >= length_) {
     bool atStart = sigma <= 0;
@@ -354,53 +392,26 @@ Point Skeleton::map(double sigma, double n) const {
     Frame f = frameAt(s, atStart ? 0 : s.length);
     double tilt = atStart ? s.tiltStart[side] : s.tiltEnd[side];
     double beyond = atStart ? sigma : sigma - length_;
-    return f.point + f.tangent * beyond + (leftNormal(f.tangent) + f.tangent * tilt) * n;
+    return f.point + f.tangent * beyond + turn.lateralAxis(f.tangent, tilt) * n;
   }
   const Segment& s = segments_[segmentAt(sigma)];
   double local = sigma - s.start;
-  if (s.slides) return slidLateralPoint(s, local, n);
+  if (s.slides) return slidLateralPoint(s, local, n, turn);
   Frame f = frameAt(s, local);
   double r = local / s.length;
   double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * r;
   double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
-  // The map's Jacobian is 1 - n (curvature (1 + tilt^2) - tiltRate): where it would turn
-  // negative the flesh would fold, so the offset stops at the centre of curvature.
-  // With /Allow the offset is the naive one, folds and all.
-  double fold = foldRate(f.curvature, tilt, tiltRate, n);
+  // Where the Jacobian would turn negative the flesh would fold, so the offset stops at the
+  // centre of curvature (under a shear, where the lateral lines touch the circle of radius
+  // sin a / curvature round it). With /Allow the offset is the naive one, folds and all.
+  double fold = foldRate(f.curvature, tilt, tiltRate, n, turn);
   if (overlap_ == Overlap::Avoid && n * fold > 1) n = 1 / fold;
-  return f.point + (leftNormal(f.tangent) + f.tangent * tilt) * n;
-}
-
-// The point P(sigma) + n (cos a N + sin a T). Its Jacobian is cos a - n curvature: where that
-// would change sign the lateral lines cross (they are tangent to a circle round the centre of
-// curvature, of radius sin a / curvature), so the offset stops where they touch it.
-Point Skeleton::shearedFramePoint(double sigma, double n) const {
-  double clamped = std::clamp(sigma, 0.0, length_);
-  const Segment& s = segments_[segmentAt(clamped)];
-  Frame f = frameAt(s, clamped - s.start);
-  if (clamped != sigma) {
-    f.point = f.point + f.tangent * (sigma - clamped);
-    f.curvature = 0;
-  }
-  if (overlap_ == Overlap::Avoid && shearedConvergence(f.curvature, n) < 0) {
-    n = shearCos_ / f.curvature;
-  }
-  return f.point + (leftNormal(f.tangent) * shearCos_ + f.tangent * shearSin_) * n;
-}
-
-double Skeleton::shearedConvergence(double curvature, double n) const {
-  if (shearCos_ == 0) return curvature == 0 || n == 0 ? 1 : -1;
-  return 1 - n * curvature / shearCos_;
+  return f.point + turn.lateralAxis(f.tangent, tilt) * n;
 }
 
 double Skeleton::lateralConvergence(double sigma, double n) const {
   if (style_ == StrokeStyle::Ribbon) return 1;
-  if (shearTurnsFrame_) {
-    if (sigma <= 0 || sigma >= length_) return 1;
-    const Segment& s = segments_[segmentAt(sigma)];
-    return std::max(0.0, shearedConvergence(frameAt(s, sigma - s.start).curvature, n));
-  }
-  shear(sigma, n);
+  FrameTurn turn = applyShear(sigma, n);
   if (sigma <= 0 || sigma >= length_) return 1;
   int side = n >= 0 ? 0 : 1;
   const Segment& s = segments_[segmentAt(sigma)];
@@ -408,7 +419,7 @@ double Skeleton::lateralConvergence(double sigma, double n) const {
   double r = local / s.length;
   double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * r;
   double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
-  double fold = foldRate(frameAt(s, local).curvature, tilt, tiltRate, n);
+  double fold = foldRate(frameAt(s, local).curvature, tilt, tiltRate, n, turn);
   return std::max(0.0, 1 - n * fold);
 }
 
@@ -429,26 +440,29 @@ Skeleton::Frame Skeleton::frameAlong(const Segment& segment, double s) const {
 // The Jacobian is (1 - n curvature)(1 + n tiltRate): where either factor would turn negative
 // the flesh would fold, so the offset stops there (at the centre of curvature, or the meeting
 // point of the tilted lines).
-Point Skeleton::slidLateralPoint(const Segment& s, double local, double n) const {
+Point Skeleton::slidLateralPoint(const Segment& s, double local, double n, FrameTurn turn) const {
   int side = n >= 0 ? 0 : 1;
   double tilt = s.tiltStart[side] + (s.tiltEnd[side] - s.tiltStart[side]) * (local / s.length);
   double tiltRate = (s.tiltEnd[side] - s.tiltStart[side]) / s.length;
-  double offset = n;
-  if (overlap_ == Overlap::Allow) {  // the naive offset, folds and all
-    Frame f = frameAlong(s, local + offset * tilt);
-    return f.point + leftNormal(f.tangent) * offset;
-  }
-  if (offset * tiltRate < -1) offset = -1 / tiltRate;
+  // Under a shear the lateral axis N + tilt T turns to (cos a - sin a tilt) N + (cos a tilt +
+  // sin a) T: the point slides cos a tilt n along the path, then stands (cos a - sin a tilt) n
+  // off it and sin a n along its tangent there, which is the turned frame where the tilt is 0.
+  double across = turn.cos - turn.sin * tilt, slide = turn.cos * tilt;
+  auto point = [&](const Frame& f) {
+    return f.point + leftNormal(f.tangent) * (n * across) + f.tangent * (n * turn.sin);
+  };
+  if (overlap_ == Overlap::Allow) return point(frameAlong(s, local + n * slide));  // folds and all
+  if (n * turn.cos * tiltRate < -1) n = -1 / (turn.cos * tiltRate);
   // The centre of curvature where the lateral line starts bounds it too: slid off the end of
   // the segment, the frame is straight and would not.
   double startCurvature = s.cubic ? frameAt(s, local).curvature : 0;
-  if (offset * startCurvature > 1) offset = 1 / startCurvature;
-  Frame f = frameAlong(s, local + offset * tilt);
-  if (offset * f.curvature > 1) {
-    offset = 1 / f.curvature;
-    f = frameAlong(s, local + offset * tilt);
+  if (n * across * startCurvature > 1) n = 1 / (across * startCurvature);
+  Frame f = frameAlong(s, local + n * slide);
+  if (n * across * f.curvature > 1) {
+    n = 1 / (across * f.curvature);
+    f = frameAlong(s, local + n * slide);
   }
-  return f.point + leftNormal(f.tangent) * offset;
+  return point(f);
 }
 
 std::vector<OrientationRun> Skeleton::ribbonOrientation() const {
@@ -488,7 +502,7 @@ std::vector<OrientationRun> Skeleton::ribbonOrientation() const {
 }
 
 int Skeleton::pieceAt(double sigma, double n) const {
-  shear(sigma, n);
+  applyShear(sigma, n);
   int segment = sigma < 0         ? -1
                 : sigma > length_ ? static_cast<int>(segments_.size())
                                   : static_cast<int>(segmentAt(sigma));

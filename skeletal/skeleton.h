@@ -29,15 +29,18 @@ struct SkeletonOptions {
   double parallelCurveMinLength = 0;
 };
 
-// A corner of the subpath where the map jumps from one segment's normals to the other's, on one
-// side or both, so the flesh leaves something to fill. The outer side runs from
-// outerSide * leftNormal(inTangent) to outerSide * leftNormal(outTangent) around `at`; the inner
-// side is the opposite one.
+// A corner of the subpath where the map jumps from one segment's lateral axis to the other's, on
+// one side or both, so the flesh leaves something to fill. The outer side runs from outerIn to
+// outerOut around `at`; the inner side is the opposite one.
 struct JointWedge {
   Point at;
   Point inTangent, outTangent;  // unit
   double sigma = 0;             // arc length of the corner
   double outerSide = 1;         // +1: the outer side is the left (n > 0), -1: the right
+  // The outer side's lateral axis at the corner on the in- and out-segment, per unit of offset:
+  // the normal outerSide * leftNormal(tangent), turned by the shear on a curved segment, cos a
+  // times it on a straight one (see Skeleton::applyShear).
+  Point outerIn, outerOut;
   Join shape = Join::Round;     // Miter only when the mitre is within the limit
   // The closing corner of a closed subpath: the flesh ends there and starts again, so no flesh
   // spans the chord between the two normals and the joint fills the whole sector.
@@ -58,6 +61,15 @@ struct OrientationRun {
 
 class Skeleton {
  public:
+  // A turn of the lateral axis by the angle whose sine and cosine these are (the shear's on a
+  // curved segment, none on a straight one).
+  struct FrameTurn {
+    double sin = 0, cos = 1;
+    Point turned(Point v) const;  // toward the tangent when v is the left normal
+    // (N + tilt T) turned: every point of the map is P(sigma) + n lateralAxis.
+    Point lateralAxis(Point tangent, double tilt) const;
+  };
+
   // One skeleton per subpath with positive length; degenerate and non-finite subpaths are skipped.
   static std::vector<Skeleton> fromPath(const Path& path, const SkeletonOptions& options);
 
@@ -75,8 +87,6 @@ class Skeleton {
   // /Ribbon: where the path turns back across the nib the map's orientation changes and the
   // flesh folds over itself; these are the stretches between such turns. Empty for /Normal.
   std::vector<OrientationRun> ribbonOrientation() const;
-  // How much of a lateral offset stays lateral after the shear (cos of the shear angle).
-  double lateralAxisFactor() const { return style_ == StrokeStyle::Ribbon ? 1 : shearCos_; }
 
  private:
   friend class SkeletonBuilder;
@@ -100,7 +110,7 @@ class Skeleton {
   // frameAt, extended along the end tangents beyond the segment.
   Frame frameAlong(const Segment& segment, double s) const;
   // map() with followParallelCurves, on a segment.
-  Point slidLateralPoint(const Segment& segment, double local, double n) const;
+  Point slidLateralPoint(const Segment& segment, double local, double n, FrameTurn turn) const;
   // A corner whose tilts put one side's lateral lines of both segments on the bisector; a mitre
   // keeps the wedge that fills it should its tilt be dropped.
   struct TiltedCorner {
@@ -113,12 +123,15 @@ class Skeleton {
   void addJoint(size_t in, size_t out, bool closing, const SkeletonOptions& options,
                 std::vector<TiltedCorner>& tilted);
   void fitTiltsToSegments(std::vector<TiltedCorner>& tilted, double reach);
-  // sigma and n after shear: on a path with corners the shear slides the flesh along the path.
-  void shear(double& sigma, double& n) const;
-  // map() on a smooth path under a shear: the lateral axis is the normal turned by the angle.
-  Point shearedFramePoint(double sigma, double n) const;
-  // The Jacobian of shearedFramePoint relative to a straight application: 1 - n curvature / cos.
-  double shearedConvergence(double curvature, double n) const;
+  // A shear turns the lateral axis in the frame on curved segments, as the contract says, and
+  // slides the flesh along straight ones, (sigma, n) -> (sigma + n sin a, n cos a) in the
+  // unsheared map. The two are the same along a line; the slide keeps the flesh whole through a
+  // corner between lines (it crosses on the bisector) where turned frames leave notches and
+  // spurs, and the choice per segment keeps the map continuous in the path: a kink that comes
+  // and goes changes the flesh near it only. Returns the turn left for the frame.
+  FrameTurn applyShear(double& sigma, double& n) const;
+  // JointWedge::outerIn/outerOut of the segment whose tangent at the corner this is.
+  Point cornerLateral(Point tangent, double outerSide, double sigma) const;
 
   std::vector<Segment> segments_;
   std::vector<JointWedge> wedges_;
@@ -127,10 +140,6 @@ class Skeleton {
   StrokeStyle style_ = StrokeStyle::Normal;
   Overlap overlap_ = Overlap::Avoid;
   double shearSin_ = 0, shearCos_ = 1;
-  // A shear on a path without corners turns the lateral axis in the frame itself, as the
-  // contract says; with corners it slides the flesh along the path (see shear()).
-  bool shearTurnsFrame_ = false;
-  double sharpestTurn_ = 0;  // radians, of the corners between segments
   Point ribbonAxis_{0, 1};
 };
 

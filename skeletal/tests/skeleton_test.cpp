@@ -189,6 +189,60 @@ TEST(Skeleton, ShearOnAPathWithCornersSlidesTheFleshAlongIt) {
   }
 }
 
+// D5: a sheared stroke along a smooth S of two cubics, and along the same S with a 1 degree kink
+// where they meet. Along the first cubic, up to the corner (where the outer side jumps to the
+// next normal and the joint fills the gap), the kink may move the flesh by the tilt it brings,
+// n tan(0.5 degrees) at the most, not switch the whole stroke to another map (as a slide would).
+TEST(Skeleton, D5ShearIsContinuousInThePath) {
+  auto sCurve = [](Point secondControl) {
+    Path path;
+    path.moveTo({0, 0});
+    path.cubicTo({50, 100}, {100, 100}, {120, 40});
+    path.cubicTo(secondControl, {190, -20}, {240, 80});
+    return path;
+  };
+  SkeletonOptions options;
+  options.shearDegrees = 30;
+  options.join = Join::Round;  // keeps a wedge at a corner, so the test can see it is one
+  auto smooth = Skeleton::fromPath(sCurve({140, -20}), options);
+  // Turned by 1 degree round the joint.
+  double angle = M_PI / 180, dx = 20, dy = -60;
+  Point turned{120 + dx * std::cos(angle) - dy * std::sin(angle), 40 + dx * std::sin(angle) + dy * std::cos(angle)};
+  auto kinked = Skeleton::fromPath(sCurve(turned), options);
+  ASSERT_EQ(smooth.size(), 1u);
+  ASSERT_EQ(kinked.size(), 1u);
+  ASSERT_FALSE(kinked[0].wedges().empty());  // the kink is a corner
+  // The first cubic is the same in both: compare there, at the same arc lengths.
+  double corner = kinked[0].wedges()[0].sigma;
+  double worst = 0;
+  for (double sigma = 0; sigma < corner - 0.5; sigma += 1) {
+    for (double n : {-20.0, -10.0, 10.0, 20.0}) {
+      worst = std::max(worst, graphics::length(smooth[0].map(sigma, n) - kinked[0].map(sigma, n)));
+    }
+  }
+  EXPECT_LT(worst, 20 * std::tan(M_PI / 360) + 0.05);
+}
+
+// Where a corner between curves converges (its inner side), both segments' lateral lines are its
+// bisector turned by the shear: the flesh is whole across the corner.
+TEST(Skeleton, ShearedCornerBetweenCurvesMeetsOnTheTurnedBisector) {
+  Path path;
+  path.moveTo({0, 0});
+  path.cubicTo({30, 40}, {70, 40}, {100, 0});
+  path.cubicTo({130, 40}, {170, 40}, {200, 0});
+  SkeletonOptions options;
+  options.shearDegrees = 25;
+  options.join = Join::Round;
+  auto s = Skeleton::fromPath(path, options);
+  ASSERT_EQ(s.size(), 1u);
+  ASSERT_EQ(s[0].wedges().size(), 1u);
+  double corner = s[0].wedges()[0].sigma;
+  EXPECT_EQ(s[0].wedges()[0].outerSide, -1);  // a left turn: the inner side is n > 0
+  for (double n : {4.0, 8.0}) {
+    expectNear(s[0].map(corner - 1e-7, n), s[0].map(corner + 1e-7, n), 1e-4);
+  }
+}
+
 TEST(Skeleton, RibbonKeepsOneLateralDirection) {
   SkeletonOptions options;
   options.style = StrokeStyle::Ribbon;
