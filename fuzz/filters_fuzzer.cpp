@@ -1,6 +1,7 @@
 // libFuzzer target: every decode filter over arbitrary data. The first byte picks the filter
 // and its parameters (predictors, colour transform, early change, fax coding); the rest is its
-// source. LZW and Flate data also go through their encoders and back, which must be lossless. Each
+// source. LZW, Flate and fax data also go through their encoders and back, which must be lossless
+// (for fax, the whole rows with their padding bits white). Each
 // decoder must end with data or a failure, within the output cap, never crash or hang.
 #include <algorithm>
 #include <cstddef>
@@ -51,6 +52,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (!decodeAll(decoder, encoded, decoded, params)) __builtin_trap();
       bool halfSample = params.predictor == 2 && params.bitsPerComponent == 16 && decoded.size() + 1 == in.size();
       if (decoded != in && !(halfSample && std::equal(decoded.begin(), decoded.end(), in.begin()))) __builtin_trap();
+    }
+    if (decoder == "CCITTFaxDecode") {
+      size_t rowBytes = (static_cast<size_t>(params.ccitt.columns) + 7) / 8;
+      std::vector<uint8_t> rows(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(in.size() / rowBytes * rowBytes));
+      const uint8_t padding = static_cast<uint8_t>(0xFF >> (params.ccitt.columns % 8 == 0 ? 8 : params.ccitt.columns % 8));
+      for (size_t end = rowBytes; end <= rows.size(); end += rowBytes) {
+        if (params.ccitt.blackIs1) rows[end - 1] &= static_cast<uint8_t>(~padding);
+        else rows[end - 1] |= padding;
+      }
+      std::vector<uint8_t> decoded;
+      if (!decodeAll(decoder, encodeAll("CCITTFaxEncode", rows, params), decoded, params) || decoded != rows) {
+        __builtin_trap();
+      }
     }
   } catch (const PsError&) {
   }

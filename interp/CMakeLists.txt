@@ -8,6 +8,7 @@ add_library(sinew_interp
   filters_lzw.cpp
   filters_predictor.cpp
   filters_ccitt.cpp
+  filters_ccitt_encode.cpp
   line_input.cpp
   format.cpp
   interpreter.cpp

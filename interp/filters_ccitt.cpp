@@ -140,16 +140,17 @@ class CcittFaxDecode final : public DecodeStream {
   }
 
   // Reads what comes before a row: alignment and end-of-line codes. Two end-of-line codes in a
-  // row (or one in Group 4 data) end the block. With K > 0, a tag bit after an end-of-line code
+  // row (or one in Group 4 data without EndOfLine, where no row starts with one) end the block. With K > 0, a tag bit after an end-of-line code
   // says whether the row is one- or two-dimensional; without end-of-line codes, as Ghostscript,
   // every K-th row is one-dimensional, from the first.
   RowStart startRow(bool& twoDimensional) {
-    if (byteAlign_ && (k_ < 0 || !endOfLine_) && rowsDone_ > 0) alignToByte();
+    // With end-of-line codes the alignment is in their fill bits, which takeEndOfLine skips.
+    if (byteAlign_ && !endOfLine_ && rowsDone_ > 0) alignToByte();
     int lines = 0;
     bool tagged = false;
     while (takeEndOfLine()) {
       tagged = true;
-      if (endOfBlock_ && (k_ < 0 || ++lines >= 2)) return RowStart::End;
+      if (endOfBlock_ && ((k_ < 0 && !endOfLine_) || ++lines >= 2)) return RowStart::End;
       if (k_ > 0 && (peek(13) & 0xFFF) == kEndOfLine.bits) skip(1);  // a tag bit before the next EOL
     }
     if (atEnd_ && !inData()) return RowStart::End;

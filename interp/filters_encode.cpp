@@ -212,7 +212,8 @@ void EncodeStream::close() {
 
 bool isEncodeFilter(std::string_view name) {
   return name == "NullEncode" || name == "ASCIIHexEncode" || name == "ASCII85Encode" ||
-         name == "RunLengthEncode" || name == "FlateEncode" || name == "LZWEncode" || name == "DCTEncode";
+         name == "RunLengthEncode" || name == "FlateEncode" || name == "LZWEncode" || name == "DCTEncode" ||
+         name == "CCITTFaxEncode";
 }
 
 std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<Stream> target,
@@ -231,6 +232,7 @@ std::shared_ptr<Stream> makeEncodeFilter(std::string_view name, std::shared_ptr<
     s = std::make_shared<FlateEncode>(std::move(target), p);
   } else if (name == "LZWEncode") s = makeLzwEncode(std::move(target), p);
   else if (name == "DCTEncode") s = makeDctEncode(std::move(target), p);
+  else if (name == "CCITTFaxEncode") s = makeCcittFaxEncode(std::move(target), p);
   if (s) s->filterDepth = depth;
   return s;
 }

@@ -93,5 +93,6 @@ std::shared_ptr<Stream> makeDctEncode(std::shared_ptr<Stream> target, const Filt
 std::shared_ptr<Stream> makeLzwDecode(std::shared_ptr<Stream> source, const FilterParams& p);
 std::shared_ptr<Stream> makeLzwEncode(std::shared_ptr<Stream> target, const FilterParams& p);
 std::shared_ptr<Stream> makeCcittFaxDecode(std::shared_ptr<Stream> source, const FilterParams& p);
+std::shared_ptr<Stream> makeCcittFaxEncode(std::shared_ptr<Stream> target, const FilterParams& p);
 
 }  // namespace sinew::interp
