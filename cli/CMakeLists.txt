@@ -1,4 +1,4 @@
-add_executable(sinew executive.cpp main.cpp options.cpp output.cpp)
+add_executable(sinew document_info.cpp executive.cpp main.cpp options.cpp output.cpp)
 target_link_libraries(sinew PRIVATE sinew_operators sinew_raster sinew_vector)
 sinew_headers(sinew PRIVATE cli)
 # Line editing and history for the interactive executive.

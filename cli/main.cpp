@@ -185,6 +185,7 @@ int main(int argc, char** argv) {
 
   auto& graphics = operators::graphicsOf(I);
   configureDevice(graphics, opt);
+  graphics.device.keepsStrokes = output->keepsStrokes();
   graphics.pageSink = [&](const graphics::Page& page) { showPage(I, *output, page); };
 
   if (opt.files.empty() && (opt.interactive || isatty(STDIN_FILENO))) {

@@ -2,8 +2,10 @@
 
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
+#include "cli/document_info.h"
 #include "raster/image_output.h"
 #include "raster/render_to_file.h"
 #include "vector/vector_writer.h"
@@ -80,19 +82,24 @@ class AnimationOutput final : public PageOutput {
 // PDF gathers every page in one file; SVG and EPS write one file per page.
 class VectorOutput final : public PageOutput {
  public:
-  VectorOutput(const Options& o, vector::VectorFormat f) : PageOutput(o), format_(f) {}
+  VectorOutput(const Options& o, vector::VectorFormat f)
+      : PageOutput(o), format_(f),
+        info_(readDocumentInfo(o.files.empty() ? std::string() : o.files[0], std::getenv("SOURCE_DATE_EPOCH"))) {}
+  bool keepsStrokes() const override { return true; }
 
  protected:
   std::string writePage(const graphics::Page& page, int pageNumber) override {
     if (vector::holdsManyPages(format_)) {
       if (!document_) {
         document_ = vector::makeVectorWriter(format_);
+        document_->setDocumentInfo(info_);
         if (auto e = document_->open(options_.outputFile)) return *e;
       }
       if (auto e = document_->addPage(page)) return *e;
       return {};
     }
     auto writer = vector::makeVectorWriter(format_);
+    writer->setDocumentInfo(info_);
     if (auto e = writer->open(pathForPage(pageNumber))) return *e;
     if (auto e = writer->addPage(page)) return *e;
     if (auto e = writer->finish()) return *e;
@@ -106,6 +113,7 @@ class VectorOutput final : public PageOutput {
 
  private:
   vector::VectorFormat format_;
+  vector::DocumentInfo info_;
   std::unique_ptr<vector::VectorWriter> document_;
 };
 

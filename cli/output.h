@@ -39,6 +39,8 @@ class PageOutput {
   // Writes what is gathered; returns the first error, or empty.
   std::string finish();
   const std::string& error() const { return error_; }
+  // True for vector output, whose writers want strokes kept as strokes (graphics::StrokeOrigin).
+  virtual bool keepsStrokes() const { return false; }
 
  protected:
   explicit PageOutput(const Options& options) : options_(options) {}

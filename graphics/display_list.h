@@ -1,6 +1,7 @@
 // The display list a page becomes: every painting operator appends device-space items here.
 // Strokes and text arrive already converted to filled outlines, so renderers (raster/, vector/)
-// only fill paths and draw images, each under a clip.
+// only fill paths and draw images, each under a clip. A fill that PostScript's `stroke` made may
+// also carry the stroke it came from, for vector output to write as a stroke.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "graphics/path.h"
+#include "graphics/stroke.h"
 
 namespace sinew::graphics {
 
@@ -27,11 +29,22 @@ struct ClipNode {
   FillRule rule = FillRule::NonZero;
 };
 
+// The stroke a fill is the outline of: the path as it was stroked (device space, as the graphics
+// state keeps it), the CTM it was stroked under and the line parameters in that user space.
+struct StrokeOrigin {
+  Path devicePath;
+  Matrix ctm;
+  StrokeStyle style;
+};
+
 struct FillItem {
   Path path;  // device space, may contain curves
   FillRule rule = FillRule::NonZero;
   Color color;
   ClipId clip = 0;
+  // Set when the fill is the outline of a PostScript stroke and the device keeps strokes
+  // (vector output): the rasterizer fills `path`, vector writers stroke `stroke`.
+  std::shared_ptr<const StrokeOrigin> stroke;
 };
 
 // A sampled image: samples are 8-bit, row-major, first row at image-space y = 0.

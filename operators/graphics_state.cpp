@@ -40,6 +40,14 @@ void GraphicsContext::fillPath(const Path& devicePath, graphics::FillRule rule) 
   }
 }
 
+void GraphicsContext::fillStrokeOutline(const Path& outline, const Path& strokedPath, const Matrix& ctm) {
+  try {
+    PagePainter::fillStrokeOutline(gs, outline, strokedPath, ctm);
+  } catch (const paint::PaintLimitExceeded&) {
+    throwError(ErrorCode::limitcheck);
+  }
+}
+
 void GraphicsContext::fillPathWithColor(const Path& devicePath, graphics::FillRule rule, Color color) {
   PagePainter::fillPathWithColor(gs.clip, devicePath, rule, color);
 }

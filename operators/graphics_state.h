@@ -86,6 +86,8 @@ class GraphicsContext final : public interp::Extension, public paint::PagePainte
   // a pattern's limitcheck is raised here.
   void fillPath(const Path& devicePath, graphics::FillRule rule);
   void fillPathWithColor(const Path& devicePath, graphics::FillRule rule, Color color);
+  // Fills the outline of stroking `strokedPath` under `ctm` (PagePainter::fillStrokeOutline).
+  void fillStrokeOutline(const Path& outline, const Path& strokedPath, const Matrix& ctm);
   void addImage(graphics::ImageItem item) { PagePainter::addImage(gs.clip, std::move(item)); }
 
   // For gsave and save: room to copy the current state onto the stack (the paths saved by gsave

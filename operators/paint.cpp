@@ -51,7 +51,7 @@ void opStroke(Interpreter& I) {
     return;
   }
   if (g.charpath) g.charpath->path.append(g.charpath->strokeOutlines ? strokeOutlineOfCurrentPath(I) : g.gs.path);
-  else g.fillPath(strokeOutlineOfCurrentPath(I), graphics::FillRule::NonZero);
+  else g.fillStrokeOutline(strokeOutlineOfCurrentPath(I), g.gs.path, g.gs.ctm);
   g.gs.path.clear();
 }
 
@@ -120,7 +120,7 @@ void opRectstroke(Interpreter& I) {
   Matrix ctm = concat(extra, g.gs.ctm);
   Path p;
   for (auto& r : rects) graphics::appendRect(p, g.gs.ctm, r[0], r[1], r[2], r[3]);
-  g.fillPath(graphics::strokeOutline(p, g.gs.stroke, ctm, g.flatnessTolerance()), graphics::FillRule::NonZero);
+  g.fillStrokeOutline(graphics::strokeOutline(p, g.gs.stroke, ctm, g.flatnessTolerance()), p, ctm);
   I.pop(n);
 }
 

@@ -58,6 +58,8 @@ struct DeviceSetup {
   double pageWidthPoints = 595, pageHeightPoints = 842;  // A4, Ghostscript's Debian default
   int widthPixels = 0, heightPixels = 0;                  // fixed size (-g), or 0 from the page size
   Point originOffset;  // user-space translation of the default matrix (-dEPSCrop)
+  // Vector output: fills made by `stroke` also record the stroke (graphics::StrokeOrigin).
+  bool keepsStrokes = false;
 
   // The page's size in device pixels.
   int pageWidthPixels() const;

@@ -67,6 +67,22 @@ void PagePainter::fillPath(const DeviceGraphicsState& state, const Path& deviceP
   fillPathWithColor(state.clip, devicePath, rule, state.deviceColor);
 }
 
+void PagePainter::fillStrokeOutline(const DeviceGraphicsState& state, const Path& outline,
+                                    const Path& strokedPath, const Matrix& ctm) {
+  const bool plainColor = state.color.family != ColorSpaceFamily::Pattern;
+  if (!device.keepsStrokes || capture || !plainColor || outline.empty()) {
+    fillPath(state, outline, graphics::FillRule::NonZero);
+    return;
+  }
+  const size_t originBytes = sizeof(graphics::StrokeOrigin) + pathBytes(strokedPath) +
+                             state.stroke.dashArray.size() * sizeof(double);
+  checkMemory(originBytes);
+  fillPathWithColor(state.clip, outline, graphics::FillRule::NonZero, state.deviceColor);
+  pageBytes_ += originBytes;
+  auto& item = std::get<graphics::FillItem>(page.items.back());
+  item.stroke = std::make_shared<const graphics::StrokeOrigin>(graphics::StrokeOrigin{strokedPath, ctm, state.stroke});
+}
+
 void PagePainter::addImage(const std::shared_ptr<const ClipChain>& clip, graphics::ImageItem item) {
   if (capture) return;  // images are not part of skeletal stroke flesh (docs/skeletal.md)
   size_t bytes = sizeof(graphics::DisplayItem) + item.samples.size();

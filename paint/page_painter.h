@@ -51,6 +51,11 @@ class PagePainter {
   // Fills a device path with `color` under `clip`.
   void fillPathWithColor(const std::shared_ptr<const ClipChain>& clip, const Path& devicePath,
                          graphics::FillRule rule, Color color);
+  // Fills `outline`, the outline of stroking the state's path under `ctm` (the state's CTM, or
+  // rectstroke's with its matrix), and when the device keeps strokes and the colour is a plain
+  // one, records that stroke on the item.
+  void fillStrokeOutline(const DeviceGraphicsState& state, const Path& outline, const Path& strokedPath,
+                         const Matrix& ctm);
   // Puts an image on the page under `clip` (captures do not record images).
   void addImage(const std::shared_ptr<const ClipChain>& clip, graphics::ImageItem item);
 

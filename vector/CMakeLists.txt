@@ -8,6 +8,7 @@ add_library(sinew_vector
   eps_writer.cpp
   far_geometry.cpp
   number_format.cpp
+  painted_bounds.cpp
   pdf_writer.cpp
   png_encoder.cpp
   single_page_writer.cpp

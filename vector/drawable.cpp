@@ -57,6 +57,33 @@ bool DrawableItems::isDrawable(const graphics::FillItem& fill) const {
   return isUsableClip(fill.clip) && paintsSomething(page_, fill.path);
 }
 
+namespace {
+
+bool isWritableStyle(const graphics::StrokeStyle& style) {
+  if (!std::isfinite(style.lineWidth) || !std::isfinite(style.miterLimit) || !std::isfinite(style.dashOffset))
+    return false;
+  if (style.dashArray.empty()) return true;
+  double period = 0;
+  for (double dash : style.dashArray) {
+    if (!std::isfinite(dash) || dash < 0) return false;
+    period += dash;
+  }
+  return period > 0 && style.dashArray.size() <= kMaxWrittenDashes;
+}
+
+}  // namespace
+
+std::optional<DrawableItems::Stroke> DrawableItems::strokeOf(const graphics::FillItem& fill) const {
+  const graphics::StrokeOrigin* origin = fill.stroke.get();
+  if (!origin || !isFinite(origin->ctm) || !isFinite(origin->devicePath)) return std::nullopt;
+  if (!isWritableStyle(origin->style) || reachesOutside(origin->devicePath, farBox(page_))) return std::nullopt;
+  const std::optional<graphics::Matrix> deviceToUser = origin->ctm.inverted();
+  if (!deviceToUser || !isFinite(*deviceToUser)) return std::nullopt;
+  graphics::Path userPath = origin->devicePath.transformed(*deviceToUser);
+  if (!isFinite(userPath)) return std::nullopt;
+  return Stroke{std::move(userPath), origin->ctm, &origin->style};
+}
+
 int imageComponents(const graphics::ImageItem& image) { return image.isMask ? 1 : image.components; }
 
 bool DrawableItems::isDrawable(const graphics::ImageItem& image) const {
@@ -75,11 +102,24 @@ bool DrawableItems::isDrawable(const graphics::DisplayItem& item) const {
   return std::visit([this](const auto& x) { return isDrawable(x); }, item);
 }
 
+namespace {
+
+// The page size asked for was rounded to whole pixels; when a whole number of points is within
+// half a pixel, that was it (every standard size is whole points), and the page is that size at
+// every resolution.
+double wholePointsNearby(double points, double pointsPerPixel) {
+  const double whole = std::round(points);
+  return std::abs(points - whole) <= pointsPerPixel / 2 && whole > 0 ? whole : points;
+}
+
+}  // namespace
+
 std::optional<PageSizePoints> pageSizePoints(const graphics::Page& page) {
   const double xres = page.xResolution, yres = page.yResolution;
   if (page.widthPixels <= 0 || page.heightPixels <= 0) return std::nullopt;
   if (!std::isfinite(xres) || !std::isfinite(yres) || xres <= 0 || yres <= 0) return std::nullopt;
-  PageSizePoints size{page.widthPixels * 72.0 / xres, page.heightPixels * 72.0 / yres};
+  PageSizePoints size{wholePointsNearby(page.widthPixels * 72.0 / xres, 72.0 / xres),
+                      wholePointsNearby(page.heightPixels * 72.0 / yres, 72.0 / yres)};
   // Below a thousandth of a point the printed size would be zero.
   if (!(size.width >= 1e-3 && size.height >= 1e-3)) return std::nullopt;
   if (size.width > kLargestCoordinate || size.height > kLargestCoordinate) return std::nullopt;

@@ -12,6 +12,9 @@
 
 namespace sinew::vector {
 
+// Longer dash arrays are written as the outline (PDF readers limit arrays; no real file has them).
+inline constexpr size_t kMaxWrittenDashes = 1000;
+
 bool isFinite(const graphics::Path& path);
 bool isFinite(const graphics::Matrix& m);
 // True if the path has a line or curve: a path of movetos alone fills and clips to nothing.
@@ -37,6 +40,17 @@ class DrawableItems {
   bool isDrawable(const graphics::ImageItem& image) const;
   bool isDrawable(const graphics::DisplayItem& item) const;
 
+  // The stroke a drawable fill can be written as instead of its outline (graphics::StrokeOrigin),
+  // or nullopt: the fill did not come from `stroke`, or its stroke cannot be written faithfully
+  // (a CTM without inverse, non-finite parameters, a dash that is not a usable pattern, a path
+  // reaching outside the far box, which only outlines are clipped to).
+  struct Stroke {
+    graphics::Path userPath;      // the stroked path in the user space it was stroked in
+    graphics::Matrix ctm;         // user space to device
+    const graphics::StrokeStyle* style;
+  };
+  std::optional<Stroke> strokeOf(const graphics::FillItem& fill) const;
+
  private:
   const graphics::Page& page_;
   std::vector<bool> usableClips_;  // by clip id
@@ -45,12 +59,15 @@ class DrawableItems {
 // Bytes per sample as the samples hold them: masks have one byte (0 or 255) per sample.
 int imageComponents(const graphics::ImageItem& image);
 
-// The page size in PostScript points; nullopt if the page has no area or a useless resolution.
+// The page size in PostScript points, the pixels' size snapped to whole points within half a
+// pixel (the size asked for, whatever the resolution); nullopt if the page has no area or a
+// useless resolution.
 struct PageSizePoints {
   double width = 0, height = 0;
 };
 std::optional<PageSizePoints> pageSizePoints(const graphics::Page& page);
-// Maps device pixels (y down) to points (y up), the first thing every PDF and EPS page sets.
+// Maps device pixels (y down) to points (y up), the origin at the bottom of the page as in
+// PostScript's default user space.
 graphics::Matrix deviceToPoints(const graphics::Page& page);
 
 }  // namespace sinew::vector

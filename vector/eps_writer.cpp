@@ -6,6 +6,7 @@
 #include "vector/drawable.h"
 #include "vector/encoding.h"
 #include "vector/number_format.h"
+#include "vector/painted_bounds.h"
 
 namespace sinew::vector {
 
@@ -42,11 +43,22 @@ constexpr const char* kExactFillsWhenAntialiased =
     "/.setfilladjust2 where { pop currentpagedevice /GraphicsAlphaBits 2 copy known\n"
     "  { get 1 gt { 0 0 .setfilladjust2 } if } { pop pop } ifelse } if\n";
 
-std::string header(const PageSizePoints& size) {
+// The box of the painted marks in points, as eps2write writes it: the whole box rounded outwards
+// to integers, and the exact one. A page that paints nothing gets an empty box at the origin.
+std::string header(const DrawableItems& drawable) {
   std::string out = "%!PS-Adobe-3.0 EPSF-3.0\n";
-  out += "%%BoundingBox: 0 0 " + formatNumber(std::ceil(size.width), 0) + ' ' +
-         formatNumber(std::ceil(size.height), 0) + '\n';
-  out += "%%HiResBoundingBox: 0 0 " + formatNumber(size.width, 4) + ' ' + formatNumber(size.height, 4) + '\n';
+  Box points{0, 0, 0, 0};
+  if (const std::optional<Box> painted = paintedBounds(drawable)) {
+    const graphics::Matrix toPoints = deviceToPoints(drawable.page());
+    graphics::Point lo, hi;
+    graphics::mappedBounds({painted->minX, painted->minY}, {painted->maxX, painted->maxY},
+                           [&](graphics::Point p) { return toPoints.apply(p); }, lo, hi);
+    points = {lo.x, lo.y, hi.x, hi.y};
+  }
+  out += "%%BoundingBox: " + formatNumber(std::floor(points.minX), 0) + ' ' + formatNumber(std::floor(points.minY), 0) +
+         ' ' + formatNumber(std::ceil(points.maxX), 0) + ' ' + formatNumber(std::ceil(points.maxY), 0) + '\n';
+  out += "%%HiResBoundingBox: " + formatNumber(points.minX, 4) + ' ' + formatNumber(points.minY, 4) + ' ' +
+         formatNumber(points.maxX, 4) + ' ' + formatNumber(points.maxY, 4) + '\n';
   out += "%%Creator: sinew\n%%LanguageLevel: 2\n%%Pages: 1\n%%EndComments\n";
   return out;
 }
@@ -75,15 +87,15 @@ void appendImage(ContentStreamBuilder& content, const graphics::ImageItem& image
 }  // namespace
 
 std::string epsDocument(const graphics::Page& page) {
-  std::string out = header(*pageSizePoints(page));
+  const DrawableItems drawable(page);
+  std::string out = header(drawable);
   out += kProlog;
   out += "%%Page: 1 1\nSinewDict begin\nsave\n";
   out += kExactFillsWhenAntialiased;
-  const DrawableItems drawable(page);
   ContentStreamBuilder content(drawable, kPostScriptOperators);
   for (const graphics::DisplayItem& item : page.items) {
     if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
-      if (drawable.isDrawable(*fill)) content.fill(*fill);
+      if (drawable.isDrawable(*fill)) content.paint(*fill);
       continue;
     }
     const auto& image = std::get<graphics::ImageItem>(item);

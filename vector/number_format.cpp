@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "graphics/stroke.h"
+
 namespace sinew::vector {
 
 void appendNumber(std::string& out, double value, int decimals) {
@@ -30,6 +32,18 @@ std::string formatNumber(double value, int decimals) {
   std::string out;
   appendNumber(out, value, decimals);
   return out;
+}
+
+int decimalsMappedToPoints(const graphics::Matrix& toPoints) {
+  const double scale = graphics::maxScale(toPoints);
+  if (!(scale > 0) || !std::isfinite(scale)) return kPointDecimals;
+  return std::clamp(int(std::ceil(kPointDecimals + std::log10(scale))), 0, 9);
+}
+
+int linearDecimals(const graphics::Matrix& m) {
+  const double largest = std::max({std::abs(m.a), std::abs(m.b), std::abs(m.c), std::abs(m.d)});
+  if (!(largest > 0) || !std::isfinite(largest)) return 0;
+  return std::clamp(5 - int(std::floor(std::log10(largest))), 0, 9);
 }
 
 }  // namespace sinew::vector

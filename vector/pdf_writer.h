@@ -1,11 +1,18 @@
-// PDF 1.4 with every page in one file: a classic xref table, Flate-compressed content streams
-// and image XObjects. Pages keep device space: each content stream starts by mapping device
-// pixels (y down) to points (y up), so path coordinates are the display list's own.
-// No dates and no /ID, so the same pages give the same bytes.
+// PDF 1.5 with every page in one file. Streams (page contents, image XObjects) are Flate-
+// compressed objects of their own; every other object (pages, catalog, document information,
+// graphics states) goes into compressed object streams, and the cross-reference table is a
+// compressed cross-reference stream (PDF 1.5, 7.5.7 and 7.5.8). Written by sinew itself rather
+// than through qpdf: the format is a few dozen lines, and the product gains no library.
+//
+// Resources are written once per file: an image that recurs (same samples and parameters, on
+// any page) is one XObject, and the stroke-adjustment ExtGState is made on first use.
+// Pages are in points: content_stream.h. The /ID is a hash of the file's contents, and dates are
+// written only when the caller gives one (SOURCE_DATE_EPOCH), so the same pages give the same bytes.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "vector/vector_writer.h"
@@ -14,21 +21,41 @@ namespace sinew::vector {
 
 class PdfWriter final : public VectorWriter {
  public:
+  void setDocumentInfo(const DocumentInfo& info) override { info_ = info; }
   ErrorMessage open(const std::string& path) override;
   ErrorMessage addPage(const graphics::Page& page) override;
   ErrorMessage finish() override;
 
  private:
+  // One row of the cross-reference stream: type 1 (at `where`, a byte offset) or type 2 (in
+  // object stream `where`, at `index`).
+  struct XrefEntry {
+    uint8_t type = 0;
+    uint64_t where = 0;
+    uint32_t index = 0;
+  };
+
   int reserveObject();
-  void beginObject(int number);
+  void write(std::string_view bytes);
   void writeStreamObject(int number, const std::string& dictionaryEntries, const std::string& data);
-  // Writes the image as an XObject and returns its object number.
-  int writeImage(const graphics::ImageItem& image);
+  // An object that is not a stream: kept for an object stream written by finish().
+  void addObject(int number, std::string body);
+  // The XObject for the image, written the first time these samples and parameters are seen.
+  int imageObject(const graphics::ImageItem& image);
+  std::string strokeAdjustResources();
   void writePage(const graphics::Page& page);
+  void writeObjectStreams();
+  std::string informationDictionary() const;
+  void writeCrossReferenceStream(int infoObject);
 
   AtomicFile file_;
-  std::vector<uint64_t> offsets_;  // by object number; 0 is the free-list head
+  DocumentInfo info_;
+  std::vector<XrefEntry> xref_;  // by object number; 0 is the free-list head
+  std::vector<std::pair<int, std::string>> pendingObjects_;
   std::vector<int> pageObjects_;
+  std::unordered_map<std::string, int> images_;  // dictionary entries + compressed data -> object
+  int strokeAdjustOn_ = 0;  // the ExtGState object, once made
+  uint64_t contentHash_[2] = {};  // two FNV-1a hashes of every byte written, for the /ID
 };
 
 }  // namespace sinew::vector

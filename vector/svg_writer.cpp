@@ -18,17 +18,21 @@ namespace {
 using graphics::Point;
 using graphics::Verb;
 
-constexpr int kCoordinateDecimals = 3;
-constexpr int kMatrixDecimals = 6;
-
-void appendPoint(std::string& out, Point p) {
-  appendNumber(out, p.x, kCoordinateDecimals);
-  out += ' ';
-  appendNumber(out, p.y, kCoordinateDecimals);
+// Device pixels to points, y down as in both, from the bottom of the page as the default user
+// space is (so the drawing does not move with the rounding of the page to pixels).
+graphics::Matrix deviceToSvgPoints(const graphics::Page& page) {
+  return graphics::concat(deviceToPoints(page), {1, 0, 0, -1, 0, pageSizePoints(page)->height});
 }
 
-std::string pathDataInBox(const graphics::Path& path) {
+// Path data of `path` mapped by `map`, with `decimals` places.
+std::string pathDataMapped(const graphics::Path& path, const graphics::Matrix& map, int decimals) {
   std::string d;
+  auto appendPoint = [&](std::string& out, Point p) {
+    p = map.apply(p);
+    appendNumber(out, p.x, decimals);
+    out += ' ';
+    appendNumber(out, p.y, decimals);
+  };
   for (const graphics::Segment& s : graphics::segmentsOf(path)) {
     if (!d.empty() && s.verb != Verb::Close) d += ' ';
     switch (s.verb) {
@@ -62,9 +66,23 @@ std::string pathDataInBox(const graphics::Path& path) {
   return d;
 }
 
-// Path data of the path clipped to the far box if it reaches outside (far_geometry.h).
+// Path data in points of the device path clipped to the far box if it reaches outside
+// (far_geometry.h).
 std::string pathData(const graphics::Page& page, const graphics::Path& path) {
-  return withPathInBox(path, farBox(page), [](const graphics::Path& inBox) { return pathDataInBox(inBox); });
+  return withPathInBox(path, farBox(page), [&](const graphics::Path& inBox) {
+    return pathDataMapped(inBox, deviceToSvgPoints(page), kPointDecimals);
+  });
+}
+
+void appendMatrixAttribute(std::string& out, const graphics::Matrix& m) {
+  out += " transform=\"matrix(";
+  const int linear = linearDecimals(m);
+  const double values[6] = {m.a, m.b, m.c, m.d, m.tx, m.ty};
+  for (int i = 0; i < 6; ++i) {
+    if (i > 0) out += ' ';
+    appendNumber(out, values[i], i < 4 ? linear : kPointDecimals + 1);
+  }
+  out += ")\"";
 }
 
 const char* ruleName(graphics::FillRule rule) {
@@ -202,19 +220,57 @@ std::string imagePng(const graphics::ImageItem& image) {
 }
 
 // Images go inside the clip groups; the PNG, whatever its pixel count, fills width x height.
-void appendImage(std::string& out, const graphics::ImageItem& image) {
-  const graphics::Matrix& m = image.imageToDevice;
+void appendImage(std::string& out, const graphics::Page& page, const graphics::ImageItem& image) {
   out += "<image width=\"" + std::to_string(image.width) + "\" height=\"" + std::to_string(image.height) +
          "\" preserveAspectRatio=\"none\"";
   if (!image.interpolate) out += " image-rendering=\"optimizeSpeed\"";
-  out += " transform=\"matrix(";
-  const double values[6] = {m.a, m.b, m.c, m.d, m.tx, m.ty};
-  for (int i = 0; i < 6; ++i) {
-    if (i > 0) out += ' ';
-    appendNumber(out, values[i], kMatrixDecimals);
-  }
+  appendMatrixAttribute(out, graphics::concat(image.imageToDevice, deviceToSvgPoints(page)));
   // xlink:href rather than SVG 2's plain href: SVG 1.1 readers know only the former.
-  out += ")\" xlink:href=\"data:image/png;base64," + base64(imagePng(image)) + "\"/>\n";
+  out += " xlink:href=\"data:image/png;base64," + base64(imagePng(image)) + "\"/>\n";
+}
+
+const char* capName(graphics::LineCap cap) {
+  switch (cap) {
+    case graphics::LineCap::Butt: return "butt";
+    case graphics::LineCap::Round: return "round";
+    case graphics::LineCap::Square: return "square";
+  }
+  return "butt";
+}
+
+const char* joinName(graphics::LineJoin join) {
+  switch (join) {
+    case graphics::LineJoin::Miter: return "miter";
+    case graphics::LineJoin::Round: return "round";
+    case graphics::LineJoin::Bevel: return "bevel";
+  }
+  return "miter";
+}
+
+// A stroke in its user space, placed by a transform. A hairline (width 0) is a stroke one CSS
+// pixel wide whatever the transform, as vector-effect makes it; SVG would draw nothing at 0.
+void appendStroke(std::string& out, const graphics::Page& page, const graphics::FillItem& fill,
+                  const DrawableItems::Stroke& stroke) {
+  const graphics::Matrix userToPoints = graphics::concat(stroke.ctm, deviceToSvgPoints(page));
+  const int decimals = decimalsMappedToPoints(userToPoints);
+  const graphics::StrokeStyle& style = *stroke.style;
+  out += "<path d=\"" + pathDataMapped(stroke.userPath, graphics::Matrix(), decimals) + '"';
+  appendMatrixAttribute(out, userToPoints);
+  out += " fill=\"none\" stroke=\"" + hexColor(fill.color) + '"';
+  if (style.lineWidth == 0) out += " stroke-width=\"1\" vector-effect=\"non-scaling-stroke\"";
+  else out += " stroke-width=\"" + formatNumber(std::abs(style.lineWidth), decimals) + '"';
+  if (style.cap != graphics::LineCap::Butt) out += std::string(" stroke-linecap=\"") + capName(style.cap) + '"';
+  if (style.join != graphics::LineJoin::Miter) out += std::string(" stroke-linejoin=\"") + joinName(style.join) + '"';
+  if (style.miterLimit != 4) out += " stroke-miterlimit=\"" + formatNumber(std::max(style.miterLimit, 1.0), 4) + '"';
+  if (!style.dashArray.empty()) {
+    out += " stroke-dasharray=\"";
+    for (size_t i = 0; i < style.dashArray.size(); ++i) {
+      if (i > 0) out += ' ';
+      out += formatNumber(style.dashArray[i], decimals);
+    }
+    out += "\" stroke-dashoffset=\"" + formatNumber(style.dashOffset, decimals) + '"';
+  }
+  out += "/>\n";
 }
 
 }  // namespace
@@ -225,7 +281,7 @@ std::string svgDocument(const graphics::Page& page) {
       "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
       "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\"";
   out += " width=\"" + formatNumber(size.width, 3) + "pt\" height=\"" + formatNumber(size.height, 3) + "pt\"";
-  out += " viewBox=\"0 0 " + std::to_string(page.widthPixels) + ' ' + std::to_string(page.heightPixels) + "\">\n";
+  out += " viewBox=\"0 0 " + formatNumber(size.width, 3) + ' ' + formatNumber(size.height, 3) + "\">\n";
   const DrawableItems drawable(page);
   appendClipDefinitions(out, drawable);
   ClipGroups groups(out);
@@ -233,6 +289,10 @@ std::string svgDocument(const graphics::Page& page) {
     if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
       if (!drawable.isDrawable(*fill)) continue;
       groups.enter(drawable.clipChain(fill->clip));
+      if (std::optional<DrawableItems::Stroke> stroke = drawable.strokeOf(*fill)) {
+        appendStroke(out, page, *fill, *stroke);
+        continue;
+      }
       out += "<path d=\"" + pathData(page, fill->path) + "\" fill=\"" + hexColor(fill->color) + "\" fill-rule=\"" +
              ruleName(fill->rule) + "\"/>\n";
       continue;
@@ -240,7 +300,7 @@ std::string svgDocument(const graphics::Page& page) {
     const auto& image = std::get<graphics::ImageItem>(item);
     if (!drawable.isDrawable(image)) continue;
     groups.enter(drawable.clipChain(image.clip));
-    appendImage(out, image);
+    appendImage(out, page, image);
   }
   groups.closeAll();
   out += "</svg>\n";

@@ -18,9 +18,21 @@
 
 namespace sinew::vector {
 
+// What a document says about itself (from its DSC comments) and when it was made: PDF writes it
+// as the document information dictionary; the other formats do not use it yet.
+struct DocumentInfo {
+  std::string title;    // %%Title, without the parentheses DSC text may have
+  std::string creator;  // %%Creator
+  // Seconds since 1970 (SOURCE_DATE_EPOCH): the creation date to write; none when unset, so
+  // that the same input always gives the same bytes.
+  std::optional<long long> creationTime;
+};
+
 class VectorWriter {
  public:
   virtual ~VectorWriter() = default;
+  // Before open(): what the document says about itself.
+  virtual void setDocumentInfo(const DocumentInfo&) {}
   [[nodiscard]] virtual ErrorMessage open(const std::string& path) = 0;
   [[nodiscard]] virtual ErrorMessage addPage(const graphics::Page& page) = 0;
   [[nodiscard]] virtual ErrorMessage finish() = 0;

@@ -13,8 +13,10 @@ set(SINEW_CORPUS_DIR ${_sinew_default_corpus} CACHE PATH "Folder of the PostScri
 # Renderings that do not reach the bar yet (file.dpi, or format.file for vector read-back): their
 # tests are named render.known_failure.* and marked WILL_FAIL, so that reaching the bar shows up
 # as a failure that asks for the entry to be taken off this list.
-# None at present (text: docs/fonts.md; escher EPS read-back: vector/eps_writer.cpp).
-set(SINEW_KNOWN_BELOW_BAR)
+# pdf.golfer: PDF keeps strokes as strokes (issue 16), and poppler stroke-adjusts golfer's 0.2 pt
+# speed lines to whole dark pixels where sinew's raster antialiases them at its one-pixel minimum
+# (29 dB; Ghostscript's pdfwrite PDF of the page reads back at 26 dB against the same raster).
+set(SINEW_KNOWN_BELOW_BAR pdf.golfer)
 set(SINEW_CORPUS_MIN_PSNR 28)
 
 function(sinew_skippable_test name)
@@ -115,6 +117,34 @@ foreach(sample fig1-letter-s:1 fig4-assortment:1 fig5-joints:1 fig8-fish:1 highe
     endforeach()
   endforeach()
 endforeach()
+
+# What vector output keeps whatever reads it (issue 16, vector_structure.sh): the drawing does
+# not depend on -r, it agrees with Ghostscript's pdfwrite, EPS boxes are the marks painted, and
+# SOURCE_DATE_EPOCH makes the file reproducible; qpdf --check passes on every PDF written.
+# Pages without text and without device-pixel snapping (Illustrator's files snap, and glyphs are
+# placed on device pixels), so that -r cannot move what they draw.
+foreach(stem clip dashes fill_rules strokes images color-spaces)
+  sinew_skippable_test(render.vector.structure.resolution.${stem} ${render_dir}/vector_structure.sh
+                       $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> resolution
+                       ${render_dir}/golden/${stem}.ps 50)
+  sinew_skippable_test(render.vector.structure.gs.${stem} ${render_dir}/vector_structure.sh
+                       $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> gs ${render_dir}/golden/${stem}.ps 35)
+endforeach()
+# Corpus pages against gs's pdfwrite; tiger snaps to device pixels, so it is made at pdfwrite's
+# own resolution, 720 dpi.
+foreach(stem escher snowflak colorcir)
+  sinew_skippable_test(render.vector.structure.gs.${stem} ${render_dir}/vector_structure.sh
+                       $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> gs ${SINEW_CORPUS_DIR}/${stem}.ps 35)
+endforeach()
+sinew_skippable_test(render.vector.structure.gs.tiger ${render_dir}/vector_structure.sh
+                     $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> gs ${SINEW_CORPUS_DIR}/tiger.eps 35 -r720)
+foreach(stem golfer tiger)
+  sinew_skippable_test(render.vector.structure.bbox.${stem} ${render_dir}/vector_structure.sh
+                       $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> bbox ${SINEW_CORPUS_DIR}/${stem}.eps 1)
+endforeach()
+sinew_skippable_test(render.vector.structure.reproducible ${render_dir}/vector_structure.sh
+                     $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> reproducible
+                     ${SINEW_CORPUS_DIR}/golfer.eps "golfer art+")
 
 # Banded and unbanded, one thread and two: the same bytes.
 add_executable(sinew_render_bands render_bands.cpp)
