@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string_view>
 
@@ -14,8 +15,10 @@ namespace {
 
 using testing::ScratchDirectory;
 
-std::string writePdf(const std::vector<graphics::Page>& pages, const ScratchDirectory& scratch) {
+std::string writePdf(const std::vector<graphics::Page>& pages, const ScratchDirectory& scratch,
+                     const DocumentInfo& info = {}) {
   PdfWriter writer;
+  writer.setDocumentInfo(info);
   const auto file = scratch.file("out.pdf");
   EXPECT_FALSE(writer.open(file.string()));
   for (const graphics::Page& page : pages) EXPECT_FALSE(writer.addPage(page));
@@ -44,56 +47,105 @@ std::vector<std::string> inflatedStreams(const std::string& pdf) {
     }
     out.resize(size);
     streams.push_back(out);
+    at = start + length;
   }
   return streams;
 }
 
-TEST(PdfWriter, XrefOffsetsPointAtTheirObjects) {
+// The file with its streams inflated after it: the objects inside object streams become searchable.
+std::string documentText(const std::string& pdf) {
+  std::string text = pdf;
+  for (const std::string& stream : inflatedStreams(pdf)) text += "\n" + stream;
+  return text;
+}
+
+// The stream that draws (a page's content has "cm" or paths; images and object streams do not).
+std::string contentStream(const std::string& pdf, const std::string& mustHave) {
+  for (const std::string& stream : inflatedStreams(pdf)) {
+    if (stream.find(mustHave) != std::string::npos && stream.find("/Type") == std::string::npos) return stream;
+  }
+  ADD_FAILURE() << "no content stream with " << mustHave;
+  return {};
+}
+
+uint64_t bigEndian(const std::string& bytes, size_t at, int count) {
+  uint64_t value = 0;
+  for (int i = 0; i < count; ++i) value = value << 8 | uint8_t(bytes[at + size_t(i)]);
+  return value;
+}
+
+TEST(PdfWriter, CrossReferenceStreamPointsAtEveryObject) {
   ScratchDirectory scratch;
   const std::string pdf = writePdf({testing::rectanglesPage(), testing::imagesPage(), testing::maskPage()}, scratch);
-  ASSERT_EQ(pdf.rfind("%PDF-1.4\n", 0), 0u);
+  ASSERT_EQ(pdf.rfind("%PDF-1.5\n", 0), 0u);
   const size_t startxref = pdf.rfind("startxref\n");
   ASSERT_NE(startxref, std::string::npos);
   const size_t xref = std::stoul(pdf.substr(startxref + 10));
-  ASSERT_EQ(pdf.compare(xref, 5, "xref\n"), 0);
-
-  ASSERT_EQ(pdf.compare(xref, 7, "xref\n0 "), 0);
-  size_t digits = 0;
-  const int count = std::stoi(pdf.substr(xref + 7, 12), &digits);
-  ASSERT_EQ(pdf[xref + 7 + digits], '\n');
-  EXPECT_NE(pdf.find("/Size " + std::to_string(count) + " "), std::string::npos);
-  const size_t entries = xref + 7 + digits + 1;
-  EXPECT_EQ(pdf.substr(entries, 20), "0000000000 65535 f \n");
-  for (int number = 1; number < count; ++number) {
-    const std::string entry = pdf.substr(entries + 20 * size_t(number), 20);
-    ASSERT_EQ(entry.substr(10), " 00000 n \n") << "entry " << number;
-    const size_t offset = std::stoul(entry.substr(0, 10));
-    EXPECT_EQ(pdf.compare(offset, std::to_string(number).size() + 6, std::to_string(number) + " 0 obj"), 0)
-        << "object " << number;
+  int number = 0, size = 0, whereBytes = 0;
+  ASSERT_EQ(std::sscanf(pdf.c_str() + xref, "%d 0 obj\n<< /Type /XRef /Size %d /W [1 %d 2]", &number, &size,
+                        &whereBytes),
+            3)
+      << pdf.substr(xref, 80);
+  const std::string rows = inflatedStreams(pdf).back();
+  const size_t rowBytes = size_t(3 + whereBytes);
+  ASSERT_EQ(rows.size(), size_t(size) * rowBytes);
+  EXPECT_EQ(rows[0], 0);
+  int compressed = 0;
+  for (int object = 1; object < size; ++object) {
+    const size_t row = size_t(object) * rowBytes;
+    const uint64_t where = bigEndian(rows, row + 1, whereBytes);
+    if (rows[row] == 1) {
+      const std::string head = std::to_string(object) + " 0 obj\n";
+      EXPECT_EQ(pdf.compare(where, head.size(), head), 0) << "object " << object;
+    } else {
+      ASSERT_EQ(rows[row], 2) << "object " << object;
+      const uint64_t streamRow = where * rowBytes;
+      ASSERT_EQ(rows[streamRow], 1);
+      const uint64_t streamAt = bigEndian(rows, streamRow + 1, whereBytes);
+      const std::string head = std::to_string(where) + " 0 obj\n<< /Type /ObjStm";
+      EXPECT_EQ(pdf.compare(streamAt, head.size(), head), 0) << pdf.substr(streamAt, 60);
+      ++compressed;
+    }
   }
+  EXPECT_GE(compressed, 5);  // catalog, page tree, information, three pages
   EXPECT_EQ(pdf.substr(pdf.size() - 6), "%%EOF\n");
 }
 
 TEST(PdfWriter, MediaBoxIsInPointsAndEveryPageIsListed) {
   ScratchDirectory scratch;
-  const std::string pdf =
-      writePdf({testing::blankPage(200, 160, 144), testing::blankPage(300, 100, 72), testing::rectanglesPage()}, scratch);
-  EXPECT_NE(pdf.find("/MediaBox [0 0 100 80]"), std::string::npos);
-  EXPECT_NE(pdf.find("/MediaBox [0 0 300 100]"), std::string::npos);
-  EXPECT_NE(pdf.find("/Count 3"), std::string::npos);
-  EXPECT_EQ(pdf.find("/CreationDate"), std::string::npos);
-  EXPECT_EQ(pdf.find("/ID"), std::string::npos);
+  const std::vector<graphics::Page> pages = {testing::blankPage(200, 160, 144), testing::blankPage(300, 100, 72),
+                                             testing::rectanglesPage()};
+  const std::string pdf = writePdf(pages, scratch);
+  const std::string text = documentText(pdf);
+  EXPECT_NE(text.find("/MediaBox [0 0 100 80]"), std::string::npos);
+  EXPECT_NE(text.find("/MediaBox [0 0 300 100]"), std::string::npos);
+  EXPECT_NE(text.find("/Count 3"), std::string::npos);
+  EXPECT_NE(text.find("/Producer (sinew)"), std::string::npos);
+  EXPECT_EQ(text.find("/CreationDate"), std::string::npos);
+  // The /ID is a hash of the contents: the same pages give the same bytes.
+  EXPECT_NE(pdf.find("/ID [<"), std::string::npos);
+  EXPECT_EQ(writePdf(pages, scratch), pdf);
 }
 
-TEST(PdfWriter, ContentStreamsUseFlateAndThePdfOperators) {
+TEST(PdfWriter, DocumentInformationFromTheCaller) {
+  ScratchDirectory scratch;
+  DocumentInfo info;
+  info.title = "golfer (art)";
+  info.creator = "Illustrator\xE9";
+  info.creationTime = 1700000000;
+  const std::string text = documentText(writePdf({testing::rectanglesPage()}, scratch, info));
+  EXPECT_NE(text.find("/Title (golfer \\(art\\))"), std::string::npos);
+  EXPECT_NE(text.find("/Creator <FEFF0049006C006C007500730074007200610074006F007200E9>"), std::string::npos);
+  EXPECT_NE(text.find("/CreationDate (D:20231114221320Z)"), std::string::npos);
+}
+
+TEST(PdfWriter, ContentStreamsUseFlateAndThePdfOperatorsInPoints) {
   ScratchDirectory scratch;
   graphics::Page page = testing::clippedPage();
   for (const auto& item : testing::starsPage().items) page.items.push_back(item);
-  const std::vector<std::string> streams = inflatedStreams(writePdf({page}, scratch));
-  ASSERT_EQ(streams.size(), 1u);
-  const std::string& content = streams[0];
-  EXPECT_EQ(content.rfind("1 0 0 -1 0 80 cm\n", 0), 0u) << content.substr(0, 40);
-  EXPECT_NE(content.find("q\n10 10 m\n50 10 l\n50 70 l\n10 70 l\nh\nW n\n30 0 m\n"), std::string::npos);
+  const std::string content = contentStream(writePdf({page}, scratch), "W n");
+  // Device pixels at 72 dpi, y down, become points, y up: (10, 10) is (10, 70).
+  EXPECT_NE(content.find("q\n10 70 m\n50 70 l\n50 10 l\n10 10 l\nh\nW n\n30 80 m\n"), std::string::npos) << content;
   EXPECT_NE(content.find("W* n\n"), std::string::npos);
   EXPECT_NE(content.find("1 0 0 rg\n"), std::string::npos);
   EXPECT_NE(content.find("1 0.5 0 rg\n"), std::string::npos);
@@ -110,22 +162,44 @@ TEST(PdfWriter, ContentStreamsUseFlateAndThePdfOperators) {
   EXPECT_GE(saves, 3u);
 }
 
-TEST(PdfWriter, ImagesAreFlateXObjectsDrawnThroughTheUnitSquare) {
+TEST(PdfWriter, StrokesAreWrittenInTheirUserSpace) {
+  ScratchDirectory scratch;
+  graphics::Page page = testing::strokesPage();
+  const std::string pdf = writePdf({page}, scratch);
+  const std::string content = contentStream(pdf, "\nS\n");
+  // The CTM [2 0 0 -2 0 80] (user units of 2 pixels, y up) is [2 0 0 2 0 0] in points.
+  EXPECT_NE(content.find("q\n2 0 0 2 0 0 cm\n0 0 1 RG\n3 w\n1 J\n2 j\n10 M\n[2 1] 0.5 d\n5 5 m\n40 5 l\nS\n"),
+            std::string::npos)
+      << content;
+  // The hairline shares the level, and only its width changes.
+  EXPECT_NE(content.find("S\n0 w\n5 30 m\n40 30 l\nS\nQ\n"), std::string::npos) << content;
+  // A stroke whose CTM has no inverse is written as its outline.
+  EXPECT_NE(content.find("\nf\n"), std::string::npos);
+  EXPECT_EQ(documentText(pdf).find("/ExtGState"), std::string::npos);
+}
+
+TEST(PdfWriter, ImagesAreFlateXObjectsDrawnThroughTheUnitSquareAndWrittenOnce) {
   ScratchDirectory scratch;
   graphics::Page page = testing::imagesPage();
   for (const auto& item : testing::maskPage().items) page.items.push_back(item);
-  const std::string pdf = writePdf({page}, scratch);
+  const std::string pdf = writePdf({page, page}, scratch);
   EXPECT_NE(pdf.find("/Subtype /Image /Width 4 /Height 2 /ColorSpace /DeviceRGB /BitsPerComponent 8 /Filter "
                      "/FlateDecode"),
             std::string::npos);
   EXPECT_NE(pdf.find("/ColorSpace /DeviceGray"), std::string::npos);
   EXPECT_NE(pdf.find("/ImageMask true /BitsPerComponent 1 /Decode [1 0]"), std::string::npos);
+  // Three images for both pages.
+  size_t images = 0;
+  for (size_t at = pdf.find("/Subtype /Image"); at != std::string::npos; at = pdf.find("/Subtype /Image", at + 1))
+    ++images;
+  EXPECT_EQ(images, 3u);
   const std::vector<std::string> streams = inflatedStreams(pdf);
-  ASSERT_EQ(streams.size(), 4u);  // three images, then the page's content
   EXPECT_EQ(streams[0].size(), 4u * 2 * 3);
-  // The RGB image: [10 0 0 10 20 30] from the sample grid, so the unit square maps by [40 0 0 -20 20 50].
-  EXPECT_NE(streams[3].find("q\n40 0 0 -20 20 50 cm\n/Im1 Do\nQ\n"), std::string::npos) << streams[3];
-  EXPECT_NE(streams[3].find("1 0 1 rg\nq\n40 0 0 -40 30 60 cm\n/Im3 Do\nQ\n"), std::string::npos);
+  const std::string content = contentStream(pdf, " Do\n");
+  // The RGB image: [10 0 0 10 20 30] from the sample grid, so the unit square maps by
+  // [40 0 0 -20 20 50] in pixels, [40 0 0 20 20 30] in points.
+  EXPECT_NE(content.find("q\n40 0 0 20 20 30 cm\n/Im"), std::string::npos) << content;
+  EXPECT_NE(content.find("1 0 1 rg\nq\n40 0 0 40 30 20 cm\n/Im"), std::string::npos) << content;
 }
 
 TEST(PdfWriter, InterpolateIsPassedOn) {

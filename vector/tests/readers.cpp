@@ -75,7 +75,8 @@ std::optional<RgbImage> decodePng(const fs::path& file) {
 
 }  // namespace
 
-std::optional<RgbImage> renderWithReader(VectorFormat format, const fs::path& file, int pageNumber) {
+std::optional<RgbImage> renderWithReader(VectorFormat format, const fs::path& file, int pageNumber,
+                                         std::optional<PageSizePoints> epsPage) {
   const fs::path png = fs::path(file).replace_extension(".render.png");
   std::string command;
   switch (format) {
@@ -90,8 +91,12 @@ std::optional<RgbImage> renderWithReader(VectorFormat format, const fs::path& fi
       command = "rsvg-convert -d 72 -p 72 -o " + quoted(png) + ' ' + quoted(file);
       break;
     case VectorFormat::Eps:
-      command = "gs -q -dSAFER -dBATCH -dNOPAUSE -sDEVICE=png16m -dEPSCrop -r72 -sOutputFile=" + quoted(png) + ' ' +
-                quoted(file);
+      // The box is the marks painted: on the page they were painted on when it is given.
+      command = "gs -q -dSAFER -dBATCH -dNOPAUSE -sDEVICE=png16m -r72 ";
+      command += epsPage ? "-dDEVICEWIDTHPOINTS=" + std::to_string(epsPage->width) + " -dDEVICEHEIGHTPOINTS=" +
+                               std::to_string(epsPage->height) + " -dFIXEDMEDIA"
+                         : std::string("-dEPSCrop");
+      command += " -sOutputFile=" + quoted(png) + ' ' + quoted(file);
       break;
   }
   command += " >" + quoted(fs::path(png).replace_extension(".log")) + " 2>&1";

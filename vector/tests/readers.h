@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "graphics/display_list.h"
+#include "vector/drawable.h"
 #include "vector/vector_writer.h"
 
 namespace sinew::vector {
@@ -32,9 +33,10 @@ struct RgbImage {
 // The reader program for `format` ("pdftoppm", "rsvg-convert", "gs").
 const char* readerProgram(VectorFormat format);
 bool isInstalled(const char* program);
-// Renders page `pageNumber` (from 1) of `file` at 72 dpi; nullopt if the reader failed.
+// Renders page `pageNumber` (from 1) of `file` at 72 dpi; nullopt if the reader failed. An EPS
+// file is drawn on a page of `epsPage` when given, else cropped to its box.
 std::optional<RgbImage> renderWithReader(VectorFormat format, const std::filesystem::path& file,
-                                         int pageNumber = 1);
+                                         int pageNumber = 1, std::optional<PageSizePoints> epsPage = std::nullopt);
 
 // A fresh directory for one test's files, removed when the object goes.
 class ScratchDirectory {

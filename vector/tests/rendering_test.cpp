@@ -40,7 +40,7 @@ class RenderingTest : public ::testing::TestWithParam<VectorFormat> {
     const auto file = scratch_.file(std::string("page") + extension(format));
     const ErrorMessage error = writePage(format, page, file);
     EXPECT_FALSE(error.has_value()) << *error;
-    std::optional<RgbImage> image = renderWithReader(format, file);
+    std::optional<RgbImage> image = renderWithReader(format, file, 1, pageSizePoints(page));
     EXPECT_TRUE(image.has_value()) << readerProgram(format) << " could not read " << file;
     return image.value_or(RgbImage{});
   }

@@ -17,9 +17,20 @@ size_t countOf(const std::string& text, const std::string& what) {
   return count;
 }
 
-TEST(SvgWriter, SizeInPointsAndViewBoxInPixels) {
+TEST(SvgWriter, SizeAndViewBoxInPoints) {
   const std::string svg = svgDocument(testing::blankPage(200, 160, 144));
-  EXPECT_NE(svg.find("width=\"100pt\" height=\"80pt\" viewBox=\"0 0 200 160\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("width=\"100pt\" height=\"80pt\" viewBox=\"0 0 100 80\""), std::string::npos) << svg;
+}
+
+TEST(SvgWriter, StrokesAreStrokesInTheirUserSpace) {
+  const std::string svg = svgDocument(testing::strokesPage());
+  EXPECT_NE(svg.find("<path d=\"M5 5 L40 5\" transform=\"matrix(2 0 0 -2 0 80)\" fill=\"none\" stroke=\"#0000ff\" "
+                     "stroke-width=\"3\" stroke-linecap=\"round\" stroke-linejoin=\"bevel\" stroke-miterlimit=\"10\" "
+                     "stroke-dasharray=\"2 1\" stroke-dashoffset=\"0.5\"/>"),
+            std::string::npos)
+      << svg;
+  EXPECT_NE(svg.find("stroke-width=\"1\" vector-effect=\"non-scaling-stroke\""), std::string::npos);
+  EXPECT_EQ(countOf(svg, "stroke=\""), 2u);  // the third has a CTM without inverse: its outline
 }
 
 TEST(SvgWriter, PathsCarryColourAndFillRule) {
@@ -63,12 +74,18 @@ TEST(SvgWriter, HoldsOnePage) {
   EXPECT_TRUE(std::filesystem::is_empty(scratch.path()));
 }
 
-TEST(EpsWriter, HeaderAndBoundingBoxInPoints) {
-  const std::string eps = epsDocument(testing::blankPage(201, 160, 144));
-  EXPECT_EQ(eps.rfind("%!PS-Adobe-3.0 EPSF-3.0\n%%BoundingBox: 0 0 101 80\n%%HiResBoundingBox: 0 0 100.5 80\n", 0),
-            0u)
+TEST(EpsWriter, BoundingBoxIsTheMarksPaintedInPoints) {
+  EXPECT_EQ(epsDocument(testing::blankPage(201, 160, 144))
+                .rfind("%!PS-Adobe-3.0 EPSF-3.0\n%%BoundingBox: 0 0 0 0\n%%HiResBoundingBox: 0 0 0 0\n", 0),
+            0u);
+  // Rectangles (10,10)-(40,30) and (50,40)-(90,70) in pixels, y down, on a page 80 high.
+  const std::string eps = epsDocument(testing::rectanglesPage());
+  EXPECT_EQ(eps.rfind("%!PS-Adobe-3.0 EPSF-3.0\n%%BoundingBox: 10 10 90 70\n%%HiResBoundingBox: 10 10 90 70\n", 0), 0u)
       << eps.substr(0, 120);
-  EXPECT_NE(eps.find("[0.5 0 0 -0.5 0 80] concat\n"), std::string::npos);
+  // Each fill cut to its clip chain's box: red to (30,10)-(50,40), green to (10,40)-(50,70), the
+  // orange one to (60,45)-(95,78); blue (70,10)-(90,30) is unclipped.
+  const std::string clipped = epsDocument(testing::clippedPage());
+  EXPECT_NE(clipped.find("%%BoundingBox: 10 2 95 70\n"), std::string::npos) << clipped.substr(0, 120);
   const std::string ending = "restore\nend\nshowpage\n%%Trailer\n%%EOF\n";
   EXPECT_EQ(eps.substr(eps.size() - ending.size()), ending);
 }
@@ -78,12 +95,21 @@ TEST(EpsWriter, UsesTheShortProceduresAndBalancesItsGsaves) {
   for (const auto& item : testing::starsPage().items) page.items.push_back(item);
   const std::string eps = epsDocument(page);
   EXPECT_NE(eps.find("/m /moveto load def"), std::string::npos);
-  EXPECT_NE(eps.find("10 10 m\n50 10 l\n"), std::string::npos);
+  EXPECT_NE(eps.find("10 70 m\n50 70 l\n"), std::string::npos);
   EXPECT_NE(eps.find("h\nclip newpath\n"), std::string::npos);
   EXPECT_NE(eps.find("eoclip newpath\n"), std::string::npos);
   EXPECT_NE(eps.find("1 0 0 setrgbcolor\n"), std::string::npos);
   EXPECT_NE(eps.find("\neofill\n"), std::string::npos);
   EXPECT_NE(eps.find("\nf\n"), std::string::npos);
+  EXPECT_EQ(countOf(eps, "gsave"), countOf(eps, "grestore"));
+}
+
+TEST(EpsWriter, StrokesAreStrokesInTheirUserSpace) {
+  const std::string eps = epsDocument(testing::strokesPage());
+  EXPECT_NE(eps.find("gsave\n[2 0 0 2 0 0] concat\n0 0 1 setrgbcolor\n3 setlinewidth\n1 setlinecap\n2 setlinejoin\n"
+                     "10 setmiterlimit\n[2 1] 0.5 setdash\n5 5 m\n40 5 l\nstroke\n0 setlinewidth\n5 30 m\n"),
+            std::string::npos)
+      << eps;
   EXPECT_EQ(countOf(eps, "gsave"), countOf(eps, "grestore"));
 }
 

@@ -139,4 +139,29 @@ Page maskPage() {
   return page;
 }
 
+Page strokesPage() {
+  Page page = blankPage();
+  const graphics::Matrix ctm{2, 0, 0, -2, 0, 80};
+  graphics::StrokeStyle style;
+  style.lineWidth = 3;
+  style.cap = graphics::LineCap::Round;
+  style.join = graphics::LineJoin::Bevel;
+  style.dashArray = {2, 1};
+  style.dashOffset = 0.5;
+  auto addStroke = [&](double y, const graphics::Matrix& m, const graphics::StrokeStyle& s) {
+    Path line;
+    line.moveTo(ctm.apply({5, y}));
+    line.lineTo(ctm.apply({40, y}));
+    addFill(page, rectangle(10, 80 - 2 * y - 3, 80, 80 - 2 * y + 3), kBlue);
+    std::get<graphics::FillItem>(page.items.back()).stroke =
+        std::make_shared<const graphics::StrokeOrigin>(graphics::StrokeOrigin{line, m, s});
+  };
+  addStroke(5, ctm, style);
+  graphics::StrokeStyle hairline = style;
+  hairline.lineWidth = 0;
+  addStroke(30, ctm, hairline);
+  addStroke(20, graphics::Matrix{0, 0, 0, 0, 0, 0}, style);
+  return page;
+}
+
 }  // namespace sinew::vector::testing

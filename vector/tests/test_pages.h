@@ -35,5 +35,9 @@ graphics::Page imagesPage();
 graphics::Color imageCellColor(int column, int row);  // the RGB image's cells
 // A 4x4 magenta imagemask, painting where (column + row) is even, scaled by 10 at (30,20).
 graphics::Page maskPage();
+// Strokes under the CTM [2 0 0 -2 0 80] (user units of 2 pixels, y up): blue (5,5)-(40,5) 3 wide
+// with round caps, bevel joins and the dash [2 1] 0.5, the same line at y = 30 as a hairline,
+// and one under a CTM without inverse. Each fill is a rectangle standing for its outline.
+graphics::Page strokesPage();
 
 }  // namespace sinew::vector::testing
