@@ -20,6 +20,7 @@ add_executable(sinew_paint_tests
   tests/color_test.cpp
   tests/function_test.cpp
   tests/image_decode_test.cpp
+  tests/page_painter_test.cpp
   tests/shading_test.cpp
   tests/tiling_test.cpp
 )

@@ -31,7 +31,7 @@ constexpr const char* kProlog =
     "end\n"
     "%%EndProlog\n";
 
-// Every shape in the file, strokes included, is a fill of its exact outline, drawn by sinew with
+// Every shape in the file but the strokes is a fill of its exact outline, drawn by sinew with
 // the exact area it covers. Ghostscript widens each fill (its "fill adjustment", half a pixel by
 // default, the PostScript any-part-of-pixel rule), and keeps doing so when it antialiases, where
 // the coverage already counts every part of a pixel: thin outlines then read back too thick

@@ -1,8 +1,9 @@
 // Encapsulated PostScript (EPSF-3.0, LanguageLevel 2), one page per file: the bounding box is the
-// page in points, the page maps device pixels to points with one concat, paths use the short
-// procedures m l c h f defined in the prolog, clips live inside gsave/grestore, and images are
-// Level 2 image dictionaries whose samples follow inline as ASCII85. Fills are exact outlines:
-// an antialiasing Ghostscript is asked not to widen them (eps_writer.cpp, kExactFillsWhenAntialiased).
+// marks painted (painted_bounds.h), coordinates are points (content_stream.h), paths use the
+// short procedures m l c h f defined in the prolog, strokes are PostScript strokes in their user
+// space, clips live inside gsave/grestore, and images are Level 2 image dictionaries whose
+// samples follow inline as ASCII85. Fills are exact outlines: an antialiasing Ghostscript is
+// asked not to widen them (eps_writer.cpp, kExactFillsWhenAntialiased).
 #pragma once
 
 #include <string>

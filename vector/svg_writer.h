@@ -1,6 +1,7 @@
-// SVG 1.1, one page per file: width and height in points, a viewBox in device pixels so paths
-// keep the display list's coordinates, clips as <clipPath> elements that reference their parent
-// clip, images as embedded PNG data: URLs placed by a transform. Masks become RGBA PNGs in the
+// SVG 1.1, one page per file: width, height and viewBox in points (paths are mapped from device
+// pixels as they are written, so -r does not change them), strokes as stroked paths in their user
+// space placed by a transform (docs/vector-output.md), clips as <clipPath> elements, images as
+// embedded PNG data: URLs placed by a transform. Masks become RGBA PNGs in the
 // fill colour. The background is left transparent, as an imported drawing expects.
 #pragma once
 

@@ -1,4 +1,5 @@
-// Vector output: display-list pages written as flattened PDF, SVG or EPS that any reader shows.
+// Vector output: display-list pages written as PDF, SVG or EPS that any reader shows, strokes kept
+// as strokes (docs/vector-output.md).
 //
 // Every writer is used the same way:
 //   open(path)  addPage(page)...  finish()
