@@ -142,6 +142,24 @@ foreach(stem golfer tiger)
   sinew_skippable_test(render.vector.structure.bbox.${stem} ${render_dir}/vector_structure.sh
                        $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> bbox ${SINEW_CORPUS_DIR}/${stem}.eps 1)
 endforeach()
+# Hairlines and thin strokes under odd CTMs, in every format at the readers' 100 dpi.
+set(hairlines ${render_dir}/vector/hairlines.ps)
+foreach(format pdf svg eps)
+  sinew_skippable_test(render.vector.${format}.hairlines ${render_dir}/vector_roundtrip.sh $<TARGET_FILE:sinew>
+                       $<TARGET_FILE:sinew_common_psnr> ${format} ${hairlines} 100 30)
+endforeach()
+foreach(check resolution:50 gs:35)
+  string(REPLACE ":" ";" check ${check})
+  list(GET check 0 what)
+  list(GET check 1 min)
+  sinew_skippable_test(render.vector.structure.${what}.hairlines ${render_dir}/vector_structure.sh
+                       $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> ${what} ${hairlines} ${min})
+endforeach()
+# SVG strokes read back by librsvg at 100 dpi.
+foreach(stem strokes dashes clip)
+  sinew_skippable_test(render.vector.svg.100dpi.${stem} ${render_dir}/vector_roundtrip.sh $<TARGET_FILE:sinew>
+                       $<TARGET_FILE:sinew_common_psnr> svg ${render_dir}/golden/${stem}.ps 100 30)
+endforeach()
 sinew_skippable_test(render.vector.structure.reproducible ${render_dir}/vector_structure.sh
                      $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> reproducible
                      ${SINEW_CORPUS_DIR}/golfer.eps "golfer art+")
