@@ -14,6 +14,8 @@
 #include "cli/output.h"
 #include "interp/dict.h"
 #include "cli/executive.h"
+#include "cli/resources.h"
+#include "cli/test_runner.h"
 #include "interp/interpreter.h"
 #include "interp/scanner.h"
 #include "operators/eps.h"
@@ -150,6 +152,7 @@ void showPage(interp::Interpreter& I, cli::PageOutput& output, const graphics::P
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "test") return cli::runTestCommand(argc - 1, argv + 1);
   std::string error;
   auto parsed = cli::parseOptions(argc, argv, error);
   if (!parsed) {
@@ -177,6 +180,7 @@ int main(int argc, char** argv) {
   I.budgets.timeoutSeconds = opt.timeoutSeconds;
   for (const auto& f : opt.files)
     if (f != "-") I.filePolicy.allowRead(f);
+  for (const auto& folder : cli::resourceDirectories()) I.filePolicy.addResourceDirectory(folder);
 
   defineSwitches(I, opt);
   operators::setFontMessagesQuiet(I, opt.quiet);

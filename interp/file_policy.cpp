@@ -36,9 +36,30 @@ void FilePolicy::allowReadDirectory(const std::string& dir) {
   if (!c.empty()) directories_.push_back(c);
 }
 
+void FilePolicy::addResourceDirectory(const std::string& dir) {
+  std::string c = canonical(dir);
+  if (c.empty()) return;
+  directories_.push_back(c);
+  resourceDirectories_.push_back(c);
+}
+
 std::string FilePolicy::resolveForRead(const std::string& name, bool& refusedAsMissing) const {
   refusedAsMissing = false;
   if (!isPlainPath(name)) return {};
+  std::string path = resolveAsGiven(name, refusedAsMissing);
+  if (!path.empty() || name[0] == '/') return path;
+  for (const auto& d : resourceDirectories_) {
+    bool missing = false;
+    std::string found = resolveAsGiven(d + "/" + name, missing);
+    if (!found.empty()) {
+      refusedAsMissing = false;
+      return found;
+    }
+  }
+  return {};
+}
+
+std::string FilePolicy::resolveAsGiven(const std::string& name, bool& refusedAsMissing) const {
   // realpath follows every link, so a link cannot lead out of what is allowed.
   std::string c = canonical(name);
   if (c.empty()) {

@@ -17,6 +17,9 @@ class FilePolicy {
   // A file named on the command line (or otherwise granted by the embedding program).
   void allowRead(const std::string& path);
   void allowReadDirectory(const std::string& dir);
+  // sinew's own resources (the stroke library): readable, and searched for a relative name that
+  // names no readable file from the current folder, as Ghostscript searches its library path.
+  void addResourceDirectory(const std::string& dir);
 
   // Resolved paths, or empty if refused. `refusedAsMissing` tells the caller the file does not
   // exist: without SAFER that is undefinedfilename; under SAFER every refusal is
@@ -29,9 +32,12 @@ class FilePolicy {
   static bool isPlainPath(const std::string& name);
 
  private:
+  std::string resolveAsGiven(const std::string& name, bool& refusedAsMissing) const;
+
   bool safer_ = true;
   std::vector<std::string> files_;
   std::vector<std::string> directories_;
+  std::vector<std::string> resourceDirectories_;
 };
 
 }  // namespace sinew::interp

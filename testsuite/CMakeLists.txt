@@ -6,21 +6,22 @@ target_link_libraries(sinew_ink_difference PRIVATE sinew_raster sinew_imageio_ob
 add_executable(sinew_color_pixels tools/color_pixels.cpp)
 target_link_libraries(sinew_color_pixels PRIVATE sinew_raster sinew_imageio_objects)
 
-# The PostScript operator tests: each file of ops/ runs after harness.ps under sinew and, when
-# Ghostscript is installed, under gs too (which proves the expectations). The conformance test
-# compares sinew's text output with Ghostscript's, program by program.
+# The PostScript operator tests: each file of ops/ runs through `sinew test` (the runner users
+# have, on harness.ps) under sinew and, when Ghostscript is installed, under gs too, which proves
+# the expectations (--against gs fails where the two disagree). The conformance test compares
+# sinew's text output with Ghostscript's, program by program.
 find_program(GHOSTSCRIPT gs)
 
 file(GLOB SINEW_OPERATOR_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ops/*.ps)
 foreach(test_file IN LISTS SINEW_OPERATOR_TESTS)
   get_filename_component(family ${test_file} NAME_WE)
   add_test(NAME ops.${family}.sinew
-           COMMAND $<TARGET_FILE:sinew> -q -dNOSAFER harness.ps ops/${family}.ps
+           COMMAND $<TARGET_FILE:sinew> test -j1 ops/${family}.ps
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(ops.${family}.sinew PROPERTIES TIMEOUT 60)
   if(GHOSTSCRIPT)
     add_test(NAME ops.${family}.gs
-             COMMAND ${GHOSTSCRIPT} -q -dNODISPLAY -dBATCH -dNOPAUSE -dNOSAFER harness.ps ops/${family}.ps
+             COMMAND $<TARGET_FILE:sinew> test -j1 --against ${GHOSTSCRIPT} ops/${family}.ps
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     set_tests_properties(ops.${family}.gs PROPERTIES TIMEOUT 60)
   endif()

@@ -46,7 +46,7 @@ foreach(file IN LISTS ink_pages)
 endforeach()
 
 add_test(NAME skeletal.operators
-         COMMAND $<TARGET_FILE:sinew> -q -dNOSAFER harness.ps skeletal/operators.ps
+         COMMAND $<TARGET_FILE:sinew> test -j1 skeletal/operators.ps
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/testsuite)
 set_tests_properties(skeletal.operators PROPERTIES TIMEOUT 120)
 
