@@ -15,6 +15,7 @@ endif()
 add_test(NAME cli.executive_prompts
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/executive_test.sh $<TARGET_FILE:sinew>
                  ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+set_tests_properties(cli.executive_prompts PROPERTIES SKIP_RETURN_CODE 77)
 
 # The image module sits beside the executable in the build tree, where sinew looks first.
 set_target_properties(sinew_imageio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -62,3 +63,11 @@ add_test(NAME cli.test_runner
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_runner_check.py $<TARGET_FILE:sinew>
                  ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_runner)
 set_tests_properties(cli.test_runner PROPERTIES TIMEOUT 120)
+# The worked example of docs/testing.md passes, under Ghostscript too where it is installed.
+find_program(GHOSTSCRIPT gs)
+set(_against_gs)
+if(GHOSTSCRIPT)
+  set(_against_gs --against ${GHOSTSCRIPT})
+endif()
+add_test(NAME docs.testing_example COMMAND $<TARGET_FILE:sinew> test ${_against_gs} rounding_test.ps
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/docs/examples/testing)
