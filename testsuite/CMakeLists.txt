@@ -33,3 +33,12 @@ if(GHOSTSCRIPT)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/conformance)
   set_tests_properties(conformance PROPERTIES TIMEOUT 300)
 endif()
+
+# Every step of docs/tutorial.md is a runnable program that draws (under SAFER, in its ink).
+file(GLOB SINEW_TUTORIAL_STEPS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/examples/tutorial/*.ps)
+foreach(step IN LISTS SINEW_TUTORIAL_STEPS)
+  get_filename_component(name ${step} NAME_WE)
+  add_test(NAME docs.tutorial.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/renders_ink.sh $<TARGET_FILE:sinew>
+                   $<TARGET_FILE:sinew_color_pixels> ${step} 26 51 128)
+endforeach()
