@@ -10,6 +10,11 @@ test_packages=(ghostscript poppler-utils librsvg2-bin clang-14 libfuzzer-14-dev 
   # the producers of testsuite/producers (real-world PostScript, compared page by page with gs)
   groff enscript a2ps python3-cairo python3-matplotlib imagemagick texlive-latex-base
   texlive-pictures texlive-fonts-recommended lmodern fonts-dejavu-core fonts-noto-cjk)
+# The man page is written from the docs by a Python script (packaging/md2man.py).
+packages+=(python3)
+# cpack -G DEB (dpkg-shlibdeps) and the install tests: the .deb in a debootstrap chroot
+# (install.debian_package, skipped without debootstrap), the installed man page (install.layout).
+test_packages+=(dpkg-dev debootstrap curl file man-db)
 want=("${packages[@]}")
 if [ "${1:-}" = "--test" ]; then want+=("${test_packages[@]}"); fi
 missing=()
