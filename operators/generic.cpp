@@ -180,7 +180,7 @@ void opPutinterval(Interpreter& I) {
   if (index < 0 || index > dst.size || src.size > dst.size - index) throwError(ErrorCode::rangecheck);
   I.chargeWork(dst.type == Type::String ? src.size / 16 : src.size);
   if (dst.type == Type::String) {
-    std::memmove(stringData(dst) + index, stringData(src), src.size);
+    if (src.size > 0) std::memmove(stringData(dst) + index, stringData(src), src.size);
   } else {
     for (uint32_t i = 0; i < src.size; ++i) checkStoreVm(dst, arrayData(src)[i]);
     I.vm.noteChange(dst.array);
@@ -206,7 +206,7 @@ void opCopy(Interpreter& I) {
       checkWritable(dst);
       if (src.size > dst.size) throwError(ErrorCode::rangecheck);
       I.chargeWork(src.size / 16);
-      std::memmove(stringData(dst), stringData(src), src.size);
+      if (src.size > 0) std::memmove(stringData(dst), stringData(src), src.size);  // () has no data
       dst.size = src.size;
       break;
     }
