@@ -13,6 +13,11 @@ option(SINEW_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(SINEW_TSAN "Build with ThreadSanitizer (CI builds only the band renderer's tests)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Every library is also linked into the shared libsinew (api/) and the Python module, so all
+# code is position independent; without semantic interposition the compiler still inlines and
+# calls directly as it does for an executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 if(SINEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -55,6 +60,8 @@ add_subdirectory(vector)
 add_subdirectory(interp)
 add_subdirectory(operators)
 add_subdirectory(cli)
+add_subdirectory(api)
+add_subdirectory(python)
 add_subdirectory(testsuite)
 add_subdirectory(testsuite/security)
 add_subdirectory(testsuite/filters)

@@ -70,6 +70,11 @@ Interpreter::Interpreter() {
   stderrFile = std(stderr, "%stderr", false, true);
 }
 
+void Interpreter::writeNote(const std::string& line) {
+  err().write(line + "\n");
+  err().flush();
+}
+
 Interpreter::~Interpreter() {
   out().flush();
 }
@@ -425,6 +430,13 @@ std::chrono::steady_clock::time_point Interpreter::deadline() const {
                       std::chrono::duration<double>(budgets.timeoutSeconds));
 }
 
+void Interpreter::restartBudgets() {
+  start_ = std::chrono::steady_clock::now();
+  operations_ = 0;
+  nextCheck_ = kStepsBetweenChecks;
+  work_ = 0;
+}
+
 void Interpreter::exhaustBudget(ErrorCode code) {
   handleBudgetExhausted(code);
   throwError(code);  // the loop sees budgetExhausted() and ends the job
@@ -654,17 +666,20 @@ void Interpreter::handleBudgetExhausted(ErrorCode code) {
   exitStatus = 1;
 }
 
-void Interpreter::reportError(Stream& out) {
+Interpreter::ErrorReport Interpreter::describeError() {
   DictStore* e = dollarError.dict;
   auto get = [&](NameId k) -> Object {
     const Object* v = dictFindName(e, k);
     return v ? *v : Object();
   };
+  ErrorReport report;
+  Object name = get(names.errorname);
+  report.name = name.type == Type::Name ? std::string(vm.names.text(name.name)) : cvsText(*this, name);
   Object command = get(names.command);
   // A scanner error in a file being run: Ghostscript's report names no command but this.
-  std::string commandText =
-      command.type == Type::File ? "/----nostringval----" : syntaxForm(*this, command);
-  std::string text = "Error: " + syntaxText(*this, get(names.errorname)) + " in " + commandText;
+  report.command = command.type == Type::File ? "/----nostringval----" : syntaxForm(*this, command);
+  std::string& text = report.text;
+  text = "Error: " + syntaxText(*this, name) + " in " + report.command;
   Object info = get(names.errorinfo);
   if (info.type != Type::Null) text += "\nAdditional information: " + syntaxForm(*this, info);
   text += "\nOperand stack:\n";
@@ -672,19 +687,21 @@ void Interpreter::reportError(Stream& out) {
   if (ostack.isArrayLike()) {
     for (uint32_t i = 0; i < ostack.size; ++i) {
       const Object& o = ostack.array->elements[ostack.offset + i];
-      text += "   ";
+      std::string entry;
       if (o.type == Type::Dictionary) {
         // As gs_init.ps prints a dictionary: no sizes when it cannot be read.
-        text += "--dict:";
+        entry = "--dict:";
         if (o.dict->access < Access::ExecuteOnly)
-          text += std::to_string(o.dict->count) + "/" + std::to_string(o.dict->maxLength) +
-                  (o.dict->access != Access::Unlimited ? "(ro)" : "");
-        text += o.dict->global ? "(G)--" : "(L)--";
+          entry += std::to_string(o.dict->count) + "/" + std::to_string(o.dict->maxLength) +
+                   (o.dict->access != Access::Unlimited ? "(ro)" : "");
+        entry += o.dict->global ? "(G)--" : "(L)--";
       } else if (o.type == Type::String) {
-        text += syntaxForm(*this, o);
+        entry = syntaxForm(*this, o);
       } else {
-        text += cvsText(*this, o);
+        entry = cvsText(*this, o);
       }
+      text += "   " + entry;
+      report.operands.push_back(std::move(entry));
     }
   }
   text += "\nExecution stack:\n   %interp_exit   .runexec2   --nostringval--   --nostringval--\n";
@@ -695,6 +712,11 @@ void Interpreter::reportError(Stream& out) {
   while (!text.empty() && text.back() == ' ') text.pop_back();
   text += "\nCurrent allocation mode is ";
   text += vm.globalMode() ? "global\n" : "local\n";
+  return report;
+}
+
+void Interpreter::reportError(Stream& out) {
+  std::string text = describeError().text;
   out.write(text);
   out.flush();
 }

@@ -224,6 +224,14 @@ class Interpreter {
   // ---- Errors ------------------------------------------------------------------------------
   // Starts the error protocol for `code` with `command` as the offending object.
   void signalError(ErrorCode code, const Object& command);
+  // The error recorded in $error, as Ghostscript's report writes it.
+  struct ErrorReport {
+    std::string name;                   // "undefined" (no slash)
+    std::string command;                // "foo", "--add--"
+    std::vector<std::string> operands;  // bottom first
+    std::string text;                   // the whole report
+  };
+  ErrorReport describeError();
   // Writes Ghostscript's report of the error recorded in $error.
   void reportError(Stream& out);
 
@@ -231,6 +239,9 @@ class Interpreter {
   Object stdinFile, stdoutFile, stderrFile;
   FilePolicy filePolicy;
   Stream& out() { return *static_cast<FileStore*>(stdoutFile.external)->stream; }
+  // Standard error, where notes for the user go (font substitutions...), written at once.
+  Stream& err() { return *static_cast<FileStore*>(stderrFile.external)->stream; }
+  void writeNote(const std::string& line);  // a line on err(), flushed
   Object newFileObject(std::shared_ptr<Stream> stream, bool executable = false);
   // The file being executed nearest the top of the execution stack, or a null object.
   Object currentFile() const;
@@ -256,6 +267,9 @@ class Interpreter {
   int exitStatus = 0;
   void requestQuit(int status) { quitRequested = true; exitStatus = status; }
   uint64_t operationCount() const { return operations_; }
+  // The operation and time budgets count from now (an embedding program that runs many jobs in
+  // one interpreter gives each its own budgets; the command line's count from the start).
+  void restartBudgets();
   // Operators whose work grows with their operands (copying or scanning n objects, allocating
   // n elements) charge it here. The loop checks the budgets every 4096 steps, which heavy steps
   // would stretch to minutes; after about a million units the check comes at the next step.

@@ -154,7 +154,7 @@ Object findFont(Interpreter& I, const Object& key) {
   std::string loadedName = name;
   if (!path) {
     std::string substitute = fonts::substituteFontName(name);
-    if (!fc.quiet) std::fprintf(stderr, "%s\n", fonts::substitutionMessage(name, substitute).c_str());
+    if (!fc.quiet) I.writeNote(fonts::substitutionMessage(name, substitute));
     loadedName = substitute;
     path = fc.fontMap.findFontFile(substitute);
     if (!path) throwError(ErrorCode::invalidfont);

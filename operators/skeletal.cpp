@@ -415,10 +415,9 @@ void noteRecursionCut(Interpreter& I, const sk::Budget& budget, const std::strin
   auto& s = S(I);
   if (budget.recursionCutTo < 0 || s.toldOfRecursionCut) return;
   s.toldOfRecursionCut = true;
-  std::fprintf(stderr,
-               "sinew: the expansion of the recursive stroke /%s exceeds the budget; drawn %d "
-               "levels deep instead\n",
-               name.c_str(), budget.recursionCutTo);
+  I.writeNote("sinew: the expansion of the recursive stroke /" + name +
+              " exceeds the budget; drawn " + std::to_string(budget.recursionCutTo) +
+              " levels deep instead");
 }
 
 // The stroke name in effect: self inside a picture is the stroke being defined.

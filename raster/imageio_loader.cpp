@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 // Where to look, first found wins: next to the executable (the build tree puts the module beside
 // cli/sinew), the installed layout relative to the executable (bin/ -> lib/sinew/, so a moved
 // installation still works), next to the object holding this code (when sinew_raster is itself
-// a shared library), and last the installation directory fixed at build time.
+// a shared library) or in its sinew/ folder (libsinew.so in lib/, the module in lib/sinew/), and
+// last the installation directory fixed at build time.
 std::vector<fs::path> candidatePaths() {
   const fs::path name = SINEW_IMAGEIO_MODULE_NAME;
   std::vector<fs::path> paths;
@@ -42,6 +43,7 @@ std::vector<fs::path> candidatePaths() {
   if (dladdr(reinterpret_cast<void*>(&candidatePaths), &info) && info.dli_fname &&
       fs::path(info.dli_fname).is_absolute()) {
     add(fs::path(info.dli_fname).parent_path());
+    add(fs::path(info.dli_fname).parent_path() / "sinew");
   }
   add(SINEW_IMAGEIO_INSTALL_DIR);
   return paths;

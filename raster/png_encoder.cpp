@@ -53,8 +53,8 @@ void flushFile(png_structp png) {
   if (std::fflush(state->file) != 0) png_error(png, std::strerror(errno));
 }
 
-char kSoftwareKey[] = "Software";
-char kSoftwareValue[] = "sinew";
+const char kSoftwareKey[] = "Software";
+const char kSoftwareValue[] = "sinew";
 
 // Writes the signature and every chunk before the image data; false on a libpng error.
 bool writeHeader(PngEncoder::State& s) {
@@ -81,8 +81,9 @@ bool writeHeader(PngEncoder::State& s) {
   s.time.day = 1;
   png_set_tIME(s.png, s.info, &s.time);
   s.software.compression = PNG_TEXT_COMPRESSION_NONE;
-  s.software.key = kSoftwareKey;
-  s.software.text = kSoftwareValue;
+  // libpng's text fields are not const, but png_set_text only copies them.
+  s.software.key = const_cast<char*>(kSoftwareKey);
+  s.software.text = const_cast<char*>(kSoftwareValue);
   png_set_text(s.png, s.info, &s.software, 1);
   png_write_info(s.png, s.info);
   return true;

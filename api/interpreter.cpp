@@ -1,0 +1,264 @@
+// The library's Interpreter: one interp::Interpreter with every operator family, set up from
+// Options as the command line sets up its own (cli/main.cpp), its standard streams captured and
+// its pages handed to a PageOutput.
+#include <cstdio>
+#include <istream>
+#include <iterator>
+#include <stdexcept>
+
+#include "api/page_output.h"
+#include "interp/dict.h"
+#include "interp/interpreter.h"
+#include "interp/scanner.h"
+#include "operators/eps.h"
+#include "operators/font.h"
+#include "operators/graphics_state.h"
+#include "operators/operators.h"
+#include "sinew/sinew.h"
+
+namespace sinew {
+
+const char* version() { return "0.1.0"; }
+
+namespace {
+
+// Standard output or error of a session: handed to a handler, or gathered for the RunResult.
+class CaptureStream final : public interp::Stream {
+ public:
+  CaptureStream(const char* name, std::string& text, const TextHandler& handler)
+      : text_(text), handler_(handler) { name_ = name; }
+  bool canWrite() const override { return true; }
+  bool write(const uint8_t* data, size_t n) override {
+    std::string_view bytes(reinterpret_cast<const char*>(data), n);
+    if (handler_) handler_(bytes);
+    else text_.append(bytes);
+    return true;
+  }
+
+ private:
+  std::string& text_;
+  const TextHandler& handler_;
+};
+
+size_t memoryLimitBytes(double megabytes) {
+  const double bytes = megabytes * 1024 * 1024;
+  constexpr double kSaturated = 18446744073709549568.0;  // the largest double below 2^64
+  return bytes >= kSaturated || !(bytes > 0) ? SIZE_MAX : static_cast<size_t>(bytes);
+}
+
+// -d and -s switches in systemdict, and QUIET, as Ghostscript defines them.
+void defineSwitches(interp::Interpreter& I, const Options& o) {
+  auto define = [&](const std::string& name, const interp::Object& value) {
+    interp::dictPut(I.vm, I.systemdict.dict, I.vm.name(name), value);
+  };
+  interp::Vm::GlobalScope global(I.vm, true);
+  define("QUIET", interp::Object::makeBool(o.quiet));
+  for (const Definition& d : o.definitions) {
+    interp::Object value;
+    if (d.isString) value = I.vm.newString(d.value);
+    else if (d.value == "true" || d.value == "false") value = interp::Object::makeBool(d.value == "true");
+    else if (!interp::parseNumber(d.value, value)) value = I.vm.name(d.value);
+    define(d.name, value);
+  }
+}
+
+api::PageSettings pageSettings(const Options& o) {
+  return {o.firstPage, o.lastPage, o.threads, o.antialias, o.linearBlend, o.transparentBackground};
+}
+
+}  // namespace
+
+struct Interpreter::Impl {
+  Options options;
+  // Where pages go: made afresh for each run from these.
+  enum class Destination { Discard, Rasters, Files } destination = Destination::Discard;
+  PixelFormat format = PixelFormat::RGBA8;
+  RasterHandler rasterHandler;
+  std::string path, device;
+  TextHandler stdoutHandler, stderrHandler;
+
+  std::unique_ptr<interp::Interpreter> machine;  // the session, made on the first run
+  std::unique_ptr<api::PageOutput> output;       // of the run in progress
+  std::string stdoutText, stderrText;            // of the run in progress
+  int pagesShown = 0;
+
+  interp::Interpreter& session();
+  void showPage(const graphics::Page& page);
+  std::unique_ptr<api::PageOutput> makeOutput() const;
+  RunResult run(const std::function<interp::Object(interp::Interpreter&)>& program);
+};
+
+interp::Interpreter& Interpreter::Impl::session() {
+  if (machine) return *machine;
+  machine = std::make_unique<interp::Interpreter>();
+  interp::Interpreter& I = *machine;
+  operators::registerAllOperators(I);
+  I.filePolicy.setSafer(options.safer);
+  for (const std::string& p : options.readablePaths) {
+    if (!p.empty() && p.back() == '/') I.filePolicy.allowReadDirectory(p);
+    else I.filePolicy.allowRead(p);
+  }
+  I.vm.setMemoryLimit(memoryLimitBytes(options.budgets.maxMemoryMB));
+  I.budgets.maxOperations = options.budgets.maxOperations;
+  I.budgets.timeoutSeconds = options.budgets.timeoutSeconds;
+  I.stdinFile = I.newFileObject(std::make_shared<interp::MemoryStream>(std::vector<uint8_t>{}, "%stdin"));
+  I.stdoutFile = I.newFileObject(std::make_shared<CaptureStream>("%stdout", stdoutText, stdoutHandler));
+  I.stderrFile = I.newFileObject(std::make_shared<CaptureStream>("%stderr", stderrText, stderrHandler));
+  for (interp::Object* f : {&I.stdinFile, &I.stdoutFile, &I.stderrFile}) f->gc->global = true;
+  defineSwitches(I, options);
+  operators::setFontMessagesQuiet(I, options.quiet);
+  operators::setFontSearchPath(I, options.fontSearchPath);
+  operators::setSkeletalDraft(I, options.draft);
+  auto& g = operators::graphicsOf(I);
+  g.device.xResolution = options.xResolution;
+  g.device.yResolution = options.yResolution;
+  g.device.pageWidthPoints = options.pageWidthPoints;
+  g.device.pageHeightPoints = options.pageHeightPoints;
+  g.device.widthPixels = options.widthPixels;
+  g.device.heightPixels = options.heightPixels;
+  g.resetPage();
+  g.initGraphics();
+  g.pageSink = [this](const graphics::Page& page) { showPage(page); };
+  return I;
+}
+
+// As the command line: within the job's budgets, the deadline stops the renderer (the job ends
+// with timeout) and a page that needs more memory than is left is VMerror.
+void Interpreter::Impl::showPage(const graphics::Page& page) {
+  interp::Interpreter& I = *machine;
+  ++pagesShown;
+  size_t displayList = operators::graphicsOf(I).displayListBytes();
+  size_t available = I.vm.bytesAvailable();
+  api::RenderBudget budget{I.deadline(), available > displayList ? available - displayList : 0};
+  switch (output->pageShown(page, budget)) {
+    case api::PageOutcome::OutOfTime: I.exhaustBudget(interp::ErrorCode::timeout);
+    case api::PageOutcome::OutOfMemory: interp::throwError(interp::ErrorCode::VMerror);
+    case api::PageOutcome::Done: case api::PageOutcome::Failed: break;
+  }
+}
+
+std::unique_ptr<api::PageOutput> Interpreter::Impl::makeOutput() const {
+  api::PageSettings settings = pageSettings(options);
+  switch (destination) {
+    case Destination::Rasters: return api::PageOutput::toRasters(settings, format, rasterHandler);
+    case Destination::Files: {
+      std::string error;
+      auto made = api::PageOutput::toFiles(settings, path, device, error);
+      if (!made) throw std::invalid_argument(error);
+      return made;
+    }
+    case Destination::Discard: break;
+  }
+  return api::PageOutput::discarding(settings);
+}
+
+RunResult Interpreter::Impl::run(const std::function<interp::Object(interp::Interpreter&)>& program) {
+  output = makeOutput();
+  interp::Interpreter& I = session();
+  stdoutText.clear();
+  stderrText.clear();
+  pagesShown = 0;
+  I.restartBudgets();
+  interp::Object job = program(I);
+  job.setExecutable(true);
+  I.runJob(job);
+  I.out().flush();
+  RunResult result;
+  result.pages = pagesShown;
+  result.outputError = output->finish();
+  output.reset();
+  if (I.quitRequested) {
+    result.quit = true;
+    if (I.exitStatus != 0) {
+      interp::Interpreter::ErrorReport report = I.describeError();
+      result.error = Error{report.name, report.command, report.operands, report.text};
+    }
+    machine.reset();  // the session is over, as in Ghostscript; the next run starts another
+  }
+  result.output = std::move(stdoutText);
+  result.messages = std::move(stderrText);
+  return result;
+}
+
+Interpreter::Interpreter(Options options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = std::move(options);
+}
+Interpreter::~Interpreter() = default;
+Interpreter::Interpreter(Interpreter&&) noexcept = default;
+Interpreter& Interpreter::operator=(Interpreter&&) noexcept = default;
+
+const Options& Interpreter::options() const { return impl_->options; }
+
+void Interpreter::renderPagesTo(PixelFormat format, RasterHandler handler) {
+  impl_->destination = Impl::Destination::Rasters;
+  impl_->format = format;
+  impl_->rasterHandler = std::move(handler);
+}
+
+void Interpreter::writePagesTo(const std::string& path, const std::string& device) {
+  std::string error;
+  if (!api::PageOutput::toFiles(api::PageSettings{}, path, device, error)) throw std::invalid_argument(error);
+  impl_->destination = Impl::Destination::Files;
+  impl_->path = path;
+  impl_->device = device;
+}
+
+void Interpreter::discardPages() { impl_->destination = Impl::Destination::Discard; }
+
+void Interpreter::setPageRange(int first, int last) {
+  impl_->options.firstPage = first;
+  impl_->options.lastPage = last;
+}
+
+void Interpreter::streamOutputTo(TextHandler stdoutHandler, TextHandler stderrHandler) {
+  impl_->stdoutHandler = std::move(stdoutHandler);
+  impl_->stderrHandler = std::move(stderrHandler);
+}
+
+RunResult Interpreter::runFile(const std::string& path) {
+  return impl_->run([&](interp::Interpreter& I) {
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) {
+      // (path) errordict /undefinedfilename get exec: the error Ghostscript reports for a file
+      // of its command line it cannot open, with the path as the command.
+      interp::Object raise = I.vm.newArray(5);
+      auto& e = raise.array->elements;
+      e[0] = I.vm.newString(path);
+      e[1] = I.vm.name("errordict");
+      e[2] = I.vm.name("undefinedfilename");
+      e[3] = I.vm.name("get");
+      e[4] = I.vm.name("exec");
+      for (int i : {1, 3, 4}) e[i].setExecutable(true);
+      return raise;
+    }
+    I.filePolicy.allowRead(path);
+    return operators::programFromFile(I, f, path);
+  });
+}
+
+RunResult Interpreter::runString(std::string_view program) {
+  return impl_->run([&](interp::Interpreter& I) {
+    return I.newFileObject(std::make_shared<interp::MemoryStream>(
+        std::vector<uint8_t>(program.begin(), program.end()), "%string"));
+  });
+}
+
+RunResult Interpreter::runStream(std::istream& in, const std::string& name) {
+  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return impl_->run([&](interp::Interpreter& I) {
+    // Through a FILE of its own (fmemopen copies nothing back), so that EPS and DOS EPS files
+    // run as they do from disk.
+    FILE* f = fmemopen(nullptr, bytes.size() + 1, "w+b");
+    if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) {
+      if (f) std::fclose(f);
+      return I.newFileObject(std::make_shared<interp::MemoryStream>(
+          std::vector<uint8_t>(bytes.begin(), bytes.end()), name));
+    }
+    std::rewind(f);
+    return operators::programFromFile(I, f, name);
+  });
+}
+
+void Interpreter::reset() { impl_->machine.reset(); }
+
+}  // namespace sinew
