@@ -1,6 +1,10 @@
 # The Python bindings (docs/python.md): the package sinew in ${CMAKE_CURRENT_BINARY_DIR}, which
 # is importable from the build tree (PYTHONPATH=build/python), its extension _sinew linking
 # libsinew. Built with Debian's pybind11 against /usr/bin/python3.
+if(SINEW_SANITIZE OR SINEW_TSAN)
+  # An instrumented extension cannot be loaded into an uninstrumented python3.
+  return()
+endif()
 set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the bindings are built for")
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 CONFIG)
