@@ -77,10 +77,11 @@ struct Interpreter::Impl {
   std::string path, device;
   TextHandler stdoutHandler, stderrHandler;
 
-  std::unique_ptr<interp::Interpreter> machine;  // the session, made on the first run
-  std::unique_ptr<api::PageOutput> output;       // of the run in progress
-  std::string stdoutText, stderrText;            // of the run in progress
+  // Of the run in progress. Declared before the session, whose streams write into them.
+  std::string stdoutText, stderrText;
+  std::unique_ptr<api::PageOutput> output;
   int pagesShown = 0;
+  std::unique_ptr<interp::Interpreter> machine;  // the session, made on the first run
 
   interp::Interpreter& session();
   void showPage(const graphics::Page& page);

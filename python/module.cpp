@@ -44,7 +44,15 @@ py::array toArray(sinew::Raster& page) {
 py::dict run(sinew::Interpreter& interpreter, const std::string& kind, const py::object& source,
              const std::string& format) {
   std::vector<sinew::Raster> rasters;
-  if (!format.empty()) {
+  // The handler points into this call: whatever happens, it is gone when the call is.
+  struct Delivery {
+    sinew::Interpreter& interpreter;
+    bool rasters;
+    ~Delivery() {
+      if (rasters) interpreter.discardPages();
+    }
+  } delivery{interpreter, !format.empty()};
+  if (delivery.rasters) {
     interpreter.renderPagesTo(pixelFormat(format), [&](sinew::Raster page) { rasters.push_back(std::move(page)); });
   }
   sinew::RunResult r;
@@ -63,7 +71,6 @@ py::dict run(sinew::Interpreter& interpreter, const std::string& kind, const py:
       r = interpreter.runString(program);
     }
   }
-  if (!format.empty()) interpreter.discardPages();
   py::dict d;
   d["output"] = py::bytes(r.output);
   d["messages"] = py::bytes(r.messages);

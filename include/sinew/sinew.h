@@ -101,6 +101,7 @@ struct RunResult {
   bool ok() const { return !error && outputError.empty(); }
 };
 
+// Handlers are called on the thread running the job, in the middle of it: they must not throw.
 using RasterHandler = std::function<void(Raster page)>;
 using TextHandler = std::function<void(std::string_view text)>;
 

@@ -89,7 +89,8 @@ class Interpreter:
         self._native = _sinew.Interpreter(self._options)
         self._lock = threading.Lock()
 
-    def _run(self, source: Source, pixel_format: str = "", pages: Any = None) -> dict:
+    def _run(self, source: Source, pixel_format: str = "", pages: Any = None,
+             output: Optional[tuple[str, str]] = None) -> dict:
         if isinstance(source, (bytes, bytearray, memoryview)):
             kind, source = "stream", bytes(source)
         else:
@@ -98,10 +99,13 @@ class Interpreter:
         with self._lock:
             if wanted:  # only the pages from the first to the last asked for are rendered
                 self._native.set_page_range(min(wanted), max(wanted))
+            if output:
+                self._native.write_pages_to(*output)
             try:
                 result = self._native.run(kind, source, pixel_format)
             finally:
                 self._native.set_page_range(self._options.first_page, self._options.last_page)
+                self._native.discard_pages()
         return self._check(result)
 
     @staticmethod
@@ -140,13 +144,7 @@ class Interpreter:
               device: str = "") -> int:
         """Writes the pages as the command line's -o does (PNG, TIFF, JPEG, EXR, GIF, PDF, SVG, EPS;
         %d in the name numbers pages). Returns the number of pages shown."""
-        with self._lock:
-            self._native.write_pages_to(os.fspath(output_path), device)
-        try:
-            return self._run(source)["pages"]
-        finally:
-            with self._lock:
-                self._native.discard_pages()
+        return self._run(source, output=(os.fspath(output_path), device))["pages"]
 
     def reset(self) -> None:
         """Starts a fresh session."""
