@@ -1,5 +1,7 @@
 find_package(Freetype REQUIRED)
 find_package(Fontconfig REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HARFBUZZ_SUBSET REQUIRED IMPORTED_TARGET harfbuzz-subset)
 
 add_library(sinew_fonts
   cmap.cpp
@@ -8,16 +10,19 @@ add_library(sinew_fonts
   font_map.cpp
   fontmap_file.cpp
   freetype_outline.cpp
+  glyph_list.cpp
   glyph_placement.cpp
   memory_face.cpp
   sfnt.cpp
+  sfnt_subset.cpp
   system_fonts.cpp
   truetype_file.cpp
   type1_charstring.cpp
   type1_decrypt.cpp
+  type1_subset.cpp
 )
 sinew_headers(sinew_fonts PUBLIC fonts)
-target_link_libraries(sinew_fonts PUBLIC sinew_graphics PRIVATE Freetype::Freetype Fontconfig::Fontconfig)
+target_link_libraries(sinew_fonts PUBLIC sinew_graphics PRIVATE Freetype::Freetype Fontconfig::Fontconfig PkgConfig::HARFBUZZ_SUBSET)
 
 add_executable(sinew_fonts_tests
   tests/cff_face_test.cpp

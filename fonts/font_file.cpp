@@ -94,6 +94,7 @@ FontLoadResult FontFile::open(const std::string& path) {
                              std::istreambuf_iterator<char>());
   FontLoadResult result = fromMemory(std::move(bytes));
   if (!result.font) result.error += " (" + path + ")";
+  else std::const_pointer_cast<FontFile>(result.font)->path_ = path;
   return result;
 }
 

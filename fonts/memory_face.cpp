@@ -72,6 +72,7 @@ std::unique_ptr<MemoryFace> MemoryFace::open(std::vector<uint8_t> bytes, long fa
 
 unsigned MemoryFace::glyphCount() const { return static_cast<unsigned>(std::max<FT_Long>(handles_->face->num_glyphs, 0)); }
 size_t MemoryFace::programSize() const { return handles_->bytes.size(); }
+const std::vector<uint8_t>& MemoryFace::program() const { return handles_->bytes; }
 unsigned MemoryFace::unitsPerEm() const { return handles_->face->units_per_EM; }
 
 std::optional<Glyph> MemoryFace::loadUnscaled(unsigned glyphIndex) const {

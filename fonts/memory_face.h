@@ -35,6 +35,7 @@ class MemoryFace {
   Handles& handles() const { return *handles_; }
   uint64_t id() const { return id_; }
   size_t programSize() const;  // the bytes FreeType reads from
+  const std::vector<uint8_t>& program() const;
 
  private:
   explicit MemoryFace(std::unique_ptr<Handles> handles);
@@ -56,6 +57,8 @@ class SfntFace {
   unsigned unitsPerEm() const { return face_->unitsPerEm(); }
   uint64_t id() const { return face_->id(); }
   size_t programSize() const { return face_->programSize(); }
+  // The TrueType program, for writers that embed it.
+  const std::vector<uint8_t>& program() const { return face_->program(); }
 
   // The outline in glyph space (em = 1), unhinted, and the advance from hmtx. A glyph index out
   // of range gives glyph 0's outline, as Ghostscript draws .notdef for it.

@@ -1,6 +1,7 @@
 // The display list a page becomes: every painting operator appends device-space items here.
 // Strokes and text arrive already converted to filled outlines, so renderers (raster/, vector/)
-// only fill paths and draw images, each under a clip.
+// only fill paths and draw images, each under a clip; a glyph's fill also says which glyph of
+// which font it is, for writers that keep text as text.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "graphics/glyph_text.h"
 #include "graphics/path.h"
 
 namespace sinew::graphics {
@@ -32,6 +34,8 @@ struct FillItem {
   FillRule rule = FillRule::NonZero;
   Color color;
   ClipId clip = 0;
+  // Set when the fill is a glyph shown with a font a writer may embed (graphics/glyph_text.h).
+  std::shared_ptr<const GlyphText> text;
 };
 
 // A sampled image: samples are 8-bit, row-major, first row at image-space y = 0.

@@ -28,6 +28,7 @@ add_library(sinew_operators
   resource.cpp
   resource_forall.cpp
   show.cpp
+  show_text.cpp
   skeletal.cpp
   stack.cpp
   string.cpp

@@ -10,6 +10,7 @@
 #include "fonts/font_map.h"
 #include "fonts/memory_face.h"
 #include "graphics/geometry.h"
+#include "graphics/glyph_text.h"
 #include "interp/interpreter.h"
 
 namespace sinew::operators {
@@ -30,6 +31,8 @@ struct FontHandle {
   std::shared_ptr<const fonts::SfntFace> sfnt;  // Type42
   std::shared_ptr<const fonts::CffFace> cff;    // Cff
   bool loadedByFindfont = false;  // the font dictionary findfont built from a file
+  // What a writer may embed for the font's glyphs (operators/show_text.h), made at its first show.
+  std::shared_ptr<const graphics::FontProgram> textProgram;
   // The font program held outside VM, counted against the memory budget with the FID.
   size_t programBytes() const { return (sfnt ? sfnt->programSize() : 0) + (cff ? cff->programSize() : 0); }
 };
@@ -54,6 +57,10 @@ struct FontContext final : interp::Extension {
     std::shared_ptr<const fonts::FontFile> file;
   };
   std::unordered_map<const interp::DictStore*, FileFontPart> fileFontParts;
+  // The text programs (operators/show_text.h) of Type 1 fonts the program defined, by their
+  // CharStrings dictionary: the re-encoded copies dvips makes share one program. Not a root: a
+  // program is taken again only for a dictionary of its FontName and number of glyphs.
+  std::unordered_map<const interp::DictStore*, std::shared_ptr<const graphics::FontProgram>> type1TextPrograms;
   interp::Object fontDirectory, globalFontDirectory, standardEncoding;
   bool quiet = false;
   int showNesting = 0;  // shows inside BuildChar procedures

@@ -15,6 +15,7 @@
 #include "operators/font_internal.h"
 #include "operators/graphics_state.h"
 #include "operators/internal.h"
+#include "operators/show_text.h"
 
 namespace sinew::operators {
 
@@ -333,6 +334,19 @@ std::optional<GlyphOutline> currentOutline(Interpreter& I, ShowJob& job) {
   return outlineGlyph(I, *handle, glyph.font, glyphNameFor(I, job, static_cast<int>(glyph.code)));
 }
 
+// Fills the glyph, and says on the fill which glyph it is (operators/show_text.h) when it is
+// one fill on the page itself (not a pattern's tiles, not inside a skeletal stroke's capture).
+void paintGlyph(Interpreter& I, ShowJob& job, const GlyphOutline& glyph) {
+  auto& g = G(I);
+  const size_t itemsBefore = g.page.items.size();
+  g.fillPath(placeGlyph(I, job, glyph, true), graphics::FillRule::NonZero);
+  if (g.capture || g.page.items.size() != itemsBefore + 1 || currentGlyph(job).isCid) return;
+  Object name = glyphNameFor(I, job, static_cast<int>(currentGlyph(job).code));
+  std::optional<unsigned> index;
+  if (glyph.sfnt) index = glyph.glyphIndex;
+  recordGlyphText(I, {currentGlyph(job).font, name, index, glyphToDevice(I, job), glyph.advance.x});
+}
+
 // Runs glyphs until the job ends or needs PostScript to run.
 void runShow(Interpreter& I, Object jobObject) {
   auto& job = *static_cast<ShowJob*>(jobObject.external);
@@ -373,7 +387,7 @@ void runShow(Interpreter& I, Object jobObject) {
     if (job.mode == ShowMode::Charpath) {
       g.gs.path.append(placeGlyph(I, job, glyph, false));
     } else if (job.mode != ShowMode::Stringwidth) {
-      g.fillPath(placeGlyph(I, job, glyph, true), graphics::FillRule::NonZero);
+      paintGlyph(I, job, glyph);
     }
     advance(I, job, glyph.advance);
   }

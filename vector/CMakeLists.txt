@@ -8,6 +8,8 @@ add_library(sinew_vector
   eps_writer.cpp
   far_geometry.cpp
   number_format.cpp
+  pdf_fonts.cpp
+  pdf_text.cpp
   pdf_writer.cpp
   png_encoder.cpp
   single_page_writer.cpp
@@ -15,6 +17,6 @@ add_library(sinew_vector
   vector_writer.cpp
 )
 sinew_headers(sinew_vector PUBLIC vector)
-target_link_libraries(sinew_vector PUBLIC sinew_graphics sinew_files PRIVATE ZLIB::ZLIB)
+target_link_libraries(sinew_vector PUBLIC sinew_graphics sinew_files sinew_fonts PRIVATE ZLIB::ZLIB)
 
 add_subdirectory(tests)

@@ -44,6 +44,12 @@ class ContentStreamBuilder {
   // Closes any open clip level and hands over the stream.
   std::string finish();
 
+  // Switches to a clip and colour for what the caller appends itself (text, vector/pdf_text.h).
+  void useClipAndColor(graphics::ClipId clip, const graphics::Color& color) {
+    setClip(clip);
+    setColor(color);
+  }
+
   std::string& out() { return out_; }
   // The six numbers and the dialect's concatenation, e.g. "1 0 0 1 5 5 cm".
   void appendMatrix(const graphics::Matrix& m);

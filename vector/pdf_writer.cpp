@@ -7,6 +7,7 @@
 #include "vector/drawable.h"
 #include "vector/encoding.h"
 #include "vector/number_format.h"
+#include "vector/pdf_text.h"
 
 namespace sinew::vector {
 
@@ -77,32 +78,56 @@ void PdfWriter::writePage(const graphics::Page& page) {
   const int contentObject = reserveObject();
   const DrawableItems drawable(page);
   ContentStreamBuilder content(drawable, kPdfOperators);
+  PdfTextWriter text(content);
+  const PdfObjectSink sink = objectSink();
   std::string xobjects;
   int imageCount = 0;
   for (const graphics::DisplayItem& item : page.items) {
     if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
-      if (drawable.isDrawable(*fill)) content.fill(*fill);
+      if (!drawable.isDrawable(*fill)) continue;
+      if (std::optional<ShownGlyph> glyph = fill->text ? fonts_.show(*fill->text, sink) : std::nullopt) {
+        text.show(*fill, *glyph);
+        continue;
+      }
+      text.end();
+      content.fill(*fill);
       continue;
     }
     const auto& image = std::get<graphics::ImageItem>(item);
     if (!drawable.isDrawable(image)) continue;
+    text.end();
     const std::string name = "/Im" + std::to_string(++imageCount);
     xobjects += name + ' ' + reference(writeImage(image)) + ' ';
     content.beginImage(image, graphics::concat(unitSquareToSampleGrid(image), image.imageToDevice));
     content.out() += name + " Do\n";
     content.endImage();
   }
+  text.end();
   writeStreamObject(contentObject, "/Filter /FlateDecode ", deflate(content.finish()));
+  std::string fonts;
+  for (int font : text.fontsUsed()) fonts += "/F" + std::to_string(font) + ' ' + reference(font) + ' ';
 
   const PageSizePoints size = *pageSizePoints(page);
   std::string dictionary = "<< /Type /Page /Parent " + reference(kPagesObject) + " /MediaBox [0 0 " +
                            formatNumber(size.width, 4) + ' ' + formatNumber(size.height, 4) + "]";
   dictionary += " /Resources <<";
   if (!xobjects.empty()) dictionary += " /XObject << " + xobjects + ">>";
+  if (!fonts.empty()) dictionary += " /Font << " + fonts + ">>";
   dictionary += " >> /Contents " + reference(contentObject) + " >>\nendobj\n";
   beginObject(pageObject);
   file_.write(dictionary);
   pageObjects_.push_back(pageObject);
+}
+
+PdfObjectSink PdfWriter::objectSink() {
+  return {[this] { return reserveObject(); },
+          [this](int number, const std::string& dictionary) {
+            beginObject(number);
+            file_.write(dictionary + "\nendobj\n");
+          },
+          [this](int number, const std::string& entries, const std::string& data) {
+            writeStreamObject(number, entries, data);
+          }};
 }
 
 ErrorMessage PdfWriter::addPage(const graphics::Page& page) {
@@ -125,6 +150,12 @@ ErrorMessage PdfWriter::finish() {
   if (pageObjects_.empty()) {
     file_.abandon();
     return std::string("PDF writer: no pages to write");
+  }
+  try {
+    fonts_.writeAll(objectSink());
+  } catch (const std::exception& e) {
+    file_.abandon();
+    return std::string("PDF writer: ") + e.what();
   }
   std::string kids;
   for (size_t i = 0; i < pageObjects_.size(); ++i) {
