@@ -19,6 +19,7 @@ add_library(sinew_fonts
   truetype_file.cpp
   type1_charstring.cpp
   type1_decrypt.cpp
+  type1_pieces.cpp
   type1_subset.cpp
 )
 sinew_headers(sinew_fonts PUBLIC fonts)

@@ -87,6 +87,8 @@ FontFile::FontFile(std::unique_ptr<FreeTypeHandles> handles)
 
 FontFile::~FontFile() = default;
 
+const std::vector<uint8_t>& FontFile::program() const { return handles_->bytes; }
+
 FontLoadResult FontFile::open(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) return {nullptr, "cannot open " + path};
@@ -94,7 +96,6 @@ FontLoadResult FontFile::open(const std::string& path) {
                              std::istreambuf_iterator<char>());
   FontLoadResult result = fromMemory(std::move(bytes));
   if (!result.font) result.error += " (" + path + ")";
-  else std::const_pointer_cast<FontFile>(result.font)->path_ = path;
   return result;
 }
 

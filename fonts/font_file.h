@@ -68,8 +68,8 @@ class FontFile {
   // outline in most fonts), and an empty zero-width glyph if it lacks that too.
   Glyph loadGlyph(std::string_view name) const;
 
-  // The file open() read, empty for a font loaded from memory.
-  const std::string& path() const { return path_; }
+  // The font program as it was read (PFA or PFB bytes).
+  const std::vector<uint8_t>& program() const;
 
   // Distinct for every font loaded in this process, so caches can key on it.
   uint64_t id() const { return id_; }
@@ -87,7 +87,6 @@ class FontFile {
 
   std::unique_ptr<FreeTypeHandles> handles_;
   uint64_t id_;
-  std::string path_;
   FontInfo info_;
   std::array<std::string, 256> encoding_;
   std::vector<std::string> glyphNames_;

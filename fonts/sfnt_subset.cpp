@@ -50,15 +50,4 @@ std::optional<std::vector<uint8_t>> subsetSfnt(const std::vector<uint8_t>& sfnt,
   return bytes;
 }
 
-std::unordered_map<std::string, unsigned> sfntGlyphIndexesByName(const std::vector<uint8_t>& sfnt) {
-  HbPointer<hb_face_t> face = faceOf(sfnt);
-  std::unique_ptr<hb_font_t, void (*)(hb_font_t*)> font(hb_font_create(face.get()), hb_font_destroy);
-  std::unordered_map<std::string, unsigned> indexes;
-  const unsigned count = hb_face_get_glyph_count(face.get());
-  char name[128];
-  for (unsigned glyph = 0; glyph < count; ++glyph)
-    if (hb_font_get_glyph_name(font.get(), glyph, name, sizeof name) && name[0]) indexes.emplace(name, glyph);
-  return indexes;
-}
-
 }  // namespace sinew::fonts

@@ -6,16 +6,11 @@
 #include <cstdint>
 #include <optional>
 #include <set>
-#include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace sinew::fonts {
 
 // nullopt when HarfBuzz cannot read or subset the font.
 std::optional<std::vector<uint8_t>> subsetSfnt(const std::vector<uint8_t>& sfnt, const std::set<unsigned>& glyphs);
-
-// Glyph index by glyph name (from the post or CFF table); empty when the font names none.
-std::unordered_map<std::string, unsigned> sfntGlyphIndexesByName(const std::vector<uint8_t>& sfnt);
 
 }  // namespace sinew::fonts

@@ -7,7 +7,6 @@
 #include <map>
 #include <memory>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "graphics/geometry.h"
@@ -17,7 +16,7 @@ namespace sinew::graphics {
 // A font program a writer can embed. One object per font: writers key on its address.
 struct FontProgram {
   enum class Format {
-    Sfnt,   // `sfnt` holds a whole TrueType or OpenType (CFF) file; glyphs by index
+    Sfnt,   // `sfnt` holds a whole TrueType file; glyphs by index
     Type1,  // the `type1` pieces; glyphs by name
     None,   // nothing a writer can embed (`whyNotEmbeddable` says why): its glyphs stay outlines
   };
@@ -35,9 +34,6 @@ struct FontProgram {
   // reference by name instead of embedding.
   bool installedFont = false;
   std::vector<uint8_t> sfnt;
-  bool sfntIsCff = false;      // an OpenType font with a CFF table (else TrueType glyf)
-  // For an sfnt that stands in for a Type 1 file (same glyphs, found by name).
-  std::unordered_map<std::string, unsigned> sfntGlyphByName;
   Type1Pieces type1;
   // Glyph units to the em: 1000 for Type 1, unitsPerEm for an sfnt.
   double unitsPerEm = 1000;

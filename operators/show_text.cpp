@@ -1,10 +1,7 @@
 #include "operators/show_text.h"
 
-#include <filesystem>
-#include <fstream>
-
 #include "fonts/glyph_list.h"
-#include "fonts/sfnt_subset.h"
+#include "fonts/type1_pieces.h"
 #include "interp/dict.h"
 #include "operators/font_internal.h"
 #include "operators/graphics_state.h"
@@ -70,24 +67,9 @@ FontProgram embeddedType1Program(Interpreter& I, const Object& font) {
   return program;
 }
 
-// The sfnt of a file font: the OpenType (CFF) edition of a Type 1 file, which fonts-urw-base35
-// installs beside the .t1 files (../../opentype/urw-base35/<same name>.otf) with the same
-// glyphs; readers take it as FontFile3 where a Type 1 file would need a subsetter of its own.
-std::optional<std::vector<uint8_t>> openTypeEdition(const std::string& type1Path) {
-  namespace fs = std::filesystem;
-  if (type1Path.empty()) return std::nullopt;
-  fs::path t1(type1Path);
-  fs::path otf = t1.parent_path().parent_path().parent_path() / "opentype" / t1.parent_path().filename() /
-                 t1.filename().replace_extension(".otf");
-  std::ifstream file(otf, std::ios::binary);
-  if (!file) return std::nullopt;
-  return std::vector<uint8_t>((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-}
-
-FontProgram sfntProgram(std::vector<uint8_t> bytes, bool isCff, double unitsPerEm) {
+FontProgram sfntProgram(std::vector<uint8_t> bytes, double unitsPerEm) {
   FontProgram program;
   program.sfnt = std::move(bytes);
-  program.sfntIsCff = isCff;
   program.unitsPerEm = unitsPerEm;
   return program;
 }
@@ -99,18 +81,18 @@ FontProgram programFor(Interpreter& I, const Object& font, const FontHandle& han
       program = embeddedType1Program(I, font);
       break;
     case FontKind::File:
-      if (auto otf = openTypeEdition(handle.file->path())) {
-        program = sfntProgram(std::move(*otf), true, 1000);
-        program.sfntGlyphByName = fonts::sfntGlyphIndexesByName(program.sfnt);
-        readFontBBox(I, font, program);
+      if (auto pieces = fonts::type1PiecesOfFile(handle.file->program())) {
+        program.format = FontProgram::Format::Type1;
+        program.type1 = std::move(*pieces);
         program.installedFont = true;
+        readFontBBox(I, font, program);
       } else {
         program.format = FontProgram::Format::None;
-        program.whyNotEmbeddable = "no OpenType edition of its file beside it";
+        program.whyNotEmbeddable = "its file's private part could not be read";
       }
       break;
     case FontKind::Type42:
-      program = sfntProgram(handle.sfnt->program(), false, handle.sfnt->unitsPerEm());
+      program = sfntProgram(handle.sfnt->program(), handle.sfnt->unitsPerEm());
       break;
     default:
       program.format = FontProgram::Format::None;
@@ -153,10 +135,6 @@ void recordGlyphText(Interpreter& I, const PaintedGlyph& glyph) {
   std::string_view name = I.vm.names.text(glyph.glyphName.name);
   text->glyphName = name;
   text->glyphIndex = glyph.glyphIndex.value_or(0);
-  if (!glyph.glyphIndex) {
-    auto byName = text->font->sfntGlyphByName.find(text->glyphName);
-    if (byName != text->font->sfntGlyphByName.end()) text->glyphIndex = byName->second;
-  }
   text->unicode = fonts::unicodeOfGlyphName(name);
   const double scale = 1 / glyphSpaceToFontUnits(*handle, *text->font);
   text->glyphToDevice = graphics::concat(graphics::Matrix::scaling(scale, scale), glyph.glyphToDevice);

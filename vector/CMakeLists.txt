@@ -13,6 +13,7 @@ add_library(sinew_vector
   pdf_writer.cpp
   png_encoder.cpp
   single_page_writer.cpp
+  svg_text.cpp
   svg_writer.cpp
   vector_writer.cpp
 )

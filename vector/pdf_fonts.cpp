@@ -175,21 +175,16 @@ void PdfFonts::writeType0(const Font& font, const PdfObjectSink& sink) {
   const int fileObject = sink.reserve();
   const std::vector<uint8_t> subset = fonts::subsetSfnt(program.sfnt, glyphIndexes).value_or(program.sfnt);
   const std::string bytes(subset.begin(), subset.end());
-  sink.stream(fileObject, std::string(program.sfntIsCff ? "/Subtype /OpenType " : "/Length1 ") +
-                              (program.sfntIsCff ? "" : std::to_string(bytes.size()) + ' ') + "/Filter /FlateDecode ",
-              deflate(bytes));
+  sink.stream(fileObject, "/Length1 " + std::to_string(bytes.size()) + " /Filter /FlateDecode ", deflate(bytes));
   const int descriptorObject = sink.reserve();
-  sink.object(descriptorObject,
-              descriptor(font, name, (program.sfntIsCff ? " /FontFile3 " : " /FontFile2 ") + reference(fileObject)));
+  sink.object(descriptorObject, descriptor(font, name, " /FontFile2 " + reference(fileObject)));
   std::string widths;
   for (const auto& [code, glyph] : font.glyphs) widths += std::to_string(code) + " [" + number(glyph.width) + "] ";
   const int cidFontObject = sink.reserve();
-  sink.object(cidFontObject, std::string("<< /Type /Font /Subtype ") +
-                                 (program.sfntIsCff ? "/CIDFontType0" : "/CIDFontType2") + " /BaseFont " +
-                                 pdfName(name) +
+  sink.object(cidFontObject, "<< /Type /Font /Subtype /CIDFontType2 /BaseFont " + pdfName(name) +
                                  " /CIDSystemInfo << /Registry (Adobe) /Ordering (Identity) /Supplement 0 >>"
-                                 " /FontDescriptor " + reference(descriptorObject) + " /W [" + widths + "]" +
-                                 (program.sfntIsCff ? "" : " /CIDToGIDMap /Identity") + " >>");
+                                 " /FontDescriptor " + reference(descriptorObject) + " /W [" + widths +
+                                 "] /CIDToGIDMap /Identity >>");
   const int toUnicode = writeToUnicode(font, 2, sink);
   sink.object(font.object, "<< /Type /Font /Subtype /Type0 /BaseFont " + pdfName(name) +
                                " /Encoding /Identity-H /DescendantFonts [" + reference(cidFontObject) +

@@ -1,12 +1,13 @@
 // The fonts of a PDF file: every font program the pages' glyph fills name (graphics/glyph_text.h)
 // becomes one PDF font, written once at the end of the file and subset to the glyphs shown.
 //
-//  - TrueType (Type 42) and OpenType/CFF programs: a Type 0 font, Identity-H, two-byte codes that
-//    are the glyph indexes; the CIDFont's program a subset by hb-subset that keeps the indexes
-//    (FontFile2 for TrueType, FontFile3 /OpenType for CFF), CIDToGIDMap /Identity.
-//  - Type 1 programs the PostScript defined: a simple Type 1 font whose codes are given out in
-//    the order glyphs first appear (up to 256), with a Differences encoding, and a FontFile
-//    that fonts/type1_subset.h writes.
+//  - TrueType programs (Type 42): a Type 0 font, Identity-H, two-byte codes that are the glyph
+//    indexes; the CIDFontType2's FontFile2 a subset by hb-subset that keeps the indexes,
+//    CIDToGIDMap /Identity.
+//  - Type 1 programs (the PostScript's own, and installed files such as the standard 35): a
+//    simple Type 1 font whose codes are given out in the order glyphs first appear (up to 256;
+//    further glyphs stay outlines), with a Differences encoding, and a FontFile that
+//    fonts/type1_subset.h writes.
 // Widths come from the advances sinew used; every font has a /ToUnicode CMap from the glyphs'
 // characters. A glyph whose font cannot be embedded stays an outline; stderr says so once per font.
 #pragma once

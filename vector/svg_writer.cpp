@@ -9,6 +9,7 @@
 #include "vector/encoding.h"
 #include "vector/far_geometry.h"
 #include "vector/number_format.h"
+#include "vector/svg_text.h"
 #include "vector/png_encoder.h"
 
 namespace sinew::vector {
@@ -229,19 +230,25 @@ std::string svgDocument(const graphics::Page& page) {
   const DrawableItems drawable(page);
   appendClipDefinitions(out, drawable);
   ClipGroups groups(out);
+  SvgTextRun text;
   for (const graphics::DisplayItem& item : page.items) {
     if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
       if (!drawable.isDrawable(*fill)) continue;
-      groups.enter(drawable.clipChain(fill->clip));
-      out += "<path d=\"" + pathData(page, fill->path) + "\" fill=\"" + hexColor(fill->color) + "\" fill-rule=\"" +
-             ruleName(fill->rule) + "\"/>\n";
+      const std::string path = "<path d=\"" + pathData(page, fill->path) + "\" fill=\"" + hexColor(fill->color) +
+                               "\" fill-rule=\"" + ruleName(fill->rule) + "\"/>\n";
+      if (!fill->text || (text.open() && text.clip() != fill->clip)) text.end(out);
+      if (!text.open()) groups.enter(drawable.clipChain(fill->clip));
+      if (fill->text) text.add(*fill, path);
+      else out += path;
       continue;
     }
     const auto& image = std::get<graphics::ImageItem>(item);
     if (!drawable.isDrawable(image)) continue;
+    text.end(out);
     groups.enter(drawable.clipChain(image.clip));
     appendImage(out, image);
   }
+  text.end(out);
   groups.closeAll();
   out += "</svg>\n";
   return out;
