@@ -106,6 +106,7 @@ void printUsage() {
       "  --blend encoded|linear       blend edges in sRGB values (default) or linear light\n"
       "  --interactive                the interactive executive even when stdin is not a terminal\n"
       "  --draft                      draw skeletal strokes as their deformed reference rectangles\n"
+      "  --no-embed-standard-fonts    PDF: name the standard 35 fonts instead of embedding them\n"
       "  --fps N                      frame rate of an animated GIF, 1 to 50 (default 12)\n"
       "  --threads N                  rendering threads (default: all cores)\n"
       "  --max-memory MB, --max-ops N, --timeout S   resource budgets (defaults 2048 MB,\n"
@@ -152,6 +153,7 @@ std::optional<Options> parseOptions(int argc, char** argv, std::string& error) {
       else if (v == "encoded") o.linearBlend = false;
       else { error = "--blend takes encoded or linear"; return std::nullopt; }
     } else if (a == "--draft") o.draft = true;
+    else if (a == "--no-embed-standard-fonts") o.embedStandardFonts = false;
     else if (a == "--interactive") o.interactive = true;
     else if (a == "--fps") {
       // GIF delays are whole hundredths of a second, and players show delays under 2/100 s

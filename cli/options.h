@@ -22,6 +22,7 @@ struct Options {
   bool antialias = true;
   bool linearBlend = false;
   bool draft = false;
+  bool embedStandardFonts = true;  // PDF: embed the standard 35 (subset), or name them only
   int fps = 12;
   int threads = 0;
   // Safe defaults for untrusted documents: every job ends. A runaway loop runs about 2e9

@@ -86,7 +86,7 @@ class VectorOutput final : public PageOutput {
   std::string writePage(const graphics::Page& page, int pageNumber) override {
     if (vector::holdsManyPages(format_)) {
       if (!document_) {
-        document_ = vector::makeVectorWriter(format_);
+        document_ = vector::makeVectorWriter(format_, options_.embedStandardFonts);
         if (auto e = document_->open(options_.outputFile)) return *e;
       }
       if (auto e = document_->addPage(page)) return *e;

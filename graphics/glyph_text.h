@@ -33,6 +33,7 @@ struct FontProgram {
   // A font loaded from an installed file (the standard 35 and the like), which a writer may
   // reference by name instead of embedding.
   bool installedFont = false;
+  std::string standardName;  // an installed standard font's name a reader knows ("Times-Roman")
   std::vector<uint8_t> sfnt;
   Type1Pieces type1;
   // Glyph units to the em: 1000 for Type 1, unitsPerEm for an sfnt.

@@ -61,6 +61,8 @@ struct FontContext final : interp::Extension {
   // CharStrings dictionary: the re-encoded copies dvips makes share one program. Not a root: a
   // program is taken again only for a dictionary of its FontName and number of glyphs.
   std::unordered_map<const interp::DictStore*, std::shared_ptr<const graphics::FontProgram>> type1TextPrograms;
+  // The same for the fonts of a file (held in filesByPath, so the address stays the file's).
+  std::unordered_map<const fonts::FontFile*, std::shared_ptr<const graphics::FontProgram>> fileTextPrograms;
   interp::Object fontDirectory, globalFontDirectory, standardEncoding;
   bool quiet = false;
   int showNesting = 0;  // shows inside BuildChar procedures

@@ -86,6 +86,8 @@ FontProgram programFor(Interpreter& I, const Object& font, const FontHandle& han
         program.type1 = std::move(*pieces);
         program.installedFont = true;
         readFontBBox(I, font, program);
+        for (const fonts::StandardFont& standard : fonts::standardFonts())
+          if (standard.urwName == handle.file->info().fontName) program.standardName = standard.postScriptName;
       } else {
         program.format = FontProgram::Format::None;
         program.whyNotEmbeddable = "its file's private part could not be read";
@@ -98,7 +100,8 @@ FontProgram programFor(Interpreter& I, const Object& font, const FontHandle& han
       program.format = FontProgram::Format::None;
       program.whyNotEmbeddable = "its kind of font program is not embedded yet";
   }
-  program.postscriptName = fontNameOf(I, font);
+  // A file's font is named as the file names it: copies may have renamed their dictionary.
+  program.postscriptName = handle.kind == FontKind::File ? handle.file->info().fontName : fontNameOf(I, font);
   return program;
 }
 
@@ -107,8 +110,13 @@ double glyphSpaceToFontUnits(const FontHandle& handle, const FontProgram& progra
   return handle.kind == FontKind::Type42 ? program.unitsPerEm : 1;
 }
 
-// One program for the copies of a Type 1 font that share its CharStrings.
+// One program for the copies of a Type 1 font that share its CharStrings or its file.
 std::shared_ptr<const FontProgram> sharedProgramFor(Interpreter& I, const Object& font, const FontHandle& handle) {
+  if (handle.kind == FontKind::File) {
+    auto& program = fontsOf(I).fileTextPrograms[handle.file.get()];
+    if (!program) program = std::make_shared<const FontProgram>(programFor(I, font, handle));
+    return program;
+  }
   const Object* cs = handle.kind == FontKind::EmbeddedType1 ? fontEntry(I, font, "CharStrings") : nullptr;
   if (!cs || cs->type != Type::Dictionary) return std::make_shared<const FontProgram>(programFor(I, font, handle));
   auto& programs = fontsOf(I).type1TextPrograms;

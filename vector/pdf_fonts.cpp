@@ -203,7 +203,7 @@ void PdfFonts::writeType1(const Font& font, const PdfObjectSink& sink) {
     widths += number(glyph.width) + ' ';
     key += glyph.name + ',';
   }
-  std::string name = program.postscriptName;
+  std::string name = embedded || program.standardName.empty() ? program.postscriptName : program.standardName;
   std::string fileEntry;
   if (embedded) {
     name = subsetTag(name, key) + name;

@@ -37,9 +37,9 @@ std::optional<VectorFormat> formatFromDeviceName(std::string_view device) {
 
 bool holdsManyPages(VectorFormat format) { return format == VectorFormat::Pdf; }
 
-std::unique_ptr<VectorWriter> makeVectorWriter(VectorFormat format) {
+std::unique_ptr<VectorWriter> makeVectorWriter(VectorFormat format, bool embedStandardFonts) {
   switch (format) {
-    case VectorFormat::Pdf: return std::make_unique<PdfWriter>();
+    case VectorFormat::Pdf: return std::make_unique<PdfWriter>(embedStandardFonts);
     case VectorFormat::Svg: return std::make_unique<SvgWriter>();
     case VectorFormat::Eps: return std::make_unique<EpsWriter>();
   }

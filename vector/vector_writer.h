@@ -33,6 +33,7 @@ std::optional<VectorFormat> formatFromExtension(std::string_view path);
 // Ghostscript's device names: "pdfwrite", "svg", "eps2write" and the older "epswrite".
 std::optional<VectorFormat> formatFromDeviceName(std::string_view device);
 bool holdsManyPages(VectorFormat format);
-std::unique_ptr<VectorWriter> makeVectorWriter(VectorFormat format);
+// `embedStandardFonts` false: a PDF references the standard 35 fonts by name (vector/pdf_fonts.h).
+std::unique_ptr<VectorWriter> makeVectorWriter(VectorFormat format, bool embedStandardFonts = true);
 
 }  // namespace sinew::vector
