@@ -31,6 +31,7 @@ add_executable(sinew_fonts_tests
   tests/encodings_test.cpp
   tests/font_file_test.cpp
   tests/font_map_test.cpp
+  tests/font_subset_test.cpp
   tests/fontmap_file_test.cpp
   tests/fuzz_regressions_test.cpp
   tests/glyph_placement_test.cpp

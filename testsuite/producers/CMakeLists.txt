@@ -59,3 +59,14 @@ foreach(name IN LISTS producers_names)
   producers_test(metrics.${name} ${name} ${producers_dir}/metrics.sh $<TARGET_FILE:sinew> "${GHOSTSCRIPT}"
                  ${producers_corpus}/${name}.ps)
 endforeach()
+
+# Text stays text in sinew's PDF (issue 16): fonts embedded and subset, the words of gs pdfwrite's
+# PDF, and poppler's renders of the two PDFs alike to 35 dB at 100 dpi (latex-article 33: sinew
+# places glyphs at their exact positions, pdfwrite by the font's widths with TJ corrections).
+foreach(entry groff-ms:35 groff-man:35 latex-article:33 matplotlib-type42:35 pdftops-level2:35 ps2write:35)
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 name)
+  list(GET entry 1 min_db)
+  producers_test(text_as_text.${name} ${name} ${CMAKE_SOURCE_DIR}/testsuite/render/text_as_text.sh
+                 $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> ${producers_corpus}/${name}.ps ${min_db})
+endforeach()

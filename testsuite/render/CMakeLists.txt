@@ -131,3 +131,9 @@ sinew_skippable_test(render.bands.golden_images $<TARGET_FILE:sinew_render_bands
 # CID-keyed fonts as pdftops -level3 writes them, from a PDF made here with cairo (Noto CJK).
 sinew_skippable_test(render.producer.cid_fonts_pdftops ${render_dir}/cid_fonts_from_pdftops.sh
                      $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${SINEW_CORPUS_MIN_PSNR})
+
+# Text stays text in PDF (issue 16, text_as_text.sh): alphabet.ps against gs pdfwrite's PDF. Its
+# 50-point glyphs read back at 29 dB, not 35: pdfwrite places glyphs by the font's widths with
+# TJ corrections, sinew at the exact pen positions, a few hundredths of a point apart.
+sinew_skippable_test(render.text_as_text.alphabet ${render_dir}/text_as_text.sh $<TARGET_FILE:sinew>
+                     $<TARGET_FILE:sinew_common_psnr> ${SINEW_CORPUS_DIR}/alphabet.ps 28)

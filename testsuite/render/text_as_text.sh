@@ -9,6 +9,7 @@ shift 4
 for tool in gs qpdf pdffonts pdftotext pdftoppm; do
   if ! command -v $tool >/dev/null 2>&1; then echo "$tool not found: skipped"; exit 77; fi
 done
+if [ ! -f "$file" ]; then echo "$file not made (its producer is missing): skipped"; exit 77; fi
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/sinew-text.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 name=$(basename "$file")
