@@ -60,13 +60,19 @@ foreach(name IN LISTS producers_names)
                  ${producers_corpus}/${name}.ps)
 endforeach()
 
-# Text stays text in sinew's PDF (issue 16): fonts embedded and subset, the words of gs pdfwrite's
-# PDF, and poppler's renders of the two PDFs alike to 35 dB at 100 dpi (latex-article 33: sinew
-# places glyphs at their exact positions, pdfwrite by the font's widths with TJ corrections).
-foreach(entry groff-ms:35 groff-man:35 latex-article:33 matplotlib-type42:35 pdftops-level2:35 ps2write:35)
+# Text stays text in sinew's PDF (issue 16): fonts embedded and subset, 99% of the words of gs
+# pdfwrite's PDF, and poppler's renders of the two PDFs alike to 35 dB at 100 dpi. Below that:
+# latex-article 33 dB (sinew places glyphs at their exact positions, pdfwrite by the font's
+# widths with TJ corrections) and 96% of the words, matplotlib-type42 93%: in the maths,
+# pdftotext joins sub- and superscripts differently (xi2 / x 2), and gs maps TeX's unnamed math
+# glyphs (summationdisplay, integraldisplay) to their codes (X, Z), which sinew leaves unmapped.
+foreach(entry groff-ms:35:99 groff-man:35:99 latex-article:33:96 matplotlib-type42:35:93 pdftops-level2:35:99
+              ps2write:35:99)
   string(REPLACE ":" ";" entry ${entry})
   list(GET entry 0 name)
   list(GET entry 1 min_db)
+  list(GET entry 2 min_words)
   producers_test(text_as_text.${name} ${name} ${CMAKE_SOURCE_DIR}/testsuite/render/text_as_text.sh
-                 $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> ${producers_corpus}/${name}.ps ${min_db})
+                 $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_common_psnr> ${producers_corpus}/${name}.ps ${min_db}
+                 ${min_words})
 endforeach()

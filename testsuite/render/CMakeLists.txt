@@ -136,4 +136,4 @@ sinew_skippable_test(render.producer.cid_fonts_pdftops ${render_dir}/cid_fonts_f
 # 50-point glyphs read back at 29 dB, not 35: pdfwrite places glyphs by the font's widths with
 # TJ corrections, sinew at the exact pen positions, a few hundredths of a point apart.
 sinew_skippable_test(render.text_as_text.alphabet ${render_dir}/text_as_text.sh $<TARGET_FILE:sinew>
-                     $<TARGET_FILE:sinew_common_psnr> ${SINEW_CORPUS_DIR}/alphabet.ps 28)
+                     $<TARGET_FILE:sinew_common_psnr> ${SINEW_CORPUS_DIR}/alphabet.ps 28 99)

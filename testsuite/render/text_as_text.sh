@@ -1,11 +1,12 @@
 #!/bin/sh
-# text_as_text.sh SINEW PSNR FILE MIN-DB [SINEW-FLAGS...]
+# text_as_text.sh SINEW PSNR FILE MIN-DB MIN-WORDS% [SINEW-FLAGS...]
 # Writes FILE as PDF with sinew and with Ghostscript's pdfwrite and fails unless sinew's PDF
-# passes qpdf --check, pdffonts lists every font embedded and subset, pdftotext finds at least
-# 99% of the words it finds in gs's PDF, and pdftoppm renders the two alike at 100 dpi to MIN-DB
-# (issue 16: text stays text). Prints both file sizes. Exits 77 (skipped) without the tools.
-sinew=$1 psnr=$2 file=$3 min=$4
-shift 4
+# passes qpdf --check, pdffonts lists every font embedded, subset and mapped to Unicode,
+# pdftotext finds at least MIN-WORDS% of the words it finds in gs's PDF, and pdftoppm renders
+# the two alike at 100 dpi to MIN-DB (issue 16: text stays text). Prints both file sizes.
+# Exits 77 (skipped) without the tools.
+sinew=$1 psnr=$2 file=$3 min=$4 minWords=$5
+shift 5
 for tool in gs qpdf pdffonts pdftotext pdftoppm; do
   if ! command -v $tool >/dev/null 2>&1; then echo "$tool not found: skipped"; exit 77; fi
 done
@@ -32,6 +33,7 @@ found=${words% *} total=${words#* }
 pdftoppm -r 100 -png -singlefile "$tmp/sinew.pdf" "$tmp/sinew"
 pdftoppm -r 100 -png -singlefile "$tmp/gs.pdf" "$tmp/gs"
 value=$("$psnr" "$tmp/sinew.png" "$tmp/gs.png") || exit 1
-echo "$name: $found of $total words of gs's PDF; first page PSNR $value dB (needed $min);" \
+echo "$name: $found of $total words of gs's PDF (needed $minWords%); first page PSNR $value dB (needed $min);" \
      "size $(wc -c <"$tmp/sinew.pdf") bytes, gs $(wc -c <"$tmp/gs.pdf")"
-awk -v f="$found" -v t="$total" -v v="$value" -v m="$min" 'BEGIN { exit !(t > 0 && f >= 0.99 * t && v >= m) }'
+awk -v f="$found" -v t="$total" -v v="$value" -v m="$min" -v w="$minWords" \
+  'BEGIN { exit !(t > 0 && f * 100 >= w * t && v >= m) }'
