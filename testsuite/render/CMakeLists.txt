@@ -14,7 +14,11 @@ set(SINEW_CORPUS_DIR ${_sinew_default_corpus} CACHE PATH "Folder of the PostScri
 # tests are named render.known_failure.* and marked WILL_FAIL, so that reaching the bar shows up
 # as a failure that asks for the entry to be taken off this list.
 # None at present (text: docs/fonts.md; escher EPS read-back: vector/eps_writer.cpp).
-set(SINEW_KNOWN_BELOW_BAR)
+# PDF text (docs/vector-text.md) is placed at the exact pen position; the raster rounds each
+# glyph's origin to the pixel grid as gs's character cache does, so pages of large or many glyphs
+# read back 18-29 dB against sinew's own raster (and 29-40 dB against gs pdfwrite's PDF).
+set(SINEW_KNOWN_BELOW_BAR pdf.alphabet pdf.chess pdf.waterfal pdf.sample.fig4-assortment.page1
+    pdf.sample.higher-order.page1 pdf.sample.anchoring.page1)
 set(SINEW_CORPUS_MIN_PSNR 28)
 
 function(sinew_skippable_test name)
@@ -107,11 +111,19 @@ foreach(sample fig1-letter-s:1 fig4-assortment:1 fig5-joints:1 fig8-fish:1 highe
   list(GET sample 1 pages)
   foreach(page RANGE 1 ${pages})
     foreach(format pdf svg eps)
-      set(name render.vector.${format}.sample.${stem}.page${page})
+      list(FIND SINEW_KNOWN_BELOW_BAR ${format}.sample.${stem}.page${page} known)
+      if(known EQUAL -1)
+        set(name render.vector.${format}.sample.${stem}.page${page})
+      else()
+        set(name render.known_failure.vector.${format}.sample.${stem}.page${page})
+      endif()
       sinew_skippable_test(${name} ${render_dir}/vector_roundtrip.sh $<TARGET_FILE:sinew>
                            $<TARGET_FILE:sinew_common_psnr> ${format} samples/${stem}.ps 150 30
                            -dNOSAFER -dFirstPage=${page} -dLastPage=${page})
       set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      if(NOT known EQUAL -1)
+        set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+      endif()
     endforeach()
   endforeach()
 endforeach()
