@@ -4,9 +4,9 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libopenimageio-dev openimageio-tools libpng-dev zlib1g-dev libfreetype-dev libfontconfig-dev libjpeg62-turbo-dev fonts-urw-base35
-  libedit-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libedit-dev libgtest-dev libgmock-dev libbenchmark-dev libharfbuzz-dev
 )
-test_packages=(ghostscript poppler-utils librsvg2-bin clang-14 libfuzzer-14-dev libclang-rt-14-dev hyperfine
+test_packages=(ghostscript poppler-utils qpdf librsvg2-bin clang-14 libfuzzer-14-dev libclang-rt-14-dev hyperfine
   # the producers of testsuite/producers (real-world PostScript, compared page by page with gs)
   groff enscript a2ps python3-cairo python3-matplotlib imagemagick texlive-latex-base
   texlive-pictures texlive-fonts-recommended lmodern fonts-dejavu-core fonts-noto-cjk)
