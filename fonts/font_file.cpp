@@ -87,6 +87,8 @@ FontFile::FontFile(std::unique_ptr<FreeTypeHandles> handles)
 
 FontFile::~FontFile() = default;
 
+const std::vector<uint8_t>& FontFile::program() const { return handles_->bytes; }
+
 FontLoadResult FontFile::open(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) return {nullptr, "cannot open " + path};

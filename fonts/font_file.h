@@ -68,6 +68,9 @@ class FontFile {
   // outline in most fonts), and an empty zero-width glyph if it lacks that too.
   Glyph loadGlyph(std::string_view name) const;
 
+  // The font program as it was read (PFA or PFB bytes).
+  const std::vector<uint8_t>& program() const;
+
   // Distinct for every font loaded in this process, so caches can key on it.
   uint64_t id() const { return id_; }
 

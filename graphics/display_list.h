@@ -1,7 +1,8 @@
 // The display list a page becomes: every painting operator appends device-space items here.
 // Strokes and text arrive already converted to filled outlines, so renderers (raster/, vector/)
 // only fill paths and draw images, each under a clip. A fill that PostScript's `stroke` made may
-// also carry the stroke it came from, for vector output to write as a stroke.
+// also carry the stroke it came from, for vector output to write as a stroke; a glyph's fill also
+// says which glyph of which font it is, for writers that keep text as text.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "graphics/glyph_text.h"
 #include "graphics/path.h"
 #include "graphics/stroke.h"
 
@@ -45,6 +47,8 @@ struct FillItem {
   // Set when the fill is the outline of a PostScript stroke and the device keeps strokes
   // (vector output): the rasterizer fills `path`, vector writers stroke `stroke`.
   std::shared_ptr<const StrokeOrigin> stroke;
+  // Set when the fill is a glyph shown with a font a writer may embed (graphics/glyph_text.h).
+  std::shared_ptr<const GlyphText> text;
 };
 
 // A sampled image: samples are 8-bit, row-major, first row at image-space y = 0.

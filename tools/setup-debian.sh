@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libopenimageio-dev openimageio-tools libpng-dev zlib1g-dev libfreetype-dev libfontconfig-dev libjpeg62-turbo-dev fonts-urw-base35
-  libedit-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libedit-dev libgtest-dev libgmock-dev libbenchmark-dev libharfbuzz-dev
   # the Python bindings (python/)
   python3-dev pybind11-dev python3-numpy
 )

@@ -67,6 +67,16 @@ class ContentStreamBuilder {
   // True once a stroke set stroke adjustment (PDF pages then need the ExtGStates it names).
   bool usesStrokeAdjust() const { return usesStrokeAdjust_; }
 
+  // Switches to a clip and fill colour, in points, for what the caller appends itself (text,
+  // vector/pdf_text.h).
+  void useClipAndColor(graphics::ClipId clip, const graphics::Color& color) {
+    closeMatrixLevel();
+    setClip(clip);
+    setColor(color, false);
+  }
+  // Device pixels to points, as the page's paths are written.
+  const graphics::Matrix& deviceToPoints() const { return deviceToPoints_; }
+
   std::string& out() { return out_; }
 
  private:

@@ -7,6 +7,7 @@
 #include "vector/drawable.h"
 #include "vector/encoding.h"
 #include "vector/number_format.h"
+#include "vector/pdf_text.h"
 
 namespace sinew::vector {
 
@@ -136,14 +137,23 @@ void PdfWriter::writePage(const graphics::Page& page) {
   const int contentObject = reserveObject();
   const DrawableItems drawable(page);
   ContentStreamBuilder content(drawable, kPdfOperators);
+  PdfTextWriter text(content);
+  const PdfObjectSink sink = objectSink();
   std::string xobjects;
   for (const graphics::DisplayItem& item : page.items) {
     if (const auto* fill = std::get_if<graphics::FillItem>(&item)) {
-      if (drawable.isDrawable(*fill)) content.paint(*fill);
+      if (!drawable.isDrawable(*fill)) continue;
+      if (std::optional<ShownGlyph> glyph = fill->text ? fonts_.show(*fill->text, sink) : std::nullopt) {
+        text.show(*fill, *glyph);
+        continue;
+      }
+      text.end();
+      content.paint(*fill);
       continue;
     }
     const auto& image = std::get<graphics::ImageItem>(item);
     if (!drawable.isDrawable(image)) continue;
+    text.end();
     const int object = imageObject(image);
     const std::string name = "/Im" + std::to_string(object);
     if (xobjects.find(name + ' ') == std::string::npos) xobjects += name + ' ' + reference(object) + ' ';
@@ -151,8 +161,11 @@ void PdfWriter::writePage(const graphics::Page& page) {
     content.out() += name + " Do\n";
     content.endImage();
   }
+  text.end();
   const bool strokeAdjust = content.usesStrokeAdjust();
   writeStreamObject(contentObject, "/Filter /FlateDecode ", deflate(content.finish()));
+  std::string fonts;
+  for (int font : text.fontsUsed()) fonts += "/F" + std::to_string(font) + ' ' + reference(font) + ' ';
 
   const PageSizePoints size = *pageSizePoints(page);
   std::string dictionary = "<< /Type /Page /Parent " + reference(kPagesObject) + " /MediaBox [0 0 " +
@@ -160,9 +173,18 @@ void PdfWriter::writePage(const graphics::Page& page) {
   dictionary += " /Resources <<";
   if (!xobjects.empty()) dictionary += " /XObject << " + xobjects + ">>";
   if (strokeAdjust) dictionary += strokeAdjustResources();
+  if (!fonts.empty()) dictionary += " /Font << " + fonts + ">>";
   dictionary += " >> /Contents " + reference(contentObject) + " >>";
   addObject(pageObject, std::move(dictionary));
   pageObjects_.push_back(pageObject);
+}
+
+PdfObjectSink PdfWriter::objectSink() {
+  return {[this] { return reserveObject(); },
+          [this](int number, const std::string& dictionary) { addObject(number, dictionary); },
+          [this](int number, const std::string& entries, const std::string& data) {
+            writeStreamObject(number, entries, data);
+          }};
 }
 
 ErrorMessage PdfWriter::addPage(const graphics::Page& page) {
@@ -242,6 +264,12 @@ ErrorMessage PdfWriter::finish() {
   if (pageObjects_.empty()) {
     file_.abandon();
     return std::string("PDF writer: no pages to write");
+  }
+  try {
+    fonts_.writeAll(objectSink());
+  } catch (const std::exception& e) {
+    file_.abandon();
+    return std::string("PDF writer: ") + e.what();
   }
   std::string kids;
   for (size_t i = 0; i < pageObjects_.size(); ++i) {

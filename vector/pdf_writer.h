@@ -8,6 +8,8 @@
 // any page) is one XObject, and the stroke-adjustment ExtGState is made on first use.
 // Pages are in points: content_stream.h. The /ID is a hash of the file's contents, and dates are
 // written only when the caller gives one (SOURCE_DATE_EPOCH), so the same pages give the same bytes.
+// Glyph fills of embeddable fonts are text, with fonts written once at the end
+// (vector/pdf_fonts.h, vector/pdf_text.h).
 #pragma once
 
 #include <cstdint>
@@ -15,12 +17,15 @@
 #include <unordered_map>
 #include <vector>
 
+#include "vector/pdf_fonts.h"
 #include "vector/vector_writer.h"
 
 namespace sinew::vector {
 
 class PdfWriter final : public VectorWriter {
  public:
+  // `embedStandardFonts` false references the standard 35 by name (vector/pdf_fonts.h).
+  explicit PdfWriter(bool embedStandardFonts = true) : fonts_(embedStandardFonts) {}
   void setDocumentInfo(const DocumentInfo& info) override { info_ = info; }
   ErrorMessage open(const std::string& path) override;
   ErrorMessage addPage(const graphics::Page& page) override;
@@ -47,6 +52,7 @@ class PdfWriter final : public VectorWriter {
   void writeObjectStreams();
   std::string informationDictionary() const;
   void writeCrossReferenceStream(int infoObject);
+  PdfObjectSink objectSink();
 
   AtomicFile file_;
   DocumentInfo info_;
@@ -56,6 +62,7 @@ class PdfWriter final : public VectorWriter {
   std::unordered_map<std::string, int> images_;  // dictionary entries + compressed data -> object
   int strokeAdjustOn_ = 0;  // the ExtGState object, once made
   uint64_t contentHash_[2] = {};  // two FNV-1a hashes of every byte written, for the /ID
+  PdfFonts fonts_;
 };
 
 }  // namespace sinew::vector

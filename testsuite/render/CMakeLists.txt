@@ -16,7 +16,11 @@ set(SINEW_CORPUS_DIR ${_sinew_default_corpus} CACHE PATH "Folder of the PostScri
 # pdf.golfer: PDF keeps strokes as strokes (issue 16), and poppler stroke-adjusts golfer's 0.2 pt
 # speed lines to whole dark pixels where sinew's raster antialiases them at its one-pixel minimum
 # (29 dB; Ghostscript's pdfwrite PDF of the page reads back at 26 dB against the same raster).
-set(SINEW_KNOWN_BELOW_BAR pdf.golfer)
+# PDF text (docs/vector-text.md) is placed at the exact pen position; the raster rounds each
+# glyph's origin to the pixel grid as gs's character cache does, so pages of large or many glyphs
+# read back 18-29 dB against sinew's own raster (and 29-40 dB against gs pdfwrite's PDF).
+set(SINEW_KNOWN_BELOW_BAR pdf.golfer pdf.alphabet pdf.chess pdf.waterfal pdf.sample.fig4-assortment.page1
+    pdf.sample.higher-order.page1 pdf.sample.anchoring.page1)
 set(SINEW_CORPUS_MIN_PSNR 28)
 
 function(sinew_skippable_test name)
@@ -109,11 +113,19 @@ foreach(sample fig1-letter-s:1 fig4-assortment:1 fig5-joints:1 fig8-fish:1 highe
   list(GET sample 1 pages)
   foreach(page RANGE 1 ${pages})
     foreach(format pdf svg eps)
-      set(name render.vector.${format}.sample.${stem}.page${page})
+      list(FIND SINEW_KNOWN_BELOW_BAR ${format}.sample.${stem}.page${page} known)
+      if(known EQUAL -1)
+        set(name render.vector.${format}.sample.${stem}.page${page})
+      else()
+        set(name render.known_failure.vector.${format}.sample.${stem}.page${page})
+      endif()
       sinew_skippable_test(${name} ${render_dir}/vector_roundtrip.sh $<TARGET_FILE:sinew>
                            $<TARGET_FILE:sinew_common_psnr> ${format} samples/${stem}.ps 150 30
                            -dNOSAFER -dFirstPage=${page} -dLastPage=${page})
       set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      if(NOT known EQUAL -1)
+        set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+      endif()
     endforeach()
   endforeach()
 endforeach()
@@ -179,3 +191,9 @@ sinew_skippable_test(render.bands.golden_images $<TARGET_FILE:sinew_render_bands
 # CID-keyed fonts as pdftops -level3 writes them, from a PDF made here with cairo (Noto CJK).
 sinew_skippable_test(render.producer.cid_fonts_pdftops ${render_dir}/cid_fonts_from_pdftops.sh
                      $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_psnr> "${GHOSTSCRIPT}" ${SINEW_CORPUS_MIN_PSNR})
+
+# Text stays text in PDF (issue 16, text_as_text.sh): alphabet.ps against gs pdfwrite's PDF. Its
+# 50-point glyphs read back at 29 dB, not 35: pdfwrite places glyphs by the font's widths with
+# TJ corrections, sinew at the exact pen positions, a few hundredths of a point apart.
+sinew_skippable_test(render.text_as_text.alphabet ${render_dir}/text_as_text.sh $<TARGET_FILE:sinew>
+                     $<TARGET_FILE:sinew_common_psnr> ${SINEW_CORPUS_DIR}/alphabet.ps 28 99)
