@@ -28,7 +28,7 @@ constexpr int kColorDecimals = 3;
 }  // namespace
 
 ContentStreamBuilder::ContentStreamBuilder(const DrawableItems& drawable, const OperatorDialect& ops)
-    : drawable_(drawable), page_(drawable.page()), ops_(ops), deviceToPoints_(deviceToPoints(page_)) {}
+    : drawable_(drawable), page_(drawable.page()), ops_(ops), deviceToPoints_(vector::deviceToPoints(page_)) {}
 
 void ContentStreamBuilder::appendMatrix(const graphics::Matrix& m) {
   out_ += ops_.matrixOpen;

@@ -297,8 +297,7 @@ std::string svgDocument(const graphics::Page& page) {
         continue;
       }
       const std::string path = "<path d=\"" + pathData(page, fill->path) + "\" fill=\"" + hexColor(fill->color) +
-                               "\" fill-rule=\"" + ruleName(fill->rule) + "\"/>
-";
+                               "\" fill-rule=\"" + ruleName(fill->rule) + "\"/>\n";
       if (fill->text) text.add(*fill, path);
       else out += path;
       continue;
