@@ -1,4 +1,4 @@
-add_executable(sinew executive.cpp main.cpp options.cpp output.cpp)
+add_executable(sinew bounding_box.cpp executive.cpp main.cpp options.cpp output.cpp)
 target_link_libraries(sinew PRIVATE sinew_operators sinew_raster sinew_vector)
 sinew_headers(sinew PRIVATE cli)
 # Line editing and history for the interactive executive.
@@ -31,3 +31,5 @@ set_tests_properties(cli.font_search PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli.eps_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/eps_test.sh $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_psnr>)
 add_test(NAME cli.eps_fit_page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/eps_fit_test.sh $<TARGET_FILE:sinew> $<TARGET_FILE:sinew_psnr>)
 set_tests_properties(cli.eps_fit_page PROPERTIES TIMEOUT 300)
+add_test(NAME cli.gs_command_line COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gs_command_line_test.sh $<TARGET_FILE:sinew>)
+set_tests_properties(cli.gs_command_line PROPERTIES SKIP_RETURN_CODE 77)

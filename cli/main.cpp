@@ -2,6 +2,7 @@
 // The command line is the contract in ../shared/spec/command-line.md (docs/command-line.md).
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "cli/executive.h"
 #include "interp/interpreter.h"
 #include "interp/scanner.h"
+#include "interp/stream.h"
 #include "operators/eps.h"
 #include "operators/font.h"
 #include "operators/graphics_state.h"
@@ -101,8 +103,15 @@ void configureDevice(operators::GraphicsContext& g, const cli::Options& o) {
   g.device.pageHeightPoints = o.pageHeightPoints;
   g.device.widthPixels = o.widthPixels;
   g.device.heightPixels = o.heightPixels;
+  // gs's bbox device measures at 4000 dpi unless told otherwise; -dDownScaleFactor renders at
+  // the resolution the file will have (sinew's antialiasing is what gs's downscaling gives).
+  if (o.device == "bbox" && !o.resolutionGiven) g.device.xResolution = g.device.yResolution = 4000;
+  g.device.xResolution /= o.downScaleFactor;
+  g.device.yResolution /= o.downScaleFactor;
+  g.fixedMedia = o.fixedMedia;
   double box[4];
-  if (o.epsCrop && !o.files.empty() && o.files[0] != "-" && readBoundingBox(o.files[0], box)) {
+  std::vector<std::string> files = cli::inputFiles(o);
+  if (o.epsCrop && !files.empty() && readBoundingBox(files[0], box)) {
     g.device.pageWidthPoints = box[2] - box[0];
     g.device.pageHeightPoints = box[3] - box[1];
     g.device.originOffset = {-box[0], -box[1]};
@@ -133,6 +142,68 @@ void defineSwitches(interp::Interpreter& I, const cli::Options& o) {
   }
 }
 
+// -- FILE ARGS: ARGUMENTS in userdict, an array of strings, as gs defines it.
+void defineArguments(interp::Interpreter& I, const std::vector<std::string>& arguments) {
+  interp::Object array = I.vm.newArray(arguments.size());
+  for (size_t i = 0; i < arguments.size(); ++i) array.array->elements[i] = I.vm.newString(arguments[i]);
+  interp::dictPut(I.vm, I.userdict.dict, I.vm.name("ARGUMENTS"), array);
+}
+
+// The file policy of the command line: SAFER reads the files named, -I folders and the
+// --permit-file- paths.
+void configureFilePolicy(interp::FilePolicy& policy, const cli::Options& o) {
+  policy.setSafer(o.safer);
+  for (const auto& f : cli::inputFiles(o)) policy.allowRead(f);
+  for (const auto& d : o.librarySearchPath) policy.addSearchDirectory(d);
+  for (const auto& p : o.permitRead) {
+    if (p.back() == '/') policy.allowReadDirectory(p);
+    else policy.allowRead(p);
+  }
+  for (const auto& p : o.permitWrite) policy.allowWrite(p);
+}
+
+// The program's own output (print, =) to standard error: -sstdout=%stderr, and whenever the
+// pages go to standard output.
+void sendProgramOutputToStderr(interp::Interpreter& I) {
+  static_cast<interp::FileStore*>(I.stdoutFile.external)->stream =
+      std::make_shared<interp::StdioStream>(stderr, "%stdout", false, true, false);
+}
+
+// Runs one file of the command line; false when the run must end (an error, a file refused),
+// with `status` set to 2 where it is a command-line failure.
+bool runFile(interp::Interpreter& I, const cli::Options& opt, const std::string& name, int& status) {
+  interp::Object program;
+  if (name == "-") {
+    program = I.stdinFile;
+  } else {
+    FILE* f = std::fopen(name.c_str(), "rb");
+    if (!f) {
+      std::fprintf(stderr, "sinew: cannot open %s: %s\n", name.c_str(), std::strerror(errno));
+      status = 2;
+      return false;
+    }
+    if (isPdfFile(name)) {
+      std::fclose(f);
+      std::fprintf(stderr, "sinew: %s: PDF files are not supported (sinew reads PostScript and EPS)\n", name.c_str());
+      status = 2;
+      return false;
+    }
+    double box[4];
+    if (opt.epsFitPage && readEpsBoundingBox(name, box)) fitBoxToPage(operators::graphicsOf(I), box);
+    program = operators::programFromFile(I, f, name);
+  }
+  program.setExecutable(true);
+  return I.runJob(program);
+}
+
+// Standard output failed (closed by the reader, a full disk): one line, and status 2.
+bool standardOutputFailed() {
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return false;
+  std::fprintf(stderr, "sinew: cannot write standard output: %s\n",
+               errno != 0 ? std::strerror(errno) : "write error");
+  return true;
+}
+
 // Renders or writes a page within the job's budgets: the time budget's deadline stops the
 // renderer (the job then ends with timeout, as when the loop finds it spent), and a page whose
 // rendering needs more memory than the budget has left is VMerror.
@@ -159,6 +230,9 @@ int main(int argc, char** argv) {
   cli::Options opt = *parsed;
   if (opt.help) { cli::printUsage(); return 0; }
   if (opt.version) { std::puts("sinew 0.1.0"); return 0; }
+  for (const auto& warning : opt.warnings) std::fprintf(stderr, "sinew: warning: %s\n", warning.c_str());
+  // A reader that goes away (| head) is a write error reported once, not a silent death.
+  std::signal(SIGPIPE, SIG_IGN);
 
   auto output = cli::PageOutput::create(opt, error);
   if (!output) {
@@ -171,14 +245,14 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOFBF, 1 << 16);
   interp::Interpreter I;
   operators::registerAllOperators(I);
-  I.filePolicy.setSafer(opt.safer);
+  if (opt.programOutputToStderr) sendProgramOutputToStderr(I);
+  configureFilePolicy(I.filePolicy, opt);
   I.vm.setMemoryLimit(cli::memoryLimitBytes(opt));
   I.budgets.maxOperations = opt.maxOperations;
   I.budgets.timeoutSeconds = opt.timeoutSeconds;
-  for (const auto& f : opt.files)
-    if (f != "-") I.filePolicy.allowRead(f);
 
   defineSwitches(I, opt);
+  if (!opt.arguments.empty()) defineArguments(I, opt.arguments);
   operators::setFontMessagesQuiet(I, opt.quiet);
   operators::setFontSearchPath(I, opt.fontSearchPath);
   operators::setSkeletalDraft(I, opt.draft);
@@ -187,39 +261,21 @@ int main(int argc, char** argv) {
   configureDevice(graphics, opt);
   graphics.pageSink = [&](const graphics::Page& page) { showPage(I, *output, page); };
 
-  if (opt.files.empty() && (opt.interactive || isatty(STDIN_FILENO))) {
-    int status = cli::runExecutive(I, {opt.quiet, isatty(STDIN_FILENO) != 0});
-    std::string writeError = output->finish();
-    if (!writeError.empty()) {
-      std::fprintf(stderr, "sinew: %s\n", writeError.c_str());
-      return 2;
-    }
-    return status;
-  }
-  if (opt.files.empty()) opt.files.push_back("-");
-  bool refused = false;  // a file of a kind sinew does not read ends the run, with status 2
-  for (const auto& name : opt.files) {
-    interp::Object program;
-    if (name == "-") {
-      program = I.stdinFile;
-    } else {
-      FILE* f = std::fopen(name.c_str(), "rb");
-      if (!f) {
-        std::fprintf(stderr, "sinew: cannot open %s: %s\n", name.c_str(), std::strerror(errno));
-        return 2;
-      }
-      if (isPdfFile(name)) {
-        std::fclose(f);
-        std::fprintf(stderr, "sinew: %s: PDF files are not supported (sinew reads PostScript and EPS)\n", name.c_str());
-        refused = true;
+  int status = 0;
+  if (opt.inputs.empty() && (opt.interactive || isatty(STDIN_FILENO))) {
+    status = cli::runExecutive(I, {opt.quiet, isatty(STDIN_FILENO) != 0});
+  } else {
+    if (opt.inputs.empty()) opt.inputs.push_back({cli::Input::Kind::File, "-"});
+    for (const auto& input : opt.inputs) {
+      if (input.kind == cli::Input::Kind::Code) {
+        interp::Object code = I.vm.newString(input.text);
+        code.setExecutable(true);
+        if (!I.runJob(code)) break;
+      } else if (!runFile(I, opt, input.text, status)) {
         break;
       }
-      double box[4];
-      if (opt.epsFitPage && readEpsBoundingBox(name, box)) fitBoxToPage(graphics, box);
-      program = operators::programFromFile(I, f, name);
     }
-    program.setExecutable(true);
-    if (!I.runJob(program)) break;
+    if (status == 0) status = I.exitStatus;
   }
   I.out().flush();
   std::string writeError = output->finish();
@@ -227,7 +283,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sinew: %s\n", writeError.c_str());
     return 2;
   }
-  if (refused) return 2;
-  if (I.exitStatus == 1) std::fprintf(stderr, "sinew: unrecoverable error, exit code 1\n");
-  return I.exitStatus;
+  if (standardOutputFailed()) return 2;
+  if (status == 1) std::fprintf(stderr, "sinew: unrecoverable error, exit code 1\n");
+  return status;
 }

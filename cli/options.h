@@ -5,18 +5,36 @@
 #include <string>
 #include <vector>
 
+#include "files/output_file.h"
+
 namespace sinew::cli {
 
+// What the command line runs, in order: files (`-` is standard input) and `-c` code.
+struct Input {
+  enum class Kind { File, Code } kind = Kind::File;
+  std::string text;  // the file name, or the PostScript code
+};
+
+// The names Ghostscript gives standard output as an output file (-o -, %stdout, %stdout%) all
+// become this one, which files::OutputFile writes to file descriptor 1.
+inline constexpr const char* kStandardOutputName = files::kStandardOutput;
+
 struct Options {
-  std::vector<std::string> files;
-  std::string outputFile;
+  std::vector<Input> inputs;
+  std::vector<std::string> arguments;  // after `-- FILE`: ARGUMENTS in userdict, as gs defines it
+  std::string outputFile;  // kStandardOutputName for standard output
   std::string device;
   double xResolution = 72, yResolution = 72;
+  bool resolutionGiven = false;  // -r: else the bbox device measures at 4000 dpi, as gs's
   int widthPixels = 0, heightPixels = 0;
   double pageWidthPoints = 595, pageHeightPoints = 842;
   bool epsCrop = false;
   bool epsFitPage = false;  // scale and centre each EPS file's bounding box on the page
   int firstPage = 1, lastPage = 0;  // 0: to the end
+  bool fixedMedia = false;          // -dFIXEDMEDIA: setpagedevice cannot change the page size
+  int jpegQuality = 92;             // -dJPEGQ
+  int pngCompression = 6;           // -dPNGCompression: zlib level, 0 to 9
+  int downScaleFactor = 1;          // -dDownScaleFactor: the output resolution is -r over it
   bool quiet = false;
   bool safer = true;
   bool antialias = true;
@@ -33,6 +51,14 @@ struct Options {
   // -sFONTPATH=dir1:dir2 and -Idir: searched for fonts and Fontmap files, in that order, before
   // the fonts installed on the system.
   std::vector<std::string> fontSearchPath;
+  // -Idir and -P (the current folder first): where run and file look for relative names,
+  // readable under SAFER, as Ghostscript's library path.
+  std::vector<std::string> librarySearchPath;
+  // --permit-file-read=, --permit-file-write=: paths (a folder when it ends in /) SAFER allows.
+  std::vector<std::string> permitRead, permitWrite;
+  // Ghostscript switches sinew accepts but does not implement: one warning line each.
+  std::vector<std::string> warnings;
+  bool programOutputToStderr = false;  // -sstdout=%stderr, and implied by output to stdout
   bool interactive = false;  // --interactive: the executive even without a terminal
   bool help = false, version = false;
   // -dNAME[=token] and -sNAME=string, defined in systemdict as Ghostscript does.
@@ -46,6 +72,9 @@ struct Options {
 // --max-memory in bytes; a budget too large for size_t (2^44 MB or more) saturates to no limit
 // rather than wrapping.
 size_t memoryLimitBytes(const Options& options);
+
+// The files named on the command line (standard input excluded).
+std::vector<std::string> inputFiles(const Options& options);
 
 // Parses argv; on a bad command line returns nullopt and sets `error`.
 std::optional<Options> parseOptions(int argc, char** argv, std::string& error);

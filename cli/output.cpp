@@ -1,9 +1,15 @@
 #include "cli/output.h"
 
 #include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cstdio>
 #include <thread>
 
+#include "cli/bounding_box.h"
+#include "files/output_file.h"
 #include "raster/image_output.h"
 #include "raster/render_to_file.h"
 #include "vector/vector_writer.h"
@@ -32,6 +38,28 @@ class DiscardOutput final : public PageOutput {
   }
   size_t workingSetBytes(const graphics::Page& page) const override {
     return raster::renderWorkingSetBytes(page, renderOptions());
+  }
+};
+
+// -sDEVICE=nullpage: pages are dropped unrendered, as gs's nullpage device does.
+class NullOutput final : public PageOutput {
+ public:
+  explicit NullOutput(const Options& o) : PageOutput(o) {}
+
+ protected:
+  std::string writePage(const graphics::Page&, int) override { return {}; }
+};
+
+// -sDEVICE=bbox: the bounding box of what each page paints, on standard error, as gs's bbox
+// device prints it.
+class BoundingBoxOutput final : public PageOutput {
+ public:
+  explicit BoundingBoxOutput(const Options& o) : PageOutput(o) {}
+
+ protected:
+  std::string writePage(const graphics::Page& page, int) override {
+    std::fputs(boundingBoxComments(page).c_str(), stderr);
+    return {};
   }
 };
 
@@ -84,7 +112,8 @@ class VectorOutput final : public PageOutput {
 
  protected:
   std::string writePage(const graphics::Page& page, int pageNumber) override {
-    if (vector::holdsManyPages(format_)) {
+    // A PDF named with %d is one file per page, as gs writes it.
+    if (vector::holdsManyPages(format_) && !namesPages(options_.outputFile)) {
       if (!document_) {
         document_ = vector::makeVectorWriter(format_);
         if (auto e = document_->open(options_.outputFile)) return *e;
@@ -109,6 +138,34 @@ class VectorOutput final : public PageOutput {
   std::unique_ptr<vector::VectorWriter> document_;
 };
 
+// The printf conversion for the page number at `i` (%d, %3d, %03d): its length, else 0.
+size_t pageConversionAt(const std::string& name, size_t i, int& width, bool& zeroPad) {
+  size_t j = i + 1;
+  zeroPad = j < name.size() && name[j] == '0';
+  if (zeroPad) ++j;
+  width = 0;
+  while (j < name.size() && std::isdigit(static_cast<unsigned char>(name[j])) && width < 100)
+    width = width * 10 + (name[j++] - '0');
+  return j < name.size() && name[j] == 'd' ? j + 1 - i : 0;
+}
+
+// A folder that is not there or cannot be written is found before the program runs, as gs
+// refuses to start.
+std::string whyCannotWrite(const std::string& outputFile) {
+  if (outputFile == kStandardOutputName) return {};
+  std::string path = files::resolveSymlinks(expandPageName(outputFile, 1));
+  struct stat status;
+  if (::stat(path.c_str(), &status) == 0) {
+    if (S_ISDIR(status.st_mode)) return "cannot write " + outputFile + ": it is a folder";
+    if (!S_ISREG(status.st_mode)) return ::access(path.c_str(), W_OK) == 0 ? "" : "cannot write " + outputFile + ": " + std::strerror(errno);
+  }
+  size_t slash = path.rfind('/');
+  std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    return "cannot write " + outputFile + ": " + folder + ": " + std::strerror(errno);
+  return {};
+}
+
 std::string extensionOf(const std::string& path) {
   size_t dot = path.rfind('.');
   if (dot == std::string::npos) return {};
@@ -119,10 +176,59 @@ std::string extensionOf(const std::string& path) {
 
 }  // namespace
 
+bool namesPages(const std::string& name) {
+  int width;
+  bool zeroPad;
+  for (size_t i = 0; i < name.size(); ++i) {
+    if (name[i] != '%') continue;
+    if (i + 1 < name.size() && name[i + 1] == '%') { ++i; continue; }
+    if (pageConversionAt(name, i, width, zeroPad)) return true;
+  }
+  return false;
+}
+
+std::string expandPageName(const std::string& name, int pageNumber) {
+  if (name == kStandardOutputName) return name;
+  std::string out;
+  bool replaced = false;
+  for (size_t i = 0; i < name.size(); ++i) {
+    int width;
+    bool zeroPad;
+    size_t length = name[i] == '%' && !replaced ? pageConversionAt(name, i, width, zeroPad) : 0;
+    if (name[i] == '%' && i + 1 < name.size() && name[i + 1] == '%') {
+      out += '%';  // %% is a %, as in printf
+      ++i;
+    } else if (length) {
+      std::string number = std::to_string(pageNumber);
+      if (static_cast<int>(number.size()) < width)
+        number.insert(0, static_cast<size_t>(width) - number.size(), zeroPad ? '0' : ' ');
+      out += number;
+      i += length - 1;
+      replaced = true;
+    } else {
+      out += name[i];
+    }
+  }
+  return out;
+}
+
 std::unique_ptr<PageOutput> PageOutput::create(const Options& o, std::string& error) {
-  if (o.outputFile.empty()) return std::make_unique<DiscardOutput>(o);
-  auto vectorFormat = o.device.empty() ? vector::formatFromExtension(o.outputFile)
-                                       : vector::formatFromDeviceName(o.device);
+  if (o.device == "nullpage") return std::make_unique<NullOutput>(o);
+  if (o.device == "bbox") return std::make_unique<BoundingBoxOutput>(o);
+  if (o.outputFile.empty()) {
+    if (o.device.empty()) return std::make_unique<DiscardOutput>(o);
+    // As gs: a device that writes files needs a file to write.
+    error = "device " + o.device + " requires an output file (-o PATH, or -o - for standard output)";
+    return nullptr;
+  }
+  if (std::string why = whyCannotWrite(o.outputFile); !why.empty()) {
+    error = why;
+    return nullptr;
+  }
+  const bool toStdout = o.outputFile == kStandardOutputName;
+  auto vectorFormat = !o.device.empty() ? vector::formatFromDeviceName(o.device)
+                      : toStdout        ? std::nullopt
+                                        : vector::formatFromExtension(o.outputFile);
   if (vectorFormat) return std::make_unique<VectorOutput>(o, *vectorFormat);
   std::optional<raster::OutputFormat> format;
   if (!o.device.empty()) {
@@ -131,14 +237,18 @@ std::unique_ptr<PageOutput> PageOutput::create(const Options& o, std::string& er
       error = "unknown device " + o.device;
       return nullptr;
     }
+  } else if (toStdout) {
+    format = raster::formatForDevice("png16m");  // gs's default for files, and the contract's
   } else {
     format = raster::formatForPath(o.outputFile);
     if (!format) {
       error = "cannot tell the output format from the name " + o.outputFile + " (extension ." +
-              extensionOf(o.outputFile) + ")";
+              extensionOf(o.outputFile) + "): name a device with -sDEVICE=";
       return nullptr;
     }
   }
+  format->pngCompression = o.pngCompression;
+  format->jpegQuality = o.jpegQuality;
   if (format->type == raster::FileType::GIF) return std::make_unique<AnimationOutput>(o);
   return std::make_unique<RasterOutput>(o, *format);
 }
@@ -162,7 +272,8 @@ PageOutcome PageOutput::pageShown(const graphics::Page& page, const RenderBudget
   threads_ = options_.threads > 0 ? options_.threads : static_cast<int>(std::thread::hardware_concurrency());
   while (threads_ > 1 && workingSetBytes(page) > budget.bytesAvailable) threads_ /= 2;
   if (workingSetBytes(page) > budget.bytesAvailable) return PageOutcome::OutOfMemory;
-  std::string error = writePage(page, pageNumber_);
+  // As gs, output files are numbered from 1 whatever -dFirstPage is.
+  std::string error = writePage(page, pageNumber_ - options_.firstPage + 1);
   // Past the deadline the renderer stops (and a file is not written); the job ends with timeout.
   if (std::chrono::steady_clock::now() > budget.deadline) return PageOutcome::OutOfTime;
   error_ = error;
@@ -178,24 +289,7 @@ std::string PageOutput::finish() {
 }
 
 std::string PageOutput::pathForPage(int pageNumber) const {
-  const std::string& name = options_.outputFile;
-  for (size_t i = 0; i < name.size(); ++i) {
-    if (name[i] != '%') continue;
-    if (i + 1 < name.size() && name[i + 1] == '%') { ++i; continue; }
-    size_t j = i + 1;
-    bool zeroPad = j < name.size() && name[j] == '0';
-    if (zeroPad) ++j;
-    int width = 0;
-    while (j < name.size() && std::isdigit(static_cast<unsigned char>(name[j])) && width < 100)
-      width = width * 10 + (name[j++] - '0');
-    if (j < name.size() && name[j] == 'd') {
-      std::string number = std::to_string(pageNumber);
-      if (static_cast<int>(number.size()) < width)
-        number.insert(0, static_cast<size_t>(width) - number.size(), zeroPad ? '0' : ' ');
-      return name.substr(0, i) + number + name.substr(j + 1);
-    }
-  }
-  return name;
+  return expandPageName(options_.outputFile, pageNumber);
 }
 
 }  // namespace sinew::cli

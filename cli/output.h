@@ -28,6 +28,11 @@ enum class PageOutcome {
   OutOfMemory,  // rendering would take more memory than is left; nothing was done
 };
 
+// True when the output name holds a page number conversion (%d, %03d...; %% is a literal %).
+bool namesPages(const std::string& name);
+// The name with its first page number conversion replaced by `pageNumber`, and %% made %.
+std::string expandPageName(const std::string& name, int pageNumber);
+
 class PageOutput {
  public:
   virtual ~PageOutput() = default;
@@ -48,7 +53,7 @@ class PageOutput {
   // The render options of the command line, with the deadline of the page being written.
   raster::RenderOptions renderOptions() const;
   virtual std::string finishOutput() { return {}; }
-  // The output file name for a page: %d, %03d... replaced by the page number.
+  // The output file name for a page: %d, %03d... replaced by the page number (from 1).
   std::string pathForPage(int pageNumber) const;
 
   const Options& options_;

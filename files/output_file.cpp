@@ -100,6 +100,13 @@ std::string OutputFile::open(const std::string& path, Temporary temporary) {
   abandon();
   path_ = path;
   if (path.empty()) return "empty output file name";
+  if (path == kStandardOutput) {
+    int descriptor = ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 0);
+    if (descriptor < 0) return failure("cannot write", errno);
+    descriptor_ = descriptor;
+    mode_ = Mode::Through;
+    return {};
+  }
   target_ = resolveSymlinks(path);
   struct stat status;
   if (::lstat(target_.c_str(), &status) == 0) {

@@ -14,6 +14,9 @@
 
 namespace sinew::files {
 
+// The output name for standard output (gs's %stdout): written straight through to descriptor 1.
+inline constexpr const char* kStandardOutput = "%stdout";
+
 class OutputFile {
  public:
   OutputFile() = default;

@@ -14,6 +14,18 @@ std::string canonical(const std::string& path) {
   return buf;
 }
 
+// A file that may not exist yet: its folder made canonical, and its name.
+// An existing one (a link followed to where it leads) is its canonical path.
+std::string canonicalForWrite(const std::string& path) {
+  if (std::string existing = canonical(path); !existing.empty()) return existing;
+  size_t slash = path.rfind('/');
+  std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  std::string c = canonical(folder);
+  if (c.empty() || name.empty() || name == "." || name == "..") return {};
+  return (c == "/" ? "" : c) + "/" + name;
+}
+
 bool under(const std::string& path, const std::string& dir) {
   return path.size() > dir.size() && path.compare(0, dir.size(), dir) == 0 && path[dir.size()] == '/';
 }
@@ -36,11 +48,30 @@ void FilePolicy::allowReadDirectory(const std::string& dir) {
   if (!c.empty()) directories_.push_back(c);
 }
 
+void FilePolicy::allowWrite(const std::string& path) {
+  if (!path.empty() && path.back() == '/') {
+    std::string c = canonical(path);
+    if (!c.empty()) writableDirectories_.push_back(c);
+    return;
+  }
+  std::string c = canonicalForWrite(path);
+  if (!c.empty()) writableFiles_.push_back(c);
+}
+
+void FilePolicy::addSearchDirectory(const std::string& dir) {
+  std::string c = canonical(dir);
+  if (c.empty()) return;
+  searchDirectories_.push_back(c);
+  directories_.push_back(c);
+}
+
 std::string FilePolicy::resolveForRead(const std::string& name, bool& refusedAsMissing) const {
   refusedAsMissing = false;
   if (!isPlainPath(name)) return {};
   // realpath follows every link, so a link cannot lead out of what is allowed.
   std::string c = canonical(name);
+  for (size_t i = 0; c.empty() && name[0] != '/' && i < searchDirectories_.size(); ++i)
+    c = canonical(searchDirectories_[i] + "/" + name);
   if (c.empty()) {
     refusedAsMissing = true;
     return {};
@@ -59,8 +90,15 @@ std::string FilePolicy::resolveForRead(const std::string& name, bool& refusedAsM
 }
 
 std::string FilePolicy::resolveForWrite(const std::string& name) const {
-  if (safer_ || !isPlainPath(name)) return {};
-  return name;
+  if (!isPlainPath(name)) return {};
+  if (!safer_) return name;
+  std::string c = canonicalForWrite(name);
+  if (c.empty()) return {};
+  for (const auto& f : writableFiles_)
+    if (f == c) return name;
+  for (const auto& d : writableDirectories_)
+    if (under(c, d)) return name;
+  return {};
 }
 
 }  // namespace sinew::interp

@@ -17,6 +17,12 @@ class FilePolicy {
   // A file named on the command line (or otherwise granted by the embedding program).
   void allowRead(const std::string& path);
   void allowReadDirectory(const std::string& dir);
+  // Under SAFER, writing these (a path ending in / is a folder: everything in it), as gs's
+  // --permit-file-write.
+  void allowWrite(const std::string& path);
+  // Folders where a relative name that is not found from the current folder is looked for
+  // (gs's -I library path); they are readable under SAFER.
+  void addSearchDirectory(const std::string& dir);
 
   // Resolved paths, or empty if refused. `refusedAsMissing` tells the caller the file does not
   // exist: without SAFER that is undefinedfilename; under SAFER every refusal is
@@ -32,6 +38,8 @@ class FilePolicy {
   bool safer_ = true;
   std::vector<std::string> files_;
   std::vector<std::string> directories_;
+  std::vector<std::string> writableFiles_, writableDirectories_;
+  std::vector<std::string> searchDirectories_;
 };
 
 }  // namespace sinew::interp

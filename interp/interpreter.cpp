@@ -695,6 +695,8 @@ void Interpreter::reportError(Stream& out) {
   while (!text.empty() && text.back() == ' ') text.pop_back();
   text += "\nCurrent allocation mode is ";
   text += vm.globalMode() ? "global\n" : "local\n";
+  Object position = get(vm.names.intern("position"));
+  if (position.type == Type::Integer) text += "Current file position is " + std::to_string(position.integer) + "\n";
   out.write(text);
   out.flush();
 }

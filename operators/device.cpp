@@ -54,6 +54,8 @@ void opSetpagedevice(Interpreter& I) {
   if (size) {
     if (!numberPair(size, w, h, integers)) throwError(ErrorCode::typecheck);
     if (!(w > 0 && h > 0 && w < 1e6 && h < 1e6)) throwError(ErrorCode::rangecheck);
+  }
+  if (size && !g.fixedMedia) {
     std::copy_n(integers, 2, g.pageSizeIntegers);
     g.device.pageWidthPoints = w;
     g.device.pageHeightPoints = h;

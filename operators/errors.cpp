@@ -6,6 +6,7 @@
 #include "interp/interpreter.h"
 #include "operators/internal.h"
 #include "operators/operators.h"
+#include "interp/stream.h"
 
 namespace sinew::operators {
 
@@ -36,6 +37,28 @@ Object execStackSnapshot(Interpreter& I) {
   Object a = I.vm.newArray(I.execStack().size());
   I.copyExecStack(a.array->elements.data());
   return a;
+}
+
+// Where the error happened, as gs_init.ps records it in $error /position: the position in the
+// current file while it is open; null for standard input, filters, strings, and after a
+// scanner error or a token that ended the file (gs has closed the file then).
+Object errorPosition(Interpreter& I, const Object& command) {
+  Object file = I.currentFile();
+  if (command.type == Type::File || file.type != Type::File || file.external == I.stdinFile.external)
+    return Object();
+  Stream& s = *static_cast<FileStore*>(file.external)->stream;
+  if (s.closed() || s.name() == "%filter") return Object();
+  const int64_t position = s.position();
+  int next = s.read();
+  if (next >= 0) {
+    s.unread(next);
+    return Object::makeInt(position);
+  }
+  // At the end: gs closed the file if its last token ended there, not if a white-space
+  // character after it did.
+  if (position == 0 || !s.seek(position - 1)) return Object();
+  int last = s.read();
+  return last == ' ' || last == '\n' || last == '\r' || last == '\t' ? Object::makeInt(position) : Object();
 }
 
 // command errorname %errorhandler -   (the default handler behind every errordict entry)
@@ -72,6 +95,7 @@ void opErrorHandler(Interpreter& I) {
       put(I.names.dstack, snapshot(I, I.dictStack()));
     }
   }
+  put(I.vm.names.intern("position"), errorPosition(I, command));
   if (I.unwindToStopped()) I.push(Object::makeBool(true));
   else I.requestQuit(1);
 }

@@ -76,6 +76,8 @@ class GraphicsContext final : public interp::Extension, public paint::PagePainte
   // gives them back as they were given (as gs: [300 400], not [300.0 400.0]).
   bool pageSizeIntegers[2] = {false, false};
   bool resolutionIntegers[2] = {false, false};
+  // -dFIXEDMEDIA: setpagedevice checks a PageSize but keeps the page size (as gs).
+  bool fixedMedia = false;
   // Installed by the skeletal family: stroke (strokepath = false) and strokepath call it when a
   // skeletal stroke is selected.
   void (*skeletalStrokeHook)(interp::Interpreter&, bool strokepath) = nullptr;

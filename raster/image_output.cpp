@@ -132,14 +132,15 @@ void linearHalfSamples(const In* src, size_t count, ChannelLayout layout, uint16
   }
 }
 
-// What is really written: JPEG is 8-bit RGB or gray, depths other than 16 are 8.
+// What is really written: JPEG is 8-bit RGB or gray, GIF 8-bit RGB, 1 bit only for gray PNG,
+// other depths than 16 are 8.
 OutputFormat effectiveFormat(const OutputFormat& requested) {
   OutputFormat format = requested;
-  if (format.type == FileType::JPEG || format.bitsPerChannel != 16) format.bitsPerChannel = 8;
-  if ((format.type == FileType::JPEG || format.type == FileType::GIF) &&
-      format.channels != ChannelLayout::RGB) {
-    format.channels = ChannelLayout::RGB;
-  }
+  const bool oneBit = format.bitsPerChannel == 1 && format.type == FileType::PNG &&
+                      format.channels == ChannelLayout::Gray;
+  if (!oneBit && (format.type == FileType::JPEG || format.bitsPerChannel != 16)) format.bitsPerChannel = 8;
+  if (format.type == FileType::JPEG && format.channels == ChannelLayout::RGBA) format.channels = ChannelLayout::RGB;
+  if (format.type == FileType::GIF && format.channels != ChannelLayout::RGB) format.channels = ChannelLayout::RGB;
   return format;
 }
 
@@ -194,7 +195,7 @@ std::optional<OutputFormat> formatForDevice(std::string_view device) {
       {"png16", {FileType::PNG, ChannelLayout::RGB, 8}},
       {"png256", {FileType::PNG, ChannelLayout::RGB, 8}},
       {"pnggray", {FileType::PNG, ChannelLayout::Gray, 8}},
-      {"pngmono", {FileType::PNG, ChannelLayout::Gray, 8}},
+      {"pngmono", {FileType::PNG, ChannelLayout::Gray, 1}},
       {"pngmonod", {FileType::PNG, ChannelLayout::Gray, 8}},
       {"tiff24nc", {FileType::TIFF, ChannelLayout::RGB, 8}},
       {"tiff12nc", {FileType::TIFF, ChannelLayout::RGB, 8}},
@@ -259,7 +260,7 @@ std::unique_ptr<ImageFileWriter::Encoder> openEncoder(const std::string& path, i
                                                       double yResolution, std::string& error) {
   if (format.type == FileType::PNG) {
     PngSettings settings{width, height, channelCount(format.channels), format.bitsPerChannel,
-                         xResolution, yResolution};
+                         xResolution, yResolution, format.pngCompression};
     std::unique_ptr<PngEncoder> png = PngEncoder::open(descriptor, settings, error);
     if (!png) return nullptr;
     return std::make_unique<PngFileEncoder>(std::move(png));

@@ -20,7 +20,10 @@ enum class ChannelLayout { Gray, RGB, RGBA };
 struct OutputFormat {
   FileType type = FileType::PNG;
   ChannelLayout channels = ChannelLayout::RGB;
-  int bitsPerChannel = 8;  // 8 or 16 for PNG and TIFF; JPEG is always 8, EXR always half float
+  int bitsPerChannel = 8;  // 8 or 16 for PNG and TIFF (1 for gray PNG: black below half grey);
+                           // JPEG is always 8, EXR always half float
+  int pngCompression = 6;  // zlib level 0..9
+  int jpegQuality = 92;    // 0..100
   friend bool operator==(const OutputFormat&, const OutputFormat&) = default;
 };
 
@@ -29,7 +32,7 @@ struct OutputFormat {
 std::optional<OutputFormat> formatForPath(std::string_view path);
 // From a Ghostscript device name (png16m, pngalpha, png48, pnggray, tiff24nc, tiff48nc,
 // tiffgray, jpeg, jpeggray, ..., exr, and gif). Palette and 1-bit devices get the nearest format
-// OpenImageIO writes: png16 and png256 become 8-bit RGB, pngmono 8-bit gray.
+// OpenImageIO writes: png16 and png256 become 8-bit RGB, pngmono 1-bit gray (thresholded).
 std::optional<OutputFormat> formatForDevice(std::string_view device);
 
 // Writes the image whole or not at all (files::OutputFile: an unnamed temporary file in the same

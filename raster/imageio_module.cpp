@@ -53,14 +53,15 @@ OIIO::ImageSpec specFor(const EncodeRequest& request) {
   spec.attribute("Software", "sinew");
   switch (request.format.type) {
     case FileType::PNG:
-      // Fast: zlib level 1 and no row filter. libpng's adaptive filtering tries all five
-      // filters on every row, which took three quarters of the encoding time, and on rendered
-      // pages (flat areas, sharp edges) the files come out about as small without it.
-      spec.attribute("png:compressionLevel", 1);
+      // As raster/png_encoder.cpp writes them: the zlib level asked for, no row filter.
+      spec.attribute("png:compressionLevel", request.format.pngCompression);
       spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
       break;
     case FileType::TIFF: spec.attribute("compression", "zip"); break;
-    case FileType::JPEG: spec.attribute("CompressionQuality", 92); break;
+    case FileType::JPEG:
+      spec.attribute("CompressionQuality", request.format.jpegQuality);
+      spec.attribute("ResolutionUnit", "in");  // OpenImageIO's JPEG writer knows only "in" for JFIF dpi
+      break;
     case FileType::EXR:
       spec.attribute("compression", "zip");
       spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8),

@@ -61,8 +61,10 @@ bool writeHeader(PngEncoder::State& s) {
   if (setjmp(png_jmpbuf(s.png))) return false;
   const PngSettings& p = s.settings;
   png_set_write_fn(s.png, &s, writeToFile, flushFile);
-  png_set_compression_level(s.png, 1);
+  png_set_compression_level(s.png, p.compressionLevel);
   png_set_compression_strategy(s.png, 0);  // Z_DEFAULT_STRATEGY
+  // No row filter: on antialiased pages libpng's adaptive choice (or Sub or Up alone) makes the
+  // files 10-20% larger than none, at any level (bench/README.md, PNG compression).
   png_set_filter(s.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   const int colorType = p.channels == 1   ? PNG_COLOR_TYPE_GRAY
                         : p.channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA
@@ -113,6 +115,13 @@ void unpremultiply(T* samples, int pixels) {
   }
 }
 
+// 8-bit gray to 1 bit per pixel, most significant first: white from 128 up.
+void packBits(const uint8_t* gray, int width, uint8_t* bits) {
+  std::memset(bits, 0, (static_cast<size_t>(width) + 7) / 8);
+  for (int x = 0; x < width; ++x)
+    if (gray[x] >= 128) bits[x >> 3] |= static_cast<uint8_t>(0x80u >> (x & 7));
+}
+
 }  // namespace
 
 PngEncoder::PngEncoder(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -140,19 +149,23 @@ std::unique_ptr<PngEncoder> PngEncoder::open(int descriptor, const PngSettings& 
     error = state->error();
     return nullptr;
   }
-  state->row.resize(static_cast<size_t>(settings.width) * settings.channels * settings.bitDepth / 8);
+  state->row.resize((static_cast<size_t>(settings.width) * settings.channels * settings.bitDepth + 7) / 8);
   return std::unique_ptr<PngEncoder>(new PngEncoder(std::move(state)));
 }
 
 std::string PngEncoder::writeRows(int rows, const void* samples) {
   State& s = *state_;
-  const size_t rowBytes = s.row.size();
+  const bool oneBit = s.settings.bitDepth == 1;
+  const size_t rowBytes = oneBit ? static_cast<size_t>(s.settings.width) : s.row.size();
   const auto* source = static_cast<const uint8_t*>(samples);
   const bool sixteen = s.settings.bitDepth == 16;
   const bool straighten = s.settings.channels == 4;
   for (int y = 0; y < rows; ++y, source += rowBytes) {
     const uint8_t* row = source;
-    if (sixteen || straighten) {
+    if (oneBit) {
+      packBits(source, s.settings.width, s.row.data());
+      row = s.row.data();
+    } else if (sixteen || straighten) {
       std::memcpy(s.row.data(), source, rowBytes);
       if (straighten && sixteen) {
         unpremultiply(reinterpret_cast<uint16_t*>(s.row.data()), s.settings.width);
