@@ -1,5 +1,5 @@
 include(GNUInstallDirs)
-add_executable(sinew document_info.cpp executive.cpp main.cpp options.cpp output.cpp resources.cpp
+add_executable(sinew bounding_box.cpp document_info.cpp executive.cpp main.cpp options.cpp output.cpp resources.cpp
                test_processes.cpp test_report.cpp test_results.cpp test_runner.cpp)
 target_link_libraries(sinew PRIVATE sinew_operators sinew_raster sinew_vector)
 sinew_headers(sinew PRIVATE cli)
@@ -71,3 +71,5 @@ if(GHOSTSCRIPT)
 endif()
 add_test(NAME docs.testing_example COMMAND $<TARGET_FILE:sinew> test ${_against_gs} rounding_test.ps
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/docs/examples/testing)
+add_test(NAME cli.gs_command_line COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gs_command_line_test.sh $<TARGET_FILE:sinew>)
+set_tests_properties(cli.gs_command_line PROPERTIES SKIP_RETURN_CODE 77)

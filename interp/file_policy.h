@@ -20,6 +20,12 @@ class FilePolicy {
   // sinew's own resources (the stroke library): readable, and searched for a relative name that
   // names no readable file from the current folder, as Ghostscript searches its library path.
   void addResourceDirectory(const std::string& dir);
+  // Under SAFER, writing these (a path ending in / is a folder: everything in it), as gs's
+  // --permit-file-write.
+  void allowWrite(const std::string& path);
+  // Folders where a relative name that is not found from the current folder is looked for
+  // (gs's -I library path); they are readable under SAFER.
+  void addSearchDirectory(const std::string& dir);
 
   // Resolved paths, or empty if refused. `refusedAsMissing` tells the caller the file does not
   // exist: without SAFER that is undefinedfilename; under SAFER every refusal is
@@ -38,6 +44,8 @@ class FilePolicy {
   std::vector<std::string> files_;
   std::vector<std::string> directories_;
   std::vector<std::string> resourceDirectories_;
+  std::vector<std::string> writableFiles_, writableDirectories_;
+  std::vector<std::string> searchDirectories_;
 };
 
 }  // namespace sinew::interp
