@@ -107,12 +107,19 @@ class AnimationOutput final : public PageOutput {
   raster::AnimationWriter writer_;
 };
 
+// The first file of the command line (not standard input), whose DSC comments name the document.
+std::string firstInputFile(const Options& o) {
+  std::vector<std::string> files = inputFiles(o);
+  return files.empty() ? std::string() : files.front();
+}
+
 // PDF gathers every page in one file; SVG and EPS write one file per page.
+
 class VectorOutput final : public PageOutput {
  public:
   VectorOutput(const Options& o, vector::VectorFormat f)
       : PageOutput(o), format_(f),
-        info_(readDocumentInfo(o.files.empty() ? std::string() : o.files[0], std::getenv("SOURCE_DATE_EPOCH"))) {}
+        info_(readDocumentInfo(firstInputFile(o), std::getenv("SOURCE_DATE_EPOCH"))) {}
   bool keepsStrokes() const override { return true; }
 
  protected:
