@@ -163,6 +163,7 @@ bool isUnimplementedLetterSwitch(const std::string& a) {
 void printUsage() {
   std::puts(
       "usage: sinew [options] [FILE ...]      (FILE - is standard input)\n"
+      "       sinew test [options] FILES|DIRS  (runs PostScript tests; sinew test --help)\n"
       "Runs PostScript programs; skeletal strokes extend stroke (see docs/).\n"
       "  -o PATH, -sOutputFile=PATH   output (.png .exr .tif .jpg .gif .pdf .svg .eps); %d numbers\n"
       "                               pages from 1, %% is %; - or %stdout: standard output\n"

@@ -47,8 +47,7 @@ in_root apt-get install -y -q --no-install-recommends /tmp/sinew.deb file >> "$w
   { tail -20 "$work/apt.log"; fail "the .deb does not install in a clean Debian 12"; }
 
 printf '%%!PS\n0 0 1 setrgbcolor 100 100 200 200 rectfill showpage\n' > "$root/tmp/page.ps"
-# -o - (standard output) comes with the command-line branch; until then a file is written.
-in_root sh -c 'cd /tmp && sinew -q -o /tmp/page.png page.ps && file /tmp/page.png' > "$work/file.out" 2>&1
+in_root sh -c 'cd /tmp && sinew -q -o - page.ps | file -' > "$work/file.out" 2>&1
 grep -q 'PNG image data' "$work/file.out" || { cat "$work/file.out"; fail "the installed sinew did not write a PNG"; }
 printf '(sum) { 1 2 add } 3 expect-equal\n(strokes) { (strokes/basic.ps) run true } test\nharness-summary\n' > "$root/tmp/sum_test.ps"
 in_root sh -c 'cd /tmp && sinew test sum_test.ps' > "$work/test.out" 2>&1 ||
