@@ -40,26 +40,10 @@ class CaptureStream final : public interp::Stream {
   const TextHandler& handler_;
 };
 
-size_t memoryLimitBytes(double megabytes) {
-  const double bytes = megabytes * 1024 * 1024;
-  constexpr double kSaturated = 18446744073709549568.0;  // the largest double below 2^64
-  return bytes >= kSaturated || !(bytes > 0) ? SIZE_MAX : static_cast<size_t>(bytes);
-}
-
 // -d and -s switches in systemdict, and QUIET, as Ghostscript defines them.
 void defineSwitches(interp::Interpreter& I, const Options& o) {
-  auto define = [&](const std::string& name, const interp::Object& value) {
-    interp::dictPut(I.vm, I.systemdict.dict, I.vm.name(name), value);
-  };
-  interp::Vm::GlobalScope global(I.vm, true);
-  define("QUIET", interp::Object::makeBool(o.quiet));
-  for (const Definition& d : o.definitions) {
-    interp::Object value;
-    if (d.isString) value = I.vm.newString(d.value);
-    else if (d.value == "true" || d.value == "false") value = interp::Object::makeBool(d.value == "true");
-    else if (!interp::parseNumber(d.value, value)) value = I.vm.name(d.value);
-    define(d.name, value);
-  }
+  interp::defineSwitch(I, "QUIET", o.quiet ? "true" : "false", false);
+  for (const Definition& d : o.definitions) interp::defineSwitch(I, d.name, d.value, d.isString);
 }
 
 api::PageSettings pageSettings(const Options& o) {
@@ -99,7 +83,7 @@ interp::Interpreter& Interpreter::Impl::session() {
     if (!p.empty() && p.back() == '/') I.filePolicy.allowReadDirectory(p);
     else I.filePolicy.allowRead(p);
   }
-  I.vm.setMemoryLimit(memoryLimitBytes(options.budgets.maxMemoryMB));
+  I.vm.setMemoryLimit(interp::memoryLimitBytes(options.budgets.maxMemoryMB));
   I.budgets.maxOperations = options.budgets.maxOperations;
   I.budgets.timeoutSeconds = options.budgets.timeoutSeconds;
   I.stdinFile = I.newFileObject(std::make_shared<interp::MemoryStream>(std::vector<uint8_t>{}, "%stdin"));

@@ -126,22 +126,8 @@ void configureDevice(operators::GraphicsContext& g, const cli::Options& o) {
 // Ghostscript defines every -d and -s switch in systemdict (and QUIET always), and programs test
 // them (waterfal.ps reads QUIET).
 void defineSwitches(interp::Interpreter& I, const cli::Options& o) {
-  auto define = [&](const std::string& name, const interp::Object& value) {
-    interp::dictPut(I.vm, I.systemdict.dict, I.vm.name(name), value);
-  };
-  interp::Vm::GlobalScope global(I.vm, true);
-  define("QUIET", interp::Object::makeBool(o.quiet));
-  for (const auto& d : o.definitions) {
-    interp::Object value;
-    if (d.isString) {
-      value = I.vm.newString(d.value);
-    } else if (d.value == "true" || d.value == "false") {
-      value = interp::Object::makeBool(d.value == "true");
-    } else if (!interp::parseNumber(d.value, value)) {
-      value = I.vm.name(d.value);
-    }
-    define(d.name, value);
-  }
+  interp::defineSwitch(I, "QUIET", o.quiet ? "true" : "false", false);
+  for (const auto& d : o.definitions) interp::defineSwitch(I, d.name, d.value, d.isString);
 }
 
 // -- FILE ARGS: ARGUMENTS in userdict, an array of strings, as gs defines it.
@@ -251,7 +237,7 @@ int main(int argc, char** argv) {
   operators::registerAllOperators(I);
   if (opt.programOutputToStderr) sendProgramOutputToStderr(I);
   configureFilePolicy(I.filePolicy, opt);
-  I.vm.setMemoryLimit(cli::memoryLimitBytes(opt));
+  I.vm.setMemoryLimit(interp::memoryLimitBytes(opt.maxMemoryMB));
   I.budgets.maxOperations = opt.maxOperations;
   I.budgets.timeoutSeconds = opt.timeoutSeconds;
 

@@ -211,13 +211,6 @@ void printUsage() {
   std::puts(line.c_str());
 }
 
-size_t memoryLimitBytes(const Options& options) {
-  const double bytes = options.maxMemoryMB * 1024 * 1024;
-  // The largest double below 2^64 converts exactly; anything from 2^64 up would wrap.
-  constexpr double kSaturated = 18446744073709549568.0;
-  return bytes >= kSaturated ? SIZE_MAX : static_cast<size_t>(bytes);
-}
-
 namespace {
 
 // What one argument is, for the loop below: a value it takes from the next argument is read

@@ -70,10 +70,6 @@ struct Options {
   std::vector<Definition> definitions;
 };
 
-// --max-memory in bytes; a budget too large for size_t (2^44 MB or more) saturates to no limit
-// rather than wrapping.
-size_t memoryLimitBytes(const Options& options);
-
 // The files named on the command line (standard input excluded).
 std::vector<std::string> inputFiles(const Options& options);
 

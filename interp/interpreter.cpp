@@ -723,4 +723,20 @@ void Interpreter::reportError(Stream& out) {
   out.flush();
 }
 
+void defineSwitch(Interpreter& I, const std::string& name, const std::string& value, bool isString) {
+  Vm::GlobalScope global(I.vm, true);  // systemdict is in global VM, and so its values
+  Object object;
+  if (isString) object = I.vm.newString(value);
+  else if (value == "true" || value == "false") object = Object::makeBool(value == "true");
+  else if (!parseNumber(value, object)) object = I.vm.name(value);
+  dictPut(I.vm, I.systemdict.dict, I.vm.name(name), object);
+}
+
+size_t memoryLimitBytes(double megabytes) {
+  const double bytes = megabytes * 1024 * 1024;
+  // The largest double below 2^64 converts exactly; anything from 2^64 up would wrap.
+  constexpr double kSaturated = 18446744073709549568.0;
+  return bytes >= kSaturated || !(bytes > 0) ? SIZE_MAX : static_cast<size_t>(bytes);
+}
+
 }  // namespace sinew::interp

@@ -348,4 +348,12 @@ class Interpreter {
   std::optional<ErrorCode> budgetError_;
 };
 
+// A -d or -s command-line switch, defined in systemdict as Ghostscript defines it: -s a string;
+// -d true or false a boolean, a number a number, anything else a name.
+void defineSwitch(Interpreter& I, const std::string& name, const std::string& value, bool isString);
+
+// A memory budget of `megabytes` in bytes: saturated at SIZE_MAX beyond what size_t holds, and
+// for a budget that is not positive (no limit).
+size_t memoryLimitBytes(double megabytes);
+
 }  // namespace sinew::interp
