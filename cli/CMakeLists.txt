@@ -1,7 +1,8 @@
 include(GNUInstallDirs)
-add_executable(sinew bounding_box.cpp document_info.cpp executive.cpp main.cpp options.cpp output.cpp resources.cpp
-               test_processes.cpp test_report.cpp test_results.cpp test_runner.cpp)
-target_link_libraries(sinew PRIVATE sinew_operators sinew_raster sinew_vector)
+add_executable(sinew batch.cpp batch_report.cpp bounding_box.cpp document_info.cpp executive.cpp main.cpp options.cpp output.cpp resources.cpp
+               child_processes.cpp test_report.cpp test_results.cpp test_runner.cpp)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(sinew PRIVATE sinew_operators sinew_raster sinew_vector nlohmann_json::nlohmann_json)
 sinew_headers(sinew PRIVATE cli)
 # Line editing and history for the interactive executive.
 find_library(EDIT_LIBRARY edit)
@@ -73,3 +74,5 @@ add_test(NAME docs.testing_example COMMAND $<TARGET_FILE:sinew> test ${_against_
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/docs/examples/testing)
 add_test(NAME cli.gs_command_line COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gs_command_line_test.sh $<TARGET_FILE:sinew>)
 set_tests_properties(cli.gs_command_line PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cli.batch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/batch_check.py $<TARGET_FILE:sinew>)
+set_tests_properties(cli.batch PROPERTIES TIMEOUT 120)

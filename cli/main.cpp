@@ -14,6 +14,7 @@
 #include "cli/options.h"
 #include "cli/output.h"
 #include "interp/dict.h"
+#include "cli/batch.h"
 #include "cli/executive.h"
 #include "cli/resources.h"
 #include "cli/test_runner.h"
@@ -211,6 +212,7 @@ void showPage(interp::Interpreter& I, cli::PageOutput& output, const graphics::P
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string_view(argv[1]) == "test") return cli::runTestCommand(argc - 1, argv + 1);
+  if (argc > 1 && std::string_view(argv[1]) == "batch") return cli::runBatchCommand(argc - 1, argv + 1);
   std::string error;
   auto parsed = cli::parseOptions(argc, argv, error);
   if (!parsed) {

@@ -32,4 +32,10 @@ std::string findResource(const std::string& name) {
   return {};
 }
 
+std::string selfExecutable() {
+  std::error_code ec;
+  fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("sinew") : p.string();
+}
+
 }  // namespace sinew::cli

@@ -14,4 +14,7 @@ std::vector<std::string> resourceDirectories();
 // The path of a file in the first resource folder that holds it, or empty.
 std::string findResource(const std::string& name);
 
+// The running sinew executable, to start more of itself ("sinew" from PATH if unknown).
+std::string selfExecutable();
+
 }  // namespace sinew::cli

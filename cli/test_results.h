@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/test_processes.h"
+#include "cli/child_processes.h"
 
 namespace sinew::cli {
 

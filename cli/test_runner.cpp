@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "cli/resources.h"
-#include "cli/test_processes.h"
+#include "cli/child_processes.h"
 #include "cli/test_report.h"
 #include "cli/test_results.h"
 
@@ -101,12 +101,6 @@ bool collectTestFiles(const std::vector<std::string>& paths, std::vector<std::st
   return true;
 }
 
-std::string selfExecutable() {
-  std::error_code ec;
-  fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("sinew") : p.string();
-}
-
 // The command lines for one interpreter, one per file.
 std::vector<std::vector<std::string>> commandsFor(const std::string& interpreter, const std::string& harness,
                                                   const std::vector<std::string>& files) {
@@ -130,7 +124,7 @@ void runFiles(const TestOptions& o, const std::string& interpreter, const std::v
   size_t nextInOrder = 0;
   results.resize(files.size());
   std::string name = interpreter.empty() ? "sinew" : fs::path(interpreter).filename().string();
-  runInParallel(commands, o.jobs, o.timeoutSeconds, [&](size_t i, ChildOutcome&& outcome) {
+  runInParallel(commands, o.jobs, ChildLimits{o.timeoutSeconds}, [&](size_t i, ChildOutcome&& outcome) {
     results[i] = readFileResult(files[i], std::move(outcome), name);
     done[i] = true;
     for (; nextInOrder < files.size() && done[nextInOrder]; ++nextInOrder)

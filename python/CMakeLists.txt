@@ -28,7 +28,7 @@ endforeach()
 add_test(NAME python.bindings
          COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set_tests_properties(python.bindings PROPERTIES
-  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SINEW_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 300)
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SINEW_SOURCE_DIR=${PROJECT_SOURCE_DIR};SINEW_EXECUTABLE=$<TARGET_FILE:sinew>" TIMEOUT 300)
 
 # Installed where Debian's Python looks under /usr/local (lib/python3.11/dist-packages), the
 # extension finding libsinew in the prefix's lib/ through its run path.

@@ -5,6 +5,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libopenimageio-dev openimageio-tools libpng-dev zlib1g-dev libfreetype-dev libfontconfig-dev libjpeg62-turbo-dev fonts-urw-base35
   libedit-dev libgtest-dev libgmock-dev libbenchmark-dev libharfbuzz-dev
+  # the batch report (sinew batch) and the server's JSON
+  nlohmann-json3-dev
   # the Python bindings (python/)
   python3-dev pybind11-dev python3-numpy
 )

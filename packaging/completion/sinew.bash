@@ -17,6 +17,20 @@ _sinew() {
     fi
     return
   fi
+  if [[ ${words[1]} == batch ]]; then
+    case $prev in
+      --report|--manifest) _filedir; return ;;
+      -o|-j|--jobs|-r|--fps|--threads|--max-memory|--max-ops|--timeout) return ;;
+    esac
+    if [[ $cur == -* ]]; then
+      COMPREPLY=($(compgen -W "-o -j --jobs --report --manifest --force -q --help -r -g -sDEVICE=
+        -dEPSCrop -dFirstPage= -dLastPage= -dNOSAFER --draft --threads --max-memory --max-ops --timeout" -- "$cur"))
+      [[ ${COMPREPLY-} == *= ]] && compopt -o nospace
+    else
+      _filedir '@(ps|eps|epsf|PS|EPS)'
+    fi
+    return
+  fi
   case $prev in
     -o) _filedir; return ;;
     --blend) COMPREPLY=($(compgen -W "encoded linear" -- "$cur")); return ;;
@@ -35,7 +49,7 @@ _sinew() {
       return ;;
   esac
   if [[ $cword -eq 1 ]]; then
-    COMPREPLY=($(compgen -W "test" -- "$cur"))
+    COMPREPLY=($(compgen -W "test batch" -- "$cur"))
   fi
   _filedir '@(ps|eps|epsf|PS|EPS)'
 }

@@ -3,6 +3,7 @@
     import sinew
     pages = sinew.render("tiger.ps", dpi=150)      # a list of NumPy arrays (h, w, 4), uint8
     text = sinew.run("1 2 add =")                  # "3\\n"
+    entries = sinew.batch(paths, "out/{stem}-{page}.png", options=["-r150"])  # many files at once
     with_options = sinew.Interpreter(dpi=300, timeout=30)
     with_options.render(open("doc.ps", "rb").read(), pages=range(2, 5))
 
@@ -11,14 +12,17 @@ Rendering releases the GIL: several threads may render at once, each with its ow
 
 from __future__ import annotations
 
+import json
 import os
+import shutil
+import subprocess
 import threading
 from typing import Any, Iterable, Optional, Union
 
 from . import _sinew
 
 __version__ = _sinew.__version__
-__all__ = ["Interpreter", "PostScriptError", "render", "run", "__version__"]
+__all__ = ["Interpreter", "PostScriptError", "batch", "render", "run", "__version__"]
 
 Source = Union[str, bytes, bytearray, memoryview, "os.PathLike[str]"]
 
@@ -161,3 +165,38 @@ def render(source: Source, dpi: Union[float, tuple[float, float]] = 72,
 def run(code: Union[str, bytes], **options: Any) -> str:
     """Runs PostScript code in a fresh interpreter; returns what it printed."""
     return Interpreter(**options).run(code)
+
+
+def _sinew_executable(executable: Optional[str]) -> str:
+    found = executable or os.environ.get("SINEW_EXECUTABLE") or shutil.which("sinew")
+    if not found:
+        raise FileNotFoundError("sinew.batch runs the sinew program: give executable=, set "
+                                "SINEW_EXECUTABLE, or put sinew on PATH")
+    return found
+
+
+def batch(files: Iterable[Union[str, "os.PathLike[str]"]], output: str = "{stem}-{page}.png",
+          jobs: Optional[int] = None, report: Optional[str] = None, options: Iterable[str] = (),
+          force: bool = False, executable: Optional[str] = None) -> list[dict[str, Any]]:
+    """Renders many files as `sinew batch` does (docs/batch.md): each in its own process, `jobs` at
+    once (default: one per processor), outputs named by the template `output` ({stem}, {page}),
+    files complete from an earlier batch with the same report skipped. `options` are sinew
+    options given to every run (["-r150", "--timeout", "60"]). Returns the report's entries, one
+    dict per file (file, status, error, pages, outputs, seconds, peak_memory_kb, arguments): a
+    failed file is an entry whose status is not "ok" or "skipped", never an exception. Raises
+    ValueError for a bad command line (an unknown option, two files writing the same outputs)."""
+    files = [os.fspath(f) for f in files]
+    if not files:
+        return []
+    command = [_sinew_executable(executable), "batch", "-q", "-o", output]
+    if jobs is not None:
+        command += ["-j", str(jobs)]
+    if force:
+        command.append("--force")
+    report = report or os.path.join(os.path.dirname(output), "sinew-batch.jsonl")
+    command += ["--report", report, *options, "--", *files]
+    finished = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if finished.returncode not in (0, 1):
+        raise ValueError(finished.stderr.strip() or f"sinew batch exited {finished.returncode}")
+    with open(report, encoding="utf-8") as lines:
+        return [json.loads(line) for line in lines if line.strip()]

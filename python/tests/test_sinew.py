@@ -123,3 +123,19 @@ def test_threads_render_what_one_renders():
         t.join()
     for r in results:
         assert all(np.array_equal(a, b) for a, b in zip(alone, r))
+
+
+def test_batch_renders_each_file_and_resumes(tmp_path):
+    (tmp_path / "blue.ps").write_bytes(BLUE_PAGE)
+    (tmp_path / "bad.ps").write_bytes(b"1 (a) nosuchname")
+    files = [tmp_path / "blue.ps", tmp_path / "bad.ps"]
+    out = str(tmp_path / "out" / "{stem}-{page}.png")
+    entries = {os.path.basename(e["file"]): e for e in sinew.batch(files, out, jobs=2, options=["-r72"])}
+    assert entries["blue.ps"]["status"] == "ok" and entries["blue.ps"]["pages"] == 1
+    assert entries["bad.ps"]["status"] == "error" and entries["bad.ps"]["error"] == "/undefined in nosuchname"
+    page = sinew.render(str(tmp_path / "blue.ps"))[0]
+    assert page.shape == (72, 144, 4)
+    again = {os.path.basename(e["file"]): e["status"] for e in sinew.batch(files, out, options=["-r72"])}
+    assert again == {"blue.ps": "skipped", "bad.ps": "error"}
+    with pytest.raises(ValueError):
+        sinew.batch(files, out, options=["--no-such-option"])

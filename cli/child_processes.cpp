@@ -1,4 +1,4 @@
-#include "cli/test_processes.h"
+#include "cli/child_processes.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -54,12 +55,14 @@ bool start(const std::vector<std::string>& command, Running& r) {
   return true;
 }
 
-// Reads what is there; closes the pipe at end of file.
-void drain(Running& r) {
+// Reads what is there, keeping at most `kept` bytes (ChildLimits); closes the pipe at end of file.
+void drain(Running& r, size_t kept) {
   char buffer[65536];
   ssize_t n = read(r.pipe, buffer, sizeof buffer);
   if (n > 0) {
-    r.outcome.output.append(buffer, static_cast<size_t>(n));
+    std::string& output = r.outcome.output;
+    output.append(buffer, static_cast<size_t>(n));
+    if (output.size() > kept) output.erase(kept - kept / 4, output.size() - kept);
   } else if (n == 0 || errno != EINTR) {
     close(r.pipe);
     r.pipe = -1;
@@ -69,18 +72,21 @@ void drain(Running& r) {
 // Waits for the child once its output has ended (or it was killed) and fills in its status.
 void reap(Running& r) {
   int status = 0;
-  while (waitpid(r.pid, &status, 0) < 0 && errno == EINTR) {}
+  rusage usage{};
+  while (wait4(r.pid, &status, 0, &usage) < 0 && errno == EINTR) {}
   r.outcome.exitStatus = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.outcome.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  r.outcome.peakMemoryKB = usage.ru_maxrss;
   r.outcome.seconds = std::chrono::duration<double>(Clock::now() - r.started).count();
 }
 
 }  // namespace
 
-void runInParallel(const std::vector<std::vector<std::string>>& commands, int jobs, double timeoutSeconds,
+void runInParallel(const std::vector<std::vector<std::string>>& commands, int jobs, const ChildLimits& limits,
                    const std::function<void(size_t, ChildOutcome&&)>& done) {
   std::vector<Running> running;
   size_t next = 0;
-  auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeoutSeconds));
+  auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits.timeoutSeconds));
   while (next < commands.size() || !running.empty()) {
     while (next < commands.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
       Running r{next, -1, -1, Clock::now(), Clock::now() + limit, {}};
@@ -94,7 +100,7 @@ void runInParallel(const std::vector<std::vector<std::string>>& commands, int jo
     poll(fds.data(), fds.size(), 100);
     for (size_t i = running.size(); i-- > 0;) {
       Running& r = running[i];
-      if (fds[i].revents) drain(r);
+      if (fds[i].revents) drain(r, limits.keptOutputBytes);
       if (r.pipe >= 0 && Clock::now() > r.deadline) {
         kill(r.pid, SIGKILL);
         r.outcome.timedOut = true;
