@@ -19,14 +19,14 @@ pybind11_add_module(_sinew module.cpp)
 target_link_libraries(_sinew PRIVATE sinew_api)
 set_target_properties(_sinew PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_package})
 file(MAKE_DIRECTORY ${_package})
-foreach(_file __init__.py __init__.pyi _sinew.pyi py.typed)
+foreach(_file __init__.py __init__.pyi _sinew.pyi dask.py py.typed)
   if(NOT IS_SYMLINK ${_package}/${_file})
     file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/sinew/${_file} ${_package}/${_file} SYMBOLIC)
   endif()
 endforeach()
 
 add_test(NAME python.bindings
-         COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+         COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_sinew.py)
 set_tests_properties(python.bindings PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SINEW_SOURCE_DIR=${PROJECT_SOURCE_DIR};SINEW_EXECUTABLE=$<TARGET_FILE:sinew>" TIMEOUT 300)
 
@@ -37,5 +37,11 @@ set(SINEW_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_
 file(RELATIVE_PATH _to_lib /prefix/${SINEW_PYTHON_INSTALL_DIR}/sinew /prefix/${CMAKE_INSTALL_LIBDIR})
 set_target_properties(_sinew PROPERTIES INSTALL_RPATH "$ORIGIN/${_to_lib}")
 install(TARGETS _sinew LIBRARY DESTINATION ${SINEW_PYTHON_INSTALL_DIR}/sinew)
-install(FILES sinew/__init__.py sinew/__init__.pyi sinew/_sinew.pyi sinew/py.typed
+install(FILES sinew/__init__.py sinew/__init__.pyi sinew/_sinew.pyi sinew/dask.py sinew/py.typed
         DESTINATION ${SINEW_PYTHON_INSTALL_DIR}/sinew)
+
+# sinew.dask on a local cluster it starts (python3-distributed; skipped without it).
+add_test(NAME python.dask
+         COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_dask.py)
+set_tests_properties(python.dask PROPERTIES LABELS dask TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SINEW_EXECUTABLE=$<TARGET_FILE:sinew>")

@@ -11,6 +11,8 @@ packages=(
   python3-dev pybind11-dev python3-numpy
 )
 test_packages=(ghostscript poppler-utils librsvg2-bin qpdf clang-14 libfuzzer-14-dev libclang-rt-14-dev hyperfine python3-pytest
+  # sinew.dask on a local cluster (python.dask)
+  python3-distributed
   # the producers of testsuite/producers (real-world PostScript, compared page by page with gs)
   groff enscript a2ps python3-cairo python3-matplotlib imagemagick texlive-latex-base
   texlive-pictures texlive-fonts-recommended lmodern fonts-dejavu-core fonts-noto-cjk)
