@@ -75,3 +75,6 @@ if(SINEW_FUZZ)
   add_subdirectory(fuzz)
 endif()
 add_subdirectory(packaging)
+# The editor's build files go to web-build/, so that <build>/web holds only the bundle that
+# `sinew serve` serves.
+add_subdirectory(web ${PROJECT_BINARY_DIR}/web-build)

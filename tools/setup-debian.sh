@@ -17,7 +17,13 @@ packages+=(python3)
 # cpack -G DEB (dpkg-shlibdeps) and the install tests: the .deb in a debootstrap chroot
 # (install.debian_package, skipped without debootstrap), the installed man page (install.layout).
 test_packages+=(dpkg-dev debootstrap curl file man-db)
+# The browser editor (web/): node and npm bundle it (npm ci fetches its pinned packages from the
+# npm registry); its browser tests drive Debian's Chromium. node and npm are wanted as commands:
+# a node from elsewhere (e.g. NodeSource's nodejs, which brings its own npm) will do.
+test_packages+=(chromium)
 want=("${packages[@]}")
+command -v node >/dev/null || want+=(nodejs)
+command -v npm >/dev/null || want+=(npm)
 if [ "${1:-}" = "--test" ]; then want+=("${test_packages[@]}"); fi
 missing=()
 for p in "${want[@]}"; do
@@ -27,4 +33,9 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq "${missing[@]}"
+fi
+# The editor's packages, as the lockfile pins them (web/package-lock.json).
+web="$(cd "$(dirname "$0")/../web" && pwd)"
+if [ ! -d "$web/node_modules" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+  (cd "$web" && npm ci --no-audit --no-fund)
 fi
