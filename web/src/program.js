@@ -81,15 +81,16 @@ function defLines(doc, def) {
   ];
 }
 
-// The stroke libraries the program runs: one `(strokes/FILE) run` per file that a used stroke
-// (on the page or in a defined stroke's picture) comes from.
+// The stroke libraries the program runs: one `(FILE) run` per file that a used stroke (on the
+// page or in a defined stroke's picture) comes from, as /api/strokes names it; a bare file
+// name is one of sinew's own, under strokes/.
 function libraryLines(doc) {
   const own = new Set(doc.defs.map((d) => d.name));
   const files = new Set();
   const visit = (item) => { if (item.stroke && !own.has(item.stroke) && item.strokeFile) files.add(item.strokeFile); };
   doc.items.forEach(visit);
   doc.defs.forEach((d) => d.picture.forEach(visit));
-  return [...files].sort().map((f) => `(strokes/${f.split('/').pop()}) run`);
+  return [...files].sort().map((f) => `(${f.includes('/') ? f : `strokes/${f}`}) run`);
 }
 
 export function modelJson(doc) {

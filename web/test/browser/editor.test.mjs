@@ -224,6 +224,28 @@ test('export .ps: sinew renders it the same, and it reopens in the editor', asyn
   assert.equal(await page.evaluate(() => JSON.stringify(window.sinewEditor.doc)), model);
 });
 
+async function exported(button) {
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60000 }), page.click(button)]);
+  const file = join(opts.tmp, download.suggestedFilename());
+  await download.saveAs(file);
+  return readFileSync(file);
+}
+
+test('export PNG, SVG and PDF from the server, and an animated GIF of the keyframes', async () => {
+  assert.equal((await exported('#export-png')).subarray(1, 4).toString(), 'PNG');
+  assert.match((await exported('#export-svg')).toString('utf8', 0, 200), /<svg/);
+  assert.equal((await exported('#export-pdf')).subarray(0, 5).toString(), '%PDF-');
+  await page.click('#key-add');
+  await page.click('#key-add');
+  await page.evaluate(() => { const app = window.sinewEditor; app.doc.items[0].width = 10; app.update({ commit: true }); });
+  const gif = await exported('#export-gif');
+  assert.equal(gif.subarray(0, 6).toString(), 'GIF89a');
+  let frames = 0;  // graphic control extensions, one per frame
+  for (let i = 0; i + 1 < gif.length; i++) if (gif[i] === 0x21 && gif[i + 1] === 0xf9) frames++;
+  assert.ok(frames >= 11, `${frames} frames`);
+  await andRender(() => page.click('#key-clear'));
+});
+
 test('the document survives a reload (local storage)', async () => {
   const model = await page.evaluate(() => JSON.stringify(window.sinewEditor.doc));
   await page.reload();

@@ -23,6 +23,15 @@ test('the program sets the page, runs the stroke libraries and strokes each item
   assert.match(text, /showpage\n$/);
 });
 
+test('strokes from a folder given by the server are run by the path it gives', () => {
+  const doc = drawing();
+  doc.items[1].stroke = 'arrow';
+  doc.items[1].strokeFile = '/home/me/strokes/arrow.ps';
+  const text = generateProgram(doc);
+  assert.match(text, /\n\(strokes\/basic\.ps\) run\n/);
+  assert.match(text, /\n\(\/home\/me\/strokes\/arrow\.ps\) run\n/);
+});
+
 test('%%SinewEditor reads back the model the program was generated from (kept to hundredths)', () => {
   const doc = drawing();
   doc.code = '0 0 moveto 10 10 lineto stroke\n% mine';
