@@ -26,7 +26,6 @@ const app = {
   lastError: null,
   renders: 0,               // answers painted so far (the browser tests wait on it)
   lastPainted: -1,          // the request time of the last answer painted
-  textEdited: false,        // the code editor holds edits newer than the generated text
 };
 window.sinewEditor = app;
 
@@ -44,20 +43,19 @@ app.keyIndex = () => {
 
 // After every change of the model: at a keyframe the pose is that key's (auto-key), the text
 // is regenerated, the overlay redrawn, the preview re-rendered and the program stored.
-app.update = ({ commit = false } = {}) => {
+app.update = ({ commit = false, draft = false } = {}) => {
   const k = app.keyIndex();
   if (k >= 0) app.doc.keys[k] = snapshotPose(app.doc);
   const text = generateProgram(app.doc);
   app.code.setText(text);
-  app.textEdited = false;
-  afterTextChange(text);
+  afterTextChange(text, draft);
   if (commit) app.commit();
 };
 
-function afterTextChange(text) {
+function afterTextChange(text, draft = false) {
   drawOverlay(app);
   syncControls(app);
-  app.render(text);
+  app.render(text, draft);
   try { localStorage.setItem(STORAGE_KEY, text); } catch { /* storage full or disabled */ }
 }
 
@@ -102,7 +100,6 @@ app.load = (text) => {
 
 // The code editor: edits re-render at once and update the model where they can be read back.
 function onUserEdit(text) {
-  app.textEdited = true;
   clearTimeout(onUserEdit.timer);
   onUserEdit.timer = setTimeout(() => {
     const { doc } = parseProgram(text);
@@ -117,7 +114,7 @@ function onUserEdit(text) {
 
 // The preview: one render in flight, the latest program wins (render.js).
 const queue = new RenderQueue((program, options) => renderOnServer(program, options), showResult);
-app.render = (text) => queue.request(text, { format: 'png', dpi: app.dpi() });
+app.render = (text, draft = false) => queue.request(text, { format: 'png', dpi: app.dpi(), draft });
 app.renderIdle = () => queue.idle();
 
 async function showResult(result, job) {

@@ -52,7 +52,7 @@ function listStrokes(app) {
     li.addEventListener('click', () => {
       const t = target(app);
       t.stroke = entry.name;
-      t.strokeFile = entry.own || !entry.name ? null : entry.file;
+      t.strokeFile = entry.own || !entry.name ? null : libraryPath(entry);
       app.settings.stroke = t.stroke;
       app.settings.strokeFile = t.strokeFile;
       app.update({ commit: true });
@@ -60,6 +60,13 @@ function listStrokes(app) {
     list.append(li);
   }
   markStroke(app);
+}
+
+// The file a library stroke is run from: the server's `run` line, `(strokes/basic.ps) run`,
+// says where; else the file is one of sinew's own strokes/.
+function libraryPath(entry) {
+  const m = /^\((.*)\) run$/.exec(entry.run || '');
+  return m ? m[1].replace(/\\(.)/g, '$1') : `strokes/${entry.file}`;
 }
 
 function markStroke(app) {
@@ -194,12 +201,13 @@ function installTimeline(app) {
     app.update({ commit: true });
   });
   $('key-clear').addEventListener('click', () => { app.doc.keys = []; app.doc.time = 0; app.update({ commit: true }); });
-  $('time').addEventListener('input', () => app.setTime(Number($('time').value)));
-  $('time').addEventListener('change', () => app.commit());
-  app.setTime = (t) => {
+  // Scrubbing renders drafts (sinew --draft); the picture where the slider is let go is full.
+  $('time').addEventListener('input', () => app.setTime(Number($('time').value), { draft: true }));
+  $('time').addEventListener('change', () => { app.setTime(Number($('time').value)); app.commit(); });
+  app.setTime = (t, { draft = false } = {}) => {
     app.doc.time = t;
     if (app.keyIndex() >= 0) applyPose(app.doc, app.doc.keys[t]);
-    app.update();
+    app.update({ draft });
   };
   $('play').addEventListener('click', () => play(app));
 }
@@ -220,7 +228,7 @@ function play(app) {
     }
     const time = Math.round(t * 100) / 100;
     t += 0.1;
-    setTimeout(() => app.setTime(time), 40);
+    setTimeout(() => app.setTime(time, { draft: time < last }), 40);
   };
   window.addEventListener('sinew-rendered', step);
   step();

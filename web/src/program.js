@@ -90,7 +90,8 @@ function libraryLines(doc) {
   const visit = (item) => { if (item.stroke && !own.has(item.stroke) && item.strokeFile) files.add(item.strokeFile); };
   doc.items.forEach(visit);
   doc.defs.forEach((d) => d.picture.forEach(visit));
-  return [...files].sort().map((f) => `(${f.includes('/') ? f : `strokes/${f}`}) run`);
+  const string = (path) => path.replace(/[\\()]/g, (c) => `\\${c}`);
+  return [...files].sort().map((f) => `(${string(f.includes('/') ? f : `strokes/${f}`)}) run`);
 }
 
 export function modelJson(doc) {

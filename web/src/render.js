@@ -47,8 +47,8 @@ export class RenderQueue {
 }
 
 // The server's render endpoint: 200 and the page, or 422 and the PostScript error as JSON.
-export async function renderOnServer(program, { format = 'png', dpi = 72, page = 1, signal } = {}) {
-  const response = await fetch(`/api/render?format=${format}&dpi=${dpi}&page=${page}`, {
+export async function renderOnServer(program, { format = 'png', dpi = 72, page = 1, draft = false, signal } = {}) {
+  const response = await fetch(`/api/render?format=${format}&dpi=${dpi}&page=${page}${draft ? '&draft=1' : ''}`, {
     method: 'POST', body: program, headers: { 'Content-Type': 'application/postscript' }, signal,
   });
   if (response.ok) return { ok: true, blob: await response.blob() };

@@ -98,6 +98,37 @@ test('moving the width slider re-renders: more ink, and the same pixels as sinew
   await assertMatchesSinew('width40');
 });
 
+test('shear, join and the width-profile editor re-render as they move', async () => {
+  let last = (await previewInk(page)).hash;
+  const changed = async (what) => {
+    const { hash } = await previewInk(page);
+    assert.notEqual(hash, last, `${what} changed nothing`);
+    last = hash;
+  };
+  await andRender(() => setSlider('shear', 35));
+  assert.match(await program(), / 35 setstrokeshear/);
+  await changed('shear');
+  await andRender(() => page.click('#profile-on'));
+  assert.match(await program(), /\[12 40 40 40 12\] setstrokewidth/);
+  await changed('profile');
+  const box = await page.$eval('#profile', (el) => { const r = el.getBoundingClientRect(); return { x: r.left, y: r.top, w: r.width, h: r.height }; });
+  await andRender(async () => {
+    await page.mouse.move(box.x + box.w / 2, box.y + box.h / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.w / 2, box.y + 12, { steps: 4 });
+    await page.mouse.up();
+  });
+  const profile = await page.evaluate(() => window.sinewEditor.doc.items[0].profile);
+  assert.ok(profile[2] > 1.8, `middle factor ${profile[2]}`);
+  await changed('profile point');
+  await assertMatchesSinew('profile');
+  await andRender(() => page.click('#profile-on'));
+  await andRender(() => setSlider('shear', 0));
+  await andRender(() => page.selectOption('#join', '2'));
+  assert.match(await program(), / 2 setlinejoin /);
+  await andRender(() => page.selectOption('#join', '1'));
+});
+
 test('dragging an anchor edits the path; undo brings it back', async () => {
   await page.click('[data-tool="select"]');
   const before = await page.evaluate(() => window.sinewEditor.doc.items[0].nodes[0]);
