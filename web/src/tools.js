@@ -3,7 +3,7 @@
 // (items picked, backbone by two clicks, thickness by a drag, anchor regions circled).
 
 import { fitCurves, distanceToCurve, distanceToSegment, dist } from './geometry.js';
-import { newItem, nodesFromCurves, nodesFromPolyline, segments, itemAtTime, roundNode } from './model.js';
+import { newItem, nodesFromCurves, nodesFromPolyline, nodesFromFlatPath, segments, itemAtTime, itemKeys, roundNode } from './model.js';
 
 const HIT = 7;                 // CSS pixels
 const FIT_TOLERANCE = 1.5;     // points: how close the fitted curves stay to the hand's path
@@ -204,20 +204,15 @@ export function drawOverlay(app) {
   const X = (q) => q.x * s, Y = (q) => (h - q.y) * s;
   ctx.clearRect(0, 0, canvas.width, canvas.height);
   const keyed = app.doc.keys.length >= 2;
+  if (keyed) drawOnionSkin(app, ctx, X, Y);
   for (const stored of app.doc.items) {
     const item = keyed ? itemAtTime(app.doc, stored, app.doc.time) : stored;
     const picked = app.tool === 'define' && app.define.picked.includes(item.id);
     ctx.strokeStyle = item.id === app.selection ? '#0a6cff' : picked ? '#e07800' : 'rgba(0,110,255,0.45)';
     ctx.lineWidth = picked ? 3 : 1;
-    ctx.beginPath();
-    ctx.moveTo(X(item.nodes[0]), Y(item.nodes[0]));
-    for (const seg of segments(item)) {
-      if (seg.c1) ctx.bezierCurveTo(X(seg.c1), Y(seg.c1), X(seg.c2), Y(seg.c2), X(seg.to), Y(seg.to));
-      else ctx.lineTo(X(seg.to), Y(seg.to));
-    }
-    if (item.closed) ctx.closePath();
+    tracePath(ctx, item, X, Y);
     ctx.stroke();
-    if (item.id === app.selection && app.tool === 'select') drawHandles(ctx, item, X, Y);
+    if (item.id === app.selection && app.tool === 'select' && editable(app)) drawHandles(ctx, item, X, Y);
   }
   if (gesture && (gesture.kind === 'freehand' || gesture.kind === 'lasso')) {
     ctx.strokeStyle = gesture.kind === 'lasso' ? '#c0392b' : '#333';
@@ -235,6 +230,28 @@ export function drawOverlay(app) {
     ctx.stroke();
   }
   if (app.tool === 'define') drawDefinitionBox(ctx, app.define, X, Y);
+}
+
+function tracePath(ctx, item, X, Y) {
+  ctx.beginPath();
+  ctx.moveTo(X(item.nodes[0]), Y(item.nodes[0]));
+  for (const seg of segments(item)) {
+    if (seg.c1) ctx.bezierCurveTo(X(seg.c1), Y(seg.c1), X(seg.c2), Y(seg.c2), X(seg.to), Y(seg.to));
+    else ctx.lineTo(X(seg.to), Y(seg.to));
+  }
+  if (item.closed) ctx.closePath();
+}
+
+// The keyed skeletons at every key, faint and dashed (onion skin), to scrub between.
+function drawOnionSkin(app, ctx, X, Y) {
+  ctx.strokeStyle = 'rgba(224,120,0,0.5)';
+  ctx.lineWidth = 1;
+  ctx.setLineDash([5, 4]);
+  for (const item of app.doc.items) {
+    const keys = itemKeys(app.doc, item);
+    if (keys) keys.paths.forEach((flat) => { tracePath(ctx, { ...item, nodes: nodesFromFlatPath(flat) }, X, Y); ctx.stroke(); });
+  }
+  ctx.setLineDash([]);
 }
 
 function drawHandles(ctx, item, X, Y) {

@@ -154,7 +154,10 @@ test('a program with an error shows the error at its line; fixing it clears it',
   assert.equal(error.line, line);
   const marked = await page.$eval('.cm-sinew-error-line', (el) => el.textContent);
   assert.equal(marked, 'nosuchoperator');
-  if (screenshots) await page.screenshot({ path: join(screenshots, 'editor-error.png'), clip: { x: 240, y: 560, width: 920, height: 330 } });
+  if (screenshots) {
+    await page.$eval('#code .cm-scroller', (el) => { el.scrollTop = el.scrollHeight; });
+    await page.locator('#code').screenshot({ path: join(screenshots, 'editor-error.png') });
+  }
   await page.evaluate(() => {
     const view = window.sinewEditor.code.view;
     const text = view.state.doc.toString(), at = text.indexOf('nosuchoperator\n');
@@ -190,6 +193,7 @@ test('two keyframes, and the in-betweens stepped through as sinew renders them',
     hashes.push((await previewInk(page)).hash);
     if (t === 0.5) {
       await assertMatchesSinew('inbetween');
+      if (screenshots) await page.screenshot({ path: join(screenshots, 'editor-keyframes.png'), clip: { x: 250, y: 40, width: 900, height: 590 } });
       const end = await page.evaluate(() => {
         const app = window.sinewEditor;
         return app.doc.keys.length;
@@ -198,7 +202,6 @@ test('two keyframes, and the in-betweens stepped through as sinew renders them',
     }
   }
   assert.equal(new Set(hashes).size, hashes.length, 'every in-between is a different picture');
-  if (screenshots) await page.screenshot({ path: join(screenshots, 'editor-keyframes.png'), clip: { x: 240, y: 40, width: 920, height: 620 } });
   await andRender(() => page.click('#key-clear'));
 });
 
