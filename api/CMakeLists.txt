@@ -1,11 +1,18 @@
 # libsinew: the public C++ API (include/sinew/sinew.h, docs/api.md), a shared library holding
-# every layer; only the API's symbols are exported.
-add_library(sinew_api SHARED interpreter.cpp page_output.cpp)
+# every layer; only the API's symbols are exported. The API's own code is an object library
+# that the sinew program links too (sinew serve renders through the API).
+add_library(sinew_api_objects OBJECT interpreter.cpp page_output.cpp)
+set_target_properties(sinew_api_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+sinew_headers(sinew_api_objects PRIVATE api)
+target_include_directories(sinew_api_objects PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(sinew_api_objects PUBLIC sinew_operators sinew_raster sinew_vector)
+
+add_library(sinew_api SHARED $<TARGET_OBJECTS:sinew_api_objects>)
 add_library(sinew::sinew ALIAS sinew_api)
 set_target_properties(sinew_api PROPERTIES OUTPUT_NAME sinew EXPORT_NAME sinew
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-sinew_headers(sinew_api PRIVATE api)
 target_include_directories(sinew_api PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(sinew_api PUBLIC cxx_std_20)

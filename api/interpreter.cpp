@@ -1,7 +1,11 @@
 // The library's Interpreter: one interp::Interpreter with every operator family, set up from
 // Options as the command line sets up its own (cli/main.cpp), its standard streams captured and
 // its pages handed to a PageOutput.
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <istream>
 #include <iterator>
 #include <stdexcept>
@@ -46,6 +50,69 @@ void defineSwitches(interp::Interpreter& I, const Options& o) {
   for (const Definition& d : o.definitions) interp::defineSwitch(I, d.name, d.value, d.isString);
 }
 
+// The line (from 1) of the byte at `position` - 1 in `text`: the last byte the scanner read, a
+// token's end or the white space after it. CR LF counts as one line end, as the scanner reads it.
+int lineAt(std::string_view text, int64_t position) {
+  size_t end = std::min<size_t>(text.size(), position > 0 ? static_cast<size_t>(position - 1) : 0);
+  int line = 1;
+  for (size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') ++line;
+    else if (text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n')) ++line;
+  }
+  return line;
+}
+
+// A folder of its own under the system's temporary folder, removed with what it holds: where
+// encodePagesTo has the pages written before it hands their bytes over.
+class TemporaryFolder {
+ public:
+  TemporaryFolder() {
+    std::error_code ec;
+    std::string pattern = (std::filesystem::temp_directory_path(ec) / "sinew-pages-XXXXXX").string();
+    if (ec) pattern = "/tmp/sinew-pages-XXXXXX";
+    if (mkdtemp(pattern.data())) path_ = pattern;
+  }
+  ~TemporaryFolder() {
+    std::error_code ec;
+    if (!path_.empty()) std::filesystem::remove_all(path_, ec);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  const std::string& path() const { return path_; }  // empty when it could not be made
+
+  // The files in the folder as (page number, bytes), pages in order: "page-N.ext" is page N,
+  // a name without a number (a PDF, a GIF) page 0.
+  std::vector<std::pair<int, std::string>> takeFiles() const {
+    std::vector<std::pair<int, std::string>> files;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(path_, ec)) {
+      std::string name = entry.path().filename().string();
+      int page = std::atoi(name.c_str() + std::min<size_t>(name.size(), 5));
+      std::ifstream in(entry.path(), std::ios::binary);
+      files.emplace_back(page, std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()});
+    }
+    std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    return files;
+  }
+
+ private:
+  std::string path_;
+};
+
+// The page file name in a folder for an encodePagesTo format: "png" gives page-%d.png; a
+// device name gives no extension (the device says the format).
+std::string pagePattern(const std::string& folder, const std::string& format, bool isDevice) {
+  return folder + "/page-%d" + (isDevice ? "" : "." + format);
+}
+
+// Whether `format` names a device rather than an extension; throws when it is neither.
+bool isDeviceName(const std::string& format) {
+  std::string error;
+  if (api::PageOutput::toFiles(api::PageSettings{}, pagePattern("/nonexistent", format, false), "", error)) return false;
+  if (api::PageOutput::toFiles(api::PageSettings{}, pagePattern("/nonexistent", format, true), format, error)) return true;
+  throw std::invalid_argument("unknown output format " + format);
+}
+
 api::PageSettings pageSettings(const Options& o) {
   return {o.firstPage, o.lastPage, o.threads, o.antialias, o.linearBlend, o.transparentBackground};
 }
@@ -55,22 +122,29 @@ api::PageSettings pageSettings(const Options& o) {
 struct Interpreter::Impl {
   Options options;
   // Where pages go: made afresh for each run from these.
-  enum class Destination { Discard, Rasters, Files } destination = Destination::Discard;
+  enum class Destination { Discard, Rasters, Files, Memory } destination = Destination::Discard;
   PixelFormat format = PixelFormat::RGBA8;
   RasterHandler rasterHandler;
   std::string path, device;
+  FileHandler fileHandler;  // Memory: the files of `device`, a device name when deviceIsName
+  bool deviceIsName = false;
   TextHandler stdoutHandler, stderrHandler;
 
   // Of the run in progress. Declared before the session, whose streams write into them.
   std::string stdoutText, stderrText;
   std::unique_ptr<api::PageOutput> output;
+  std::unique_ptr<TemporaryFolder> pagesFolder;  // Memory: where the run's files are written
   int pagesShown = 0;
   std::unique_ptr<interp::Interpreter> machine;  // the session, made on the first run
 
   interp::Interpreter& session();
   void showPage(const graphics::Page& page);
-  std::unique_ptr<api::PageOutput> makeOutput() const;
-  RunResult run(const std::function<interp::Object(interp::Interpreter&)>& program);
+  std::unique_ptr<api::PageOutput> makeOutput();
+  void handOverFiles(RunResult& result);
+  // Runs the job `program` makes; `source` gives the program's text, read only to name the line
+  // of an error in it.
+  RunResult run(const std::function<interp::Object(interp::Interpreter&)>& program,
+                const std::function<std::string()>& source);
 };
 
 interp::Interpreter& Interpreter::Impl::session() {
@@ -83,6 +157,7 @@ interp::Interpreter& Interpreter::Impl::session() {
     if (!p.empty() && p.back() == '/') I.filePolicy.allowReadDirectory(p);
     else I.filePolicy.allowRead(p);
   }
+  for (const std::string& folder : options.resourceFolders) I.filePolicy.addResourceDirectory(folder);
   I.vm.setMemoryLimit(interp::memoryLimitBytes(options.budgets.maxMemoryMB));
   I.budgets.maxOperations = options.budgets.maxOperations;
   I.budgets.timeoutSeconds = options.budgets.timeoutSeconds;
@@ -122,23 +197,42 @@ void Interpreter::Impl::showPage(const graphics::Page& page) {
   }
 }
 
-std::unique_ptr<api::PageOutput> Interpreter::Impl::makeOutput() const {
+std::unique_ptr<api::PageOutput> Interpreter::Impl::makeOutput() {
   api::PageSettings settings = pageSettings(options);
+  std::string error;
   switch (destination) {
     case Destination::Rasters: return api::PageOutput::toRasters(settings, format, rasterHandler);
     case Destination::Files: {
-      std::string error;
       auto made = api::PageOutput::toFiles(settings, path, device, error);
       if (!made) throw std::invalid_argument(error);
       return made;
+    }
+    case Destination::Memory: {
+      pagesFolder = std::make_unique<TemporaryFolder>();
+      if (pagesFolder->path().empty()) return nullptr;  // the run reports it as its outputError
+      return api::PageOutput::toFiles(settings, pagePattern(pagesFolder->path(), device, deviceIsName),
+                                      deviceIsName ? device : "", error);
     }
     case Destination::Discard: break;
   }
   return api::PageOutput::discarding(settings);
 }
 
-RunResult Interpreter::Impl::run(const std::function<interp::Object(interp::Interpreter&)>& program) {
+void Interpreter::Impl::handOverFiles(RunResult& result) {
+  if (!pagesFolder) return;
+  if (result.outputError.empty())
+    for (auto& [page, bytes] : pagesFolder->takeFiles()) fileHandler(page, std::move(bytes));
+  pagesFolder.reset();
+}
+
+RunResult Interpreter::Impl::run(const std::function<interp::Object(interp::Interpreter&)>& program,
+                                 const std::function<std::string()>& source) {
   output = makeOutput();
+  if (!output) {
+    RunResult failed;
+    failed.outputError = "cannot make a temporary folder for the pages";
+    return failed;
+  }
   interp::Interpreter& I = session();
   stdoutText.clear();
   stderrText.clear();
@@ -146,17 +240,22 @@ RunResult Interpreter::Impl::run(const std::function<interp::Object(interp::Inte
   I.restartBudgets();
   interp::Object job = program(I);
   job.setExecutable(true);
+  // Compared with where an error came from, never read after the run (the file may be gone).
+  const interp::Stream* jobStream =
+      job.type == interp::Type::File ? static_cast<interp::FileStore*>(job.external)->stream.get() : nullptr;
   I.runJob(job);
   I.out().flush();
   RunResult result;
   result.pages = pagesShown;
   result.outputError = output->finish();
   output.reset();
+  handOverFiles(result);
   if (I.quitRequested) {
     result.quit = true;
     if (I.exitStatus != 0) {
       interp::Interpreter::ErrorReport report = I.describeError();
       result.error = Error{report.name, report.command, report.operands, report.text};
+      if (jobStream && I.errorSource.stream == jobStream) result.error->line = lineAt(source(), I.errorSource.position);
     }
     machine.reset();  // the session is over, as in Ghostscript; the next run starts another
   }
@@ -186,6 +285,13 @@ void Interpreter::writePagesTo(const std::string& path, const std::string& devic
   impl_->destination = Impl::Destination::Files;
   impl_->path = path;
   impl_->device = device;
+}
+
+void Interpreter::encodePagesTo(const std::string& format, FileHandler handler) {
+  impl_->deviceIsName = isDeviceName(format);
+  impl_->destination = Impl::Destination::Memory;
+  impl_->device = format;
+  impl_->fileHandler = std::move(handler);
 }
 
 void Interpreter::discardPages() { impl_->destination = Impl::Destination::Discard; }
@@ -218,6 +324,9 @@ RunResult Interpreter::runFile(const std::string& path) {
     }
     I.filePolicy.allowRead(path);
     return operators::programFromFile(I, f, path);
+  }, [&] {
+    std::ifstream in(path, std::ios::binary);
+    return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   });
 }
 
@@ -225,7 +334,7 @@ RunResult Interpreter::runString(std::string_view program) {
   return impl_->run([&](interp::Interpreter& I) {
     return I.newFileObject(std::make_shared<interp::MemoryStream>(
         std::vector<uint8_t>(program.begin(), program.end()), "%string"));
-  });
+  }, [&] { return std::string(program); });
 }
 
 RunResult Interpreter::runStream(std::istream& in, const std::string& name) {
@@ -241,7 +350,7 @@ RunResult Interpreter::runStream(std::istream& in, const std::string& name) {
     }
     std::rewind(f);
     return operators::programFromFile(I, f, name);
-  });
+  }, [&] { return bytes; });
 }
 
 void Interpreter::reset() { impl_->machine.reset(); }

@@ -1,7 +1,16 @@
 include(GNUInstallDirs)
 add_executable(sinew bounding_box.cpp document_info.cpp executive.cpp main.cpp options.cpp output.cpp resources.cpp
+               serve.cpp serve_files.cpp serve_render.cpp serve_strokes.cpp
                test_processes.cpp test_report.cpp test_results.cpp test_runner.cpp)
 target_link_libraries(sinew PRIVATE sinew_operators sinew_raster sinew_vector)
+# sinew serve: cpp-httplib (Debian builds it as a library; its pkg-config file gives the
+# definitions its header must be read with) and nlohmann-json (header-only), rendering through
+# the public API (api/), whose code is linked in.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+target_link_libraries(sinew PRIVATE sinew_api_objects PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
 sinew_headers(sinew PRIVATE cli)
 # Line editing and history for the interactive executive.
 find_library(EDIT_LIBRARY edit)

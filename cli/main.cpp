@@ -16,6 +16,7 @@
 #include "interp/dict.h"
 #include "cli/executive.h"
 #include "cli/resources.h"
+#include "cli/serve.h"
 #include "cli/test_runner.h"
 #include "interp/interpreter.h"
 #include "interp/scanner.h"
@@ -211,6 +212,7 @@ void showPage(interp::Interpreter& I, cli::PageOutput& output, const graphics::P
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string_view(argv[1]) == "test") return cli::runTestCommand(argc - 1, argv + 1);
+  if (argc > 1 && std::string_view(argv[1]) == "serve") return cli::runServeCommand(argc - 1, argv + 1);
   std::string error;
   auto parsed = cli::parseOptions(argc, argv, error);
   if (!parsed) {

@@ -599,7 +599,16 @@ Object Interpreter::visibleCommand(const Object& command) {
 
 // ---- Errors ---------------------------------------------------------------------------------
 
+void Interpreter::recordErrorSource(const Object& command) {
+  Object file = command.type == Type::File ? command : currentFile();
+  errorSource = {};
+  if (file.type != Type::File || !file.external) return;
+  const Stream* stream = static_cast<FileStore*>(file.external)->stream.get();
+  if (stream) errorSource = {stream, stream->position()};
+}
+
 void Interpreter::signalError(ErrorCode code, const Object& command) {
+  recordErrorSource(command);
   if (code == ErrorCode::stackoverflow) {
     // As Ghostscript: the operand stack is gathered into one array so the handler has room.
     Object saved = vm.newArray(ostack_.size());
@@ -641,6 +650,7 @@ void Interpreter::signalError(ErrorCode code, const Object& command) {
 void Interpreter::handleBudgetExhausted(ErrorCode code) {
   if (budgetError_) return;
   budgetError_ = code;
+  recordErrorSource(command_);
   // Record the error as the default handler would, then end the job: the stacks are cleared so
   // nothing of the program runs any more. The record needs a little memory even when the budget
   // is spent (a timeout can come with the VM full), so the limit is lifted while it is written.

@@ -232,6 +232,14 @@ class Interpreter {
     std::string text;                   // the whole report
   };
   ErrorReport describeError();
+  // Where the latest error was signalled (a budget run out included): the file being run nearest
+  // the top of the execution stack (the file itself for a scanner error) and how far it had been
+  // read, so that an embedding program can name the line; a null stream when no file was running.
+  // The stream is compared, never read: it may be gone.
+  struct ErrorSource {
+    const Stream* stream = nullptr;
+    int64_t position = 0;
+  } errorSource;
   // Writes Ghostscript's report of the error recorded in $error.
   void reportError(Stream& out);
 
@@ -309,6 +317,7 @@ class Interpreter {
   bool stepFileOrString(Object& top);
   void checkBudgets();
   void handleBudgetExhausted(ErrorCode code);
+  void recordErrorSource(const Object& command);
 
   ObjectStack ostack_, estack_;
   std::vector<Object> dstack_;

@@ -52,6 +52,9 @@ struct Options {
   // sinew's resources, and writes nothing. Off, it reads and writes any plain path.
   bool safer = true;
   std::vector<std::string> readablePaths;  // files, or folders ending in '/'
+  // Folders readable under SAFER where a relative name not found from the current folder is
+  // looked for, as the command line looks in sinew's resources (share/sinew: strokes/...).
+  std::vector<std::string> resourceFolders;
   std::vector<std::string> fontSearchPath;  // searched for fonts and Fontmap files first
   Budgets budgets;
   int threads = 0;  // threads rendering each page; 0: all cores. The pixels are the same.
@@ -89,6 +92,10 @@ struct Error {
   std::string command;  // the offending object, as the report writes it ("foo", "--add--")
   std::vector<std::string> operandStack;  // bottom first, each as the report writes it
   std::string report;   // the whole report ("Error: /undefined in foo\nOperand stack: ...")
+  // The line (from 1) of the program run where the error happened: the line of the token being
+  // executed (for an error inside a procedure, the line that called it); 0 when the error came
+  // while another file was running (one the program ran), or from no file.
+  int line = 0;
 };
 
 struct RunResult {
@@ -104,6 +111,8 @@ struct RunResult {
 // Handlers are called on the thread running the job, in the middle of it: they must not throw.
 using RasterHandler = std::function<void(Raster page)>;
 using TextHandler = std::function<void(std::string_view text)>;
+// An output file's bytes: the number of its page, or 0 for a document of many pages (PDF, GIF).
+using FileHandler = std::function<void(int pageNumber, std::string bytes)>;
 
 // A PostScript session. Runs are jobs in it, as the files of one command line are: what one
 // run defines, the next sees. When a job ends with an error or quit, the session is over, as it
@@ -126,6 +135,11 @@ class SINEW_API Interpreter {
   // one-page formats. Each run writes its own files; throws std::invalid_argument for an
   // unknown format.
   void writePagesTo(const std::string& path, const std::string& device = {});
+  // As writePagesTo, but each file handed over as bytes instead of written where the caller
+  // sees it: in page order, when the run ends. `format` is an extension ("png", "svg", "pdf",
+  // "tif", "jpg", "exr", "gif", "eps") or a device name ("png16m", "pdfwrite"); throws
+  // std::invalid_argument for an unknown one.
+  void encodePagesTo(const std::string& format, FileHandler handler);
   void discardPages();
   // Only pages first..last (0: to the end) of the following runs are delivered, as
   // Options::firstPage and lastPage (which this replaces) say.
