@@ -47,17 +47,33 @@ app.update = ({ commit = false, draft = false } = {}) => {
   const k = app.keyIndex();
   if (k >= 0) app.doc.keys[k] = snapshotPose(app.doc);
   const text = generateProgram(app.doc);
+  app.render(text, draft);  // first: the server works while the page updates the rest
   app.code.setText(text);
-  afterTextChange(text, draft);
+  afterTextChange(text);
   if (commit) app.commit();
 };
 
-function afterTextChange(text, draft = false) {
+function afterTextChange(text) {
   drawOverlay(app);
   syncControls(app);
-  app.render(text, draft);
-  try { localStorage.setItem(STORAGE_KEY, text); } catch { /* storage full or disabled */ }
+  storeSoon(text);
 }
+
+// Local storage is written a moment after the last change (and before the page goes away),
+// off the path from a change to its render.
+let unstored = null;
+function storeNow() {
+  clearTimeout(storeNow.timer);
+  if (unstored === null) return;
+  try { localStorage.setItem(STORAGE_KEY, unstored); } catch { /* storage full or disabled */ }
+  unstored = null;
+}
+function storeSoon(text) {
+  unstored = text;
+  clearTimeout(storeNow.timer);
+  storeNow.timer = setTimeout(storeNow, 200);
+}
+window.addEventListener('pagehide', storeNow);
 
 // Undo keeps whole models (small JSON); the entry on top is the current state.
 app.commit = () => {
@@ -108,6 +124,7 @@ function onUserEdit(text) {
       if (!app.selected()) app.selection = null;
       app.commit();
     }
+    app.render(text);
     afterTextChange(text);
   }, 150);
 }
@@ -141,6 +158,7 @@ async function showResult(result, job) {
     app.renders++;
     app.lastPainted = job.requestedAt;
     app.paintedAt = performance.now();
+    app.lastTimings = { waited: job.sentAt - job.requestedAt, request: job.answeredAt - job.sentAt, shown: app.paintedAt - job.answeredAt };
     app.lastLatency = performance.now() - job.requestedAt;
     window.dispatchEvent(new CustomEvent('sinew-rendered', { detail: { ok: result.ok, sequence: job.sequence, requestedAt: job.requestedAt } }));
   });

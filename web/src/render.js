@@ -29,12 +29,14 @@ export class RenderQueue {
 
   async start(job) {
     this.inFlight = job;
+    job.sentAt = this.now();
     let result;
     try {
       result = await this.fetchFn(job.program, job.options);
     } catch (e) {
       result = { ok: false, error: { error: 'network', command: String(e.message || e) } };
     }
+    job.answeredAt = this.now();
     this.inFlight = null;
     const next = this.pending;
     this.pending = null;

@@ -86,7 +86,6 @@ test('a freehand path is fitted to a few cubics and drawn with a stroke from the
   assert.match(text, /\(strokes\/basic\.ps\) run/);
   assert.match(text, /\/tapered setstroke/);
   await assertMatchesSinew('tapered');
-  if (screenshots) await page.screenshot({ path: join(screenshots, 'editor.png'), clip: { x: 0, y: 0, width: 1400, height: 620 } });
 });
 
 test('moving the width slider re-renders: more ink, and the same pixels as sinew', async () => {
@@ -96,6 +95,10 @@ test('moving the width slider re-renders: more ink, and the same pixels as sinew
   assert.ok(thick.ink > thin.ink * 1.5, `ink ${thin.ink} -> ${thick.ink}`);
   assert.match(await program(), /\/tapered setstroke 40 setstrokewidth/);
   await assertMatchesSinew('width40');
+  if (screenshots) {
+    await page.click('[data-tool="select"]');
+    await page.screenshot({ path: join(screenshots, 'editor.png'), clip: { x: 0, y: 0, width: 1400, height: 620 } });
+  }
 });
 
 test('shear, join and the width-profile editor re-render as they move', async () => {
@@ -303,17 +306,29 @@ test('width slider latency, 20 strokes at 96 dpi', async () => {
     app.update({ commit: true });
   });
   await page.waitForFunction(() => window.sinewEditor.renderIdle());
-  const samples = [];
+  const samples = [], timings = [];  // timings: waited (input to request), request, shown (answer to painted)
   for (let i = 0; i < 30; i++) {
-    const since = await now(page);
-    await setSlider('width', 10 + i);
+    // the clock starts in the page, as the input event is dispatched
+    const since = await page.evaluate((v) => {
+      const el = document.getElementById('width'), t = performance.now();
+      el.value = v;
+      el.dispatchEvent(new Event('input'));
+      return t;
+    }, String(10 + i));
     await waitRendered(page, since);
     samples.push(await page.evaluate((t) => window.sinewEditor.paintedAt - t, since));
+    timings.push(await page.evaluate(() => window.sinewEditor.lastTimings));
   }
-  samples.sort((a, b) => a - b);
-  const median = samples[Math.floor(samples.length / 2)], p90 = samples[Math.floor(samples.length * 0.9)];
-  console.log(`# width slider -> repainted preview, 20 strokes, ${DPI} dpi: median ${median.toFixed(1)} ms, 90th percentile ${p90.toFixed(1)} ms, max ${samples.at(-1).toFixed(1)} ms`);
-  if (args.includes('--bench')) writeFileSync(args[args.indexOf('--bench') + 1], JSON.stringify({ median, p90, max: samples.at(-1), samples }));
+  const stats = (values) => {
+    const v = [...values].sort((a, b) => a - b);
+    return { median: v[Math.floor(v.length / 2)], p90: v[Math.floor(v.length * 0.9)], max: v.at(-1) };
+  };
+  const total = stats(samples);
+  const parts = Object.fromEntries(['waited', 'request', 'shown'].map((k) => [k, stats(timings.map((t) => t[k]))]));
+  const ms = (x) => `${x.toFixed(1)} ms`;
+  console.log(`# width slider -> repainted preview, 20 strokes, ${DPI} dpi: median ${ms(total.median)}, 90th percentile ${ms(total.p90)}, max ${ms(total.max)}; medians of its parts: input to request ${ms(parts.waited.median)}, request ${ms(parts.request.median)}, answer to painted ${ms(parts.shown.median)}`);
+  if (args.includes('--bench')) writeFileSync(args[args.indexOf('--bench') + 1], JSON.stringify({ total, parts, samples, timings }));
+  const { median } = total;
   assert.ok(median < 1000, `median ${median} ms`);
   await assertMatchesSinew('latency');
 });
