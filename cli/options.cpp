@@ -164,6 +164,7 @@ void printUsage() {
   std::puts(
       "usage: sinew [options] [FILE ...]      (FILE - is standard input)\n"
       "       sinew test [options] FILES|DIRS  (runs PostScript tests; sinew test --help)\n"
+      "       sinew serve [options]            (the browser editor on 127.0.0.1:8080; sinew serve --help)\n"
       "Runs PostScript programs; skeletal strokes extend stroke (see docs/).\n"
       "  -o PATH, -sOutputFile=PATH   output (.png .exr .tif .jpg .gif .pdf .svg .eps); %d numbers\n"
       "                               pages from 1, %% is %; - or %stdout: standard output\n"

@@ -4,7 +4,8 @@ include(GNUInstallDirs)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # The man page is written from the Markdown documentation, so the two cannot disagree.
-set(SINEW_MAN_SOURCES ${PROJECT_SOURCE_DIR}/docs/command-line.md ${PROJECT_SOURCE_DIR}/docs/testing.md)
+set(SINEW_MAN_SOURCES ${PROJECT_SOURCE_DIR}/docs/command-line.md ${PROJECT_SOURCE_DIR}/docs/testing.md
+                      ${PROJECT_SOURCE_DIR}/docs/serve.md)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/sinew.1
                    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/md2man.py
                            ${CMAKE_CURRENT_BINARY_DIR}/sinew.1 ${PROJECT_VERSION} ${SINEW_MAN_SOURCES}

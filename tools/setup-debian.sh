@@ -7,6 +7,8 @@ packages=(
   libedit-dev libgtest-dev libgmock-dev libbenchmark-dev libharfbuzz-dev
   # the Python bindings (python/)
   python3-dev pybind11-dev python3-numpy
+  # sinew serve (cli/serve.cpp)
+  libcpp-httplib-dev nlohmann-json3-dev
 )
 test_packages=(ghostscript poppler-utils librsvg2-bin qpdf clang-14 libfuzzer-14-dev libclang-rt-14-dev hyperfine python3-pytest
   # the producers of testsuite/producers (real-world PostScript, compared page by page with gs)

@@ -165,6 +165,83 @@ TEST(Api, WritesTheCommandLinesFormats) {
   fs::remove_all(dir);
 }
 
+TEST(Api, EncodesPagesIntoMemory) {
+  sinew::Options options;
+  options.xResolution = options.yResolution = 20;
+  options.firstPage = options.lastPage = 2;
+  sinew::Interpreter interpreter(options);
+  std::vector<std::pair<int, std::string>> files;
+  interpreter.encodePagesTo("png", [&](int page, std::string bytes) { files.emplace_back(page, std::move(bytes)); });
+  EXPECT_TRUE(interpreter.runString("showpage showpage showpage").ok());
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(files[0].first, 2);
+  EXPECT_EQ(files[0].second.substr(0, 4), "\x89PNG");
+  // The bytes are those writePagesTo writes.
+  fs::path dir = freshFolder("memory");
+  interpreter.writePagesTo((dir / "page-%d.png").string());
+  EXPECT_TRUE(interpreter.runString("showpage showpage").ok());
+  EXPECT_EQ(fileStart(dir / "page-2.png", 1 << 20), files[0].second);
+  for (const char* format : {"pdf", "svg", "pdfwrite"}) {
+    files.clear();
+    interpreter.encodePagesTo(format, [&](int page, std::string bytes) { files.emplace_back(page, std::move(bytes)); });
+    EXPECT_TRUE(interpreter.runString(std::string(kBluePage) + " showpage").ok());
+    ASSERT_EQ(files.size(), 1u) << format;
+    EXPECT_EQ(files[0].first, std::string(format) == "svg" ? 2 : 0) << format;
+    EXPECT_EQ(files[0].second.substr(0, 5), std::string(format) == "svg" ? "<?xml" : "%PDF-") << format;
+  }
+  EXPECT_THROW(interpreter.encodePagesTo("xyz", {}), std::invalid_argument);
+  fs::remove_all(dir);
+}
+
+TEST(Api, ErrorNamesItsLine) {
+  sinew::Interpreter interpreter;
+  sinew::RunResult r = interpreter.runString("1 2 add\n\n  foo\n3");
+  ASSERT_TRUE(r.error);
+  EXPECT_EQ(r.error->line, 3);
+  r = interpreter.runString("/p { 1 0 div } def\r\n\r\np");  // CR LF is one line end
+  ASSERT_TRUE(r.error);
+  EXPECT_EQ(r.error->line, 3);
+  r = interpreter.runString("1\n(unterminated\n\n");
+  ASSERT_TRUE(r.error);
+  EXPECT_EQ(r.error->name, "syntaxerror");
+  EXPECT_EQ(r.error->line, 3);
+  sinew::Options budget;
+  budget.budgets.maxOperations = 100000;
+  sinew::Interpreter limited(budget);
+  r = limited.runString("%!\n{ 1 pop } loop\n");  // a budget runs out: at the loop's line
+  ASSERT_TRUE(r.error);
+  EXPECT_EQ(r.error->name, "limitcheck");
+  EXPECT_EQ(r.error->line, 2);
+  fs::path dir = freshFolder("line");
+  std::ofstream(dir / "inner.ps") << "\n\nfoo\n";
+  std::ofstream(dir / "outer.ps") << "\n(" << (dir / "inner.ps").string() << ") run\n";
+  sinew::Options options;
+  options.readablePaths = {dir.string() + "/"};
+  sinew::Interpreter files(options);
+  r = files.runFile((dir / "outer.ps").string());
+  ASSERT_TRUE(r.error);
+  EXPECT_EQ(r.error->line, 0);  // in a file the program ran, not in the program
+  r = files.runFile((dir / "inner.ps").string());
+  ASSERT_TRUE(r.error);
+  EXPECT_EQ(r.error->line, 3);
+  fs::remove_all(dir);
+}
+
+TEST(Api, ResourceFoldersAreSearched) {
+  fs::path dir = freshFolder("resources");
+  fs::create_directories(dir / "strokes");
+  std::ofstream(dir / "strokes" / "mine.ps") << "/fromresource 7 def";
+  sinew::Options options;
+  options.resourceFolders = {dir.string()};
+  sinew::Interpreter interpreter(options);
+  EXPECT_EQ(interpreter.runString("(strokes/mine.ps) run fromresource =").output, "7\n");
+  sinew::Interpreter without;
+  sinew::RunResult r = without.runString("(strokes/mine.ps) run");
+  ASSERT_TRUE(r.error);
+  EXPECT_EQ(r.error->name, "invalidfileaccess");
+  fs::remove_all(dir);
+}
+
 TEST(Api, RunsFilesAndStreams) {
   fs::path dir = freshFolder("run");
   std::ofstream(dir / "job.ps") << "(from a file) print";

@@ -17,6 +17,15 @@ _sinew() {
     fi
     return
   fi
+  if [[ ${words[1]} == serve ]]; then
+    case $prev in
+      --strokes|--web) _filedir -d; return ;;
+      --host|--port|-j|--queue|--max-body|--max-memory|--max-ops|--timeout|--threads) return ;;
+    esac
+    COMPREPLY=($(compgen -W "--host --port --strokes --web -j --queue --max-body --max-memory --max-ops
+      --timeout --threads --help" -- "$cur"))
+    return
+  fi
   case $prev in
     -o) _filedir; return ;;
     --blend) COMPREPLY=($(compgen -W "encoded linear" -- "$cur")); return ;;
@@ -35,7 +44,7 @@ _sinew() {
       return ;;
   esac
   if [[ $cword -eq 1 ]]; then
-    COMPREPLY=($(compgen -W "test" -- "$cur"))
+    COMPREPLY=($(compgen -W "test serve" -- "$cur"))
   fi
   _filedir '@(ps|eps|epsf|PS|EPS)'
 }
