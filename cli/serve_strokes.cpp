@@ -20,6 +20,8 @@ constexpr const char* kPreviewDrawing =
     " setstroke 16 setstrokewidth 0 setgray\n"
     "newpath 8 22 moveto 30 40 60 6 88 26 curveto stroke showpage\n";
 
+constexpr double kPreviewSeconds = 30;
+
 std::string base64(const std::string& bytes) {
   static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
@@ -78,6 +80,10 @@ std::string StrokeLibrary::preview(const std::string& path, const std::string& n
   Options options;
   options.safer = true;
   options.budgets = settings_.budgets;
+  // The library's own files, drawn once: recursive strokes may take a while on a busy machine,
+  // more than a request is given.
+  double& seconds = options.budgets.timeoutSeconds;
+  if (seconds > 0) seconds = std::max(seconds, kPreviewSeconds);
   options.threads = 1;
   options.pageWidthPoints = 96;
   options.pageHeightPoints = 48;

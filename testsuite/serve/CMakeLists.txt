@@ -2,4 +2,9 @@
 # driven with urllib (render, errors, budgets, 50 requests at once, path traversal, strokes).
 add_test(NAME serve.api
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(serve.api PROPERTIES ENVIRONMENT "SINEW=$<TARGET_FILE:sinew>" LABELS serve TIMEOUT 120)
+set(_sanitized)
+if(SINEW_SANITIZE)
+  set(_sanitized 1)
+endif()
+set_tests_properties(serve.api PROPERTIES ENVIRONMENT "SINEW=$<TARGET_FILE:sinew>;SINEW_SANITIZE=${_sanitized}"
+                     LABELS serve TIMEOUT 120)

@@ -1,6 +1,7 @@
 """A `sinew serve --port 0` for the tests of this folder, and small HTTP and PNG helpers (urllib and
 zlib only). The server runs with a 2 s time budget, 64 KB bodies, a --web folder holding a file,
 a subfolder and a symlink leading out, and a --strokes folder with one stroke of its own."""
+import contextlib
 import os
 import re
 import struct
@@ -39,6 +40,20 @@ class Server:
         return self.request("/api/render" + query, program.encode(), "POST", timeout)
 
 
+@contextlib.contextmanager
+def running_server(arguments, root=None):
+    """A `sinew serve --port 0` with `arguments`, stopped at the end."""
+    process = subprocess.Popen([SINEW, "serve", "--port", "0"] + arguments, stderr=subprocess.PIPE, text=True)
+    try:
+        line = process.stderr.readline()
+        match = re.match(r"sinew serve: listening on http://127\.0\.0\.1:(\d+)/$", line.strip())
+        assert match, "unexpected first line: %r" % line
+        yield Server(process, int(match[1]), root)
+    finally:
+        process.terminate()
+        process.wait(timeout=10)
+
+
 @pytest.fixture(scope="session")
 def server(tmp_path_factory):
     root = tmp_path_factory.mktemp("serve")
@@ -53,16 +68,9 @@ def server(tmp_path_factory):
     strokes = root / "strokes"
     strokes.mkdir()
     (strokes / "zigzag.ps").write_text(USER_STROKE)
-    process = subprocess.Popen(
-        [SINEW, "serve", "--port", "0", "--web", str(web), "--strokes", str(strokes), "-j", "2",
-         "--timeout", "2", "--max-body", "64"],
-        stderr=subprocess.PIPE, text=True)
-    line = process.stderr.readline()
-    match = re.match(r"sinew serve: listening on http://127\.0\.0\.1:(\d+)/$", line.strip())
-    assert match, "unexpected first line: %r" % line
-    yield Server(process, int(match[1]), root)
-    process.terminate()
-    process.wait(timeout=10)
+    arguments = ["--web", str(web), "--strokes", str(strokes), "-j", "2", "--timeout", "2", "--max-body", "64"]
+    with running_server(arguments, root) as s:
+        yield s
 
 
 class Pixels:

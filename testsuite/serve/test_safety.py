@@ -1,12 +1,12 @@
 """What a browser cannot do to sinew serve: run without end, crowd it out, send what it cannot
 parse, send too much, or reach files outside the served folders."""
 import json
-import re
+import os
 import subprocess
 import threading
 import time
 
-from conftest import SINEW, Server, png_pixels
+from conftest import SINEW, png_pixels, running_server
 
 
 def test_a_looping_program_ends_with_timeout_while_others_are_served(server):
@@ -39,13 +39,18 @@ def peak_memory_kb(pid):
         return int(next(line for line in f if line.startswith("VmHWM:")).split()[1])
 
 
-def test_fifty_requests_at_once_are_all_answered(server):
+def test_fifty_requests_at_once_are_all_answered_in_bounded_memory():
+    with running_server(["-j", "2"]) as server:
+        fifty_renders_at_once(server)
+
+
+def fifty_renders_at_once(server):
     results = [None] * 50
 
     def render(i):
         colour = "%d 0 0" % (i % 2)
         program = "%s setrgbcolor 0 0 100 100 rectfill showpage" % colour
-        results[i] = server.render(program, "?dpi=36", timeout=60)
+        results[i] = server.render(program, "?dpi=100", timeout=60)
 
     threads = [threading.Thread(target=render, args=(i,)) for i in range(50)]
     for t in threads:
@@ -56,9 +61,10 @@ def test_fifty_requests_at_once_are_all_answered(server):
         assert status == 200, (i, status, body[:200])
         width, height, rows = png_pixels(body)
         assert rows[height - 5][5] == ((255, 0, 0) if i % 2 else (0, 0, 0))
-    # Two renders at a time (-j 2), each of a 2 MB page: the server stays far below what 50
-    # renders at once would hold.
-    assert peak_memory_kb(server.process.pid) < 400 * 1024
+    # Two renders at a time (-j 2) of a 100 dpi page peak at about 40 MB; 50 at once (-j 50)
+    # reach 145 MB. (Sanitizers hold freed memory back: no bound there.)
+    if not os.environ.get("SINEW_SANITIZE"):
+        assert peak_memory_kb(server.process.pid) < 90 * 1024
 
 
 def test_body_size_limit(server):
@@ -106,14 +112,9 @@ def test_path_traversal_is_refused(server):
 
 def test_editor_missing_page(tmp_path):
     # A --web folder without index.html: / says the editor is not built.
-    process = subprocess.Popen([SINEW, "serve", "--port", "0", "--web", str(tmp_path)], stderr=subprocess.PIPE, text=True)
-    try:
-        port = int(re.search(r":(\d+)/", process.stderr.readline())[1])
-        status, _, body = Server(process, port, tmp_path).request("/")
+    with running_server(["--web", str(tmp_path)]) as server:
+        status, _, body = server.request("/")
         assert status == 200 and b"editor is not built" in body
-    finally:
-        process.terminate()
-        process.wait(10)
 
 
 def test_bad_command_lines():
