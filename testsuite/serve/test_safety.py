@@ -67,6 +67,22 @@ def fifty_renders_at_once(server):
         assert peak_memory_kb(server.process.pid) < 90 * 1024
 
 
+def test_a_full_queue_turns_requests_away():
+    # One render at a time and one waiting: of three looping programs at once, one is refused.
+    with running_server(["-j", "1", "--queue", "1", "--timeout", "1"]) as server:
+        answers = []
+        threads = [threading.Thread(target=lambda: answers.append(server.render("{ } loop"))) for _ in range(3)]
+        for t in threads:
+            t.start()
+            time.sleep(0.1)
+        for t in threads:
+            t.join(30)
+        statuses = sorted(status for status, _, _ in answers)
+        assert statuses == [422, 422, 503]
+        busy = next(body for status, _, body in answers if status == 503)
+        assert json.loads(busy)["error"] == "busy"
+
+
 def test_body_size_limit(server):
     small = "%" + "x" * 1000 + "\nshowpage"
     assert server.render(small, "?dpi=9")[0] == 200
