@@ -53,9 +53,13 @@ app.update = ({ commit = false, draft = false } = {}) => {
   if (commit) app.commit();
 };
 
-function afterTextChange(text) {
+app.refresh = () => {
   drawOverlay(app);
   syncControls(app);
+};
+
+function afterTextChange(text) {
+  app.refresh();
   storeSoon(text);
 }
 

@@ -97,7 +97,7 @@ function pointerDown(app, e) {
     app.selection = hit ? hit.item.id : null;
     gesture = hit && hit.which !== 'path' ? { kind: 'drag', ...hit, moved: false }
       : hit ? { kind: 'move', item: hit.item, last: p, moved: false } : null;
-    app.update();
+    app.refresh();  // a selection changes the controls, not the program
   }
   drawOverlay(app);
 }

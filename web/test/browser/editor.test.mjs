@@ -205,6 +205,12 @@ test('two keyframes, and the in-betweens stepped through as sinew renders them',
     }
   }
   assert.equal(new Set(hashes).size, hashes.length, 'every in-between is a different picture');
+  const rendersBefore = await page.evaluate(() => window.sinewEditor.renders);
+  await page.click('#play');
+  await page.waitForFunction(() => !window.sinewEditor.playing && window.sinewEditor.renderIdle(), null, { timeout: 30000 });
+  const played = await page.evaluate((n) => ({ frames: window.sinewEditor.renders - n, time: window.sinewEditor.doc.time }), rendersBefore);
+  assert.ok(played.frames >= 11, `${played.frames} frames played`);
+  assert.equal(played.time, 1);
   await andRender(() => page.click('#key-clear'));
 });
 
