@@ -160,13 +160,3 @@ export function distanceToSegment(p, a, b) {
   const t = len2 > 0 ? Math.min(1, Math.max(0, dot(sub(p, a), ab) / len2)) : 0;
   return dist(p, add(a, scale(ab, t)));
 }
-
-// Is `p` inside the polygon `poly` (even-odd)?
-export function insidePolygon(p, poly) {
-  let inside = false;
-  for (let i = 0, j = poly.length - 1; i < poly.length; j = i++) {
-    const a = poly[i], b = poly[j];
-    if ((a.y > p.y) !== (b.y > p.y) && p.x < ((b.x - a.x) * (p.y - a.y)) / (b.y - a.y) + a.x) inside = !inside;
-  }
-  return inside;
-}
