@@ -71,7 +71,11 @@ add_subdirectory(testsuite/skeletal)
 add_subdirectory(bench)
 add_subdirectory(testsuite/hostile)
 add_subdirectory(testsuite/interpreter)
+add_subdirectory(testsuite/serve)
 if(SINEW_FUZZ)
   add_subdirectory(fuzz)
 endif()
 add_subdirectory(packaging)
+# The editor's build files go to web-build/, so that <build>/web holds only the bundle that
+# `sinew serve` serves.
+add_subdirectory(web ${PROJECT_BINARY_DIR}/web-build)
