@@ -165,7 +165,7 @@ void opRecordingContinue(Interpreter& I) {
   auto& job = continuationState<RecordingJob>(I);
   I.execStack().pop_back();
   endRecording(I, job);
-  job.store->tiles->setTile(std::move(job.recorder.items));
+  job.store->tiles->setTile(std::move(job.recorder.items), !G(I).device.keepsStrokes);
   job.store->recording = Recording::Done;
 }
 

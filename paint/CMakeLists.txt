@@ -11,6 +11,7 @@ add_library(sinew_paint
   mesh_decode.cpp
   shading.cpp
   shading_image.cpp
+  tile_bitmap.cpp
   tiling.cpp
 )
 sinew_headers(sinew_paint PUBLIC paint)
@@ -22,6 +23,7 @@ add_executable(sinew_paint_tests
   tests/image_decode_test.cpp
   tests/page_painter_test.cpp
   tests/shading_test.cpp
+  tests/tile_bitmap_test.cpp
   tests/tiling_test.cpp
 )
 target_link_libraries(sinew_paint_tests PRIVATE sinew_paint GTest::gtest_main)

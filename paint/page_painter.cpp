@@ -1,6 +1,7 @@
 #include "paint/page_painter.h"
 
 #include "paint/shading.h"
+#include "paint/tile_bitmap.h"
 #include "paint/tiling.h"
 
 namespace sinew::paint {
@@ -61,6 +62,7 @@ void PagePainter::fillPath(const DeviceGraphicsState& state, const Path& deviceP
   if (state.color.family == ColorSpaceFamily::Pattern) {
     const TilePattern* p = state.tilePattern.get();
     if (p && p->shading) paintShading(*this, *p->shading, p->matrix, state, devicePath, rule, true);
+    else if (p && p->bitmap) paintTileBitmap(*this, *p, *p->bitmap, state, devicePath, rule);
     else if (p) paintTiled(*this, *p, state, devicePath, rule);
     return;
   }
@@ -70,6 +72,10 @@ void PagePainter::fillPath(const DeviceGraphicsState& state, const Path& deviceP
 void PagePainter::fillStrokeOutline(const DeviceGraphicsState& state, const Path& outline,
                                     const Path& strokedPath, const Matrix& ctm) {
   const bool plainColor = state.color.family != ColorSpaceFamily::Pattern;
+  if (capture && plainColor && !outline.empty()) {
+    capture->fillStroke(outline, strokedPath, ctm, state.stroke, state.deviceColor, state.clip);
+    return;
+  }
   if (!device.keepsStrokes || capture || !plainColor || outline.empty()) {
     fillPath(state, outline, graphics::FillRule::NonZero);
     return;

@@ -23,6 +23,14 @@ class PaintCapture {
   virtual ~PaintCapture() = default;
   virtual void fill(const Path& devicePath, graphics::FillRule rule, Color color,
                     const std::shared_ptr<const ClipChain>& clip) = 0;
+  // The outline of stroking `strokedPath` (device space) under `ctm` with `style`, in a plain
+  // colour: a fill, unless the capture keeps what was stroked.
+  virtual void fillStroke(const Path& outline, const Path& strokedPath, const Matrix& ctm,
+                          const graphics::StrokeStyle& style, Color color,
+                          const std::shared_ptr<const ClipChain>& clip) {
+    (void)strokedPath, (void)ctm, (void)style;
+    fill(outline, graphics::FillRule::NonZero, color, clip);
+  }
 };
 
 // Raised when painting would do more work than any page can use (a pattern's cells over a huge

@@ -4,12 +4,18 @@
 #include <unordered_map>
 
 #include "graphics/path_ops.h"
+#include "paint/tile_bitmap.h"
 
 namespace sinew::paint {
 
 size_t TilePattern::byteSize() const {
   size_t bytes = sizeof(*this);
-  for (const auto& item : tile) bytes += sizeof(item) + item.path.points().size() * sizeof(Point);
+  for (const auto& item : tile) {
+    bytes += sizeof(item) + item.path.points().size() * sizeof(Point);
+    if (item.stroke) bytes += sizeof(*item.stroke) + item.stroke->devicePath.points().size() * sizeof(Point);
+  }
+  if (bitmap)
+    for (const auto& item : bitmap->items) bytes += sizeof(item) + item.path.points().size() * sizeof(Point);
   return bytes;
 }
 
@@ -27,8 +33,9 @@ bool insideBBox(const TilePattern& p, const TileItem& item) {
   return true;
 }
 
-// A PaintProc clip chain, moved by `offset` and put on top of `base`.
-std::shared_ptr<const ClipChain> translatedChain(
+}  // namespace
+
+std::shared_ptr<const ClipChain> transformedClipChain(
     const std::shared_ptr<const ClipChain>& chain, const Matrix& offset, const std::shared_ptr<const ClipChain>& base,
     std::unordered_map<const ClipChain*, std::shared_ptr<const ClipChain>>& done) {
   if (!chain) return base;
@@ -45,8 +52,6 @@ std::shared_ptr<const ClipChain> translatedChain(
   }
   return done.at(chain.get());
 }
-
-}  // namespace
 
 bool paintedBox(const PagePainter& painter, const DeviceGraphicsState& state, const Path& path, Point& lo,
                 Point& hi) {
@@ -65,11 +70,12 @@ bool paintedBox(const PagePainter& painter, const DeviceGraphicsState& state, co
   return lo.x <= hi.x && lo.y <= hi.y;
 }
 
-void TilePattern::setTile(std::vector<TileItem> items) {
+void TilePattern::setTile(std::vector<TileItem> items, bool onPixels) {
   tile = std::move(items);
   tileInsideBBox = true;
   for (const auto& item : tile)
     if (item.clip || !insideBBox(*this, item)) tileInsideBBox = false;
+  bitmap = onPixels ? renderTileBitmap(*this) : nullptr;
 }
 
 bool tileCellRange(double u0, double u1, double b0, double b1, double step, int64_t& first, int64_t& last) {
@@ -118,7 +124,7 @@ void paintTiled(PagePainter& painter, const TilePattern& p, const DeviceGraphics
       }
       std::unordered_map<const ClipChain*, std::shared_ptr<const ClipChain>> moved;
       for (const TileItem& item : p.tile)
-        painter.fillPathWithColor(translatedChain(item.clip, offset, base, moved), item.path.transformed(offset),
+        painter.fillPathWithColor(transformedClipChain(item.clip, offset, base, moved), item.path.transformed(offset),
                                   item.rule, p.paintType == 1 ? item.color : state.deviceColor);
     }
   }

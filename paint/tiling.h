@@ -13,11 +13,15 @@
 // on top of the current clip. The number of cells is bounded (kMaxTileCells, kMaxTileCellItems):
 // a tiny step over a large area raises PaintLimitExceeded rather than looping without end.
 //
+// On a raster device the cells are painted as Ghostscript paints them, from a bitmap of the cell
+// copied at whole pixels (paint/tile_bitmap.h); vector output gets the exact fills described here.
+//
 // Limits: images painted by a PaintProc are not recorded (as in skeletal pictures); TilingType 2
-// and 3 are painted as 1 (sinew has no device pixel grid to adjust to).
+// and 3 are painted as 1 in vector output.
 #pragma once
 
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "paint/page_painter.h"
@@ -32,9 +36,13 @@ struct TileItem {
   graphics::FillRule rule = graphics::FillRule::NonZero;
   Color color;
   std::shared_ptr<const ClipChain> clip;  // clips made inside the PaintProc (null: none)
+  // Set when the fill is the outline of a stroke: its centre line, for gs's thin lines in a
+  // TileBitmap.
+  std::shared_ptr<const graphics::StrokeOrigin> stroke;
 };
 
-struct Shading;  // paint/shading.h
+struct Shading;     // paint/shading.h
+struct TileBitmap;  // paint/tile_bitmap.h
 
 struct TilePattern {
   // A shading pattern (PatternType 2) paints this shading instead of tiles; `matrix` maps its
@@ -47,10 +55,12 @@ struct TilePattern {
   Matrix matrix;                  // pattern space to device space, fixed by makepattern
   std::vector<TileItem> tile;     // empty until the PaintProc has been recorded
   bool tileInsideBBox = true;     // no fill reaches outside BBox: cells need no BBox clip
+  // On a raster device, the tile as gs's pattern cache holds it (null: the exact tiles are painted).
+  std::shared_ptr<const TileBitmap> bitmap;
 
   size_t byteSize() const;
-  // Takes the recorded fills as the tile.
-  void setTile(std::vector<TileItem> items);
+  // Takes the recorded fills as the tile; `onPixels` (a raster device) also makes its bitmap.
+  void setTile(std::vector<TileItem> items, bool onPixels = false);
 };
 
 // Records what a PaintProc fills, with the clip it fills under.
@@ -59,7 +69,13 @@ class TileRecorder final : public PaintCapture {
   std::vector<TileItem> items;
   void fill(const Path& devicePath, graphics::FillRule rule, Color color,
             const std::shared_ptr<const ClipChain>& clip) override {
-    items.push_back({devicePath, rule, color, clip});
+    items.push_back({devicePath, rule, color, clip, nullptr});
+  }
+  void fillStroke(const Path& outline, const Path& strokedPath, const Matrix& ctm,
+                  const graphics::StrokeStyle& style, Color color,
+                  const std::shared_ptr<const ClipChain>& clip) override {
+    items.push_back({outline, graphics::FillRule::NonZero, color, clip,
+                     std::make_shared<const graphics::StrokeOrigin>(graphics::StrokeOrigin{strokedPath, ctm, style})});
   }
 };
 
@@ -71,6 +87,12 @@ bool tileCellRange(double u0, double u1, double b0, double b1, double step, int6
 // state's device colour).
 void paintTiled(PagePainter& painter, const TilePattern& pattern, const DeviceGraphicsState& state,
                 const Path& devicePath, graphics::FillRule rule);
+
+// A PaintProc's clip chain mapped by `m` and put on top of `base`; `done` keeps the nodes already
+// mapped, so that chains sharing nodes keep sharing them.
+std::shared_ptr<const ClipChain> transformedClipChain(
+    const std::shared_ptr<const ClipChain>& chain, const Matrix& m, const std::shared_ptr<const ClipChain>& base,
+    std::unordered_map<const ClipChain*, std::shared_ptr<const ClipChain>>& done);
 
 // The device-space box a fill can reach: the path's bounds within the clip (and the page);
 // false when it is empty.

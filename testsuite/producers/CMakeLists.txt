@@ -19,9 +19,6 @@ set(SINEW_PRODUCERS_EXPECTED_TO_FAIL
     # gs's (11 of 119 lines for cairo): FreeType's hinting at the metrics check's resolution.
     "cairo.metrics:charpath pathbbox of hinted TrueType glyphs a unit off gs's for a few glyphs"
     "matplotlib-type42.metrics:charpath pathbbox of hinted TrueType glyphs a unit off gs's for a few glyphs"
-    # 20-22 dB: Ghostscript rasterizes pattern tiles without antialiasing (1-pixel aliased hatch
-    # lines, fat dots) where sinew antialiases them; golden/patterns_* see the same (25-27 dB).
-    "latex-tikz-patterns.render:tiling-pattern tiles are antialiased in sinew, not in Ghostscript"
     # 25 dB at 100 dpi, 27 at 150: pdftops draws radial gradients as hundreds of antialiased ring
     # fills (no shfill), whose shared edges let the background show through in sinew.
     "pdftops-level3-shadings.render:radial gradients drawn as abutting antialiased ring fills")

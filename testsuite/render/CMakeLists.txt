@@ -56,12 +56,7 @@ foreach(file IN LISTS golden_files)
   if(NOT EXISTS ${gs_file})
     set(gs_file ${file})
   endif()
-  # Patterns: gs paints tiles from a cached tile bitmap whose shapes are rasterized without
-  # antialiasing, sinew as antialiased fills, so every tile edge differs a little (25-27 dB).
   set(min_psnr 30)
-  if(stem MATCHES "^patterns_")
-    set(min_psnr 25)
-  endif()
   # Shadings: gs paints them aliased (any pixel they touch), sinew antialiased at their edges.
   if(stem STREQUAL "shadings")
     set(min_psnr 28)
