@@ -144,7 +144,8 @@ graphics::Path SfntFace::hintedGlyph(unsigned glyphIndex, const FreeTypeScaling&
   FT_Set_Transform(face, nullptr, nullptr);
   if (status != 0 || face->glyph->format != FT_GLYPH_FORMAT_OUTLINE) return {};
   // 26.6 pixels, y up -> pixels, y down.
-  return outlineToPath(face->glyph->outline).transformed(graphics::Matrix{1.0 / 64, 0, 0, -1.0 / 64, 0, 0});
+  return outlineToPathAsGhostscript(face->glyph->outline)
+      .transformed(graphics::Matrix{1.0 / 64, 0, 0, -1.0 / 64, 0, 0});
 }
 
 // ---- CffFace ----

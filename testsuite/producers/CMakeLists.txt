@@ -15,10 +15,6 @@ set(SINEW_PRODUCERS_MIN_PSNR 28)
 # covers the file's render and metrics tests (name.render or name.metrics: only that one).
 # The first three wait for the fonts other parts of issue 13 add.
 set(SINEW_PRODUCERS_EXPECTED_TO_FAIL
-    # The pages pass; `charpath pathbbox` of some hinted TrueType glyphs is a unit (1/1000) off
-    # gs's (11 of 119 lines for cairo): FreeType's hinting at the metrics check's resolution.
-    "cairo.metrics:charpath pathbbox of hinted TrueType glyphs a unit off gs's for a few glyphs"
-    "matplotlib-type42.metrics:charpath pathbbox of hinted TrueType glyphs a unit off gs's for a few glyphs"
     # 25 dB at 100 dpi, 27 at 150: pdftops draws radial gradients as hundreds of antialiased ring
     # fills (no shfill), whose shared edges let the background show through in sinew.
     "pdftops-level3-shadings.render:radial gradients drawn as abutting antialiased ring fills")
