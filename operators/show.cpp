@@ -316,6 +316,23 @@ void endType3Glyph(Interpreter& I, ShowJob& job) {
   job.inType3 = false;
 }
 
+// In vertical writing (the root font's WMode 1), a CIDFontType 0's /Metrics2 entry for the CID,
+// [w1x w1y vx vy], gives the advance (w1x, w1y) in glyph space. As in Ghostscript, the glyph is
+// not moved by the vertical origin (vx, vy), and a CIDFont without the entry advances
+// horizontally (testsuite/ops/composite_font.ps).
+std::optional<Point> verticalAdvance(Interpreter& I, const ShowJob& job, const ShownGlyph& glyph) {
+  if (job.font.type != Type::Dictionary || glyph.font.type != Type::Dictionary) return std::nullopt;
+  const Object* wmode = dictFindName(job.font.dict, I.vm.names.intern("WMode"));
+  const Object* metrics = dictFindName(glyph.font.dict, I.vm.names.intern("Metrics2"));
+  if (!wmode || wmode->type != Type::Integer || wmode->integer != 1 || !metrics || metrics->type != Type::Dictionary)
+    return std::nullopt;
+  const Object* m = dictFind(metrics->dict, Object::makeInt(static_cast<int64_t>(glyph.code)));
+  if (!m || !m->isArrayLike() || m->size != 4) return std::nullopt;
+  const Object* values = arrayData(*m);
+  if (!values[0].isNumber() || !values[1].isNumber()) return std::nullopt;
+  return Point{values[0].number(), values[1].number()};
+}
+
 // The outline of the current glyph, and its space in job.glyphSpace; nullopt for a glyph that
 // a procedure draws (Type 3, CIDFontType 1).
 std::optional<GlyphOutline> currentOutline(Interpreter& I, ShowJob& job) {
@@ -328,6 +345,8 @@ std::optional<GlyphOutline> currentOutline(Interpreter& I, ShowJob& job) {
     if (cidFontType(I, glyph.font) == 1) return std::nullopt;
     CidOutline o = cidFontOutline(I, glyph.font, glyph.code);
     job.glyphSpace = concat(o.fdMatrix, glyph.matrix);
+    if (cidFontType(I, glyph.font) == 0)
+      if (std::optional<Point> vertical = verticalAdvance(I, job, glyph)) o.advance = *vertical;
     return GlyphOutline{std::move(o.path), o.advance, o.sfnt, o.glyphIndex};
   }
   if (handle->kind == FontKind::Composite) throwError(ErrorCode::invalidfont);
