@@ -260,7 +260,10 @@ std::shared_ptr<const TileBitmap> renderTileBitmap(const TilePattern& p) {
 void paintTileBitmap(PagePainter& painter, const TilePattern& p, const TileBitmap& bitmap,
                      const DeviceGraphicsState& state, const Path& devicePath, graphics::FillRule rule) {
   Point lo, hi;
-  if (bitmap.items.empty() || !paintedBox(painter, state, devicePath, lo, hi)) return;
+  PatternCells budget;  // the pattern's own cells: a 0.001-point cell stays a limitcheck
+  if (bitmap.items.empty() || !patternCells(painter, p, state, devicePath, budget) ||
+      !paintedBox(painter, state, devicePath, lo, hi))
+    return;
   // The cells whose bitmap can meet the box: solve for (i, j) over the box widened by a bitmap
   // and a pixel (the floor of each cell's position).
   const double det = bitmap.xStep.x * bitmap.yStep.y - bitmap.xStep.y * bitmap.yStep.x;
@@ -278,10 +281,7 @@ void paintTileBitmap(PagePainter& painter, const TilePattern& p, const TileBitma
   if (cells > kMaxTileCells || cells * static_cast<int64_t>(bitmap.items.size()) > kMaxTileCellItems)
     throw PaintLimitExceeded("too many pattern cells");
 
-  auto region = std::make_shared<ClipChain>();
-  region->parent = state.clip;
-  region->path = devicePath;
-  region->rule = rule;
+  const auto region = paintedRegion(state, devicePath, rule);
   // gs copies cells in this order: i outer, j inner.
   for (int64_t i = i0; i <= i1; ++i)
     for (int64_t j = j0; j <= j1; ++j) {

@@ -88,31 +88,42 @@ bool tileCellRange(double u0, double u1, double b0, double b1, double step, int6
   return first <= last;
 }
 
-void paintTiled(PagePainter& painter, const TilePattern& p, const DeviceGraphicsState& state, const Path& devicePath,
-                graphics::FillRule rule) {
-  if (p.tile.empty() || devicePath.empty()) return;
+bool patternCells(const PagePainter& painter, const TilePattern& p, const DeviceGraphicsState& state,
+                  const Path& devicePath, PatternCells& cells) {
+  if (p.tile.empty() || devicePath.empty()) return false;
   auto inverse = p.matrix.inverted();
   Point lo, hi;
-  if (!inverse || !paintedBox(painter, state, devicePath, lo, hi)) return;
+  if (!inverse || !paintedBox(painter, state, devicePath, lo, hi)) return false;
   // The painted box in pattern space.
   Point patternLo, patternHi;
   graphics::mappedBounds(lo, hi, [&](Point d) { return inverse->apply(d); }, patternLo, patternHi);
-  int64_t i0, i1, j0, j1;
-  if (!tileCellRange(patternLo.x, patternHi.x, p.bbox[0], p.bbox[2], p.xStep, i0, i1) ||
-      !tileCellRange(patternLo.y, patternHi.y, p.bbox[1], p.bbox[3], p.yStep, j0, j1))
-    return;
-  int64_t cells = (i1 - i0 + 1) * (j1 - j0 + 1);
-  if (cells > kMaxTileCells || cells * static_cast<int64_t>(p.tile.size()) > kMaxTileCellItems)
+  if (!tileCellRange(patternLo.x, patternHi.x, p.bbox[0], p.bbox[2], p.xStep, cells.i0, cells.i1) ||
+      !tileCellRange(patternLo.y, patternHi.y, p.bbox[1], p.bbox[3], p.yStep, cells.j0, cells.j1))
+    return false;
+  int64_t count = (cells.i1 - cells.i0 + 1) * (cells.j1 - cells.j0 + 1);
+  if (count > kMaxTileCells || count * static_cast<int64_t>(p.tile.size()) > kMaxTileCellItems)
     throw PaintLimitExceeded("too many pattern cells");
+  return true;
+}
 
+std::shared_ptr<const ClipChain> paintedRegion(const DeviceGraphicsState& state, const Path& devicePath,
+                                               graphics::FillRule rule) {
   auto region = std::make_shared<ClipChain>();
   region->parent = state.clip;
   region->path = devicePath;
   region->rule = rule;
+  return region;
+}
+
+void paintTiled(PagePainter& painter, const TilePattern& p, const DeviceGraphicsState& state, const Path& devicePath,
+                graphics::FillRule rule) {
+  PatternCells cells;
+  if (!patternCells(painter, p, state, devicePath, cells)) return;
+  const auto region = paintedRegion(state, devicePath, rule);
   Path cellBox;
   graphics::appendRect(cellBox, p.matrix, p.bbox[0], p.bbox[1], p.bbox[2] - p.bbox[0], p.bbox[3] - p.bbox[1]);
-  for (int64_t j = j0; j <= j1; ++j) {
-    for (int64_t i = i0; i <= i1; ++i) {
+  for (int64_t j = cells.j0; j <= cells.j1; ++j) {
+    for (int64_t i = cells.i0; i <= cells.i1; ++i) {
       Point d = p.matrix.applyDelta({static_cast<double>(i) * p.xStep, static_cast<double>(j) * p.yStep});
       Matrix offset = Matrix::translation(d.x, d.y);
       std::shared_ptr<const ClipChain> base = region;

@@ -83,6 +83,19 @@ class TileRecorder final : public PaintCapture {
 // Throws PaintLimitExceeded when the range is beyond any page.
 bool tileCellRange(double u0, double u1, double b0, double b1, double step, int64_t& first, int64_t& last);
 
+// The cells, in pattern space, that painting `devicePath` meets (within the clip and page); false
+// when none. Throws PaintLimitExceeded beyond kMaxTileCells (or kMaxTileCellItems fills): a
+// budget on the pattern's own cells, whatever the device makes of them.
+struct PatternCells {
+  int64_t i0 = 0, i1 = -1, j0 = 0, j1 = -1;
+};
+bool patternCells(const PagePainter& painter, const TilePattern& pattern, const DeviceGraphicsState& state,
+                  const Path& devicePath, PatternCells& cells);
+
+// The clip of a pattern's fills: the painted path, over the state's clip.
+std::shared_ptr<const ClipChain> paintedRegion(const DeviceGraphicsState& state, const Path& devicePath,
+                                               graphics::FillRule rule);
+
 // Paints `devicePath` with the pattern's tiles, under the state's clip (uncoloured patterns in the
 // state's device colour).
 void paintTiled(PagePainter& painter, const TilePattern& pattern, const DeviceGraphicsState& state,
