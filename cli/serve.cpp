@@ -55,7 +55,7 @@ void printServeUsage() {
       "Prints \"sinew serve: listening on http://HOST:PORT/\" on standard error once ready.");
 }
 
-// A whole number or a number in [low, high] from an option's value.
+// The whole of `text` as a number in [low, high].
 bool parseValue(const std::string& text, double low, double high, double& value) {
   try {
     size_t used = 0;
@@ -92,16 +92,15 @@ std::optional<ServeOptions> parseServeOptions(int argc, char** argv, std::string
       value = argv[++i];
     }
     double n = 0;
-    auto number = [&](double low, double high) {
-      if (parseValue(value, low, high, n)) return true;
-      error = arg + " must be a number from " + std::to_string(static_cast<long long>(low)) + " to " +
-              std::to_string(static_cast<long long>(high)) + ", not " + value;
+    auto number = [&] {
+      if (parseValue(value, 0, 1e15, n)) return true;
+      error = arg + " needs a number that is not negative, not " + value;
       return false;
     };
     if (arg == "--host") o.host = value;
     else if (arg == "--web") o.webFolder = value;
     else if (arg == "--strokes") o.strokeFolders.push_back(value);
-    else if (!number(0, 1e15)) return std::nullopt;
+    else if (!number()) return std::nullopt;
     else if (arg == "--port" && n <= 65535) o.port = static_cast<int>(n);
     else if (arg == "-j" && n >= 1 && n <= 1024) o.jobs = static_cast<int>(n);
     else if (arg == "--queue" && n <= 100000) o.queue = static_cast<int>(n);
@@ -170,6 +169,7 @@ void serveStatic(const std::string& webFolder, const httplib::Request& req, http
   }
   std::ifstream in(file, std::ios::binary);
   std::string body{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  res.set_header("Cache-Control", "no-cache");  // a rebuilt editor is seen at the next reload
   res.set_content(body, contentTypeFor(file));
 }
 
