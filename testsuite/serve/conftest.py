@@ -1,6 +1,7 @@
 """A `sinew serve --port 0` for the tests of this folder, and small HTTP and PNG helpers (urllib and
-zlib only). The server runs with a 2 s time budget, 64 KB bodies, a --web folder holding a file,
-a subfolder and a symlink leading out, and a --strokes folder with one stroke of its own."""
+zlib only). The server runs with a 2 s time budget, 64 MB of memory, 64 KB bodies, a --web folder
+holding a file, a subfolder and a symlink leading out, and a --strokes folder with one stroke of
+its own."""
 import contextlib
 import os
 import re
@@ -68,7 +69,8 @@ def server(tmp_path_factory):
     strokes = root / "strokes"
     strokes.mkdir()
     (strokes / "zigzag.ps").write_text(USER_STROKE)
-    arguments = ["--web", str(web), "--strokes", str(strokes), "-j", "2", "--timeout", "2", "--max-body", "64"]
+    arguments = ["--web", str(web), "--strokes", str(strokes), "-j", "2", "--timeout", "2", "--max-body", "64",
+                 "--max-memory", "64"]
     with running_server(arguments, root) as s:
         yield s
 
