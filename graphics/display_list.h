@@ -39,6 +39,9 @@ struct StrokeOrigin {
   StrokeStyle style;
 };
 
+// A fill that is a band of a gradient painted as many fills (FillItem::gradientBand).
+enum class GradientBand : uint8_t { None, First, Next };
+
 struct FillItem {
   Path path;  // device space, may contain curves
   FillRule rule = FillRule::NonZero;
@@ -49,6 +52,11 @@ struct FillItem {
   std::shared_ptr<const StrokeOrigin> stroke;
   // Set when the fill is a glyph shown with a font a writer may embed (graphics/glyph_text.h).
   std::shared_ptr<const GlyphText> text;
+  // Set when the fill is a band of a gradient that PostScript paints as many abutting fills, each
+  // a small step of colour from the last (pdftops' axialSH and radialSH): the rasterizer
+  // composites the bands' antialiased edges as those of one shape, so that the background does
+  // not show through the edges they share (paint::PagePainter decides).
+  GradientBand gradientBand = GradientBand::None;
 };
 
 // A sampled image: samples are 8-bit, row-major, first row at image-space y = 0.

@@ -1,5 +1,8 @@
 #include "paint/page_painter.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "paint/shading.h"
 #include "paint/tiling.h"
 
@@ -20,6 +23,7 @@ void PagePainter::resetPage() {
   page.heightPixels = device.pageHeightPixels();
   pageClips_.clear();
   pageClipOwners_.clear();
+  gradientRun_ = {};
 }
 
 graphics::ClipId PagePainter::clipIdForPage(const std::shared_ptr<const ClipChain>& clip) {
@@ -58,20 +62,73 @@ void PagePainter::fillPathWithColor(const std::shared_ptr<const ClipChain>& clip
 }
 
 void PagePainter::fillPath(const DeviceGraphicsState& state, const Path& devicePath, graphics::FillRule rule) {
+  fillWithState(state, devicePath, rule, true);
+}
+
+void PagePainter::fillWithState(const DeviceGraphicsState& state, const Path& devicePath,
+                                graphics::FillRule rule, bool mayBeGradientBand) {
   if (state.color.family == ColorSpaceFamily::Pattern) {
     const TilePattern* p = state.tilePattern.get();
     if (p && p->shading) paintShading(*this, *p->shading, p->matrix, state, devicePath, rule, true);
     else if (p) paintTiled(*this, *p, state, devicePath, rule);
     return;
   }
+  const size_t before = page.items.size();
   fillPathWithColor(state.clip, devicePath, rule, state.deviceColor);
+  if (mayBeGradientBand && page.items.size() > before) markGradientBand();
+}
+
+namespace {
+
+// The largest step of any colour channel between two bands of one gradient. Programs that paint
+// gradients as fills step by about 1/255 (pdftops subdivides until the ends of a band differ by
+// 0.004, at most 256 bands, so a steep function steps more).
+constexpr float kGradientBandStep = 0.1f;
+
+float largestChannelStep(const Color& a, const Color& b) {
+  return std::max({std::fabs(a.r - b.r), std::fabs(a.g - b.g), std::fabs(a.b - b.b)});
+}
+
+}  // namespace
+
+// The fill just appended continues the run of candidates when it comes straight after the last
+// (nothing else painted between, not even a stroke or a shading's own band) under the same clip.
+// Two candidates whose colours differ a little (and not by nothing: fills of one colour are just
+// shapes) make the run a gradient, the first its first band; a later candidate is a band when
+// its colour is near the growing end's or the first band's, else it begins a new run.
+void PagePainter::markGradientBand() {
+  const size_t index = page.items.size() - 1;
+  auto& current = std::get<graphics::FillItem>(page.items[index]);
+  GradientRun& run = gradientRun_;
+  const bool follows = index > 0 && run.nextIndex == index && run.clip == current.clip;
+  run.nextIndex = index + 1;
+  if (follows && run.bands) {
+    const float fromEnd = largestChannelStep(run.end, current.color);
+    if (fromEnd <= kGradientBandStep || largestChannelStep(run.first, current.color) <= kGradientBandStep) {
+      current.gradientBand = graphics::GradientBand::Next;
+      if (fromEnd <= kGradientBandStep) run.end = current.color;
+      return;
+    }
+  } else if (follows) {
+    const float step = largestChannelStep(run.end, current.color);
+    if (step > 0 && step <= kGradientBandStep) {
+      std::get<graphics::FillItem>(page.items[index - 1]).gradientBand = graphics::GradientBand::First;
+      current.gradientBand = graphics::GradientBand::Next;
+      run.bands = true;
+      run.end = current.color;
+      return;
+    }
+  }
+  run.clip = current.clip;
+  run.first = run.end = current.color;
+  run.bands = false;
 }
 
 void PagePainter::fillStrokeOutline(const DeviceGraphicsState& state, const Path& outline,
                                     const Path& strokedPath, const Matrix& ctm) {
   const bool plainColor = state.color.family != ColorSpaceFamily::Pattern;
   if (!device.keepsStrokes || capture || !plainColor || outline.empty()) {
-    fillPath(state, outline, graphics::FillRule::NonZero);
+    fillWithState(state, outline, graphics::FillRule::NonZero, false);
     return;
   }
   const size_t originBytes = sizeof(graphics::StrokeOrigin) + pathBytes(strokedPath) +

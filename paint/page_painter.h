@@ -66,11 +66,28 @@ class PagePainter {
 
  private:
   graphics::ClipId clipIdForPage(const std::shared_ptr<const ClipChain>& clip);
+  // Fills with the state's colour; `mayBeGradientBand`: a fill (not a stroke's outline) that
+  // may continue a gradient painted as many fills.
+  void fillWithState(const DeviceGraphicsState& state, const Path& devicePath, graphics::FillRule rule,
+                     bool mayBeGradientBand);
+  // Marks the fill just appended as a band of a gradient when it continues one (below).
+  void markGradientBand();
 
   std::function<void(size_t)> checkMemory_;
   size_t pageBytes_ = 0;
   std::unordered_map<const ClipChain*, graphics::ClipId> pageClips_;
   std::vector<std::shared_ptr<const ClipChain>> pageClipOwners_;  // keep interned chains alive
+  // The fills that may be the bands of one gradient: consecutive items on the page, each a fill
+  // that may be a band, under one clip. A gradient grows from its first band's colour at one end
+  // (`end`: the band last added there) and may be capped by fills close to either end's colour
+  // (pdftops paints the extensions after the bands).
+  struct GradientRun {
+    size_t nextIndex = 0;  // the display-list index the next candidate must have
+    graphics::ClipId clip = 0;
+    Color first, end;
+    bool bands = false;  // the run has become a gradient
+  };
+  GradientRun gradientRun_;
 };
 
 // The bytes a path's points and verbs take.

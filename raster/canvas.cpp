@@ -54,6 +54,27 @@ void BandCanvas::blendSpan(int y, int x, int count, const uint8_t* coverage, con
     blendInto(dst, color, (coverage[i] * mask[i] + 127u) / 255);
 }
 
+void BandCanvas::blendGradientSpan(int y, int x, int count, const uint8_t* coverage, const uint8_t* mask,
+                                   Pixel16 color, uint8_t* joined, Pixel16* under) {
+  uint16_t* dst = pixelAt(x, y);
+  for (int i = 0; i < count; ++i, dst += 4) {
+    const unsigned own = mask ? (coverage[i] * mask[i] + 127u) / 255 : coverage[i];
+    if (own == 0) continue;
+    const unsigned before = joined[i];
+    if (before == 0) std::copy_n(dst, 4, under[i].begin());
+    const unsigned added = std::min(own, 255 - before);
+    joined[i] = static_cast<uint8_t>(before + added);
+    if (added > 0) {  // dst += added * (color - under): the band's share replaces what was under
+      for (int c = 0; c < 4; ++c) {
+        const int change = static_cast<int>(color[c]) - under[i][c];
+        const int step = (change * static_cast<int>(added) + (change >= 0 ? 127 : -127)) / 255;
+        dst[c] = static_cast<uint16_t>(std::clamp(dst[c] + step, 0, 65535));
+      }
+    }
+    if (own > added) blendInto(dst, color, own - added);
+  }
+}
+
 void BandCanvas::copyTo(Image& out, BlendSpace space) const {
   const TransferTables& tables = transferTables();
   for (int y = 0; y < height_; ++y) {

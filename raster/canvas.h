@@ -28,6 +28,15 @@ class BandCanvas {
   // by mask[i] (0..255) when mask is not null.
   void blendSpan(int y, int x, int count, const uint8_t* coverage, const uint8_t* mask,
                  Pixel16 color);
+  // As blendSpan, for a band of a gradient painted as many fills (FillItem::gradientBand):
+  // joined[i] holds the coverage the gradient's earlier bands gave the pixel, under[i] what the
+  // pixel was before the first of them; both are updated here. Bands that abut composite as the
+  // parts of one shape: a pixel covered a by one band and b by another ends up a parts the one
+  // colour, b parts the other and 1 - a - b what was under them (source-over would leave
+  // (1 - a)(1 - b) of it showing through the seam). Coverage beyond 1 (bands that overlap) is
+  // painted over as usual.
+  void blendGradientSpan(int y, int x, int count, const uint8_t* coverage, const uint8_t* mask,
+                         Pixel16 color, uint8_t* joined, Pixel16* under);
   // Paints one pixel with coverage 0..255.
   void blendPixel(int y, int x, Pixel16 color, unsigned coverage) {
     blendInto(pixelAt(x, y), color, coverage);

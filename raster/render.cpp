@@ -84,14 +84,48 @@ PreparedPage preparePage(const Page& page, const RenderOptions& options) {
   return prepared;
 }
 
+// What the bands painted so far of one gradient (FillItem::gradientBand) did to each pixel of the
+// band being rendered: their coverage, and the pixel before them (BandCanvas::blendGradientSpan).
+// Only the rectangle they touched is cleared for the next gradient.
+class GradientCoverage {
+ public:
+  void begin(int width, int top, int height) {
+    if (width_ != width || top_ != top || height_ != height) {
+      width_ = width, top_ = top, height_ = height;
+      coverage_.assign(static_cast<size_t>(width) * height, 0);
+      under_.resize(coverage_.size());
+    } else {
+      for (int y = touched_.y0; y < touched_.y1; ++y)
+        std::fill_n(coverage_.data() + offset(touched_.x0, y), touched_.width(), uint8_t{0});
+    }
+    touched_ = {};
+  }
+  // Pixels (x .. x + count - 1, y), marked as touched.
+  std::pair<uint8_t*, Pixel16*> span(int x, int y, int count) {
+    IntRect span{x, y, x + count, y + 1};
+    touched_ = touched_.empty() ? span
+                                : IntRect{std::min(touched_.x0, x), std::min(touched_.y0, y),
+                                          std::max(touched_.x1, span.x1), std::max(touched_.y1, span.y1)};
+    return {coverage_.data() + offset(x, y), under_.data() + offset(x, y)};
+  }
+
+ private:
+  size_t offset(int x, int y) const { return static_cast<size_t>(y - top_) * width_ + x; }
+  int width_ = 0, top_ = 0, height_ = 0;
+  IntRect touched_;
+  std::vector<uint8_t> coverage_;
+  std::vector<Pixel16> under_;
+};
+
 // One thread's tools, reused from band to band.
 struct BandWorker {
   BandCanvas canvas;
   Rasterizer rasterizer;
   ClipMaskCache masks;
+  GradientCoverage gradient;
 };
 
-void paintFill(const PreparedPage& prepared, const FillItem& fill, IntRect area,
+void paintFill(const PreparedPage& prepared, const FillItem& fill, IntRect area, bool gradientBand,
                BandWorker& worker) {
   const ClipMask* mask = worker.masks.mask(fill.clip, area, worker.rasterizer);
   if (mask) area = area.intersect(mask->bounds);
@@ -102,7 +136,13 @@ void paintFill(const PreparedPage& prepared, const FillItem& fill, IntRect area,
   rasterizer.addPath(fill.path);
   rasterizer.sweep(
       fill.rule, prepared.options.antialias, [&](int y, int x, int count, const uint8_t* coverage) {
-        worker.canvas.blendSpan(y, x, count, coverage, mask ? mask->rowAt(x, y) : nullptr, color);
+        const uint8_t* clip = mask ? mask->rowAt(x, y) : nullptr;
+        if (gradientBand) {
+          auto [joined, under] = worker.gradient.span(x, y, count);
+          worker.canvas.blendGradientSpan(y, x, count, coverage, clip, color, joined, under);
+        } else {
+          worker.canvas.blendSpan(y, x, count, coverage, clip, color);
+        }
       });
 }
 
@@ -253,11 +293,16 @@ void renderBand(const PreparedPage& prepared, int top, int bottom, BandWorker& w
   worker.masks.reset(page, prepared.clipBounds, band, prepared.options.antialias);
   DeadlinePoll poll(prepared.options.deadline);
   for (size_t i = 0; i < page.items.size(); ++i) {
+    const auto* fill = std::get_if<FillItem>(&page.items[i]);
+    const bool gradientBand = fill && fill->gradientBand != graphics::GradientBand::None;
+    // A gradient's first band starts from no coverage, whether or not it reaches this band.
+    if (gradientBand && fill->gradientBand == graphics::GradientBand::First)
+      worker.gradient.begin(page.widthPixels, top, bottom - top);
     IntRect area = prepared.itemBounds[i].intersect(band);
     if (area.empty()) continue;
     poll();
-    if (const auto* fill = std::get_if<FillItem>(&page.items[i])) {
-      paintFill(prepared, *fill, area, worker);
+    if (fill) {
+      paintFill(prepared, *fill, area, gradientBand, worker);
     } else {
       paintImage(prepared, std::get<ImageItem>(page.items[i]), area, worker);
     }
@@ -311,7 +356,7 @@ size_t renderWorkingSetBytes(const Page& page, const RenderOptions& options,
   const size_t masks = std::min(kClipMaskCacheBytes, (page.clips.size() - 1) * bandPixels) +
                        (page.clips.size() > 1 ? bandPixels : 0);
   const size_t cells = std::max(kChunkCells, width + 2) * sizeof(int64_t) + width;
-  const size_t perThread = bandPixels * 8 /* canvas */ + cells + masks;
+  const size_t perThread = bandPixels * 17 /* canvas, gradient bands */ + cells + masks;
   const size_t waiting = kBandsWaitingPerThread * threads * bandPixels * 8;  // 16-bit at most
   return threads * perThread + waiting + width * height * wholeImageBytesPerPixel;
 }

@@ -85,6 +85,49 @@ TEST(Render, EdgesBlendInEncodedOrLinearValues) {
   EXPECT_EQ(pixel(renderPage(page, aliased), 1, 0), kBlack);
 }
 
+// pdftops paints a radial gradient as hundreds of rings a fraction of a pixel wide: composited
+// one over the other, the white page showed through every shared edge (25 dB against gs).
+TEST(Render, GradientBandsShareTheirEdgesWithoutShowingTheBackground) {
+  auto twoBands = [](graphics::GradientBand first, graphics::GradientBand next) {
+    Page page = blankPage(3, 1);
+    page.items.push_back(FillItem{rectanglePath(0, 0, 1.5, 1), FillRule::NonZero, Color{1, 0, 0}, 0});
+    page.items.push_back(FillItem{rectanglePath(1.5, 0, 3, 1), FillRule::NonZero, Color{0, 0, 1}, 0});
+    std::get<FillItem>(page.items[0]).gradientBand = first;
+    std::get<FillItem>(page.items[1]).gradientBand = next;
+    return pixel(renderPage(page), 1, 0);
+  };
+  using graphics::GradientBand;
+  // Half red, half blue; plain source-over leaves a quarter of the white.
+  EXPECT_EQ(twoBands(GradientBand::First, GradientBand::Next), (Rgba{127, 0, 128, 255}));
+  EXPECT_EQ(twoBands(GradientBand::None, GradientBand::None), (Rgba{127, 63, 191, 255}));
+}
+
+TEST(Render, GradientBandsUnderAClipLetTheClipsEdgeShowTheBackground) {
+  Page page = blankPage(3, 1);
+  graphics::ClipId clip = page.addClip(0, rectanglePath(0, 0, 2.5, 1), FillRule::NonZero);
+  page.items.push_back(FillItem{rectanglePath(0, 0, 2.25, 1), FillRule::NonZero, Color{1, 0, 0}, clip});
+  page.items.push_back(FillItem{rectanglePath(2.25, 0, 3, 1), FillRule::NonZero, Color{0, 0, 1}, clip});
+  std::get<FillItem>(page.items[0]).gradientBand = graphics::GradientBand::First;
+  std::get<FillItem>(page.items[1]).gradientBand = graphics::GradientBand::Next;
+  // Each band's coverage times the clip's: an eighth red, three eighths blue, and the half of the
+  // white page beyond the clip.
+  EXPECT_EQ(pixel(renderPage(page), 2, 0), (Rgba{159, 127, 223, 255}));
+}
+
+TEST(Render, AGradientsFirstBandForgetsTheLastGradient) {
+  Page page = blankPage(2, 1);
+  for (Color color : {Color{1, 0, 0}, Color{0, 0, 1}}) {  // two gradients of one band and a half
+    page.items.push_back(FillItem{rectanglePath(0, 0, 1.5, 1), FillRule::NonZero, color, 0});
+    page.items.push_back(FillItem{rectanglePath(1.5, 0, 2, 1), FillRule::NonZero, color, 0});
+    std::get<FillItem>(page.items[page.items.size() - 2]).gradientBand = graphics::GradientBand::First;
+    std::get<FillItem>(page.items.back()).gradientBand = graphics::GradientBand::Next;
+  }
+  EXPECT_EQ(pixel(renderPage(page), 1, 0), kBlue);
+  // Without a first band, the second gradient's bands are painted over the first's as its own.
+  std::get<FillItem>(page.items[2]).gradientBand = graphics::GradientBand::Next;
+  EXPECT_EQ(pixel(renderPage(page), 1, 0), (Rgba{63, 0, 192, 255}));
+}
+
 TEST(Render, TransparentBackgroundKeepsCoverageAsAlpha) {
   Page page = blankPage(2, 1);
   page.items.push_back(FillItem{rectanglePath(0, 0, 1.5, 1), FillRule::NonZero, Color{1, 0, 0}, 0});
@@ -347,6 +390,10 @@ Page busyPage() {
     path.close();
     page.items.push_back(FillItem{path, i % 2 ? FillRule::EvenOdd : FillRule::NonZero,
                                   Color{unit(random), unit(random), unit(random)}, clips[i % 3]});
+    if (i % 10 >= 2 && i % 10 <= 6) {  // runs of gradient bands, some not reaching every band
+      std::get<FillItem>(page.items.back()).gradientBand =
+          i % 10 == 2 ? graphics::GradientBand::First : graphics::GradientBand::Next;
+    }
     if (i % 15 == 7) {
       // Built in place: copying a fresh ImageItem into the variant trips a false
       // -Wmaybe-uninitialized in g++ 12 under the sanitizers.

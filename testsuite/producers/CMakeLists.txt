@@ -21,10 +21,7 @@ set(SINEW_PRODUCERS_EXPECTED_TO_FAIL
     "matplotlib-type42.metrics:charpath pathbbox of hinted TrueType glyphs a unit off gs's for a few glyphs"
     # 20-22 dB: Ghostscript rasterizes pattern tiles without antialiasing (1-pixel aliased hatch
     # lines, fat dots) where sinew antialiases them; golden/patterns_* see the same (25-27 dB).
-    "latex-tikz-patterns.render:tiling-pattern tiles are antialiased in sinew, not in Ghostscript"
-    # 25 dB at 100 dpi, 27 at 150: pdftops draws radial gradients as hundreds of antialiased ring
-    # fills (no shfill), whose shared edges let the background show through in sinew.
-    "pdftops-level3-shadings.render:radial gradients drawn as abutting antialiased ring fills")
+    "latex-tikz-patterns.render:tiling-pattern tiles are antialiased in sinew, not in Ghostscript")
 
 add_test(NAME producers.generate COMMAND ${producers_dir}/generate.sh ${producers_corpus})
 set_tests_properties(producers.generate PROPERTIES FIXTURES_SETUP producers_corpus LABELS producers TIMEOUT 300)
