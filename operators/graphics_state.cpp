@@ -299,22 +299,23 @@ void opSethsbcolor(Interpreter& I) {
   I.pop(3);
 }
 
+// (Indexed, Separation and DeviceN colours report the colour they convert to, as gs)
 void opCurrentgray(Interpreter& I) {
   auto& gs = G(I).gs;
-  I.push(realObject(paint::reportedGray(gs.color, gs.deviceColor)));
+  I.push(realObject(paint::reportedGray(gs.reportedColor(), gs.deviceColor)));
 }
 
 void opCurrentrgbcolor(Interpreter& I) {
-  auto& g = G(I);
-  if (g.gs.color.family == ColorSpaceFamily::DeviceRGB) {
-    for (int i = 0; i < 3; ++i) I.push(realObject(g.gs.color.components[i]));
+  const PaintColor& color = G(I).gs.reportedColor();
+  if (color.family == ColorSpaceFamily::DeviceRGB) {
+    for (int i = 0; i < 3; ++i) I.push(realObject(color.components[i]));
     return;
   }
-  if (g.gs.color.family == ColorSpaceFamily::DeviceGray) {
-    for (int i = 0; i < 3; ++i) I.push(realObject(g.gs.color.components[0]));
+  if (color.family == ColorSpaceFamily::DeviceGray) {
+    for (int i = 0; i < 3; ++i) I.push(realObject(color.components[0]));
     return;
   }
-  Color c = paint::reportedRgb(g.gs.color, g.gs.deviceColor);
+  Color c = paint::reportedRgb(color, G(I).gs.deviceColor);
   I.push(realObject(c.r));
   I.push(realObject(c.g));
   I.push(realObject(c.b));
@@ -322,7 +323,7 @@ void opCurrentrgbcolor(Interpreter& I) {
 
 void opCurrenthsbcolor(Interpreter& I) {
   auto& gs = G(I).gs;
-  Color c = paint::reportedRgb(gs.color, gs.deviceColor);
+  Color c = paint::reportedRgb(gs.reportedColor(), gs.deviceColor);
   double hsb[3];
   paint::rgbToHsb(c.r, c.g, c.b, hsb);
   for (double v : hsb) I.push(realObject(v));
@@ -331,7 +332,7 @@ void opCurrenthsbcolor(Interpreter& I) {
 void opCurrentcmykcolor(Interpreter& I) {
   auto& gs = G(I).gs;
   float cmyk[4];
-  paint::reportedCmyk(gs.color, gs.deviceColor, cmyk);
+  paint::reportedCmyk(gs.reportedColor(), gs.deviceColor, cmyk);
   for (float v : cmyk) I.push(realObject(v));
 }
 
@@ -417,6 +418,10 @@ Object colorProcedure(const Object& space, ColorSpaceFamily family) {
 }
 
 Color popProcedureColor(Interpreter& I, const Object& space, bool indexed) {
+  return paint::toDeviceRgb(popProcedureResult(I, space, indexed));
+}
+
+PaintColor popProcedureResult(Interpreter& I, const Object& space, bool indexed) {
   if (!space.isArrayLike() || space.size < 3) throwError(ErrorCode::rangecheck);
   int m;
   ColorSpaceFamily target = colorSpaceFamily(I, arrayData(space)[indexed ? 1 : 2], m);
@@ -428,7 +433,7 @@ Color popProcedureColor(Interpreter& I, const Object& space, bool indexed) {
   converted.count = m;
   for (int i = 0; i < m; ++i) converted.components[i] = static_cast<float>(I.numberOperand(m - 1 - i));
   I.pop(m);
-  return paint::toDeviceRgb(converted);
+  return converted;
 }
 
 int indexedIndex(const Object& space, double value) {
@@ -473,12 +478,14 @@ void opInitialColorDone(Interpreter& I) {
   if (!failed) return;
   if (I.count() > depth) I.pop(I.count() - depth);
   G(I).gs.deviceColor = {0, 0, 0};
+  G(I).gs.alternateColor = PaintColor();
 }
 
 // alt1 ... altm %color_converted -   (the procedure's results become the device colour)
 void opColorConverted(Interpreter& I) {
   auto& g = G(I);
-  g.gs.deviceColor = popProcedureColor(I, g.gs.colorSpace, g.gs.color.family == ColorSpaceFamily::Indexed);
+  g.gs.alternateColor = popProcedureResult(I, g.gs.colorSpace, g.gs.color.family == ColorSpaceFamily::Indexed);
+  g.gs.deviceColor = paint::toDeviceRgb(g.gs.alternateColor);
 }
 
 // array|name setcolorspace -
@@ -499,9 +506,11 @@ void opSetcolorspace(Interpreter& I) {
   if (family == ColorSpaceFamily::Separation)
     for (int i = 0; i < n; ++i) g.gs.color.components[i] = 1;  // initial: full tint
   g.gs.setDeviceColorFromPaint();
+  g.gs.alternateColor = PaintColor();
   if (family == ColorSpaceFamily::Indexed && tintProc.type == Type::Null) {
     paint::IndexedLookup lookup = indexedLookup(I, space);
-    g.gs.deviceColor = paint::toDeviceRgb(lookup.entry(lookup.indexOf(0)));
+    g.gs.alternateColor = lookup.entry(lookup.indexOf(0));
+    g.gs.deviceColor = paint::toDeviceRgb(g.gs.alternateColor);
   }
   I.pop();
   if (tintProc.type != Type::Null) {
@@ -544,7 +553,8 @@ void opSetcolor(Interpreter& I) {
   }
   if (g.gs.color.family == ColorSpaceFamily::Indexed) {
     paint::IndexedLookup lookup = indexedLookup(I, g.gs.colorSpace);
-    g.gs.deviceColor = paint::toDeviceRgb(lookup.entry(lookup.indexOf(v[0])));
+    g.gs.alternateColor = lookup.entry(lookup.indexOf(v[0]));
+    g.gs.deviceColor = paint::toDeviceRgb(g.gs.alternateColor);
     g.gs.color.components[0] = v[0];
     return;
   }

@@ -131,7 +131,8 @@ int indexedIndex(const interp::Object& space, double value);
 // Indexed lookup procedure), or null when its colours need none.
 interp::Object colorProcedure(const interp::Object& space, ColorSpaceFamily family);
 // After a colour procedure of `space` ran: its results (in the alternate space, or the base space
-// of an Indexed space) are popped and converted to the device colour.
+// of an Indexed space) are popped, as a colour of that space or converted to the device colour.
+paint::PaintColor popProcedureResult(interp::Interpreter& I, const interp::Object& space, bool indexed);
 Color popProcedureColor(interp::Interpreter& I, const interp::Object& space, bool indexed);
 // Reads a 6-element numeric array operand into a Matrix (typecheck/rangecheck as PostScript).
 Matrix matrixFromArray(const interp::Object& array);

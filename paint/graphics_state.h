@@ -36,6 +36,9 @@ struct DeviceGraphicsState {
   std::vector<std::shared_ptr<const ClipChain>> savedClips;  // clipsave / cliprestore
   PaintColor color;
   Color deviceColor;  // color converted to device RGB (for a pattern: an uncoloured one's tint)
+  // For Indexed, Separation and DeviceN: the colour `color` is in the base or alternate space
+  // (what the current...color operators report from, as gs).
+  PaintColor alternateColor;
   // In a Pattern space, the tiles setcolor chose (null when none, or before its PaintProc ran).
   std::shared_ptr<const TilePattern> tilePattern;
   graphics::StrokeStyle stroke;
@@ -46,6 +49,12 @@ struct DeviceGraphicsState {
 
   // The tolerance curves are flattened to, in device pixels (from setflat).
   double flatnessTolerance() const;
+  // The colour the current...color operators report from: `color`, or for Indexed, Separation
+  // and DeviceN the colour it converts to.
+  const PaintColor& reportedColor() const {
+    return color.family == ColorSpaceFamily::Indexed || color.family == ColorSpaceFamily::Separation
+               ? alternateColor : color;
+  }
   // The colour family's device colour, from `color` (device families only).
   void setDeviceColorFromPaint() { deviceColor = toDeviceRgb(color); }
   // initgraphics: the state's device-side defaults under `defaultMatrix`.
