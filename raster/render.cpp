@@ -99,7 +99,11 @@ class GradientCoverage {
         std::fill_n(coverage_.data() + offset(touched_.x0, y), touched_.width(), uint8_t{0});
     }
     touched_ = {};
+    active_ = true;
   }
+  // Before a band's first item: no gradient has begun in it.
+  void end() { active_ = false; }
+  bool active() const { return active_; }
   // Pixels (x .. x + count - 1, y), marked as touched.
   std::pair<uint8_t*, Pixel16*> span(int x, int y, int count) {
     IntRect span{x, y, x + count, y + 1};
@@ -112,6 +116,7 @@ class GradientCoverage {
  private:
   size_t offset(int x, int y) const { return static_cast<size_t>(y - top_) * width_ + x; }
   int width_ = 0, top_ = 0, height_ = 0;
+  bool active_ = false;
   IntRect touched_;
   std::vector<uint8_t> coverage_;
   std::vector<Pixel16> under_;
@@ -291,13 +296,16 @@ void renderBand(const PreparedPage& prepared, int top, int bottom, BandWorker& w
   worker.canvas.reset(page.widthPixels, top, bottom - top, background);
   IntRect band{0, top, page.widthPixels, bottom};
   worker.masks.reset(page, prepared.clipBounds, band, prepared.options.antialias);
+  worker.gradient.end();
   DeadlinePoll poll(prepared.options.deadline);
   for (size_t i = 0; i < page.items.size(); ++i) {
     const auto* fill = std::get_if<FillItem>(&page.items[i]);
-    const bool gradientBand = fill && fill->gradientBand != graphics::GradientBand::None;
-    // A gradient's first band starts from no coverage, whether or not it reaches this band.
-    if (gradientBand && fill->gradientBand == graphics::GradientBand::First)
+    // A gradient's first band starts from no coverage, whether or not it reaches this band; a
+    // band with no first band before it is painted as any fill.
+    if (fill && fill->gradientBand == graphics::GradientBand::First)
       worker.gradient.begin(page.widthPixels, top, bottom - top);
+    const bool gradientBand =
+        fill && fill->gradientBand != graphics::GradientBand::None && worker.gradient.active();
     IntRect area = prepared.itemBounds[i].intersect(band);
     if (area.empty()) continue;
     poll();

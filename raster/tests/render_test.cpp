@@ -100,6 +100,8 @@ TEST(Render, GradientBandsShareTheirEdgesWithoutShowingTheBackground) {
   // Half red, half blue; plain source-over leaves a quarter of the white.
   EXPECT_EQ(twoBands(GradientBand::First, GradientBand::Next), (Rgba{127, 0, 128, 255}));
   EXPECT_EQ(twoBands(GradientBand::None, GradientBand::None), (Rgba{127, 63, 191, 255}));
+  // Bands with no first band (a display list made by hand) are painted as plain fills.
+  EXPECT_EQ(twoBands(GradientBand::Next, GradientBand::Next), (Rgba{127, 63, 191, 255}));
 }
 
 TEST(Render, GradientBandsUnderAClipLetTheClipsEdgeShowTheBackground) {
