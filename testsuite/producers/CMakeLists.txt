@@ -13,11 +13,8 @@ set(SINEW_PRODUCERS_MIN_PSNR 28)
 # Expected to fail: tests named producers.expected_failure.* and marked WILL_FAIL, so that a file
 # that starts passing shows up as a failure asking for its entry to go. name:reason; an entry
 # covers the file's render and metrics tests (name.render or name.metrics: only that one).
-# The first three wait for the fonts other parts of issue 13 add.
-set(SINEW_PRODUCERS_EXPECTED_TO_FAIL
-    # 25 dB at 100 dpi, 27 at 150: pdftops draws radial gradients as hundreds of antialiased ring
-    # fills (no shfill), whose shared edges let the background show through in sinew.
-    "pdftops-level3-shadings.render:radial gradients drawn as abutting antialiased ring fills")
+# None at present: every page of every producer file meets the bar.
+set(SINEW_PRODUCERS_EXPECTED_TO_FAIL)
 
 add_test(NAME producers.generate COMMAND ${producers_dir}/generate.sh ${producers_corpus})
 set_tests_properties(producers.generate PROPERTIES FIXTURES_SETUP producers_corpus LABELS producers TIMEOUT 300)
