@@ -277,6 +277,36 @@ void Interpreter::collectGarbage() {
 
 // ---- Execution ------------------------------------------------------------------------------
 
+// Do the operands match the operator's declared types? (the count is checked already)
+inline bool Interpreter::operandsMatch(const OperatorDispatch& d) const {
+  const Object* top = ostack_.end() - 1;
+  auto fits = [&](unsigned i) { return (d.masks[i] >> static_cast<unsigned>(top[-int(i)].type)) & 1u; };
+  unsigned ok;
+  switch (d.arity) {  // unrolled for the usual arities
+    case 1: ok = fits(0); break;
+    case 2: ok = fits(0) & fits(1); break;
+    case 3: ok = fits(0) & fits(1) & fits(2); break;
+    default:
+      ok = 1;
+      for (unsigned i = 0; i < d.arity; ++i) ok &= fits(i);
+  }
+  if (d.executableOnly) [[unlikely]] {
+    for (unsigned bits = d.executableOnly, i = 0; bits; bits >>= 1, ++i)
+      if (bits & 1) ok &= top[-int(i)].isExecutable();
+  }
+  return ok;
+}
+
+// The one place operators are called: the operand count, then (where declared) the types, are
+// checked here, so the operator itself may assume its signature.
+[[gnu::always_inline]] inline void Interpreter::executeOperator(const Object& op) {
+  command_ = op;
+  const OperatorDispatch& d = dispatch_[op.op];
+  if (ostack_.size() < d.arity) [[unlikely]] raiseOperandError(operators_[op.op]);
+  if (d.typed && !operandsMatch(d)) [[unlikely]] raiseOperandError(operators_[op.op]);
+  d.fn(*this);
+}
+
 void Interpreter::execute(const Object& o) {
   if (!o.isExecutable()) {
     push(o);
@@ -296,23 +326,6 @@ void Interpreter::execute(const Object& o) {
       push(o);
       return;
   }
-}
-
-// The one place operators are called: the operand count, then (where declared) the types, are
-// checked here, so the operator itself may assume its signature.
-void Interpreter::executeOperator(const Object& op) {
-  command_ = op;
-  const OperatorDispatch& d = dispatch_[op.op];
-  if (ostack_.size() < d.arity) [[unlikely]] raiseOperandError(operators_[op.op]);
-  if (d.typed) {
-    const Object* top = ostack_.end() - 1;
-    bool ok = true;
-    for (unsigned i = 0; i < d.arity; ++i) ok &= (d.masks[i] >> static_cast<unsigned>(top[-int(i)].type)) & 1;
-    for (unsigned bits = d.executableOnly, i = 0; bits; bits >>= 1, ++i)
-      if (bits & 1) ok &= top[-int(i)].isExecutable();
-    if (!ok) [[unlikely]] raiseOperandError(operators_[op.op]);
-  }
-  d.fn(*this);
 }
 
 static bool operandMatches(const Object& o, OperandMask mask) {
@@ -336,43 +349,47 @@ void Interpreter::raiseOperandError(const OperatorEntry& e) const {
   throwError(ErrorCode::stackunderflow);  // not reached: called only when something is wrong
 }
 
-// Executes the next element of the procedure on top of the execution stack.
-bool Interpreter::stepArray(Object& top) {
-  if (top.size == 0) {
-    estack_.pop_back();
-    return true;
-  }
-  Object element = top.array->elements[top.offset];
-  ++top.offset;
-  if (--top.size == 0) estack_.pop_back();  // tail position: the procedure's frame is gone
-  if (!element.isExecutable()) {
-    push(element);
-    return true;
-  }
-  switch (element.type) {
-    case Type::Name: {
-      const Object* value = lookupName(element.name);
-      if (!value) {
-        signalError(ErrorCode::undefined, element);
-        return true;
+// Executes the procedure on top of the execution stack element by element, and goes on with
+// whatever procedure is on top next (one it called, one an operator pushed, the caller), until
+// the top is something else or the loop in run() has work to do: run()'s own loop, without its
+// dispatch per element. The caller has counted the first step.
+void Interpreter::runProcedures(size_t depth) {
+  for (;;) {
+    Object& top = estack_.back();
+    if (top.size == 0) {
+      estack_.pop_back();
+    } else {
+      Object element = top.array->elements[top.offset];
+      ++top.offset;
+      if (--top.size == 0) estack_.pop_back();  // tail position: the procedure's frame is gone
+      if (!element.isExecutable()) {
+        push(element);
+      } else if (element.type == Type::Operator) {
+        executeOperator(element);
+      } else if (element.type == Type::Name) {
+        const Object* value = lookupName(element.name);
+        if (!value) {
+          signalError(ErrorCode::undefined, element);
+        } else if (value->isProcedure()) {
+          pushExec(*value);
+        } else {
+          Object v = *value;
+          command_ = element;
+          execute(v);
+        }
+      } else if (element.isArrayLike()) {
+        push(element);  // a procedure met inside a procedure is data
+      } else {
+        execute(element);
       }
-      Object v = *value;
-      if (v.isProcedure()) pushExec(v);
-      else {
-        command_ = element;
-        execute(v);
-      }
-      return true;
     }
-    case Type::Operator:
-      executeOperator(element);
-      return true;
-    case Type::Array: case Type::PackedArray:
-      push(element);  // a procedure met inside a procedure is data
-      return true;
-    default:
-      execute(element);
-      return true;
+    if (estack_.size() <= depth || quitRequested) return;
+    const Object& next = estack_.back();
+    if (!next.isProcedure()) return;
+    if (++operations_ >= nextCheck_) [[unlikely]] {
+      --operations_;  // run() counts this step after its checks
+      return;
+    }
   }
 }
 
@@ -470,7 +487,7 @@ void Interpreter::run(size_t depth) {
       }
       switch (top.type) {
         case Type::Array: case Type::PackedArray:
-          stepArray(top);
+          runProcedures(depth);
           break;
         case Type::File: case Type::String:
           stepFileOrString(top);

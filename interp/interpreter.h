@@ -166,7 +166,10 @@ class Interpreter {
     if (ostack_.size() >= budgets.maxOperandStack) throwError(ErrorCode::stackoverflow);
     ostack_.push_back(o);
   }
-  void pop(size_t n = 1) { ostack_.resize(ostack_.size() - n); }  // n <= count()
+  void pop(size_t n = 1) { ostack_.drop(n); }  // n <= count()
+  // The operand i places below the top, unchecked: for an operator whose declared signature
+  // covers it (the dispatcher has checked its presence and type).
+  Object& signatureOperand(size_t i) { return ostack_.end()[-1 - static_cast<ptrdiff_t>(i)]; }
   Object popObject() { Object o = operand(0); ostack_.pop_back(); return o; }
   ObjectStack& operandStack() { return ostack_; }
 
@@ -305,7 +308,7 @@ class Interpreter {
  private:
   void executeOperator(const Object& op);
   [[noreturn]] void raiseOperandError(const OperatorEntry& e) const;
-  bool stepArray(Object& top);
+  void runProcedures(size_t depth);
   bool stepFileOrString(Object& top);
   void checkBudgets();
   void handleBudgetExhausted(ErrorCode code);
@@ -332,6 +335,7 @@ class Interpreter {
     uint16_t executableOnly = 0;
     std::array<uint16_t, kMaxTypedOperands> masks{};
   };
+  bool operandsMatch(const OperatorDispatch& d) const;
   std::vector<OperatorDispatch> dispatch_;
   std::vector<Object> internalOperators_;
   Object stoppedPush_, runBarrier_;

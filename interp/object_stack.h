@@ -51,6 +51,7 @@ class ObjectStack {
     data_[size_++] = o;
   }
   void pop_back() { --size_; }
+  void drop(size_t n) { size_ -= n; }  // n <= size()
   void clear() { size_ = 0; }
   // Shrinks to n, or grows to n with null objects.
   void resize(size_t n) {

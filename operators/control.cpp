@@ -55,19 +55,15 @@ void opExec(Interpreter& I) {
 
 // bool proc if -
 void opIf(Interpreter& I) {
-  I.procOperand(0);
-  bool cond = I.booleanOperand(1);
-  Object proc = I.operand(0);
+  bool cond = I.signatureOperand(1).boolean;
+  Object proc = I.signatureOperand(0);
   I.pop(2);
   if (cond) I.pushExec(proc);
 }
 
 // bool proc1 proc2 ifelse -
 void opIfelse(Interpreter& I) {
-  I.procOperand(0);
-  I.procOperand(1);
-  bool cond = I.booleanOperand(2);
-  Object proc = cond ? I.operand(1) : I.operand(0);
+  Object proc = I.signatureOperand(2).boolean ? I.signatureOperand(1) : I.signatureOperand(0);
   I.pop(3);
   I.pushExec(proc);
 }

@@ -27,80 +27,64 @@ Object integerOrReal(long double exact) {
 
 namespace {
 
-// Checks both operands are numbers; returns true if both are integers.
-bool numberPair(Interpreter& I) {
-  Object& b = I.operand(0);
-  Object& a = I.operand(1);
-  if (!a.isNumber() || !b.isNumber()) throwError(ErrorCode::typecheck);
-  return a.type == Type::Integer && b.type == Type::Integer;
-}
-
 void replaceTwo(Interpreter& I, const Object& result) {
   I.pop();
-  I.operand(0) = result;
+  I.signatureOperand(0) = result;
 }
+
+// The integer result of `a op b`, or the real one when either is real or the integer overflows.
+template <bool (*IntegerOp)(int64_t, int64_t, int64_t*), double (*RealOp)(double, double)>
+void arithmeticOp(Interpreter& I) {
+  Object& a = I.signatureOperand(1);
+  const Object& b = I.signatureOperand(0);
+  int64_t r;
+  if (a.type == Type::Integer && b.type == Type::Integer && !IntegerOp(a.integer, b.integer, &r)) {
+    a = Object::makeInt(r);
+  } else {
+    a = realResult(RealOp(a.number(), b.number()));
+  }
+  I.pop();
+}
+bool addOverflows(int64_t a, int64_t b, int64_t* r) { return __builtin_add_overflow(a, b, r); }
+bool subOverflows(int64_t a, int64_t b, int64_t* r) { return __builtin_sub_overflow(a, b, r); }
+bool mulOverflows(int64_t a, int64_t b, int64_t* r) { return __builtin_mul_overflow(a, b, r); }
+double addReals(double a, double b) { return a + b; }
+double subReals(double a, double b) { return a - b; }
+double mulReals(double a, double b) { return a * b; }
 
 // num1 num2 add sum
-void opAdd(Interpreter& I) {
-  if (numberPair(I)) {
-    int64_t r;
-    if (!__builtin_add_overflow(I.operand(1).integer, I.operand(0).integer, &r)) {
-      replaceTwo(I, Object::makeInt(r));
-      return;
-    }
-  }
-  replaceTwo(I, realResult(I.operand(1).number() + I.operand(0).number()));
-}
-
+constexpr auto opAdd = arithmeticOp<addOverflows, addReals>;
 // num1 num2 sub difference
-void opSub(Interpreter& I) {
-  if (numberPair(I)) {
-    int64_t r;
-    if (!__builtin_sub_overflow(I.operand(1).integer, I.operand(0).integer, &r)) {
-      replaceTwo(I, Object::makeInt(r));
-      return;
-    }
-  }
-  replaceTwo(I, realResult(I.operand(1).number() - I.operand(0).number()));
-}
-
+constexpr auto opSub = arithmeticOp<subOverflows, subReals>;
 // num1 num2 mul product
-void opMul(Interpreter& I) {
-  if (numberPair(I)) {
-    int64_t r;
-    if (!__builtin_mul_overflow(I.operand(1).integer, I.operand(0).integer, &r)) {
-      replaceTwo(I, Object::makeInt(r));
-      return;
-    }
-  }
-  replaceTwo(I, realResult(I.operand(1).number() * I.operand(0).number()));
-}
+constexpr auto opMul = arithmeticOp<mulOverflows, mulReals>;
+
+// Every operator here declares its operands (the table at the end): none checks them again.
 
 // num1 num2 div quotient
 void opDiv(Interpreter& I) {
-  numberPair(I);
-  double d = I.operand(0).number();
+  double d = I.signatureOperand(0).number();
   if (d == 0) throwError(ErrorCode::undefinedresult);
-  replaceTwo(I, realResult(I.operand(1).number() / d));
+  replaceTwo(I, realResult(I.signatureOperand(1).number() / d));
 }
 
 // int1 int2 idiv quotient
 void opIdiv(Interpreter& I) {
-  int64_t b = I.integerOperand(0), a = I.integerOperand(1);
+  int64_t b = I.signatureOperand(0).integer, a = I.signatureOperand(1).integer;
   if (b == 0 || (a == INT64_MIN && b == -1)) throwError(ErrorCode::undefinedresult);
   replaceTwo(I, Object::makeInt(a / b));
 }
 
 // int1 int2 mod remainder
 void opMod(Interpreter& I) {
-  int64_t b = I.integerOperand(0), a = I.integerOperand(1);
+  int64_t b = I.signatureOperand(0).integer, a = I.signatureOperand(1).integer;
   if (b == 0) throwError(ErrorCode::undefinedresult);
   replaceTwo(I, Object::makeInt(b == -1 ? 0 : a % b));
 }
 
 // num1 abs num2
 void opAbs(Interpreter& I) {
-  Object& a = I.operand(0);
+  Object& a = I.signatureOperand(0);
   if (a.type == Type::Integer) a = integerOrReal(std::fabs(static_cast<long double>(a.integer)));
   else if (a.type == Type::Real) a.real = std::fabs(a.real);
   else throwError(ErrorCode::typecheck);
@@ -108,7 +92,7 @@ void opAbs(Interpreter& I) {
 
 // num1 neg num2
 void opNeg(Interpreter& I) {
-  Object& a = I.operand(0);
+  Object& a = I.signatureOperand(0);
   if (a.type == Type::Integer) a = integerOrReal(-static_cast<long double>(a.integer));
   else if (a.type == Type::Real) a.real = -a.real;
   else throwError(ErrorCode::typecheck);
@@ -116,7 +100,7 @@ void opNeg(Interpreter& I) {
 
 template <double (*F)(double)>
 void roundingOp(Interpreter& I) {
-  Object& a = I.operand(0);
+  Object& a = I.signatureOperand(0);
   if (a.type == Type::Real) a.real = static_cast<float>(F(a.real));
   else if (a.type != Type::Integer) throwError(ErrorCode::typecheck);
 }
@@ -128,15 +112,14 @@ double truncateOf(double v) { return std::trunc(v); }
 
 // num sqrt real
 void opSqrt(Interpreter& I) {
-  double v = I.numberOperand(0);
+  double v = I.signatureOperand(0).number();
   if (v < 0) throwError(ErrorCode::rangecheck);
-  I.operand(0) = realResult(std::sqrt(v));
+  I.signatureOperand(0) = realResult(std::sqrt(v));
 }
 
 // num den atan angle
 void opAtan(Interpreter& I) {
-  numberPair(I);
-  double den = I.operand(0).number(), num = I.operand(1).number();
+  double den = I.signatureOperand(0).number(), num = I.signatureOperand(1).number();
   if (num == 0 && den == 0) throwError(ErrorCode::undefinedresult);
   double deg = std::atan2(num, den) * 180.0 / M_PI;
   if (deg < 0) deg += 360.0;
@@ -154,14 +137,19 @@ double degreesSin(double deg) {
 double degreesCos(double deg) { return degreesSin(deg + 90.0); }
 
 // angle cos real
-void opCos(Interpreter& I) { I.operand(0) = realResult(degreesCos(I.numberOperand(0))); }
+void opCos(Interpreter& I) {
+  Object& angle = I.signatureOperand(0);
+  angle = realResult(degreesCos(angle.number()));
+}
 // angle sin real
-void opSin(Interpreter& I) { I.operand(0) = realResult(degreesSin(I.numberOperand(0))); }
+void opSin(Interpreter& I) {
+  Object& angle = I.signatureOperand(0);
+  angle = realResult(degreesSin(angle.number()));
+}
 
 // base exponent exp real
 void opExp(Interpreter& I) {
-  numberPair(I);
-  double e = I.operand(0).number(), b = I.operand(1).number();
+  double e = I.signatureOperand(0).number(), b = I.signatureOperand(1).number();
   if (b < 0 && e != std::floor(e)) throwError(ErrorCode::undefinedresult);
   if (b == 0 && e < 0) throwError(ErrorCode::undefinedresult);
   replaceTwo(I, realResult(std::pow(b, e)));
@@ -169,16 +157,16 @@ void opExp(Interpreter& I) {
 
 // num ln real
 void opLn(Interpreter& I) {
-  double v = I.numberOperand(0);
+  double v = I.signatureOperand(0).number();
   if (v <= 0) throwError(ErrorCode::rangecheck);
-  I.operand(0) = realResult(std::log(v));
+  I.signatureOperand(0) = realResult(std::log(v));
 }
 
 // num log real
 void opLog(Interpreter& I) {
-  double v = I.numberOperand(0);
+  double v = I.signatureOperand(0).number();
   if (v <= 0) throwError(ErrorCode::rangecheck);
-  I.operand(0) = realResult(std::log10(v));
+  I.signatureOperand(0) = realResult(std::log10(v));
 }
 
 // The Park-Miller generator Ghostscript uses, so rand sequences match.
@@ -195,7 +183,7 @@ void opRand(Interpreter& I) {
 
 // int srand -
 void opSrand(Interpreter& I) {
-  int64_t s = I.integerOperand(0);
+  int64_t s = I.signatureOperand(0).integer;
   s = static_cast<int32_t>(s);  // Ghostscript takes the seed as a 32-bit integer
   if (s < 1) s = -(s % 0x7ffffffe) + 1;
   else if (s > 0x7ffffffe) s = 0x7ffffffe;
@@ -209,12 +197,14 @@ void opRrand(Interpreter& I) { I.push(Object::makeInt(I.randomState)); }
 // num1 num2 .max num ; num1 num2 .min num   (Ghostscript extensions). Of two equal numbers
 // max keeps the upper one and min the lower one, as gs does (2 2.0 max is 2.0, 2 2.0 min is 2).
 void opMax(Interpreter& I) {
-  numberPair(I);
-  replaceTwo(I, I.operand(1).number() > I.operand(0).number() ? I.operand(1) : I.operand(0));
+  Object& a = I.signatureOperand(1);
+  Object& b = I.signatureOperand(0);
+  replaceTwo(I, a.number() > b.number() ? a : b);
 }
 void opMin(Interpreter& I) {
-  numberPair(I);
-  replaceTwo(I, I.operand(1).number() <= I.operand(0).number() ? I.operand(1) : I.operand(0));
+  Object& a = I.signatureOperand(1);
+  Object& b = I.signatureOperand(0);
+  replaceTwo(I, a.number() <= b.number() ? a : b);
 }
 
 using namespace operand;

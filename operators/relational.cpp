@@ -61,9 +61,13 @@ int compareOperands(Interpreter& I) {
 
 template <bool (*Test)(int)>
 void comparisonOp(Interpreter& I) {
-  bool r = Test(compareOperands(I));
+  Object& a = I.signatureOperand(1);
+  const Object& b = I.signatureOperand(0);
+  bool r = a.type == Type::Integer && b.type == Type::Integer
+               ? Test(a.integer < b.integer ? -1 : a.integer > b.integer ? 1 : 0)
+               : Test(compareOperands(I));
+  a = Object::makeBool(r);
   I.pop();
-  I.operand(0) = Object::makeBool(r);
 }
 bool isGe(int c) { return c >= 0; }
 bool isGt(int c) { return c > 0; }

@@ -12,15 +12,15 @@ using namespace interp;
 namespace {
 
 // any pop -
-void opPop(Interpreter& I) { I.pop(); }
+void opPop(Interpreter& I) { I.pop(); }  // the signatures below declare the operand counts
 
 // any1 any2 exch any2 any1
 void opExch(Interpreter& I) {
-  std::swap(I.operand(0), I.operand(1));
+  std::swap(I.signatureOperand(0), I.signatureOperand(1));
 }
 
 // any dup any any
-void opDup(Interpreter& I) { I.push(I.operand(0)); }
+void opDup(Interpreter& I) { I.push(I.signatureOperand(0)); }
 
 // any1 ... anyn n copy any1 ... anyn any1 ... anyn   (the composite form is in generic.cpp)
 void copyOperands(Interpreter& I) {
