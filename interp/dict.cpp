@@ -90,6 +90,7 @@ Object normalizeKey(Vm& vm, const Object& key) {
 }
 
 const Object* dictFind(const DictStore* d, const Object& key) {
+  if (key.type == Type::Name) return dictFindName(d, key.name);
   if (d->index.empty()) return nullptr;
   size_t mask = d->index.size() - 1, slot = keyHash(key) & mask;
   for (;;) {
@@ -114,9 +115,9 @@ const Object* dictFindName(const DictStore* d, NameId name) {
 }
 
 void dictPut(Vm& vm, DictStore* d, const Object& key, const Object& value) {
-  if (dictFind(d, key)) {
+  if (const Object* old = dictFind(d, key)) {
     vm.noteChange(d);  // copies the old contents into the undo log, leaving ours in place
-    *dictFind(d, key) = value;
+    *const_cast<Object*>(old) = value;
     return;
   }
   vm.noteChange(d);

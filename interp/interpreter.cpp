@@ -194,10 +194,9 @@ void Interpreter::clearDictStack() {
   vm.dictionariesChanged();
 }
 
-const Object* Interpreter::lookupName(NameId name) const {
+const Object* Interpreter::lookupNameUncached(NameId name) const {
   CachedLookup& cached = lookupCache_[name & (kLookupCacheSize - 1)];
   uint64_t epoch = vm.dictionaryEpoch();
-  if (cached.name == name && cached.epoch == epoch) return cached.value;
   for (auto it = dstack_.rbegin(); it != dstack_.rend(); ++it) {
     if (const Object* v = dictFindName(it->dict, name)) {
       cached = {name, epoch, v};
@@ -257,6 +256,8 @@ Object Interpreter::currentFile() const {
 void Interpreter::addExtension(std::type_index type, std::unique_ptr<Extension> ext) {
   if (!extensions_.count(type)) extensionOrder_.push_back(type);
   extensions_[type] = std::move(ext);
+  extensionsByName_.clear();
+  for (auto& t : extensionOrder_) extensionsByName_.emplace_back(t.name(), extensions_.at(t).get());
 }
 
 void Interpreter::forEachExtension(const std::function<void(Extension&)>& f) {
@@ -349,14 +350,39 @@ void Interpreter::raiseOperandError(const OperatorEntry& e) const {
   throwError(ErrorCode::stackunderflow);  // not reached: called only when something is wrong
 }
 
+// An executable name met in a procedure: its value is called (a procedure), run (an operator)
+// or pushed.
+[[gnu::always_inline]] inline void Interpreter::executeName(const Object& name) {
+  const Object* value = lookupName(name.name);
+  if (!value) [[unlikely]] {
+    signalError(ErrorCode::undefined, name);
+  } else if (!value->isExecutable()) {
+    command_ = name;  // what a stackoverflow names
+    push(*value);
+  } else if (value->isProcedure()) {
+    pushExec(*value);
+  } else if (value->type == Type::Operator) {
+    executeOperator(*value);
+  } else {
+    Object v = *value;
+    command_ = name;
+    execute(v);
+  }
+}
+
 // Executes the procedure on top of the execution stack element by element, and goes on with
-// whatever procedure is on top next (one it called, one an operator pushed, the caller), until
-// the top is something else or the loop in run() has work to do: run()'s own loop, without its
-// dispatch per element. The caller has counted the first step.
+// whatever is on top next while that is a procedure (one it called, one an operator pushed, the
+// caller) or an operator (a loop's continuation), until the top is something else or the loop
+// in run() has work to do: run()'s own loop, without its dispatch per step. The caller has
+// counted the first step.
 void Interpreter::runProcedures(size_t depth) {
   for (;;) {
     Object& top = estack_.back();
-    if (top.size == 0) {
+    if (top.type == Type::Operator) {
+      Object op = top;
+      estack_.pop_back();
+      executeOperator(op);
+    } else if (top.size == 0) {
       estack_.pop_back();
     } else {
       Object element = top.array->elements[top.offset];
@@ -367,16 +393,7 @@ void Interpreter::runProcedures(size_t depth) {
       } else if (element.type == Type::Operator) {
         executeOperator(element);
       } else if (element.type == Type::Name) {
-        const Object* value = lookupName(element.name);
-        if (!value) {
-          signalError(ErrorCode::undefined, element);
-        } else if (value->isProcedure()) {
-          pushExec(*value);
-        } else {
-          Object v = *value;
-          command_ = element;
-          execute(v);
-        }
+        executeName(element);
       } else if (element.isArrayLike()) {
         push(element);  // a procedure met inside a procedure is data
       } else {
@@ -385,7 +402,7 @@ void Interpreter::runProcedures(size_t depth) {
     }
     if (estack_.size() <= depth || quitRequested) return;
     const Object& next = estack_.back();
-    if (!next.isProcedure()) return;
+    if (!next.isExecutable() || !(next.isArrayLike() || next.type == Type::Operator)) return;
     if (++operations_ >= nextCheck_) [[unlikely]] {
       --operations_;  // run() counts this step after its checks
       return;
@@ -486,18 +503,12 @@ void Interpreter::run(size_t depth) {
         continue;
       }
       switch (top.type) {
-        case Type::Array: case Type::PackedArray:
+        case Type::Array: case Type::PackedArray: case Type::Operator:
           runProcedures(depth);
           break;
         case Type::File: case Type::String:
           stepFileOrString(top);
           break;
-        case Type::Operator: {
-          Object op = top;
-          estack_.pop_back();
-          executeOperator(op);
-          break;
-        }
         case Type::Name: {
           Object name = top;
           estack_.pop_back();

@@ -217,7 +217,11 @@ class Interpreter {
   void endDict();
   // Looks a key up through the dictionary stack, top first.
   const Object* lookup(const Object& key) const;
-  const Object* lookupName(NameId name) const;
+  const Object* lookupName(NameId name) const {
+    const CachedLookup& cached = lookupCache_[name & (kLookupCacheSize - 1)];
+    if (cached.name == name && cached.epoch == vm.dictionaryEpoch()) [[likely]] return cached.value;
+    return lookupNameUncached(name);
+  }
   // The dictionary on the stack that holds key, or nullptr.
   DictStore* whereDefined(const Object& key) const;
   void define(const Object& key, const Object& value);  // def: in the current dictionary
@@ -251,7 +255,14 @@ class Interpreter {
 
   // ---- Save ---------------------------------------------------------------------------------
   void addExtension(std::type_index type, std::unique_ptr<Extension> ext);
-  template <typename T> T& extension() { return static_cast<T&>(*extensions_.at(typeid(T))); }
+  // Found by the address of the type's name first: hashing a type_index hashes the whole name,
+  // and graphics operators ask for their extension on every call.
+  template <typename T> T& extension() {
+    const char* name = typeid(T).name();
+    for (const auto& [n, ext] : extensionsByName_)
+      if (n == name) return static_cast<T&>(*ext);
+    return static_cast<T&>(*extensions_.at(typeid(T)));
+  }
   template <typename T> bool hasExtension() const { return extensions_.count(typeid(T)) != 0; }
   void forEachExtension(const std::function<void(Extension&)>& f);
   void collectGarbage();
@@ -309,6 +320,8 @@ class Interpreter {
   void executeOperator(const Object& op);
   [[noreturn]] void raiseOperandError(const OperatorEntry& e) const;
   void runProcedures(size_t depth);
+  void executeName(const Object& name);
+  const Object* lookupNameUncached(NameId name) const;
   bool stepFileOrString(Object& top);
   void checkBudgets();
   void handleBudgetExhausted(ErrorCode code);
@@ -341,6 +354,7 @@ class Interpreter {
   Object stoppedPush_, runBarrier_;
   std::unordered_map<std::type_index, std::unique_ptr<Extension>> extensions_;
   std::vector<std::type_index> extensionOrder_;
+  std::vector<std::pair<const char*, Extension*>> extensionsByName_;  // type_index::name()
   Object command_;
   size_t permanentDicts_ = 3;
   uint64_t operations_ = 0;

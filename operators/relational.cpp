@@ -28,7 +28,9 @@ bool psEqual(Interpreter& I, const Object& a, const Object& b) {
 
 // any1 any2 eq bool
 void opEq(Interpreter& I) {
-  bool r = psEqual(I, I.operand(1), I.operand(0));
+  const Object& a = I.signatureOperand(1);
+  const Object& b = I.signatureOperand(0);
+  bool r = a.type == Type::Integer && b.type == Type::Integer ? a.integer == b.integer : psEqual(I, a, b);
   I.pop();
   I.operand(0) = Object::makeBool(r);
 }
