@@ -166,7 +166,10 @@ class Interpreter {
     if (ostack_.size() >= budgets.maxOperandStack) throwError(ErrorCode::stackoverflow);
     ostack_.push_back(o);
   }
-  void pop(size_t n = 1) { ostack_.resize(ostack_.size() - n); }  // n <= count()
+  void pop(size_t n = 1) { ostack_.drop(n); }  // n <= count()
+  // The operand i places below the top, unchecked: for an operator whose declared signature
+  // covers it (the dispatcher has checked its presence and type).
+  Object& signatureOperand(size_t i) { return ostack_.end()[-1 - static_cast<ptrdiff_t>(i)]; }
   Object popObject() { Object o = operand(0); ostack_.pop_back(); return o; }
   ObjectStack& operandStack() { return ostack_; }
 
@@ -214,7 +217,11 @@ class Interpreter {
   void endDict();
   // Looks a key up through the dictionary stack, top first.
   const Object* lookup(const Object& key) const;
-  const Object* lookupName(NameId name) const;
+  const Object* lookupName(NameId name) const {
+    const CachedLookup& cached = lookupCache_[name & (kLookupCacheSize - 1)];
+    if (cached.name == name && cached.epoch == vm.dictionaryEpoch()) [[likely]] return cached.value;
+    return lookupNameUncached(name);
+  }
   // The dictionary on the stack that holds key, or nullptr.
   DictStore* whereDefined(const Object& key) const;
   void define(const Object& key, const Object& value);  // def: in the current dictionary
@@ -256,7 +263,14 @@ class Interpreter {
 
   // ---- Save ---------------------------------------------------------------------------------
   void addExtension(std::type_index type, std::unique_ptr<Extension> ext);
-  template <typename T> T& extension() { return static_cast<T&>(*extensions_.at(typeid(T))); }
+  // Found by the address of the type's name first: hashing a type_index hashes the whole name,
+  // and graphics operators ask for their extension on every call.
+  template <typename T> T& extension() {
+    const char* name = typeid(T).name();
+    for (const auto& [n, ext] : extensionsByName_)
+      if (n == name) return static_cast<T&>(*ext);
+    return static_cast<T&>(*extensions_.at(typeid(T)));
+  }
   template <typename T> bool hasExtension() const { return extensions_.count(typeid(T)) != 0; }
   void forEachExtension(const std::function<void(Extension&)>& f);
   void collectGarbage();
@@ -313,7 +327,9 @@ class Interpreter {
  private:
   void executeOperator(const Object& op);
   [[noreturn]] void raiseOperandError(const OperatorEntry& e) const;
-  bool stepArray(Object& top);
+  void runProcedures(size_t depth);
+  void executeName(const Object& name);
+  const Object* lookupNameUncached(NameId name) const;
   bool stepFileOrString(Object& top);
   void checkBudgets();
   void handleBudgetExhausted(ErrorCode code);
@@ -341,11 +357,13 @@ class Interpreter {
     uint16_t executableOnly = 0;
     std::array<uint16_t, kMaxTypedOperands> masks{};
   };
+  bool operandsMatch(const OperatorDispatch& d) const;
   std::vector<OperatorDispatch> dispatch_;
   std::vector<Object> internalOperators_;
   Object stoppedPush_, runBarrier_;
   std::unordered_map<std::type_index, std::unique_ptr<Extension>> extensions_;
   std::vector<std::type_index> extensionOrder_;
+  std::vector<std::pair<const char*, Extension*>> extensionsByName_;  // type_index::name()
   Object command_;
   size_t permanentDicts_ = 3;
   uint64_t operations_ = 0;
