@@ -173,6 +173,28 @@ void serveStatic(const std::string& webFolder, const httplib::Request& req, http
   res.set_content(body, contentTypeFor(file));
 }
 
+bool isLoopbackName(const std::string& name) {
+  return name == "127.0.0.1" || name == "localhost" || name == "::1";
+}
+
+// The host name of a Host header ("localhost:8080", "[::1]:8080", "127.0.0.1").
+std::string hostNameOf(const std::string& header) {
+  if (!header.empty() && header[0] == '[') return header.substr(1, header.find(']') - 1);
+  return header.substr(0, header.find(':'));
+}
+
+// A page of another site can make the browser send requests to a name of its own that it then
+// resolves to 127.0.0.1 (DNS rebinding), and read the answers as its own: the Host header
+// gives such requests away. A server listening on loopback answers only its loopback names.
+void refuseForeignHosts(httplib::Server& server, const ServeOptions& o) {
+  if (!isLoopbackName(o.host)) return;
+  server.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (isLoopbackName(hostNameOf(req.get_header_value("Host")))) return httplib::Server::HandlerResponse::Unhandled;
+    send(res, jsonError(403, "forbidden", "this server answers requests to 127.0.0.1 and localhost only"));
+    return httplib::Server::HandlerResponse::Handled;
+  });
+}
+
 void installRoutes(httplib::Server& server, const ServeOptions& o, const Library& library,
                    RenderGate& gate, StrokeLibrary& strokes, const std::string& webFolder) {
   server.Post("/api/render", [&](const httplib::Request& req, httplib::Response& res) {
@@ -235,6 +257,7 @@ int runServeCommand(int argc, char** argv) {
   size_t workers = static_cast<size_t>(o.jobs + o.queue + 8);
   server.new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
   installRoutes(server, o, library, gate, strokes, webFolder);
+  refuseForeignHosts(server, o);
 
   int listening = -1;
   server.set_socket_options([&listening](socket_t socket) {

@@ -28,9 +28,9 @@ class Server:
         self.process, self.port, self.root = process, port, root
         self.base = "http://127.0.0.1:%d" % port
 
-    def request(self, path, body=None, method=None, timeout=30):
+    def request(self, path, body=None, method=None, timeout=30, headers=None):
         """(status, headers, body bytes) of a request; HTTP errors are answers, not exceptions."""
-        req = urllib.request.Request(self.base + path, data=body, method=method)
+        req = urllib.request.Request(self.base + path, data=body, method=method, headers=headers or {})
         try:
             with urllib.request.urlopen(req, timeout=timeout) as r:
                 return r.status, r.headers, r.read()

@@ -138,3 +138,15 @@ def test_bad_command_lines():
         assert result.returncode == 2 and "sinew serve:" in result.stderr, arguments
     result = subprocess.run([SINEW, "serve", "--help"], capture_output=True, text=True, timeout=10)
     assert result.returncode == 0 and "--strokes DIR" in result.stdout
+
+
+def test_requests_to_other_host_names_are_refused(server):
+    # DNS rebinding: a page of evil.example resolving its own name to 127.0.0.1.
+    for host in ("evil.example", "evil.example:%d" % server.port, "127.0.0.1.evil.example"):
+        status, _, body = server.request("/api/strokes", headers={"Host": host})
+        assert status == 403 and json.loads(body)["error"] == "forbidden", host
+        status, _, _ = server.request("/api/render", b"showpage", "POST", headers={"Host": host})
+        assert status == 403, host
+    for host in ("127.0.0.1:%d" % server.port, "localhost:%d" % server.port, "localhost", "[::1]:%d" % server.port):
+        status, _, _ = server.request("/api/strokes", headers={"Host": host})
+        assert status == 200, host
