@@ -193,14 +193,12 @@ std::vector<std::string> outputsWritten(const std::string& output, FileTime sinc
     if (existsSince(name, since)) outputs.push_back(name);
     return outputs;
   }
-  // Pages are numbered from 1, or from the first page kept with -dFirstPage.
-  constexpr int kFirstPageSearched = 10000;
+  // Page files are numbered from 1, also with -dFirstPage (as in gs).
   for (int page = 1;; ++page) {
     std::string name = expandPageName(output, page);
-    if (existsSince(name, since)) outputs.push_back(name);
-    else if (!outputs.empty() || page >= kFirstPageSearched) break;
+    if (!existsSince(name, since)) return outputs;
+    outputs.push_back(name);
   }
-  return outputs;
 }
 
 // Whether an earlier run's entry says the file is done: rendered with the same arguments, and

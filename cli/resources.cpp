@@ -16,9 +16,7 @@ std::vector<std::string> resourceDirectories() {
       if (f == c) return;
     folders.push_back(c);
   };
-  std::error_code ec;
-  fs::path executable = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) add(executable.parent_path() / SINEW_DATA_FROM_BINDIR);
+  if (std::string folder = executableFolder(); !folder.empty()) add(fs::path(folder) / SINEW_DATA_FROM_BINDIR);
   add(SINEW_DATA_INSTALL_DIR);
   return folders;
 }
@@ -32,10 +30,23 @@ std::string findResource(const std::string& name) {
   return {};
 }
 
-std::string selfExecutable() {
+namespace {
+
+fs::path executablePath() {
   std::error_code ec;
   fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("sinew") : p.string();
+  return ec ? fs::path() : p;
+}
+
+}  // namespace
+
+std::string selfExecutable() {
+  fs::path p = executablePath();
+  return p.empty() ? std::string("sinew") : p.string();
+}
+
+std::string executableFolder() {
+  return executablePath().parent_path().string();
 }
 
 }  // namespace sinew::cli

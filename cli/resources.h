@@ -16,5 +16,7 @@ std::string findResource(const std::string& name);
 
 // The running sinew executable, to start more of itself ("sinew" from PATH if unknown).
 std::string selfExecutable();
+// The folder of the running executable, or empty when it cannot be known.
+std::string executableFolder();
 
 }  // namespace sinew::cli

@@ -57,13 +57,10 @@ void printServeUsage() {
 
 // The whole of `text` as a number in [low, high].
 bool parseValue(const std::string& text, double low, double high, double& value) {
-  try {
-    size_t used = 0;
-    value = std::stod(text, &used);
-    return used == text.size() && value >= low && value <= high;
-  } catch (const std::exception&) {
-    return false;
-  }
+  std::optional<double> number = parseFiniteNumber(text);
+  if (!number || *number < low || *number > high) return false;
+  value = *number;
+  return true;
 }
 
 std::optional<ServeOptions> parseServeOptions(int argc, char** argv, std::string& error) {

@@ -34,10 +34,8 @@ const char* const kEditorMissingPage =
 
 std::string findWebFolder(const std::string& given) {
   if (!given.empty()) return isDirectory(given) ? given : std::string();
-  std::error_code ec;
-  fs::path executable = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec && isDirectory(executable.parent_path().parent_path() / "web"))
-    return (executable.parent_path().parent_path() / "web").string();
+  fs::path besideBuild = fs::path(executableFolder()).parent_path() / "web";
+  if (!executableFolder().empty() && isDirectory(besideBuild)) return besideBuild.string();
   for (const std::string& folder : resourceDirectories())
     if (isDirectory(fs::path(folder) / "web")) return (fs::path(folder) / "web").string();
   return {};

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/serve_files.h"
+
 namespace sinew::cli {
 
 namespace {
@@ -14,21 +16,13 @@ constexpr double kMaxPagePoints = 14400;  // 200 inches, PDF's largest page
 constexpr int kMaxPage = 100000;
 constexpr size_t kMaxStdoutHeader = 4096;
 
-// The whole of `text` as a finite number, or nullopt.
-std::optional<double> parseNumber(const std::string& text) {
-  double value = 0;
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
-
 // Parameter `name` into `value` if present: false (with `error`) when it is not a number in
 // [low, high] (or not a whole one when `whole`).
 bool readNumber(const std::function<std::optional<std::string>(const std::string&)>& parameter,
                 const std::string& name, double low, double high, bool whole, double& value, std::string& error) {
   std::optional<std::string> text = parameter(name);
   if (!text) return true;
-  std::optional<double> number = parseNumber(*text);
+  std::optional<double> number = parseFiniteNumber(*text);
   if (!number || *number < low || *number > high || (whole && *number != std::floor(*number))) {
     error = name + " must be " + (whole ? "a whole number" : "a number") + " from " + std::to_string(static_cast<long>(low)) +
             " to " + std::to_string(static_cast<long>(high)) + ", not \"" + text->substr(0, 40) + "\"";
@@ -36,12 +30,6 @@ bool readNumber(const std::function<std::optional<std::string>(const std::string
   }
   value = *number;
   return true;
-}
-
-const char* contentTypeOf(const std::string& format) {
-  if (format == "svg") return "image/svg+xml";
-  if (format == "pdf") return "application/pdf";
-  return "image/png";
 }
 
 // Text for an HTTP header: bytes outside unreserved ASCII percent-encoded (what JavaScript's
@@ -99,6 +87,13 @@ Options interpreterOptions(const RenderRequest& request, const RenderSettings& s
 
 }  // namespace
 
+std::optional<double> parseFiniteNumber(const std::string& text) {
+  double value = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
 Reply jsonError(int status, const std::string& what, const std::string& message) {
   nlohmann::json body = {{"error", what}, {"message", message}};
   return {status, "application/json", body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), {}};
@@ -152,7 +147,7 @@ Reply renderProgram(const RenderRequest& request, const std::string& program, co
     std::string shown = std::to_string(result.pages) + (result.pages == 1 ? " page" : " pages");
     return errorReply(Error{"nopage", "", {}, "the program shows " + shown + ", not page " + std::to_string(request.page)}, output);
   }
-  Reply reply{200, contentTypeOf(request.format), std::move(page), {}};
+  Reply reply{200, contentTypeFor("page." + request.format), std::move(page), {}};
   reply.headers.emplace_back("X-Sinew-Pages", std::to_string(result.pages));
   if (!output.empty()) reply.headers.emplace_back("X-Sinew-Stdout", percentEncoded(output));
   return reply;

@@ -24,6 +24,9 @@ struct Reply {
   std::vector<std::pair<std::string, std::string>> headers;
 };
 
+// The whole of `text` as a finite number (a query parameter, an option's value), or nullopt.
+std::optional<double> parseFiniteNumber(const std::string& text);
+
 // A JSON error answer {"error": what, "message": message} for a malformed request and the like.
 Reply jsonError(int status, const std::string& what, const std::string& message);
 
